@@ -1,0 +1,9 @@
+target_sources(patchseg_host PRIVATE
+  mesh_topology.cpp
+  mesh_geometry.cpp
+  mesh_primitives.cpp
+  loop_subdivision.cpp
+  mesh_reader.cpp
+  mesh_validation.cpp
+  mesh_stats.cpp
+)

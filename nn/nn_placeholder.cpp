@@ -1,0 +1,1 @@
+// Translation unit that keeps the patchseg_nn target non-empty until its first layer lands.

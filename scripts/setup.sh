@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages PatchSeg builds, tests and benchmarks with.
+# Idempotent: packages already present are left alone, and the script says
+# which ones it installs.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
+  libclblast-dev clblast-utils
+  libeigen3-dev libspectra-dev libopenmesh-dev
+  catch2 libcli11-dev nlohmann-json3-dev
+  libpng-dev libzstd-dev
+  libcgal-dev libopenblas-dev
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,32 @@
+# Catch2 (v2) tests; each TEST_CASE is registered with CTest by catch_discover_tests.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(patchseg_test_main OBJECT catch_main.cpp)
+target_link_libraries(patchseg_test_main PUBLIC Catch2::Catch2)
+
+# patchseg_add_test(<name> SOURCES <files> [LIBS <targets>])
+# One executable per module folder; PATCHSEG_TEST_DATA points at tests/data and
+# PATCHSEG_SHARED_DATA at ../shared/data (tests that need it skip when absent).
+function(patchseg_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:patchseg_test_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 PatchSeg::host ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PATCHSEG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    PATCHSEG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  patchseg_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" DISCOVERY_TIMEOUT 120)
+endfunction()
+
+foreach(module mesh dataset eval cl geodesic patch param descriptors raster)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/host/${module}/CMakeLists.txt)
+    add_subdirectory(host/${module})
+  endif()
+endforeach()
+foreach(dir nn kernels tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,10 @@
+# The patchseg command line: one file per subcommand under commands/, each a
+# thin layer over host/ and nn/.
+add_executable(patchseg
+  patchseg.cpp
+  commands/info_command.cpp
+)
+target_link_libraries(patchseg PRIVATE PatchSeg::host PatchSeg::nn CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+target_include_directories(patchseg PRIVATE ${PROJECT_SOURCE_DIR})
+patchseg_warnings(patchseg)

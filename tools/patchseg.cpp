@@ -1,0 +1,33 @@
+// patchseg: segment 3D human meshes into body parts.
+//
+// Exit codes: 0 success, 2 bad command line, 3 bad input file, 4 OpenCL device
+// problem, 1 any other error.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "host/core/error.hpp"
+#include "tools/commands/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"PatchSeg: deep patch-based segmentation of 3D human meshes"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "patchseg 0.1.0");
+  patchseg::tools::add_info_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const patchseg::InputError& e) {
+    std::cerr << "patchseg: error: " << e.what() << "\n";
+    return 3;
+  } catch (const patchseg::DeviceError& e) {
+    std::cerr << "patchseg: OpenCL error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "patchseg: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
