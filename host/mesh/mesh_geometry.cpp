@@ -35,9 +35,13 @@ FaceData<Eigen::Vector3d> face_normals(const TriangleMesh& mesh) {
 }
 
 double signed_volume(const TriangleMesh& mesh) {
-  if (mesh.num_vertices() == 0) return 0.0;
-  // Relative to the centroid, so the sum does not lose precision far from the origin.
-  const Eigen::Vector3d center = mesh.vertices.colwise().mean().transpose();
+  if (mesh.num_faces() == 0) return 0.0;
+  // Relative to the mean corner, so the sum does not lose precision far from
+  // the origin and an open surface is measured against a point of its own.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) center += mesh.vertex(mesh.faces(f, k));
+  center /= 3.0 * mesh.num_faces();
   double volume = 0.0;
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const Eigen::Vector3d a = mesh.vertex(mesh.faces(f, 0)) - center;

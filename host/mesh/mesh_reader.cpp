@@ -6,8 +6,10 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "host/core/error.hpp"
+#include "host/mesh/text_mesh_parsers.hpp"
 
 namespace patchseg {
 namespace {
@@ -89,6 +91,48 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+// OpenMesh's PLY and STL readers loop over the declared element counts; check
+// them against the file's size first so a hostile header cannot exhaust memory.
+void check_declared_counts(const std::string& path, const std::string& ext, std::uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  if (ext == ".stl") {
+    std::string start(5, '\0');
+    in.read(start.data(), 5);
+    if (start == "solid") return;  // ASCII: facets are read until endsolid.
+    if (size < 84) throw InputError(path, "too short for a binary STL file");
+    std::uint32_t triangles = 0;
+    in.seekg(80);
+    in.read(reinterpret_cast<char*>(&triangles), 4);
+    if (84 + 50ull * triangles != size)
+      throw InputError(path, "binary STL declares " + std::to_string(triangles) + " triangles but holds " +
+                                 std::to_string(size) + " bytes");
+    return;
+  }
+  // PLY: the header names each element and its count.
+  std::string line;
+  bool ascii = false;
+  std::uintmax_t min_bytes = 0;
+  for (int lines = 0; std::getline(in, line) && lines < 1000; ++lines) {
+    std::istringstream fields(line);
+    std::string word, name;
+    fields >> word;
+    if (word == "format") {
+      fields >> name;
+      ascii = name == "ascii";
+    } else if (word == "element") {
+      unsigned long long count = 0;
+      if (!(fields >> name >> count)) throw InputError(path, "malformed PLY element line '" + line + "'");
+      min_bytes += count * (ascii ? 2 : 1);
+    } else if (word == "end_header") {
+      if (min_bytes > size)
+        throw InputError(path, "the PLY header declares more elements than a file of " + std::to_string(size) +
+                                   " bytes can hold");
+      return;
+    }
+  }
+  throw InputError(path, "PLY header without end_header");
+}
+
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
@@ -106,6 +150,13 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (!std::ifstream(path)) throw InputError(path, "cannot open the file for reading");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
 
+  const std::string ext = lowercase_extension(path);
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ext == ".obj" || ext == ".off") {
+    std::ifstream in(path);
+    return ext == ".obj" ? parse_obj(in, path) : parse_off(in, path, size);
+  }
+  check_declared_counts(path, ext, size);
   PolygonSoup soup;
   SoupImporter importer(soup);
   om::IO::Options options;

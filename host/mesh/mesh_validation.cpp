@@ -123,8 +123,15 @@ std::vector<int> make_orientation_consistent(TriangleMesh& mesh, const MeshTopol
   return flipped;
 }
 
-// Flips every closed-or-open component whose enclosed signed volume is negative.
+// A component is inverted when the volume its faces enclose is negative by
+// more than this fraction of the cubed bounding-box diagonal; flat or nearly
+// flat open pieces have no inside and are left as they are.
+constexpr double kInvertedVolumeRelative = 1e-6;
+
+// Flips every component whose enclosed signed volume is clearly negative.
 std::vector<int> orient_outward(TriangleMesh& mesh, const MeshTopology& topo) {
+  const Eigen::Vector3d extent = mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff();
+  const double threshold = -kInvertedVolumeRelative * std::pow(extent.norm(), 3);
   std::vector<int> inverted;
   for (int c = 0; c < topo.num_components; ++c) {
     std::vector<std::array<int, 3>> faces;
@@ -134,7 +141,7 @@ std::vector<int> orient_outward(TriangleMesh& mesh, const MeshTopology& topo) {
       faces.push_back({mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)});
       ids.push_back(f);
     }
-    if (signed_volume(make_mesh(mesh.vertices, faces)) >= 0.0) continue;
+    if (signed_volume(make_mesh(mesh.vertices, faces)) >= threshold) continue;
     for (int f : ids) flip(mesh, f);
     inverted.push_back(c);
   }

@@ -1,0 +1,3 @@
+target_sources(patchseg_host PRIVATE
+  atomic_file.cpp
+)

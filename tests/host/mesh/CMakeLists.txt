@@ -1,0 +1,6 @@
+patchseg_add_test(test_mesh SOURCES
+  mesh_validation_test.cpp
+  mesh_topology_test.cpp
+  mesh_primitives_test.cpp
+  loop_subdivision_test.cpp
+)
