@@ -8,4 +8,5 @@ target_sources(patchseg_host PRIVATE
   mesh_validation.cpp
   mesh_stats.cpp
   mesh_writer.cpp
+  mannequin.cpp
 )

@@ -3,4 +3,5 @@ patchseg_add_test(test_mesh SOURCES
   mesh_topology_test.cpp
   mesh_primitives_test.cpp
   loop_subdivision_test.cpp
+  mannequin_test.cpp
 )
