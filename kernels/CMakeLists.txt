@@ -11,6 +11,7 @@ set(PATCHSEG_KERNEL_FILES
   nn/softmax_xent.cl
   nn/sgd.cl
   nn/batch_norm.cl
+  nn/dropout.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

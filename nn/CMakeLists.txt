@@ -7,5 +7,16 @@ target_link_libraries(patchseg_nn PUBLIC PatchSeg::host clblast
                       PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD})
 patchseg_warnings(patchseg_nn)
 target_sources(patchseg_nn PRIVATE
-  nn_placeholder.cpp
+  tensor.cpp
+  gemm.cpp
+  init.cpp
+  layers/op_description.cpp
+  layers/conv3x3.cpp
+  layers/relu.cpp
+  layers/max_pool2x2.cpp
+  layers/linear.cpp
+  layers/batch_norm2d.cpp
+  layers/softmax_cross_entropy.cpp
+  layers/dropout.cpp
+  optim/sgd.cpp
 )

@@ -5,7 +5,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PATCHSEG_BUILD_DIR:-$root/build}"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
-# PoCL compiles each OpenCL program on first use; keep its cache between runs.
-export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$build/pocl-cache}"
+# PoCL compiles each OpenCL program on first use (minutes for CLBlast);
+# its cache outside the checkout is reused by every later run.
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
 mkdir -p "$POCL_CACHE_DIR"
 ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 900

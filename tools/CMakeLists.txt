@@ -3,6 +3,14 @@
 add_executable(patchseg
   patchseg.cpp
   commands/info_command.cpp
+  commands/mannequin_command.cpp
+  commands/geodesic_command.cpp
+  commands/patch_command.cpp
+  commands/dataset_command.cpp
+  commands/evaluate_command.cpp
+  commands/devices_command.cpp
+  commands/tune_command.cpp
+  commands/features_command.cpp
 )
 target_link_libraries(patchseg PRIVATE PatchSeg::host PatchSeg::nn CLI11::CLI11
                       nlohmann_json::nlohmann_json)

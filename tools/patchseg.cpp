@@ -15,6 +15,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "patchseg 0.1.0");
   patchseg::tools::add_info_command(app);
+  patchseg::tools::add_mannequin_command(app);
+  patchseg::tools::add_geodesic_command(app);
+  patchseg::tools::add_patch_command(app);
+  patchseg::tools::add_dataset_command(app);
+  patchseg::tools::add_evaluate_command(app);
+  patchseg::tools::add_devices_command(app);
+  patchseg::tools::add_tune_command(app);
+  patchseg::tools::add_features_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,7 +3,9 @@
 // Wang 2009 ("Improving Chen and Han's algorithm on the discrete geodesic
 // problem"), with a maximum distance at which propagation stops.
 
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "host/mesh/mesh_topology.hpp"
 
@@ -30,6 +32,14 @@ struct GeodesicResult {
   double total_angle = 0.0;
 };
 
+// Work counters of the last compute(), for benchmarks and diagnostics.
+struct IchStatistics {
+  std::int64_t windows_created = 0;     // windows pushed on the queue
+  std::int64_t windows_propagated = 0;  // windows popped and unfolded into a face
+  std::int64_t pseudo_sources = 0;      // saddle/boundary vertices that emitted windows
+  std::int64_t max_queue_size = 0;      // largest number of queued windows and events
+};
+
 // Reusable solver: keeps its window queues and per-edge buffers across
 // sources, so computing one patch per vertex allocates once.
 class IchGeodesicSolver {
@@ -43,8 +53,13 @@ class IchGeodesicSolver {
   void compute(int source, const GeodesicOptions& options, GeodesicResult& result);
 
   // Traces the geodesic from the source of the last compute() to vertex `target`
-  // as a polyline of surface points (target first, source last).
+  // as a polyline of surface points (target first, source last), in mesh
+  // coordinates: vertices where the path turns at a pseudo-source, and the
+  // points where it crosses edges. Empty when `target` was not reached; throws
+  // patchseg::Error when `target` is out of range or compute() never ran.
   std::vector<Eigen::Vector3d> trace_path(int target) const;
+
+  const IchStatistics& statistics() const;
 
  private:
   struct Impl;

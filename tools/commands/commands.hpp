@@ -7,5 +7,13 @@
 namespace patchseg::tools {
 
 void add_info_command(CLI::App& app);
+void add_mannequin_command(CLI::App& app);
+void add_geodesic_command(CLI::App& app);
+void add_patch_command(CLI::App& app);
+void add_dataset_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+void add_devices_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
+void add_features_command(CLI::App& app);
 
 }  // namespace patchseg::tools

@@ -8,7 +8,7 @@
 using namespace patchseg;
 
 TEST_CASE("primitives have their analytic areas and face outward", "[mesh][primitives]") {
-  const TriangleMesh plane = make_plane_grid(8, 5, 2.0, 3.0, 0.3, 7);
+  const TriangleMesh plane = make_plane_grid(8, 5, 2.0, 3.0, 0.25, 7);
   CHECK(total_area(plane) == Approx(6.0));
   for (const auto& n : face_normals(plane)) CHECK(n.z() == Approx(1.0));
 

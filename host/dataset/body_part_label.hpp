@@ -1,0 +1,20 @@
+#pragma once
+// The eight body-part labels of the human segmentation benchmark. Labels are
+// stored as written in the label files, 1..8, everywhere in the host library.
+
+#include <string>
+
+namespace patchseg {
+
+inline constexpr int kNumBodyParts = 8;
+inline constexpr int kFirstBodyPart = 1;  // labels are kFirstBodyPart .. kNumBodyParts
+
+// 1 head, 2 hand, 3 lower arm, 4 upper arm, 5 torso, 6 upper leg, 7 lower leg, 8 foot.
+// Throws patchseg::Error for a label outside 1..8.
+std::string body_part_name(int label);
+
+inline bool is_body_part_label(int label) {
+  return label >= kFirstBodyPart && label < kFirstBodyPart + kNumBodyParts;
+}
+
+}  // namespace patchseg

@@ -1,0 +1,33 @@
+#pragma once
+// Per-vertex curvatures by Meyer et al.'s discrete operators ("Discrete
+// differential-geometry operators for triangulated 2-manifolds", 2003):
+//   Gaussian  K = (2 pi - sum of corner angles) / A_mixed       (angle deficit)
+//   mean      H = (K_vec . n) / 2, K_vec = (1 / (2 A_mixed)) sum_j (cot a_ij + cot b_ij)(x_i - x_j)
+//   principal k_min, k_max = H -/+ sqrt(max(H^2 - K, 0))
+// with n the area-weighted vertex normal. Sign convention: H > 0 on a convex
+// surface whose faces are counter-clockwise seen from outside (a sphere of
+// radius R has H = k_min = k_max = 1/R, K = 1/R^2).
+
+#include "host/descriptors/triangle_corner_geometry.hpp"
+
+namespace patchseg {
+
+struct CurvatureOptions {
+  CornerGeometryOptions corners;
+};
+
+struct VertexCurvatures {
+  VertexData<double> minimal;   // k_min, 1 / mesh units
+  VertexData<double> maximal;   // k_max, 1 / mesh units
+  VertexData<double> mean;      // H, 1 / mesh units
+  VertexData<double> gaussian;  // K, 1 / squared mesh units
+  // 1 where the operators were not evaluated at the vertex itself: boundary
+  // vertices (the angle deficit and the cotangent formula hold only inside) take
+  // the mean of their interior neighbours' values (0 if none); vertices without
+  // a non-degenerate incident face get 0.
+  VertexData<unsigned char> extrapolated;
+};
+
+VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOptions& options = {});
+
+}  // namespace patchseg

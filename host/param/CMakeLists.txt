@@ -1,0 +1,11 @@
+# Sources of host/param.
+target_sources(patchseg_host PRIVATE
+  cotangent_laplacian.cpp
+  intrinsic_delaunay.cpp
+  planar_map.cpp
+  mobius_centering.cpp
+  harmonic_map.cpp
+  polar_map.cpp
+  flow_field.cpp
+  flow_alignment.cpp
+)

@@ -1,0 +1,70 @@
+#pragma once
+// The OpenCL rasterizer: turns GridMaps and per-vertex descriptors into the
+// network input for all grids in one launch per chunk (kernels/raster/raster_grid.cl).
+//
+// Output: N x C x R x R floats, row-major (grid, channel, row, column), where
+// cell (r, c) of grid g and channel ch is
+//   float(w0 * D(v0, ch) + w1 * D(v1, ch) + w2 * D(v2, ch))
+// for the cell's triangle corners v0 v1 v2 and weights w0 w1 w2 from GridMaps,
+// and 0 for an empty cell (v0 = -1). On devices with cl_khr_fp64 the sum is
+// accumulated in double in corner order, exactly as reference_raster does, so
+// the two are bit-equal; elsewhere it runs in float (within 1e-6 relative).
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "host/cl/device_context.hpp"
+#include "host/raster/grid_map.hpp"
+
+namespace patchseg {
+
+// #V by C, row-major: row v holds vertex v's C descriptor channels.
+using RasterDescriptors = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct ClRasterOptions {
+  // Largest device footprint of one chunk (its grid maps plus its output), in
+  // bytes. 0 (default): the smaller of CL_DEVICE_MAX_MEM_ALLOC_SIZE and half of
+  // CL_DEVICE_GLOBAL_MEM_SIZE less the descriptor matrix. Grids are processed
+  // in as few chunks as fit.
+  std::size_t max_chunk_bytes = 0;
+};
+
+class ClRasterizer {
+ public:
+  explicit ClRasterizer(cl::DeviceContext& context, ClRasterOptions options = {});
+
+  // Checks the maps (sizes N*R*R*3, indices in [0, #V) or an all -1 empty
+  // cell) and fills `out` (N x C x R x R, resized). Throws
+  // patchseg::Error on inconsistent maps, DeviceError on device failures or
+  // when the descriptor matrix alone exceeds the device's allocation limit.
+  // descriptors: #V x C floats, row-major (vertex, channel), as for
+  // reference_raster.
+  void rasterize(const GridMaps& maps, std::span<const float> descriptors, int channels,
+                 std::vector<float>& out);
+  void rasterize(const GridMaps& maps, const Eigen::Ref<const RasterDescriptors>& descriptors,
+                 std::vector<float>& out);
+  std::vector<float> rasterize(const GridMaps& maps,
+                               const Eigen::Ref<const RasterDescriptors>& descriptors);
+
+  // Grids per launch for C channels at resolution R under the options.
+  int grids_per_chunk(int resolution, int channels, std::size_t descriptor_bytes) const;
+  // Number of launches the last rasterize call used.
+  int last_chunk_count() const { return last_chunks_; }
+  // Whether the device accumulates in double (cl_khr_fp64): bit-equal to
+  // reference_raster when true.
+  bool exact() const;
+
+ private:
+  cl::DeviceContext* context_;
+  ClRasterOptions options_;
+  int last_chunks_ = 0;
+};
+
+// Checks that `maps` is consistent for `num_vertices` vertices; throws
+// patchseg::Error naming the first bad grid and cell.
+void validate_grid_maps(const GridMaps& maps, int num_vertices);
+
+}  // namespace patchseg

@@ -1,0 +1,111 @@
+#include "host/raster/patch_grid_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "host/core/error.hpp"
+#include "host/mesh/mesh_geometry.hpp"
+#include "host/param/polar_map.hpp"
+
+namespace patchseg {
+
+PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology& topology,
+                                   const FlowField& flow, const PatchGridOptions& options)
+    : mesh_(mesh), topology_(topology), flow_(flow), options_(options) {
+  if (static_cast<int>(flow.potential.size()) != mesh.num_vertices() ||
+      static_cast<int>(flow.gradient.size()) != mesh.num_faces())
+    throw Error("PatchGridBuilder: flow field does not match the mesh");
+  radius_ = patch_radius(total_area(mesh), options.patch);
+  full_reach_ = patch_geodesic_reach(mesh, topology, radius_);
+  solver_ = std::make_unique<IchGeodesicSolver>(mesh);
+  scratch_.assign(mesh.num_vertices(), -1);
+}
+
+PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell_vertices,
+                                        std::span<float> cell_weights) {
+  PatchGridRecord record;
+  double longest = 0.0;
+  for (const int* w = topology_.vertex_neighbors.row_begin(vertex); w != topology_.vertex_neighbors.row_end(vertex); ++w)
+    longest = std::max(longest, (mesh_.vertex(*w) - mesh_.vertex(vertex)).norm());
+  GeodesicOptions geodesic_options;
+  geodesic_options.max_distance = std::min(full_reach_, radius_ + options_.first_reach_edges * longest);
+  if (!(options_.first_reach_edges > 0.0)) geodesic_options.max_distance = full_reach_;
+  solver_->compute(vertex, geodesic_options, geodesics_);
+  extract_patch(mesh_, topology_, geodesics_, radius_, patch_, scratch_);
+  const auto all_reached = [&] {
+    return std::all_of(patch_.distance.begin(), patch_.distance.end(), [](double d) { return std::isfinite(d); });
+  };
+  if (geodesic_options.max_distance < full_reach_ && !all_reached()) {
+    record.geodesics_retried = true;
+    geodesic_options.max_distance = full_reach_;
+    solver_->compute(vertex, geodesic_options, geodesics_);
+    extract_patch(mesh_, topology_, geodesics_, radius_, patch_, scratch_);
+  }
+  record.inside_vertices = patch_.num_inside();
+  record.patch_faces = patch_.mesh.num_faces();
+  patch_topology_ = analyze_patch_topology(patch_.mesh);
+  record.disk = patch_topology_.is_disk();
+
+  map_.kind = PatchMapKind::kNone;
+  map_.faces.resize(0, 3);
+  map_.uv.values().clear();
+  if (record.patch_faces > 0) {
+    bool use_harmonic = false;
+    if (record.disk && !options_.force_polar) {
+      const bool solved = harmonic_map(patch_.mesh, patch_topology_.loops[0], 0, options_.harmonic, map_);
+      record.harmonic_failed = !solved;
+      if (solved) record.harmonic_flips = map_.flipped_faces;
+      use_harmonic = solved && map_.flipped_faces <= options_.max_harmonic_flips;
+    }
+    if (!use_harmonic) geodesic_polar_map(patch_, map_);
+    record.direction = align_to_flow(patch_, flow_, options_.alignment, map_).direction.source;
+  }
+  record.kind = map_.kind;
+  record.covered_cells =
+      rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
+  return record;
+}
+
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
+                           const FlowField& flow, const PatchGridOptions& options,
+                           PatchGridReport* report) {
+  const int n = mesh.num_vertices();
+  GridMaps maps = make_empty_grid_maps(n, options.grid.resolution);
+  const std::size_t stride = maps.cells_per_grid() * 3;
+  VertexData<PatchGridRecord> records(n);
+  const double radius = patch_radius(total_area(mesh), options.patch);
+  std::exception_ptr failure;
+#pragma omp parallel
+  {
+    std::unique_ptr<PatchGridBuilder> builder;
+    try {
+      builder = std::make_unique<PatchGridBuilder>(mesh, topology, flow, options);
+    } catch (...) {
+#pragma omp critical(patchseg_grid_failure)
+      if (!failure) failure = std::current_exception();
+    }
+#pragma omp for schedule(dynamic, 16)
+    for (int v = 0; v < n; ++v) {
+      if (!builder) continue;
+      maps.center_vertex[v] = v;
+      if (topology.vertex_faces.row_size(v) == 0) continue;  // isolated: empty grid
+      try {
+        records[v] = builder->build(
+            v, std::span<std::int32_t>(maps.cell_vertices.data() + v * stride, stride),
+            std::span<float>(maps.cell_weights.data() + v * stride, stride));
+      } catch (...) {
+#pragma omp critical(patchseg_grid_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  if (report) {
+    report->radius = radius;
+    report->records = std::move(records);
+  }
+  return maps;
+}
+
+}  // namespace patchseg

@@ -1,0 +1,54 @@
+#pragma once
+// Batch normalization per channel over N x C x H x W (statistics over n, h, w;
+// M = N*H*W values per channel):
+//   y = gamma[c] * (x - mean[c]) / sqrt(var[c] + eps) + beta[c]
+// Training mode uses the batch mean and biased batch variance and updates the
+// running statistics (running = (1 - momentum) running + momentum batch, the
+// running variance from the unbiased batch variance); evaluation mode uses the
+// running statistics. Backward follows the mode of the last forward: in
+// training mode the gradient flows through the batch statistics. Reductions
+// are fixed-order work-group trees (bit-reproducible on a device).
+
+#include "nn/layers/layer.hpp"
+
+namespace patchseg::nn {
+
+struct BatchNormOptions {
+  float eps = 1e-5f;      // added to the variance (PyTorch's default)
+  float momentum = 0.1f;  // weight of the batch in the running statistics (PyTorch's default)
+};
+
+class BatchNorm2d final : public Layer {
+ public:
+  // gamma 1, beta 0, running mean 0, running variance 1.
+  BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options = {});
+
+  std::string name() const override { return "batch_norm2d"; }
+  Shape output_shape(const Shape& input) const override;
+  const Tensor& forward(const Tensor& input, Mode mode) override;
+  const Tensor& backward(const Tensor& output_grad) override;
+  std::vector<Parameter*> parameters() override { return {&gamma_, &beta_}; }
+
+  int channels() const { return channels_; }
+  const BatchNormOptions& options() const { return options_; }
+  Parameter& gamma() { return gamma_; }  // C x 1 x 1 x 1
+  Parameter& beta() { return beta_; }    // C x 1 x 1 x 1
+  Tensor& running_mean() { return running_mean_; }
+  Tensor& running_var() { return running_var_; }
+  // Statistics of the last training forward pass (C each).
+  const Tensor& batch_mean() const { return batch_mean_; }
+  const Tensor& batch_var() const { return batch_var_; }
+
+ private:
+  cl::DeviceContext* context_;
+  int channels_;
+  BatchNormOptions options_;
+  Parameter gamma_, beta_;
+  Tensor running_mean_, running_var_, batch_mean_, batch_var_;
+  const Tensor* input_ = nullptr;
+  Mode mode_ = Mode::kTrain;
+  Tensor output_, input_grad_;
+  ::cl::Kernel stats_, forward_, update_running_, param_grads_, backward_input_;
+};
+
+}  // namespace patchseg::nn

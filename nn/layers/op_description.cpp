@@ -1,0 +1,153 @@
+#include "nn/layers/op_description.hpp"
+
+#include <cmath>
+
+namespace patchseg::nn {
+
+bool Tolerance::accepts(double got, double want) const {
+  return std::abs(got - want) <= abs + rel * std::abs(want);
+}
+
+std::string OpCase::str() const {
+  return "n=" + std::to_string(n) + " c=" + std::to_string(c) + " h=" + std::to_string(h) +
+         " w=" + std::to_string(w) + " k=" + std::to_string(k);
+}
+
+namespace {
+
+double elements(const OpCase& s) { return static_cast<double>(s.n) * s.c * s.h * s.w; }
+constexpr double kFloat = 4.0;
+
+}  // namespace
+
+const OpDescription& conv3x3_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "conv3x3";
+    op.cases = {{1, 1, 1, 1, 1}, {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5},
+                {2, 31, 8, 8, 16}};
+    op.gradient_cases = {{2, 3, 4, 5, 2}, {1, 2, 3, 3, 3}};
+    op.benchmark_case = {64, 64, 32, 32, 64};
+    op.flops = [](const OpCase& s) { return 2.0 * s.n * s.k * s.h * s.w * s.c * 9.0; };
+    op.bytes = [](const OpCase& s) {
+      return kFloat * (elements(s) + static_cast<double>(s.n) * s.k * s.h * s.w + s.k * s.c * 9.0);
+    };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& relu_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "relu";
+    op.cases = {{1, 1, 1, 1}, {1, 1, 1, 63}, {1, 1, 1, 65}, {3, 5, 7, 11}, {2, 64, 32, 32}};
+    op.gradient_cases = {{2, 3, 4, 5}};
+    op.benchmark_case = {64, 64, 32, 32};
+    op.forward = tolerances::kExact;
+    op.backward = tolerances::kExact;
+    op.flops = [](const OpCase& s) { return elements(s); };
+    op.bytes = [](const OpCase& s) { return 2 * kFloat * elements(s); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& max_pool2x2_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "max_pool2x2";
+    op.cases = {{1, 1, 2, 2}, {1, 1, 3, 5}, {2, 3, 7, 6}, {3, 5, 13, 11}, {2, 16, 32, 32}};
+    op.gradient_cases = {{2, 3, 5, 4}};
+    op.benchmark_case = {64, 64, 32, 32};
+    op.forward = tolerances::kExact;
+    op.backward = tolerances::kExact;
+    op.flops = [](const OpCase& s) { return 3.0 * s.n * s.c * (s.h / 2) * (s.w / 2); };
+    op.bytes = [](const OpCase& s) { return kFloat * elements(s) * 1.5; };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& linear_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "linear";
+    // c x h x w is the flattened input size; k the output features.
+    op.cases = {{1, 1, 1, 1, 1}, {1, 7, 1, 1, 3}, {5, 3, 2, 2, 11}, {13, 67, 1, 1, 8},
+                {4, 32, 2, 2, 65}};
+    op.gradient_cases = {{3, 2, 2, 2, 4}};
+    op.benchmark_case = {64, 512, 1, 1, 4096};
+    op.flops = [](const OpCase& s) { return 2.0 * s.n * s.c * s.h * s.w * s.k; };
+    op.bytes = [](const OpCase& s) {
+      return kFloat * (elements(s) + static_cast<double>(s.k) * s.c * s.h * s.w + s.n * s.k);
+    };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& batch_norm2d_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "batch_norm2d";
+    op.cases = {{2, 1, 1, 1}, {1, 3, 5, 7}, {3, 5, 7, 11}, {2, 7, 13, 3}, {5, 64, 8, 8}};
+    op.gradient_cases = {{3, 2, 3, 2}, {2, 3, 1, 1}};
+    op.benchmark_case = {64, 64, 32, 32};
+    op.flops = [](const OpCase& s) { return 8.0 * elements(s); };
+    op.bytes = [](const OpCase& s) { return 3 * kFloat * elements(s); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& softmax_cross_entropy_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "softmax_cross_entropy";
+    // n rows, k classes.
+    op.cases = {{1, 1, 1, 1, 1}, {1, 1, 1, 1, 8}, {7, 1, 1, 1, 8}, {13, 1, 1, 1, 3},
+                {67, 1, 1, 1, 8}};
+    op.gradient_cases = {{5, 1, 1, 1, 8}};
+    op.benchmark_case = {64, 1, 1, 1, 8};
+    op.input_min = -5.0f;
+    op.input_max = 5.0f;
+    op.flops = [](const OpCase& s) { return 4.0 * s.n * s.k; };
+    op.bytes = [](const OpCase& s) { return 2 * kFloat * s.n * s.k; };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& dropout_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "dropout";
+    // k is the drop probability in percent.
+    op.cases = {{1, 1, 1, 1, 50}, {1, 1, 1, 65, 50}, {3, 5, 7, 11, 10}, {64, 512, 1, 1, 50}};
+    op.benchmark_case = {64, 4096, 1, 1, 50};
+    op.forward = tolerances::kExact;
+    op.backward = tolerances::kExact;
+    op.flops = [](const OpCase& s) { return elements(s); };
+    op.bytes = [](const OpCase& s) { return 3 * kFloat * elements(s); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& sgd_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "sgd";
+    // n parameters of c elements each.
+    op.cases = {{1, 1}, {3, 65}, {2, 1031}};
+    op.benchmark_case = {1, 14'000'000};
+    op.forward = tolerances::kDeviceFloat;
+    op.flops = [](const OpCase& s) { return 5.0 * s.n * s.c; };
+    op.bytes = [](const OpCase& s) { return 5 * kFloat * s.n * s.c; };
+    return op;
+  }();
+  return d;
+}
+
+}  // namespace patchseg::nn

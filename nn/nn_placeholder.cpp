@@ -1,1 +1,0 @@
-// Translation unit that keeps the patchseg_nn target non-empty until its first layer lands.

@@ -1,0 +1,101 @@
+#include "host/descriptors/vertex_curvatures.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/host/descriptors/descriptor_test_support.hpp"
+
+using namespace patchseg;
+using namespace patchseg::test;
+
+namespace {
+
+struct SphereErrors {
+  double mean = 0, gauss = 0, minimal = 0, maximal = 0;  // largest relative errors
+};
+
+SphereErrors sphere_errors(double radius, int levels) {
+  const VertexCurvatures c = vertex_curvatures(make_icosphere(radius, levels));
+  SphereErrors e;
+  const double k = 1.0 / radius;
+  for (std::size_t v = 0; v < c.mean.size(); ++v) {
+    e.mean = std::max(e.mean, std::abs(c.mean[v] - k) / k);
+    e.gauss = std::max(e.gauss, std::abs(c.gaussian[v] - k * k) / (k * k));
+    e.minimal = std::max(e.minimal, std::abs(c.minimal[v] - k) / k);
+    e.maximal = std::max(e.maximal, std::abs(c.maximal[v] - k) / k);
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("a sphere of radius R has principal curvatures 1/R", "[descriptors][curvature]") {
+  const SphereErrors e = sphere_errors(2.5, 4);
+  INFO("mean " << e.mean << " gauss " << e.gauss << " min " << e.minimal << " max " << e.maximal);
+  CHECK(e.mean < kSphereCurvature);
+  CHECK(e.gauss < kSphereCurvature);
+  CHECK(e.minimal < kSphereCurvature);
+  CHECK(e.maximal < kSphereCurvature);
+}
+
+TEST_CASE("curvature errors on the sphere shrink under refinement", "[descriptors][curvature]") {
+  double previous_mean = INFINITY, previous_gauss = INFINITY;
+  for (int levels = 2; levels <= 5; ++levels) {  // level 1's H is exact by symmetry
+    const SphereErrors e = sphere_errors(1.0, levels);
+    INFO("levels " << levels << ": mean " << e.mean << " gauss " << e.gauss);
+    CHECK(e.mean < previous_mean);
+    CHECK(e.gauss < previous_gauss);
+    previous_mean = e.mean;
+    previous_gauss = e.gauss;
+  }
+}
+
+TEST_CASE("mean curvature is positive on a convex outward surface and flips with orientation",
+          "[descriptors][curvature]") {
+  const TriangleMesh mesh = make_bent_ellipsoid(3);
+  const VertexCurvatures out = vertex_curvatures(mesh);
+  const VertexCurvatures in = vertex_curvatures(flipped(mesh));
+  double mean_h = 0.0;
+  for (std::size_t v = 0; v < out.mean.size(); ++v) {
+    mean_h += out.mean[v];
+    CHECK(in.mean[v] == Approx(-out.mean[v]).margin(1e-12));
+    CHECK(in.gaussian[v] == Approx(out.gaussian[v]).margin(1e-12));
+    CHECK(out.minimal[v] <= out.maximal[v]);
+  }
+  CHECK(mean_h > 0.0);
+}
+
+TEST_CASE("an open cylinder has curvatures 0 and 1/R inside", "[descriptors][curvature]") {
+  const double radius = 1.5;
+  for (int around : {48, 96}) {
+    const TriangleMesh mesh = make_cylinder(radius, 3.0, around, around / 2);
+    const VertexCurvatures c = vertex_curvatures(mesh);
+    const double k = 1.0 / radius;
+    int interior = 0, boundary = 0;
+    for (std::size_t v = 0; v < c.mean.size(); ++v) {
+      if (c.extrapolated[v]) {
+        ++boundary;
+        continue;
+      }
+      ++interior;
+      CHECK(std::abs(c.gaussian[v]) < kCylinderCurvature * k * k);
+      CHECK(std::abs(c.mean[v] - 0.5 * k) < kCylinderCurvature * k);
+      CHECK(std::abs(c.minimal[v]) < kCylinderCurvature * k);
+      CHECK(std::abs(c.maximal[v] - k) < kCylinderCurvature * k);
+    }
+    CHECK(boundary == 2 * around);
+    CHECK(interior == mesh.num_vertices() - 2 * around);
+  }
+}
+
+TEST_CASE("a plane has zero curvature and its boundary is extrapolated", "[descriptors][curvature]") {
+  const TriangleMesh mesh = make_plane_grid(10, 8, 1.0, 1.0, 0.3, 5);
+  const VertexCurvatures c = vertex_curvatures(mesh);
+  for (std::size_t v = 0; v < c.mean.size(); ++v) {
+    CHECK(std::abs(c.mean[v]) < 1e-9);
+    CHECK(std::abs(c.gaussian[v]) < 1e-9);
+  }
+  int extrapolated = 0;
+  for (unsigned char e : c.extrapolated) extrapolated += e;
+  CHECK(extrapolated == 2 * (10 + 8));
+}

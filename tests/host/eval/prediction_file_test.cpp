@@ -1,0 +1,128 @@
+#include "host/eval/prediction_file.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "host/core/error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder of prediction files, removed at scope exit; one name per test
+// case, so test cases run in parallel by ctest do not share it.
+struct PredictionDir {
+  fs::path path;
+  explicit PredictionDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("patchseg_prediction_file_test_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~PredictionDir() { fs::remove_all(path); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+  }
+};
+
+std::string lines(const std::vector<int>& labels) {
+  std::string text;
+  for (int l : labels) text += std::to_string(l) + "\n";
+  return text;
+}
+
+patchseg::PredictionFile file_at(const fs::path& path,
+                                 patchseg::LabelKind kind = patchseg::LabelKind::kAuto) {
+  patchseg::PredictionFile file;
+  file.path = path.string();
+  file.kind = kind;
+  return file;
+}
+
+patchseg::LabeledMesh load(const std::string& dataset, const std::string& name) {
+  const auto index =
+      patchseg::index_dataset(std::string(PATCHSEG_TEST_DATA) + "/datasets/" + dataset);
+  for (const auto& entry : index.entries)
+    if (entry.name == name) return patchseg::load_labeled_mesh(entry);
+  FAIL("no entry " << name);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("prediction files are found by entry name and suffix", "[eval][prediction]") {
+  PredictionDir dir("find");
+  CHECK_FALSE(patchseg::find_prediction_file(dir.path.string(), "shrec__1").has_value());
+  dir.write("shrec__1.txt", lines({6, 6, 6, 6, 6, 7}));
+  auto found = patchseg::find_prediction_file(dir.path.string(), "shrec__1");
+  REQUIRE(found.has_value());
+  CHECK(found->kind == patchseg::LabelKind::kAuto);
+  dir.write("shrec__1.face.txt", lines({6, 6, 6, 6, 7, 7, 7, 7}));
+  CHECK(patchseg::find_prediction_file(dir.path.string(), "shrec__1")->kind ==
+        patchseg::LabelKind::kFace);
+  dir.write("shrec__1.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
+  dir.write("shrec__1.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
+  found = patchseg::find_prediction_file(dir.path.string(), "shrec__1");
+  CHECK(found->kind == patchseg::LabelKind::kVertex);
+  CHECK_FALSE(found->confidence_path.empty());
+}
+
+TEST_CASE("prediction files are read per vertex or per face", "[eval][prediction]") {
+  using Catch::Matchers::Contains;
+  PredictionDir dir("read");
+  const auto truth = load("maron", "shrec__1");  // octahedron: 6 vertices, 8 faces
+  dir.write("vertex.txt", lines({6, 6, 6, 6, 6, 7}));
+  const auto by_vertex = patchseg::read_prediction_file(file_at(dir.path / "vertex.txt"), truth);
+  CHECK(by_vertex.vertex_labels.values() == std::vector<int>{6, 6, 6, 6, 6, 7});
+  CHECK(by_vertex.face_labels.empty());
+  dir.write("face.txt", lines({6, 6, 6, 6, 7, 7, 7, 7}));
+  const auto by_face = patchseg::read_prediction_file(file_at(dir.path / "face.txt"), truth);
+  CHECK(by_face.face_labels == truth.face_labels);
+  CHECK(patchseg::score_prediction(truth, by_face).area_accuracy == 1.0);
+
+  dir.write("wrong.txt", lines({1, 2, 3}));
+  try {
+    patchseg::read_prediction_file(file_at(dir.path / "wrong.txt"), truth);
+    FAIL("a wrong label count was accepted");
+  } catch (const patchseg::InputError& e) {
+    CHECK_THAT(e.what(), Contains("wrong.txt") && Contains("3 predicted labels") &&
+                             Contains("6 vertices and 8 faces"));
+  }
+  // A per-vertex name with a per-face count is an error, not a reinterpretation.
+  CHECK_THROWS_AS(patchseg::read_prediction_file(
+                      file_at(dir.path / "face.txt", patchseg::LabelKind::kVertex), truth),
+                  patchseg::InputError);
+  dir.write("zero.txt", lines({6, 0, 6, 6, 6, 7}));
+  CHECK_THROWS_AS(patchseg::read_prediction_file(file_at(dir.path / "zero.txt"), truth),
+                  patchseg::InputError);
+}
+
+TEST_CASE("equal vertex and face counts need an explicit kind", "[eval][prediction]") {
+  using Catch::Matchers::Contains;
+  PredictionDir dir("ambiguous");
+  const auto truth = load("maron", "shrec__12_fix_orientation");  // tetrahedron: 4 and 4
+  dir.write("tet.txt", lines({1, 2, 3, 4}));
+  try {
+    patchseg::read_prediction_file(file_at(dir.path / "tet.txt"), truth);
+    FAIL("an ambiguous prediction file was accepted");
+  } catch (const patchseg::InputError& e) {
+    CHECK_THAT(e.what(), Contains("match both"));
+  }
+  const auto faces = patchseg::read_prediction_file(file_at(dir.path / "tet.txt"), truth,
+                                                    patchseg::LabelKind::kFace);
+  CHECK(patchseg::score_prediction(truth, faces).area_accuracy == 1.0);
+}
+
+TEST_CASE("confidence files go with vertex predictions", "[eval][prediction]") {
+  PredictionDir dir("confidence");
+  const auto truth = load("maron", "shrec__1");
+  dir.write("p.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
+  dir.write("p.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
+  const auto file = patchseg::find_prediction_file(dir.path.string(), "p");
+  REQUIRE(file.has_value());
+  const auto prediction = patchseg::read_prediction_file(*file, truth);
+  REQUIRE(prediction.vertex_confidence.size() == 6);
+  CHECK(prediction.vertex_confidence[0] == 0.9);
+  dir.write("p.confidence.txt", "0.9\nhigh\n");
+  CHECK_THROWS_AS(patchseg::read_prediction_file(*file, truth), patchseg::InputError);
+}

@@ -1,0 +1,82 @@
+#include "nn/layers/conv3x3.hpp"
+
+#include "nn/layers/reference/conv3x3_reference.hpp"
+#include "tests/nn/nn_test_support.hpp"
+
+using namespace patchseg::nn;
+using namespace patchseg::nn::testing;
+
+TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
+  const OpDescription& op = conv3x3_description();
+  std::uint64_t seed = 100;
+  for (const OpCase& s : op.cases) {
+    const std::string label = op.name + " " + s.str();
+    Conv3x3 conv(device(), s.c, s.k, ++seed);
+    const Shape in{s.n, s.c, s.h, s.w};
+    const auto x = random_values(in.count(), op.input_min, op.input_max, ++seed);
+    const auto w = random_values(conv.weight().value.size(), op.input_min, op.input_max, ++seed);
+    const auto b = random_values(s.k, op.input_min, op.input_max, ++seed);
+    conv.weight().value.upload(w);
+    conv.bias().value.upload(b);
+    const Tensor x_dev = make_tensor(in, x);
+    const Tensor& y = conv.forward(x_dev, Mode::kTrain);
+    CHECK(y.shape() == Shape{s.n, s.k, s.h, s.w});
+    const auto want = reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
+                                                 to_double(b), s.k);
+    check_close(label + " forward", y.download(), want, op.forward);
+
+    const auto dy = random_values(y.size(), op.input_min, op.input_max, ++seed);
+    const Tensor dy_dev = make_tensor(y.shape(), dy);
+    const Tensor& dx = conv.backward(dy_dev);
+    const auto g = reference::conv3x3_backward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
+                                               s.k, to_double(dy));
+    check_close(label + " input grad", dx.download(), g.input, op.backward);
+    check_close(label + " weight grad", conv.weight().grad.download(), g.weight, op.backward);
+    check_close(label + " bias grad", conv.bias().grad.download(), g.bias, op.backward);
+  }
+}
+
+TEST_CASE("conv3x3 reference backward matches finite differences", "[nn][conv][gradient]") {
+  const OpDescription& op = conv3x3_description();
+  std::uint64_t seed = 200;
+  for (const OpCase& s : op.gradient_cases) {
+    const std::size_t nx = static_cast<std::size_t>(s.n) * s.c * s.h * s.w;
+    const auto x = random_doubles(nx, op.input_min, op.input_max, ++seed);
+    const auto w = random_doubles(static_cast<std::size_t>(s.k) * s.c * 9, -1, 1, ++seed);
+    const auto b = random_doubles(s.k, -1, 1, ++seed);
+    const auto r = random_doubles(static_cast<std::size_t>(s.n) * s.k * s.h * s.w, -1, 1, ++seed);
+    const auto g = reference::conv3x3_backward(x, s.n, s.c, s.h, s.w, w, s.k, r);
+    const std::string label = op.name + " " + s.str();
+    check_finite_differences(label + " d/dx", [&](const std::vector<double>& v) {
+      return dot(r, reference::conv3x3_forward(v, s.n, s.c, s.h, s.w, w, b, s.k));
+    }, x, g.input);
+    check_finite_differences(label + " d/dW", [&](const std::vector<double>& v) {
+      return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, v, b, s.k));
+    }, w, g.weight);
+    check_finite_differences(label + " d/db", [&](const std::vector<double>& v) {
+      return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, w, v, s.k));
+    }, b, g.bias);
+  }
+}
+
+TEST_CASE("conv3x3 with a centred delta kernel copies its input", "[nn][conv]") {
+  // K = C = 2, W[k][c] = [k == c] at the kernel centre, bias 0.5: y = x + 0.5.
+  Conv3x3 conv(device(), 2, 2);
+  std::vector<float> w(2 * 2 * 9, 0.0f);
+  w[(0 * 2 + 0) * 9 + 4] = 1.0f;
+  w[(1 * 2 + 1) * 9 + 4] = 1.0f;
+  conv.weight().value.upload(w);
+  conv.bias().value.upload({0.5f, 0.5f});
+  const Shape in{3, 2, 5, 4};
+  const auto x = random_values(in.count(), -1, 1, 7);
+  const Tensor x_dev = make_tensor(in, x);
+  const auto y = conv.forward(x_dev, Mode::kEval).download();
+  for (std::size_t i = 0; i < x.size(); ++i) CHECK(y[i] == x[i] + 0.5f);
+}
+
+TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
+  Conv3x3 conv(device(), 3, 4);
+  const Tensor x(device(), Shape{1, 2, 4, 4});
+  CHECK_THROWS_AS(conv.forward(x, Mode::kTrain), patchseg::Error);
+  CHECK_THROWS_AS(Conv3x3(device(), 0, 4), patchseg::Error);
+}

@@ -1,0 +1,95 @@
+#pragma once
+// Helpers of the network tests: seeded random data, comparison of device
+// results with references under an op's tolerance (printing the op and shape
+// on failure), and central finite differences in double.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "nn/layers/op_description.hpp"
+#include "nn/tensor.hpp"
+#include "tests/support/cl_test_device.hpp"
+
+namespace patchseg::nn::testing {
+
+inline cl::DeviceContext& device() { return patchseg::testing::cl_test_device(); }
+
+inline std::vector<float> random_values(std::size_t count, float lo, float hi, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> value(lo, hi);
+  std::vector<float> v(count);
+  for (auto& x : v) x = value(rng);
+  return v;
+}
+
+inline std::vector<double> random_doubles(std::size_t count, double lo, double hi,
+                                          std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> value(lo, hi);
+  std::vector<double> v(count);
+  for (auto& x : v) x = value(rng);
+  return v;
+}
+
+inline std::vector<double> to_double(const std::vector<float>& v) {
+  return std::vector<double>(v.begin(), v.end());
+}
+
+inline Tensor make_tensor(Shape shape, const std::vector<float>& values) {
+  return Tensor(device(), shape, values);
+}
+
+// Counts the elements outside `tol`; reports the first few with the label.
+template <typename T>
+void check_close(const std::string& label, const std::vector<float>& got, const std::vector<T>& want,
+                 Tolerance tol) {
+  INFO(label);
+  REQUIRE(got.size() == want.size());
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    if (!tol.accepts(got[i], static_cast<double>(want[i])) && bad++ < 5) {
+      UNSCOPED_INFO(label << ": element " << i << " device " << got[i] << " reference "
+                          << static_cast<double>(want[i]));
+    }
+  }
+  CHECK(bad == 0);
+}
+
+// d f / d x_i by central differences at `x` for every i, compared with
+// `analytic` under tolerances::kFiniteDifference.
+inline void check_finite_differences(const std::string& label,
+                                     const std::function<double(const std::vector<double>&)>& f,
+                                     std::vector<double> x, const std::vector<double>& analytic) {
+  INFO(label);
+  REQUIRE(x.size() == analytic.size());
+  const double h = tolerances::kFiniteDifferenceStep;
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double saved = x[i];
+    x[i] = saved + h;
+    const double up = f(x);
+    x[i] = saved - h;
+    const double down = f(x);
+    x[i] = saved;
+    const double numeric = (up - down) / (2 * h);
+    if (!tolerances::kFiniteDifference.accepts(analytic[i], numeric) && bad++ < 5) {
+      UNSCOPED_INFO(label << ": element " << i << " analytic " << analytic[i] << " numeric "
+                          << numeric);
+    }
+  }
+  CHECK(bad == 0);
+}
+
+inline double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+}  // namespace patchseg::nn::testing

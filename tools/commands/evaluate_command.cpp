@@ -1,0 +1,236 @@
+// patchseg evaluate --dataset DIR --pred DIR [--json]: scores predicted labels
+// against a dataset's ground truth with the paper's area-weighted accuracy
+// (Eq. 5) and prints a table per mesh, the mean, per-class IoU and the
+// confusion matrix. The scoring itself is host/eval/segmentation_score.hpp.
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "host/core/error.hpp"
+#include "host/dataset/dataset_index.hpp"
+#include "host/dataset/labeled_mesh.hpp"
+#include "host/eval/prediction_file.hpp"
+#include "host/eval/segmentation_score.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+struct EvaluateArgs {
+  std::string dataset;
+  std::string pred;
+  std::string split = "test";
+  std::string layout = "auto";
+  std::string labels = "auto";
+  std::string pred_kind = "auto";
+  std::string tie_break = "random";
+  std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
+  std::uint64_t seed = 0;
+  bool allow_missing = false;
+  bool json = false;
+};
+
+// Where predictions come from: a folder of files now; a model later.
+using PredictionSource = std::function<std::optional<MeshPrediction>(const LabeledMesh&)>;
+
+PredictionSource files_in(const EvaluateArgs& args) {
+  const LabelKind kind = parse_label_kind(args.pred_kind);
+  return [kind, &args](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
+    const auto file = find_prediction_file(args.pred, truth.entry.name);
+    if (!file) {
+      if (args.allow_missing) return std::nullopt;
+      const std::string& n = truth.entry.name;
+      throw InputError(args.pred, "no prediction file for mesh " + truth.entry.mesh_path +
+                                      " (looked for " + n + ".vertex.txt, " + n + ".face.txt and " +
+                                      n + ".txt; --allow-missing skips it)");
+    }
+    return read_prediction_file(*file, truth, kind);
+  };
+}
+
+std::string pct(double fraction) {
+  if (std::isnan(fraction)) return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << 100.0 * fraction;
+  return out.str();
+}
+
+nlohmann::json nullable(double v) {
+  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+}
+
+nlohmann::json to_json(const ClassVector& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(nullable(x));
+  return out;
+}
+
+template <typename T>
+nlohmann::json to_json(const ClassMatrix<T>& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& row : m) out.push_back(row);
+  return out;
+}
+
+void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
+                const DatasetScore& s, int skipped) {
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const auto& m : scores)
+    meshes.push_back({{"name", m.name},
+                      {"faces", m.num_faces},
+                      {"vertices", m.num_vertices},
+                      {"area_accuracy", m.area_accuracy},
+                      {"face_accuracy", m.face_accuracy},
+                      {"vertex_accuracy", m.vertex_accuracy ? nlohmann::json(*m.vertex_accuracy)
+                                                            : nlohmann::json(nullptr)},
+                      {"vote_ties", m.vote_ties},
+                      {"iou", to_json(m.iou)}});
+  nlohmann::json out = {
+      {"dataset", args.dataset},
+      {"pred", args.pred},
+      {"split", args.split},
+      {"tie_break", args.tie_break},
+      {"seed", args.seed},
+      {"meshes", meshes},
+      {"skipped", skipped},
+      {"mean",
+       {{"meshes", s.num_meshes},
+        {"area_accuracy", s.mean_area_accuracy},
+        {"face_accuracy", s.mean_face_accuracy},
+        {"vertex_accuracy", s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy)
+                                                   : nlohmann::json(nullptr)},
+        {"iou", to_json(s.iou)},
+        {"mean_iou", nullable(s.mean_iou)},
+        {"confusion_area", to_json(s.confusion.area)},
+        {"confusion_faces", to_json(s.confusion.faces)}}}};
+  std::cout << out.dump(2) << "\n";
+}
+
+void print_text(const std::vector<MeshScore>& scores, const DatasetScore& s, int skipped) {
+  std::size_t width = 4;
+  for (const auto& m : scores) width = std::max(width, m.name.size());
+  const auto row = [&](const std::string& name, const std::string& faces, const std::string& area,
+                       const std::string& face, const std::string& vertex,
+                       const std::string& ties) {
+    std::cout << std::left << std::setw(static_cast<int>(width) + 2) << name << std::right
+              << std::setw(7) << faces << std::setw(10) << area << std::setw(10) << face
+              << std::setw(10) << vertex << std::setw(7) << ties << "\n";
+  };
+  row("mesh", "faces", "area %", "face %", "vertex %", "ties");
+  for (const auto& m : scores)
+    row(m.name, std::to_string(m.num_faces), pct(m.area_accuracy), pct(m.face_accuracy),
+        m.vertex_accuracy ? pct(*m.vertex_accuracy) : "-", std::to_string(m.vote_ties));
+  row("mean (" + std::to_string(s.num_meshes) + " meshes)", "", pct(s.mean_area_accuracy),
+      pct(s.mean_face_accuracy), s.mean_vertex_accuracy ? pct(*s.mean_vertex_accuracy) : "-", "");
+  if (skipped > 0) std::cout << skipped << " meshes without a prediction file were skipped\n";
+  std::cout << "\naccuracy (Eq. 5, mean over meshes of area-weighted face accuracy): "
+            << pct(s.mean_area_accuracy) << "%\n\nper-class IoU (area-weighted, %)\n";
+  for (int c = 0; c < kNumBodyParts; ++c)
+    std::cout << "  " << c + 1 << " " << std::left << std::setw(10) << body_part_name(c + 1)
+              << std::right << std::setw(8) << pct(s.iou[static_cast<std::size_t>(c)]) << "\n";
+  std::cout << "  mean IoU    " << std::setw(8) << pct(s.mean_iou) << "\n";
+  std::cout << "\nconfusion (rows true, columns predicted; % of the meshes' total area, each mesh "
+               "weighs 1)\n     ";
+  for (int c = 1; c <= kNumBodyParts; ++c) std::cout << std::setw(7) << c;
+  std::cout << "\n";
+  for (int t = 0; t < kNumBodyParts; ++t) {
+    std::cout << "  " << t + 1 << "  ";
+    for (int p = 0; p < kNumBodyParts; ++p)
+      std::cout << std::setw(7)
+                << pct(s.confusion.area[static_cast<std::size_t>(t)][static_cast<std::size_t>(p)] /
+                       s.num_meshes);
+    std::cout << "\n";
+  }
+}
+
+void run_evaluate(const EvaluateArgs& args) {
+  DatasetIndexOptions options;
+  if (args.layout != "auto") options.layout = parse_dataset_layout(args.layout);
+  options.generic_label_kind = parse_label_kind(args.labels);
+  const DatasetIndex index = index_dataset(args.dataset, options);
+  LabelTransferOptions transfer;
+  transfer.vertex_rule = parse_vertex_label_rule(args.vertex_rule);
+  FaceVoteOptions vote;
+  vote.tie_break = parse_vote_tie_break(args.tie_break);
+  vote.seed = args.seed;
+  const PredictionSource predict = files_in(args);
+
+  std::vector<MeshScore> scores;
+  int skipped = 0;
+  for (const auto& entry : index.entries) {
+    if (args.split != "all" && entry.split != parse_split(args.split)) continue;
+    const LabeledMesh truth = load_labeled_mesh(entry, transfer);
+    const auto prediction = predict(truth);
+    if (!prediction) {
+      ++skipped;
+      continue;
+    }
+    if (vote.tie_break == VoteTieBreak::kMostConfident && !prediction->vertex_labels.empty() &&
+        prediction->vertex_confidence.empty())
+      throw InputError(args.pred + "/" + entry.name + ".confidence.txt",
+                       "--tie-break confident needs a confidence file per mesh");
+    try {
+      scores.push_back(score_prediction(truth, *prediction, vote));
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(args.pred, e.what());
+    }
+  }
+  if (scores.empty())
+    throw InputError(args.pred,
+                     "no prediction matched a " + args.split + " mesh of " + args.dataset);
+  const DatasetScore summary = summarize_scores(scores);
+  if (args.json)
+    print_json(args, scores, summary, skipped);
+  else
+    print_text(scores, summary, skipped);
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "evaluate",
+      "Score predicted labels against a dataset's ground truth (area-weighted accuracy, IoU)");
+  auto args = std::make_shared<EvaluateArgs>();
+  cmd->add_option("--dataset", args->dataset, "Dataset folder (docs/DATASETS.md)")->required();
+  cmd->add_option("--pred", args->pred,
+                  "Folder of prediction files <name>.vertex.txt, <name>.face.txt or <name>.txt")
+      ->required();
+  cmd->add_option("--split", args->split, "Split to score: test, train or all")
+      ->check(CLI::IsMember({"test", "train", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--layout", args->layout, "Dataset layout: auto, meshcnn, maron or generic")
+      ->check(CLI::IsMember({"auto", "meshcnn", "maron", "generic"}))
+      ->capture_default_str();
+  cmd->add_option("--labels", args->labels,
+                  "Generic layout: ground truth per face or per vertex (auto)")
+      ->check(CLI::IsMember({"auto", "face", "vertex"}))
+      ->capture_default_str();
+  cmd->add_option("--pred-kind", args->pred_kind,
+                  "Prediction files per vertex or per face (auto: by name, then line count)")
+      ->check(CLI::IsMember({"auto", "vertex", "face"}))
+      ->capture_default_str();
+  cmd->add_option("--tie-break", args->tie_break,
+                  "Faces whose three vertex labels differ: random (the paper) or confident "
+                  "(needs <name>.confidence.txt)")
+      ->check(CLI::IsMember({"random", "confident"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the random tie-break")->capture_default_str();
+  cmd->add_option(
+         "--vertex-rule", args->vertex_rule,
+         "MeshCNN layout: how edge labels become vertex ground truth (face-area or edge-length)")
+      ->check(CLI::IsMember({"face-area", "edge-length"}))
+      ->capture_default_str();
+  cmd->add_flag("--allow-missing", args->allow_missing, "Skip meshes without a prediction file");
+  cmd->add_flag("--json", args->json, "Print JSON instead of text");
+  cmd->callback([args] { run_evaluate(*args); });
+}
+
+}  // namespace patchseg::tools

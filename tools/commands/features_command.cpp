@@ -1,0 +1,122 @@
+// patchseg features MESH --out FILE.npy [--set WCA] [--png FILE --channel NAME]:
+// the per-vertex shape descriptors of the validated working mesh as a float32
+// .npy matrix (#V rows, one column per channel, each kind normalized to [0, 1]),
+// written atomically; optionally one channel rendered on the mesh (front and
+// back views side by side).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "host/core/error.hpp"
+#include "host/descriptors/npy_writer.hpp"
+#include "host/descriptors/shape_descriptors.hpp"
+#include "host/mesh/mesh_validation.hpp"
+#include "host/render/mesh_renderer.hpp"
+#include "host/render/png_writer.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+struct FeaturesArgs {
+  std::string mesh;
+  std::string out;
+  std::string set = "WCA";
+  int eigenpairs = SpectrumOptions{}.num_eigenpairs;
+  int agd_sources = AgdOptions{}.num_sources;
+  double clip = NormalizationOptions{}.clip_fraction;
+  std::string png;
+  std::string channel;
+};
+
+// Viridis, sampled at 0, 0.25, 0.5, 0.75, 1 and interpolated linearly.
+Rgb colormap(double x) {
+  static constexpr std::array<std::array<double, 3>, 5> kStops = {
+      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
+  x = std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0) * 4.0;
+  const int i = std::min(static_cast<int>(x), 3);
+  const double t = x - i;
+  Rgb c;
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<std::uint8_t>(std::lround((1 - t) * kStops[i][k] + t * kStops[i + 1][k]));
+  return c;
+}
+
+void render_channel(const TriangleMesh& mesh, const ShapeDescriptors& d, const std::string& channel,
+                    const std::string& path) {
+  const int c = d.channel_index(channel);
+  FaceData<Rgb> colors(mesh.num_faces());
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) sum += d.values(mesh.faces(f, k), c);
+    colors[f] = colormap(sum / 3.0);
+  }
+  MeshRenderOptions options;
+  const RgbImage front = render_mesh(mesh, colors, front_view(), options);
+  const RgbImage back = render_mesh(mesh, colors, back_view(), options);
+  RgbImage both(front.width + back.width, std::max(front.height, back.height));
+  blit(both, front, 0, 0);
+  blit(both, back, front.width, 0);
+  write_png(both, path);
+}
+
+std::string channel_help() {
+  const auto names = descriptor_channel_names(FeatureSet::parse("SWCA"));
+  std::string s = "Channels, in column order (a set keeps this order): ";
+  s += names.front() + " .. " + names[25] + " (W: wave kernel signature, 26 energies), ";
+  s += "curv_min, curv_max, curv_mean, curv_gauss (C), agd (A), ";
+  s += names[31] + " .. " + names.back() + " (S: scale-invariant heat kernel signature). ";
+  s += "WCA has 31 channels, SWA 46, SWCA 50. See docs/METHOD.md, \"Shape descriptors\".";
+  return s;
+}
+
+}  // namespace
+
+void add_features_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "features", "Per-vertex shape descriptors (WKS, curvatures, AGD, SI-HKS) as a float32 .npy matrix");
+  cmd->footer(channel_help());
+  auto args = std::make_shared<FeaturesArgs>();
+  cmd->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
+  cmd->add_option("--out", args->out, "Output .npy file: #V x C float32, row-major (written atomically)");
+  cmd->add_option("--set", args->set, "Feature set: letters among S (SI-HKS), W (WKS), C (curvatures), A (AGD)")
+      ->capture_default_str();
+  cmd->add_option("--eigenpairs", args->eigenpairs, "Laplace-Beltrami eigenpairs for WKS and SI-HKS")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--agd-sources", args->agd_sources,
+                  "AGD quadrature sources (farthest-point); 0 = exact, every vertex")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--clip", args->clip,
+                  "Fraction clipped at each tail of every kind before min-max (0 = the paper's plain min-max)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.49));
+  auto* png = cmd->add_option("--png", args->png, "Also render one channel on the mesh to this PNG (front | back)");
+  cmd->add_option("--channel", args->channel, "Channel rendered by --png, e.g. agd or wks_03")->needs(png);
+  png->needs(cmd->get_option("--channel"));
+  cmd->callback([args] {
+    if (args->out.empty() && args->png.empty()) throw Error("features: give --out FILE.npy and/or --png FILE");
+    ShapeDescriptorOptions options;
+    options.feature_set = args->set;
+    options.spectrum.num_eigenpairs = args->eigenpairs;
+    options.agd.num_sources = args->agd_sources;
+    options.normalization.clip_fraction = args->clip;
+    FeatureSet::parse(args->set);  // reject a bad set before loading
+    const ValidatedMesh mesh = load_mesh(args->mesh);
+    const ShapeDescriptors d = compute_shape_descriptors(mesh.working, options);
+    if (!args->png.empty()) d.channel_index(args->channel);  // fail before writing anything
+    if (!args->out.empty())
+      write_npy_float32(args->out, d.values.data(), static_cast<std::size_t>(d.values.rows()),
+                        static_cast<std::size_t>(d.values.cols()));
+    if (!args->png.empty()) render_channel(mesh.working, d, args->channel, args->png);
+    std::cerr << "features: " << d.values.rows() << " vertices x " << d.num_channels() << " channels ("
+              << FeatureSet::parse(args->set).letters() << ")\n";
+  });
+}
+
+}  // namespace patchseg::tools

@@ -1,0 +1,77 @@
+// patchseg geodesic MESH --source I [--radius R] --out FILE: exact (ICH)
+// geodesic distances from one vertex of the validated working mesh, one line
+// per vertex ("inf" where not reached), written atomically.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "host/core/error.hpp"
+#include "host/geodesic/ich_geodesic.hpp"
+#include "host/mesh/mesh_validation.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+struct GeodesicArgs {
+  std::string mesh;
+  int source = -1;
+  double radius = std::numeric_limits<double>::infinity();
+  std::string out;
+};
+
+void write_distances(const std::string& path, const VertexData<double>& distance) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    if (!file) throw InputError(tmp, "cannot open for writing");
+    char buffer[32];
+    for (const double d : distance) {
+      if (std::isinf(d)) {
+        file << "inf\n";
+      } else {
+        std::snprintf(buffer, sizeof buffer, "%.17g\n", d);
+        file << buffer;
+      }
+    }
+    file.flush();
+    if (!file) throw InputError(tmp, "write failed");
+  }
+  std::error_code error;
+  std::filesystem::rename(tmp, path, error);
+  if (error) {
+    std::filesystem::remove(tmp);
+    throw InputError(path, "cannot move " + tmp + " into place: " + error.message());
+  }
+}
+
+}  // namespace
+
+void add_geodesic_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("geodesic", "Exact geodesic distances (ICH) from one vertex, one per line");
+  auto args = std::make_shared<GeodesicArgs>();
+  cmd->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
+  cmd->add_option("--source", args->source, "Source vertex index (of the file's vertices)")->required();
+  cmd->add_option("--radius", args->radius, "Stop at this geodesic distance, in mesh units (default: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "Output file: one distance per vertex per line, \"inf\" where not reached")
+      ->required();
+  cmd->callback([args] {
+    const ValidatedMesh mesh = load_mesh(args->mesh);
+    const int nv = mesh.working.num_vertices();
+    if (args->source < 0 || args->source >= nv)
+      throw Error("geodesic: --source " + std::to_string(args->source) + " is out of range: " + args->mesh +
+                  " has " + std::to_string(nv) + " vertices (valid sources 0.." + std::to_string(nv - 1) + ")");
+    GeodesicOptions options;
+    options.max_distance = args->radius;
+    const GeodesicResult result = ich_geodesic(mesh.working, args->source, options);
+    write_distances(args->out, result.distance);
+  });
+}
+
+}  // namespace patchseg::tools

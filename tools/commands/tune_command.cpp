@@ -1,0 +1,131 @@
+// patchseg tune: imports the results of CLBlast's tuners (a work folder
+// written by tools/tune_clblast.sh) into the device's tuning store, or shows
+// the store that applies to a device.
+//
+//   patchseg tune --from clblast-tuning-20260101/    import, merge into the store
+//   patchseg tune --show [--device SPEC]              print the store in use
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "host/cl/clblast_tuner_output.hpp"
+#include "host/cl/clblast_tuning.hpp"
+#include "host/cl/device_selection.hpp"
+#include "host/core/error.hpp"
+#include "tools/commands/commands.hpp"
+#include "tools/commands/device_option.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+struct TuneOptions {
+  std::string from;      // work folder of tuner jobs
+  std::string device;    // device spec; default: the device named in the tuner files
+  std::string output;    // store path; default: default_clblast_tuning_path
+  bool replace = false;  // start a new store instead of merging into the existing one
+  bool show = false;
+};
+
+void print_entry(const cl::ClblastKernelTuning& e) {
+  std::cout << "  " << e.kernel << " (precision " << static_cast<int>(e.precision) << ")";
+  if (!e.shape.empty()) std::cout << " at " << e.shape.m << "x" << e.shape.n << "x" << e.shape.k;
+  if (e.time_ms > 0.0) std::cout << ", " << e.time_ms << " ms";
+  std::cout << ":";
+  for (const auto& [name, value] : e.parameters) std::cout << " " << name << "=" << value;
+  std::cout << "\n";
+}
+
+cl::DeviceInfo device_named(const std::string& name) {
+  for (const auto& d : cl::list_devices()) {
+    if (d.name == name) return d;
+  }
+  throw DeviceError("the tuner results are for device \"" + name +
+                    "\", which is not present; name the device with --device");
+}
+
+void run_show(const TuneOptions& options) {
+  const cl::DeviceInfo device = cl::select_device(cl::resolve_device_spec(options.device));
+  const auto file = cl::find_clblast_tuning_file(device.name);
+  if (!file) {
+    std::cout << "no CLBlast tuning for \"" << device.name << "\"; searched:\n";
+    for (const auto& dir : cl::clblast_tuning_dirs()) {
+      std::cout << "  " << (dir / cl::clblast_tuning_file_name(device.name)).string() << "\n";
+    }
+    return;
+  }
+  const auto store = cl::read_clblast_tuning(*file);
+  std::cout << file->string() << ": device \"" << store.device_name << "\", driver "
+            << store.driver_version
+            << (store.driver_version == device.driver_version ? "" : " (device has " +
+                                                                     device.driver_version + ")")
+            << "\n";
+  for (const auto& e : store.kernels) print_entry(e);
+}
+
+void run_import(const TuneOptions& options) {
+  std::string named;
+  const auto entries = cl::import_clblast_tuner_runs(options.from, &named);
+  cl::DeviceInfo device;
+  if (!options.device.empty()) {
+    device = cl::select_device(options.device);
+    if (!named.empty() && named != device.name) {
+      throw InputError(options.from, "results are for \"" + named + "\", not for the selected \"" +
+                                         device.name + "\"");
+    }
+  } else if (!named.empty()) {
+    device = device_named(named);
+  } else {
+    device = cl::select_device(cl::resolve_device_spec(""));
+    std::cerr << "patchseg tune: no tuner JSON names the device; assuming \"" << device.name
+              << "\"\n";
+  }
+  const std::string output =
+      options.output.empty() ? cl::default_clblast_tuning_path(device.name).string()
+                             : options.output;
+  cl::ClblastTuningStore store;
+  if (!options.replace && std::filesystem::exists(output)) {
+    store = cl::read_clblast_tuning(output);
+    if (store.device_name != device.name) {
+      throw InputError(output, "holds the tuning of \"" + store.device_name + "\", not of \"" +
+                                   device.name + "\"; use --replace or another --output");
+    }
+  }
+  store.device_name = device.name;
+  store.driver_version = device.driver_version;
+  store.platform_name = device.platform_name;
+  for (const auto& e : entries) cl::merge_clblast_tuning(store, e);
+  cl::write_clblast_tuning(store, output);
+  std::cout << "wrote " << output << " (" << store.kernels.size() << " entries; imported "
+            << entries.size() << " from " << options.from << "):\n";
+  for (const auto& e : entries) print_entry(e);
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App* command = app.add_subcommand(
+      "tune", "Import CLBlast tuner results (tools/tune_clblast.sh) into the device's tuning store");
+  command->add_option("--from", options->from,
+                      "work folder of tuner jobs (<job>/clblast_*.json, <job>/tuner.log)");
+  add_device_option(*command, options->device);
+  command->add_option("--output", options->output,
+                      "store to write (default: $PATCHSEG_TUNING_DIR/clblast/<device>.json, "
+                      "else the repository's tuning/clblast/<device>.json)");
+  command->add_flag("--replace", options->replace,
+                    "write a new store instead of merging into the existing one");
+  command->add_flag("--show", options->show, "print the tuning store that applies to the device");
+  command->callback([options]() {
+    if (options->show) {
+      run_show(*options);
+    } else if (!options->from.empty()) {
+      run_import(*options);
+    } else {
+      throw CLI::CallForHelp();
+    }
+  });
+}
+
+}  // namespace patchseg::tools
