@@ -1,5 +1,7 @@
 #include "host/mesh/mesh_topology.hpp"
 
+#include "host/core/disjoint_sets.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -26,15 +28,6 @@ AdjacencyList make_adjacency(int rows, std::vector<std::pair<int, int>> pairs) {
   list.values.reserve(pairs.size());
   for (const auto& pair : pairs) list.values.push_back(pair.second);
   return list;
-}
-
-// Faces sharing an edge are in one component; union-find over faces.
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
 }
 
 }  // namespace
@@ -83,20 +76,15 @@ MeshTopology build_topology(const TriangleMesh& mesh) {
 
   // Components: faces joined through shared edges (and so shared vertices too,
   // since a vertex's faces share it); join through vertices to count bowties once.
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets face_sets(nf);
   for (int v = 0; v < nv; ++v) {
     const int* first = topo.vertex_faces.row_begin(v);
-    for (const int* f = first; f != topo.vertex_faces.row_end(v); ++f) {
-      const int ra = find_root(parent, *first);
-      const int rb = find_root(parent, *f);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-    }
+    for (const int* f = first; f != topo.vertex_faces.row_end(v); ++f) face_sets.unite(*first, *f);
   }
   topo.face_component = FaceData<int>(nf, -1);
   std::vector<int> root_component(nf, -1);
   for (int f = 0; f < nf; ++f) {
-    const int root = find_root(parent, f);
+    const int root = face_sets.find(f);
     if (root_component[root] < 0) root_component[root] = topo.num_components++;
     topo.face_component[f] = root_component[root];
   }

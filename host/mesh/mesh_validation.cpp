@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "host/core/disjoint_sets.hpp"
 #include "host/core/error.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/mesh/mesh_topology.hpp"
@@ -156,24 +157,19 @@ std::vector<int> non_manifold_vertices(const TriangleMesh& mesh, const MeshTopol
     const int count = topo.vertex_faces.row_size(v);
     if (count == 0) continue;
     const int* faces = topo.vertex_faces.row_begin(v);
-    std::vector<int> parent(count);
-    for (int i = 0; i < count; ++i) parent[i] = i;
-    const auto root = [&](int i) {
-      while (parent[i] != i) i = parent[i] = parent[parent[i]];
-      return i;
-    };
+    DisjointSets fans_of_v(count);
     for (int i = 0; i < count; ++i) {
       for (int k = 0; k < 3; ++k) {
         const int e = topo.face_edges(faces[i], k);
         if (topo.edges(e, 0) != v && topo.edges(e, 1) != v) continue;
         for (const int* g = topo.edge_faces.row_begin(e); g != topo.edge_faces.row_end(e); ++g) {
           const int j = static_cast<int>(std::lower_bound(faces, faces + count, *g) - faces);
-          parent[root(i)] = root(j);
+          fans_of_v.unite(i, j);
         }
       }
     }
     int fans = 0;
-    for (int i = 0; i < count; ++i) fans += root(i) == i;
+    for (int i = 0; i < count; ++i) fans += fans_of_v.is_root(i);
     if (fans > 1) result.push_back(v);
   }
   return result;

@@ -1,5 +1,7 @@
 #include "host/patch/patch_topology.hpp"
 
+#include "host/core/disjoint_sets.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -13,14 +15,6 @@ struct HalfEdge {
   int to;
   int face;
 };
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
 
 }  // namespace
 
@@ -47,8 +41,7 @@ PatchTopology analyze_patch_topology(const TriangleMesh& patch) {
     return x.key != y.key ? x.key < y.key : x.face < y.face;
   });
 
-  std::vector<int> parent(num_faces);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets face_sets(num_faces);
   std::vector<int> vertex_faces(n, 0), vertex_interior_edges(n, 0), vertex_boundary_edges(n, 0);
   for (int f = 0; f < num_faces; ++f)
     for (int k = 0; k < 3; ++k) ++vertex_faces[patch.faces(f, k)];
@@ -63,9 +56,7 @@ PatchTopology analyze_patch_topology(const TriangleMesh& patch) {
     const HalfEdge& h = half_edges[i];
     for (auto other = half_edges.begin() + static_cast<std::ptrdiff_t>(i) + 1;
          other != half_edges.begin() + static_cast<std::ptrdiff_t>(j); ++other) {
-      const int ra = find_root(parent, h.face);
-      const int rb = find_root(parent, other->face);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      face_sets.unite(h.face, other->face);
     }
     if (count == 1) {
       ++vertex_boundary_edges[h.from];
@@ -82,7 +73,7 @@ PatchTopology analyze_patch_topology(const TriangleMesh& patch) {
     i = j;
   }
   for (int f = 0; f < num_faces; ++f)
-    if (find_root(parent, f) == f) ++topo.components;
+    if (face_sets.find(f) == f) ++topo.components;
 
   // A single fan around a vertex has one more face than interior edges when it
   // is open (and then two boundary edges), as many when it is closed.
