@@ -7,9 +7,6 @@
 // MESH defaults to the first file (in name order) of the shared human_seg
 // training set.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
 
 #include <algorithm>
 #include <chrono>
@@ -25,15 +22,13 @@
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_validation.hpp"
+#include "tests/support/cgal_geodesic_peer.hpp"
 
 using namespace patchseg;
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>;
-using ShortestPath = CGAL::Surface_mesh_shortest_path<Traits>;
+using namespace cgal_peer;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -42,16 +37,6 @@ double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-CgalMesh to_cgal(const TriangleMesh& mesh) {
-  CgalMesh out;
-  std::vector<CgalMesh::Vertex_index> ids;
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    ids.push_back(out.add_vertex(Kernel::Point_3(mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2))));
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    out.add_face(ids[mesh.faces(f, 0)], ids[mesh.faces(f, 1)], ids[mesh.faces(f, 2)]);
-  return out;
 }
 
 std::string default_mesh() {

@@ -1,10 +1,6 @@
 // ICH against CGAL's Surface_mesh_shortest_path (an independent exact
 // implementation) on real human meshes from the shared data set.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -13,26 +9,14 @@
 
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/mesh_validation.hpp"
+#include "tests/support/cgal_geodesic_peer.hpp"
 #include "tests/host/geodesic/geodesic_test_support.hpp"
 
 using namespace patchseg;
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>;
-using ShortestPath = CGAL::Surface_mesh_shortest_path<Traits>;
-
-CgalMesh to_cgal(const TriangleMesh& mesh) {
-  CgalMesh out;
-  std::vector<CgalMesh::Vertex_index> ids;
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    ids.push_back(out.add_vertex(Kernel::Point_3(mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2))));
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    out.add_face(ids[mesh.faces(f, 0)], ids[mesh.faces(f, 1)], ids[mesh.faces(f, 2)]);
-  return out;
-}
+using namespace cgal_peer;
 
 std::vector<std::string> sample_meshes(std::size_t count) {
   const std::filesystem::path dir = std::filesystem::path(PATCHSEG_SHARED_DATA) / "human_seg" / "train";
