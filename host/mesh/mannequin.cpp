@@ -47,7 +47,9 @@ std::vector<Capsule> posed_capsules(const MannequinOptions& options) {
   for (const double side : {1.0, -1.0}) {
     // Arms hang down and out from the shoulders, elbows bend forward.
     const Eigen::Vector3d shoulder(side * 0.2, 1.43, 0);
-    const double elevation = angle(0.5);
+    // Arms and legs only ever move away from the body and from each other,
+    // so no pose closes a loop between limbs (the surface stays a sphere).
+    const double elevation = std::abs(angle(0.0)) + 0.6;
     const Eigen::Vector3d upper_dir = rotate(Eigen::Vector3d(0, -1, 0), forward, side * elevation);
     const Eigen::Vector3d elbow = shoulder + 0.3 * upper_dir;
     const Eigen::Vector3d lower_dir =
@@ -59,7 +61,7 @@ std::vector<Capsule> posed_capsules(const MannequinOptions& options) {
     // Legs from the hips, knees bend backward, feet point forward.
     const Eigen::Vector3d hip(side * 0.1, 0.95, 0);
     const Eigen::Vector3d thigh_dir =
-        rotate(Eigen::Vector3d(0, -1, 0), forward, side * angle(0.08));
+        rotate(Eigen::Vector3d(0, -1, 0), forward, side * (0.08 + 0.5 * std::abs(angle(0.0))));
     const Eigen::Vector3d knee = hip + 0.45 * rotate(thigh_dir, Eigen::Vector3d(1, 0, 0), -angle(0.0));
     const Eigen::Vector3d ankle = knee + Eigen::Vector3d(0, -0.42, -0.02 * angle(1.0));
     parts.push_back({hip, knee, 0.085, 6});

@@ -4,6 +4,7 @@
 #include "host/mesh/mannequin.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/mesh/mesh_reader.hpp"
+#include "host/mesh/mesh_stats.hpp"
 #include "host/mesh/mesh_validation.hpp"
 
 using namespace patchseg;
@@ -42,6 +43,16 @@ TEST_CASE("the mannequin is one closed, outward, labelled surface", "[mesh][mann
     }
     CHECK(figure.vertex_labels[top] == 1);
     CHECK(figure.vertex_labels[bottom] == 8);
+  }
+}
+
+TEST_CASE("every pose is a topological sphere", "[mesh][mannequin]") {
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    INFO("seed " << seed);
+    const Mannequin figure = make_mannequin({.seed = seed, .cell_size = 0.04});
+    const MeshStats stats = compute_mesh_stats(validate_mesh(to_soup(figure.mesh), "mannequin"));
+    CHECK(stats.components == 1);
+    CHECK(stats.euler_characteristic == 2);
   }
 }
 
