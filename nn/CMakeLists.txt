@@ -20,3 +20,12 @@ target_sources(patchseg_nn PRIVATE
   layers/dropout.cpp
   optim/sgd.cpp
 )
+# VGG16, checkpoints, sample sources, inference and the trainer.
+target_sources(patchseg_nn PRIVATE
+  optim/learning_rate_schedule.cpp
+  models/vgg16.cpp
+  checkpoint.cpp
+  memory_sample_source.cpp
+  predict.cpp
+  trainer.cpp
+)

@@ -11,3 +11,4 @@ patchseg_add_test(test_nn_layers SOURCES
   determinism_test.cpp
   LIBS PatchSeg::nn
 )
+add_subdirectory(models)

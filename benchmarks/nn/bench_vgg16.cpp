@@ -1,0 +1,156 @@
+// VGG16 training and inference speed on the OpenCL device (the PoCL CPU
+// device where there is no GPU) at several widths, batch 64 on 31 x 32 x 32
+// grids, beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py,
+// the peer, run in the same invocation when --peer-python names a Python
+// with torch). One JSON line per measurement on stdout:
+//   {"bench": "vgg16", "path": "opencl", "mode": "train", "width": 1, ...,
+//    "median_s": ..., "samples_per_s": ..., "gflops": ...}
+// Training is one SGD step (forward, cross-entropy, backward, update);
+// inference is one evaluation-mode forward pass with the logits read back.
+// Few iterations by default: a width-1 training step takes seconds on a CPU.
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host/cl/device_context.hpp"
+#include "nn/layers/conv3x3.hpp"
+#include "nn/layers/linear.hpp"
+#include "nn/layers/softmax_cross_entropy.hpp"
+#include "nn/models/vgg16.hpp"
+#include "nn/optim/sgd.hpp"
+
+using namespace patchseg;
+using namespace patchseg::nn;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out;
+}
+
+// Multiply-adds x 2 of one forward pass of the convolutions and linear layers.
+double forward_flops(Vgg16& model, int batch) {
+  double flops = 0.0;
+  for (std::size_t i = 0; i < model.layers().size(); ++i) {
+    const Layer* l = model.layers()[i].layer;
+    const Shape out = model.layer_output(i)->shape();
+    if (const auto* c = dynamic_cast<const Conv3x3*>(l)) {
+      flops += 2.0 * c->out_channels() * c->in_channels() * 9.0 * out.h * out.w * batch;
+    } else if (const auto* f = dynamic_cast<const Linear*>(l)) {
+      flops += 2.0 * f->out_features() * f->in_features() * batch;
+    }
+  }
+  return flops;
+}
+
+template <typename Step>
+std::vector<double> time_steps(patchseg::cl::DeviceContext& context, int warmup, int iterations, Step step) {
+  for (int i = 0; i < warmup; ++i) step();
+  context.finish();
+  std::vector<double> seconds;
+  for (int i = 0; i < iterations; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    step();
+    context.finish();
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return seconds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"VGG16 training and inference speed"};
+  std::vector<double> widths = {1.0, 0.5, 0.25};
+  int batch = 64, warmup = 1, iterations = 3;
+  bool batch_norm = true;
+  std::string device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
+  app.add_option("--widths", widths, "width multipliers")->expected(1, 16);
+  app.add_option("--batch", batch, "mini-batch size");
+  app.add_option("--warmup", warmup, "untimed steps per measurement");
+  app.add_option("--iterations", iterations, "timed steps per measurement");
+  app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution");
+  app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
+  app.add_option("--peer-python", peer_python, "a Python with torch: runs the PyTorch peer too");
+  app.add_option("--peer-script", peer_script, "the PyTorch peer script");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    patchseg::cl::DeviceContext context = patchseg::cl::DeviceContext::from_spec(device_spec);
+    std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
+              << json_escape(context.info().name) << "\", \"batch\": " << batch
+              << ", \"input\": [31, 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
+              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << "}" << std::endl;
+    for (const double width : widths) {
+      Vgg16Options o;
+      o.width = width;
+      o.batch_norm = batch_norm;
+      Vgg16 model(context, o);
+      SoftmaxCrossEntropy xent(context);
+      Sgd sgd(context);
+      const Shape in = model.input_shape(batch);
+      std::vector<float> host(in.count());
+      for (std::size_t i = 0; i < host.size(); ++i) host[i] = static_cast<float>((i * 7919) % 2001) / 1000.0f - 1.0f;
+      const Tensor x(context, in, host);
+      std::vector<int> labels(batch);
+      for (int i = 0; i < batch; ++i) labels[i] = i % o.classes;
+      const std::vector<Parameter*> params = model.parameters();
+
+      model.set_mode(Mode::kTrain);
+      const auto train = time_steps(context, warmup, iterations, [&] {
+        xent.forward(model.forward(x), labels);
+        model.backward(xent.backward());
+        sgd.step(params);
+      });
+      const double fwd = forward_flops(model, batch);
+      model.set_mode(Mode::kEval);
+      const auto infer = time_steps(context, warmup, iterations, [&] { model.forward(x).download(); });
+      for (const auto& [mode, seconds, flops] :
+           {std::tuple{"train", train, 3.0 * fwd}, std::tuple{"inference", infer, fwd}}) {
+        const double m = median(seconds);
+        std::cout << "{\"bench\": \"vgg16\", \"path\": \"opencl\", \"mode\": \"" << mode
+                  << "\", \"width\": " << width << ", \"batch\": " << batch
+                  << ", \"parameters\": " << model.parameter_count() << ", \"median_s\": " << m
+                  << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
+                  << ", \"samples_per_s\": " << batch / m << ", \"gflops\": " << flops / m * 1e-9
+                  << "}" << std::endl;
+      }
+    }
+    if (!peer_python.empty()) {
+      std::ostringstream command;
+      command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch
+              << " --warmup " << warmup << " --iterations " << iterations
+              << (batch_norm ? "" : " --no-batch-norm") << " --widths";
+      for (const double w : widths) command << " " << w;
+      std::cout.flush();
+      if (std::system(command.str().c_str()) != 0) {
+        std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
+      }
+    } else {
+      std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"skipped\": "
+                   "\"no --peer-python given\"}" << std::endl;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bench_vgg16: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

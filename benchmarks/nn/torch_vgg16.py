@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""PyTorch peer of bench_vgg16: the same VGG16 (configuration D, optional
+batch norm, 512*width head with ReLU and dropout 0.5, He-normal init) on
+N x 31 x 32 x 32 inputs, 8 classes, SGD with momentum 0.9 and weight decay
+5e-4. Prints one JSON line per (mode, width) with the median seconds of a
+training step (forward, cross-entropy, backward, update) and of an
+evaluation-mode forward pass, like bench_vgg16."""
+
+import argparse
+import json
+import statistics
+import time
+
+import torch
+from torch import nn
+
+BLOCKS = [(2, 64), (2, 128), (3, 256), (3, 512), (3, 512)]
+
+
+def scaled(base, width):
+    return max(8, round(base * width))
+
+
+def vgg16(width, batch_norm, in_channels=31, size=32, classes=8, dropout=0.5):
+    layers = []
+    c = in_channels
+    for convs, base in BLOCKS:
+        k = scaled(base, width)
+        for _ in range(convs):
+            layers.append(nn.Conv2d(c, k, 3, padding=1))
+            if batch_norm:
+                layers.append(nn.BatchNorm2d(k))
+            layers.append(nn.ReLU())
+            c = k
+        layers.append(nn.MaxPool2d(2))
+    side = size // 32
+    hidden = scaled(512, width)
+    head = [nn.Flatten(), nn.Linear(c * side * side, hidden), nn.ReLU(), nn.Dropout(dropout),
+            nn.Linear(hidden, hidden), nn.ReLU(), nn.Dropout(dropout), nn.Linear(hidden, classes)]
+    model = nn.Sequential(*layers, *head)
+    for m in model.modules():
+        if isinstance(m, (nn.Conv2d, nn.Linear)):
+            nn.init.kaiming_normal_(m.weight, nonlinearity="relu")
+            nn.init.zeros_(m.bias)
+    return model
+
+
+def time_steps(step, warmup, iterations, sync):
+    for _ in range(warmup):
+        step()
+    sync()
+    seconds = []
+    for _ in range(iterations):
+        t0 = time.perf_counter()
+        step()
+        sync()
+        seconds.append(time.perf_counter() - t0)
+    return seconds
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--widths", type=float, nargs="+", default=[1.0, 0.5, 0.25])
+    parser.add_argument("--batch", type=int, default=64)
+    parser.add_argument("--warmup", type=int, default=1)
+    parser.add_argument("--iterations", type=int, default=3)
+    parser.add_argument("--no-batch-norm", action="store_true")
+    parser.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
+    parser.add_argument("--threads", type=int, default=0, help="CPU threads (0: torch default)")
+    args = parser.parse_args()
+    if args.threads > 0:
+        torch.set_num_threads(args.threads)
+    device = torch.device(args.device)
+    sync = torch.cuda.synchronize if device.type == "cuda" else (lambda: None)
+    torch.manual_seed(1)
+    print(json.dumps({"bench": "vgg16", "kind": "setup", "path": "torch", "torch": torch.__version__,
+                      "device": args.device, "threads": torch.get_num_threads(),
+                      "batch": args.batch, "batch_norm": not args.no_batch_norm}), flush=True)
+    for width in args.widths:
+        model = vgg16(width, not args.no_batch_norm).to(device)
+        x = torch.rand(args.batch, 31, 32, 32, device=device) * 2 - 1
+        labels = torch.arange(args.batch, device=device) % 8
+        opt = torch.optim.SGD(model.parameters(), lr=1e-3, momentum=0.9, weight_decay=5e-4)
+        loss_fn = nn.CrossEntropyLoss()
+
+        def train_step():
+            opt.zero_grad(set_to_none=True)
+            loss_fn(model(x), labels).backward()
+            opt.step()
+
+        def infer_step():
+            with torch.no_grad():
+                model(x).cpu()
+
+        model.train()
+        train = time_steps(train_step, args.warmup, args.iterations, sync)
+        model.eval()
+        infer = time_steps(infer_step, args.warmup, args.iterations, sync)
+        params = sum(p.numel() for p in model.parameters())
+        for mode, seconds in (("train", train), ("inference", infer)):
+            m = statistics.median(seconds)
+            print(json.dumps({"bench": "vgg16", "path": "torch", "mode": mode, "width": width,
+                              "batch": args.batch, "parameters": params, "median_s": m,
+                              "min_s": min(seconds), "samples_per_s": args.batch / m}), flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,370 @@
+#include "nn/checkpoint.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "host/core/atomic_file.hpp"
+#include "host/core/error.hpp"
+
+namespace patchseg::nn {
+
+static_assert(std::endian::native == std::endian::little,
+              "checkpoints store little-endian values and are read by memcpy");
+
+namespace {
+
+using nlohmann::json;
+
+constexpr char kMagic[8] = {'P', 'S', 'G', 'C', 'K', 'P', 'T', '\0'};
+constexpr std::size_t kPreambleBytes = 40;  // magic, version, flags, sizes, checksum
+constexpr const char* kFormatName = "patchseg-checkpoint";
+
+template <typename T>
+void put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+template <typename T>
+T get(const std::string& in, std::size_t offset) {
+  T value;
+  std::memcpy(&value, in.data() + offset, sizeof(T));
+  return value;
+}
+
+json model_to_json(const Vgg16Options& o, std::uint64_t training_steps) {
+  return {{"architecture", "vgg16"},
+          {"configuration", "D"},
+          {"input_channels", o.input_channels},
+          {"input_size", o.input_size},
+          {"classes", o.classes},
+          {"width", o.width},
+          {"batch_norm", o.batch_norm},
+          {"batch_norm_eps", o.batch_norm_options.eps},
+          {"batch_norm_momentum", o.batch_norm_options.momentum},
+          {"pools", o.pools},
+          {"head_hidden", vgg16_head_hidden(o)},
+          {"dropout", o.dropout},
+          {"seed", o.seed},
+          {"conv_channels", vgg16_conv_channels(o)},
+          {"training_steps", training_steps}};
+}
+
+Vgg16Options model_from_json(const json& j) {
+  if (j.at("architecture").get<std::string>() != "vgg16") {
+    throw Error("architecture \"" + j.at("architecture").get<std::string>() +
+                "\" is not vgg16");
+  }
+  Vgg16Options o;
+  o.input_channels = j.at("input_channels").get<int>();
+  o.input_size = j.at("input_size").get<int>();
+  o.classes = j.at("classes").get<int>();
+  o.width = j.at("width").get<double>();
+  o.batch_norm = j.at("batch_norm").get<bool>();
+  o.batch_norm_options.eps = j.at("batch_norm_eps").get<float>();
+  o.batch_norm_options.momentum = j.at("batch_norm_momentum").get<float>();
+  o.pools = j.at("pools").get<int>();
+  o.head_hidden = j.at("head_hidden").get<int>();
+  o.dropout = j.at("dropout").get<float>();
+  o.seed = j.at("seed").get<std::uint64_t>();
+  return o;
+}
+
+json training_to_json(const TrainingState& t) {
+  return {{"epoch", t.epoch},
+          {"epochs", t.epochs},
+          {"optimizer_steps", t.optimizer_steps},
+          {"samples_seen", t.samples_seen},
+          {"sampler_rng", t.sampler_rng},
+          {"learning_rate",
+           {{"schedule", schedule_kind_name(t.schedule.kind)},
+            {"start", t.schedule.start},
+            {"end", t.schedule.end},
+            {"next_epoch", t.epoch},
+            {"next_rate", t.epoch < t.epochs ? t.schedule.rate(t.epoch, t.epochs) : 0.0}}},
+          {"sgd", {{"momentum", t.sgd.momentum}, {"weight_decay", t.sgd.weight_decay}}},
+          {"batch_size", t.batch_size},
+          {"samples_per_class", t.samples_per_class},
+          {"seed", t.seed},
+          {"last_loss", t.last_loss},
+          {"last_accuracy", t.last_accuracy}};
+}
+
+TrainingState training_from_json(const json& j) {
+  TrainingState t;
+  t.epoch = j.at("epoch").get<int>();
+  t.epochs = j.at("epochs").get<int>();
+  t.optimizer_steps = j.at("optimizer_steps").get<std::uint64_t>();
+  t.samples_seen = j.at("samples_seen").get<std::uint64_t>();
+  t.sampler_rng = j.at("sampler_rng").get<std::string>();
+  const json& lr = j.at("learning_rate");
+  t.schedule.kind = parse_schedule_kind(lr.at("schedule").get<std::string>());
+  t.schedule.start = lr.at("start").get<double>();
+  t.schedule.end = lr.at("end").get<double>();
+  t.sgd.momentum = j.at("sgd").at("momentum").get<float>();
+  t.sgd.weight_decay = j.at("sgd").at("weight_decay").get<float>();
+  t.batch_size = j.at("batch_size").get<int>();
+  t.samples_per_class = j.at("samples_per_class").get<int>();
+  t.seed = j.at("seed").get<std::uint64_t>();
+  t.last_loss = j.at("last_loss").get<double>();
+  t.last_accuracy = j.at("last_accuracy").get<double>();
+  return t;
+}
+
+std::string hex(std::uint64_t v) {
+  std::ostringstream s;
+  s << "0x" << std::hex << v;
+  return s.str();
+}
+
+std::string channels_str(const std::vector<int>& c) {
+  std::string s;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (i) s += ',';
+    s += std::to_string(c[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t hash) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= 1099511628211ull;  // FNV-1a 64-bit prime
+  }
+  return hash;
+}
+
+const CheckpointTensor* Checkpoint::find(const std::string& name) const {
+  for (const CheckpointTensor& t : tensors)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+std::vector<std::string> architecture_differences(const Vgg16Options& c, const Vgg16Options& m) {
+  std::vector<std::string> d;
+  auto differ = [&d](const std::string& field, const auto& a, const auto& b) {
+    if (a == b) return;
+    std::ostringstream s;
+    s << std::boolalpha << field << " " << a << " in the checkpoint, " << b << " in the model";
+    d.push_back(s.str());
+  };
+  differ("input_channels", c.input_channels, m.input_channels);
+  differ("input_size", c.input_size, m.input_size);
+  differ("classes", c.classes, m.classes);
+  differ("width", c.width, m.width);
+  differ("batch_norm", c.batch_norm, m.batch_norm);
+  differ("pools", c.pools, m.pools);
+  differ("head_hidden", vgg16_head_hidden(c), vgg16_head_hidden(m));
+  differ("conv_channels", channels_str(vgg16_conv_channels(c)), channels_str(vgg16_conv_channels(m)));
+  return d;
+}
+
+Checkpoint capture_checkpoint(Vgg16& model, const Sgd* sgd, const TrainingState& training) {
+  Checkpoint c;
+  c.model = model.options();
+  c.model_training_steps = model.training_steps();
+  c.training = training;
+  for (const Vgg16::NamedTensor& t : model.state_tensors()) {
+    c.tensors.push_back({t.name, t.tensor->shape(), t.tensor->download()});
+  }
+  if (sgd != nullptr) {
+    for (const auto& [name, p] : model.named_parameters()) {
+      if (!sgd->has_velocity(*p)) continue;
+      const Tensor& v = sgd->velocity(*p);
+      c.tensors.push_back({name + ".velocity", v.shape(), v.download()});
+    }
+  }
+  return c;
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
+  json directory = json::array();
+  std::uint64_t offset = 0;
+  for (const CheckpointTensor& t : checkpoint.tensors) {
+    if (t.values.size() != t.shape.count()) {
+      throw Error("checkpoint " + path + ": tensor " + t.name + " of shape " + t.shape.str() +
+                  " has " + std::to_string(t.values.size()) + " values");
+    }
+    directory.push_back({{"name", t.name},
+                         {"dtype", "float32"},
+                         {"shape", {t.shape.n, t.shape.c, t.shape.h, t.shape.w}},
+                         {"offset", offset},
+                         {"count", t.values.size()}});
+    offset += t.values.size() * sizeof(float);
+  }
+  const json header_json = {{"format", kFormatName},
+                            {"model", model_to_json(checkpoint.model, checkpoint.model_training_steps)},
+                            {"training", training_to_json(checkpoint.training)},
+                            {"tensors", directory}};
+  const std::string header = header_json.dump(1);
+  std::uint64_t hash = fnv1a64(header.data(), header.size());
+  for (const CheckpointTensor& t : checkpoint.tensors) {
+    hash = fnv1a64(t.values.data(), t.values.size() * sizeof(float), hash);
+  }
+  std::string preamble(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(preamble, kCheckpointVersion);
+  put<std::uint32_t>(preamble, 0);  // flags: none defined
+  put<std::uint64_t>(preamble, header.size());
+  put<std::uint64_t>(preamble, offset);
+  put<std::uint64_t>(preamble, hash);
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(preamble.data(), static_cast<std::streamsize>(preamble.size()));
+        out.write(header.data(), static_cast<std::streamsize>(header.size()));
+        for (const CheckpointTensor& t : checkpoint.tensors) {
+          out.write(reinterpret_cast<const char*>(t.values.data()),
+                    static_cast<std::streamsize>(t.values.size() * sizeof(float)));
+        }
+        if (!out) throw InputError(path, "writing the checkpoint failed");
+      },
+      /*binary=*/true);
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the checkpoint");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path, "reading the checkpoint failed");
+
+  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
+    if (bytes.size() < sizeof(kMagic) &&
+        std::memcmp(bytes.data(), kMagic, bytes.size()) == 0) {
+      throw InputError(path, "truncated checkpoint: " + std::to_string(bytes.size()) +
+                                 " bytes, shorter than the " + std::to_string(kPreambleBytes) +
+                                 "-byte preamble");
+    }
+    throw InputError(path, "not a PatchSeg checkpoint (bad magic)");
+  }
+  if (bytes.size() < kPreambleBytes) {
+    throw InputError(path, "truncated checkpoint: " + std::to_string(bytes.size()) +
+                               " bytes, shorter than the " + std::to_string(kPreambleBytes) +
+                               "-byte preamble");
+  }
+  const auto version = get<std::uint32_t>(bytes, 8);
+  if (version != kCheckpointVersion) {
+    throw InputError(path, "checkpoint format version " + std::to_string(version) +
+                               " is not supported (this build reads version " +
+                               std::to_string(kCheckpointVersion) + ")");
+  }
+  const auto flags = get<std::uint32_t>(bytes, 12);
+  if (flags != 0) throw InputError(path, "unsupported checkpoint flags " + hex(flags));
+  const auto header_bytes = get<std::uint64_t>(bytes, 16);
+  const auto payload_bytes = get<std::uint64_t>(bytes, 24);
+  const auto stored_hash = get<std::uint64_t>(bytes, 32);
+  const std::uint64_t available = bytes.size() - kPreambleBytes;
+  if (header_bytes > available || payload_bytes > available - header_bytes) {
+    throw InputError(path, "truncated checkpoint: the preamble announces " +
+                               std::to_string(kPreambleBytes + header_bytes + payload_bytes) +
+                               " bytes, the file has " + std::to_string(bytes.size()));
+  }
+  if (header_bytes + payload_bytes != available) {
+    throw InputError(path, "checkpoint has " +
+                               std::to_string(available - header_bytes - payload_bytes) +
+                               " unexpected trailing bytes");
+  }
+  const std::uint64_t hash = fnv1a64(bytes.data() + kPreambleBytes, header_bytes + payload_bytes);
+  if (hash != stored_hash) {
+    throw InputError(path, "checkpoint checksum mismatch (stored " + hex(stored_hash) +
+                               ", computed " + hex(hash) + "): the file is corrupt");
+  }
+
+  Checkpoint c;
+  const std::size_t payload_start = kPreambleBytes + header_bytes;
+  try {
+    const json header = json::parse(bytes.begin() + kPreambleBytes, bytes.begin() + payload_start);
+    if (header.at("format").get<std::string>() != kFormatName) {
+      throw Error("header format is not " + std::string(kFormatName));
+    }
+    c.model = model_from_json(header.at("model"));
+    c.model_training_steps = header.at("model").at("training_steps").get<std::uint64_t>();
+    c.training = training_from_json(header.at("training"));
+    for (const json& t : header.at("tensors")) {
+      CheckpointTensor tensor;
+      tensor.name = t.at("name").get<std::string>();
+      if (t.at("dtype").get<std::string>() != "float32") {
+        throw Error("tensor " + tensor.name + " has unsupported dtype " + t.at("dtype").dump());
+      }
+      const auto shape = t.at("shape").get<std::vector<int>>();
+      if (shape.size() != 4) throw Error("tensor " + tensor.name + " does not have 4 dimensions");
+      tensor.shape = {shape[0], shape[1], shape[2], shape[3]};
+      const auto offset = t.at("offset").get<std::uint64_t>();
+      const auto count = t.at("count").get<std::uint64_t>();
+      if (count != tensor.shape.count() || offset % sizeof(float) != 0 ||
+          offset > payload_bytes || count > (payload_bytes - offset) / sizeof(float)) {
+        throw Error("tensor " + tensor.name + " (offset " + std::to_string(offset) + ", count " +
+                    std::to_string(count) + ") does not fit its shape or the " +
+                    std::to_string(payload_bytes) + "-byte payload");
+      }
+      tensor.values.resize(count);
+      std::memcpy(tensor.values.data(), bytes.data() + payload_start + offset, count * sizeof(float));
+      c.tensors.push_back(std::move(tensor));
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path, std::string("malformed checkpoint header: ") + e.what());
+  }
+  return c;
+}
+
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model,
+                        Sgd* sgd) {
+  const std::vector<std::string> diff = architecture_differences(checkpoint.model, model.options());
+  if (!diff.empty()) {
+    std::string message = "checkpoint architecture (" + describe(checkpoint.model) +
+                          ") does not match the model (" + describe(model.options()) + "): ";
+    for (std::size_t i = 0; i < diff.size(); ++i) message += (i ? "; " : "") + diff[i];
+    throw InputError(path, message);
+  }
+  // Check every tensor before changing anything.
+  const std::vector<Vgg16::NamedTensor> state = model.state_tensors();
+  for (const Vgg16::NamedTensor& t : state) {
+    const CheckpointTensor* c = checkpoint.find(t.name);
+    if (c == nullptr) throw InputError(path, "checkpoint lacks tensor " + t.name);
+    if (!(c->shape == t.tensor->shape())) {
+      throw InputError(path, "tensor " + t.name + " is " + c->shape.str() +
+                                 " in the checkpoint, " + t.tensor->shape().str() + " in the model");
+    }
+  }
+  const auto named = model.named_parameters();
+  if (sgd != nullptr) {
+    for (const auto& [name, p] : named) {
+      const CheckpointTensor* v = checkpoint.find(name + ".velocity");
+      if (v != nullptr && !(v->shape == p->value.shape())) {
+        throw InputError(path, "velocity of " + name + " is " + v->shape.str() +
+                                   " in the checkpoint, " + p->value.shape().str() + " in the model");
+      }
+    }
+  }
+  for (const Vgg16::NamedTensor& t : state) t.tensor->upload(checkpoint.find(t.name)->values);
+  if (sgd != nullptr) {
+    for (const auto& [name, p] : named) {
+      if (const CheckpointTensor* v = checkpoint.find(name + ".velocity")) sgd->set_velocity(*p, v->values);
+    }
+  }
+  model.set_training_steps(checkpoint.model_training_steps);
+}
+
+void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
+                     const TrainingState& training) {
+  write_checkpoint(path, capture_checkpoint(model, sgd, training));
+}
+
+TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd) {
+  const Checkpoint c = read_checkpoint(path);
+  restore_checkpoint(c, path, model, sgd);
+  return c.training;
+}
+
+}  // namespace patchseg::nn

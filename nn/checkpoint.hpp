@@ -1,0 +1,87 @@
+#pragma once
+// Checkpoints: a model's configuration and state, the optimizer's momentum
+// buffers and the training state in one file, written atomically. The format
+// is documented field by field in docs/CHECKPOINT.md: magic "PSGCKPT\0",
+// format version, a JSON header (model configuration, training state, tensor
+// directory), float32 little-endian tensor blobs, and a 64-bit FNV-1a
+// checksum of header and payload.
+//
+// Reading verifies the magic, the version, the sizes (a truncated file is
+// reported as such), the checksum, and, when loading into a model, that the
+// architecture matches; every failure is an InputError naming the file.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nn/models/vgg16.hpp"
+#include "nn/optim/learning_rate_schedule.hpp"
+#include "nn/optim/sgd.hpp"
+
+namespace patchseg::nn {
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+// Where a training run stands after `epoch` completed epochs; with the model,
+// its momentum buffers and the same trainer options this is all a run needs
+// to continue bit-identically.
+struct TrainingState {
+  int epoch = 0;                       // completed epochs; the next one to run
+  int epochs = 0;                      // planned epochs (the schedule's length)
+  std::uint64_t optimizer_steps = 0;   // SGD updates so far
+  std::uint64_t samples_seen = 0;      // training samples so far
+  std::string sampler_rng;             // std::mt19937_64 state, in its standard text form
+  LearningRateSchedule schedule{};     // the curve; rate(epoch, epochs) is the next rate
+  SgdOptions sgd{};                    // momentum and weight decay (the rate comes from schedule)
+  int batch_size = 0;
+  int samples_per_class = 0;           // 0: every sample once per epoch
+  std::uint64_t seed = 0;              // the trainer's seed
+  double last_loss = 0.0;              // mean training loss of the last epoch
+  double last_accuracy = 0.0;          // training accuracy of the last epoch
+};
+
+struct CheckpointTensor {
+  std::string name;  // "conv1_1.weight", "conv1_1.weight.velocity", ...
+  Shape shape;
+  std::vector<float> values;  // shape.count() values
+};
+
+// A checkpoint file in memory.
+struct Checkpoint {
+  Vgg16Options model;
+  std::uint64_t model_training_steps = 0;  // Vgg16::training_steps()
+  TrainingState training;
+  std::vector<CheckpointTensor> tensors;
+  const CheckpointTensor* find(const std::string& name) const;
+};
+
+// The model's state tensors, plus "<parameter>.velocity" for every parameter
+// `sgd` (if given) has a velocity for.
+Checkpoint capture_checkpoint(Vgg16& model, const Sgd* sgd, const TrainingState& training);
+void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
+// Throws InputError(path, ...) on a missing, truncated, corrupt or
+// unsupported file.
+Checkpoint read_checkpoint(const std::string& path);
+
+// Copies a checkpoint into a model (and the velocities into `sgd`, if
+// given). Throws InputError(path, ...) when the architecture or a tensor
+// differs; `path` only names the source in messages.
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model,
+                        Sgd* sgd);
+
+// capture + write, and read + restore (returning the training state).
+void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
+                     const TrainingState& training);
+TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
+
+// The differences between two configurations that change the architecture
+// ("width 0.25 in the checkpoint, 0.125 in the model"), empty when they match.
+// The seed, dropout probability and batch-norm options do not count.
+std::vector<std::string> architecture_differences(const Vgg16Options& checkpoint,
+                                                  const Vgg16Options& model);
+
+// 64-bit FNV-1a of `size` bytes, continuing from `hash`.
+std::uint64_t fnv1a64(const void* data, std::size_t size,
+                      std::uint64_t hash = 14695981039346656037ull);
+
+}  // namespace patchseg::nn

@@ -1,0 +1,42 @@
+#pragma once
+// Inference with a Vgg16: softmax probabilities of many samples, computed in
+// chunks (evaluation mode: running batch-norm statistics, no dropout; the
+// model's mode is restored afterwards), and the loss and accuracy of a
+// labelled set (the trainer's validation).
+
+#include <cstddef>
+#include <vector>
+
+#include "nn/models/vgg16.hpp"
+#include "nn/sample_source.hpp"
+
+namespace patchseg::nn {
+
+inline constexpr int kDefaultInferenceChunk = 256;  // samples per forward pass
+
+// Probabilities ids.size() x classes, row-major (rows sum to 1), of the
+// samples `ids` of `source`, `chunk` samples per forward pass.
+std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
+                           int chunk = kDefaultInferenceChunk);
+// The same for host inputs N x C x R x R (N = inputs.size() / (C R R)).
+std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs,
+                           int chunk = kDefaultInferenceChunk);
+
+// Row-wise softmax of `rows` x `classes` logits, in double, rounded to float.
+std::vector<float> softmax_rows(const std::vector<float>& logits, int classes);
+// Index of each row's largest value (the first on ties).
+std::vector<int> argmax_rows(const std::vector<float>& values, int classes);
+
+struct Evaluation {
+  std::size_t samples = 0;
+  double loss = 0.0;      // mean cross-entropy (natural log)
+  double accuracy = 0.0;  // fraction of samples whose most probable class is the label
+  std::vector<int> predicted;  // per sample
+};
+
+// Loss and accuracy on the labelled samples `ids` of `source` (all samples
+// when `ids` is empty). Throws patchseg::Error on an unlabelled sample.
+Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t> ids = {},
+                    int chunk = kDefaultInferenceChunk);
+
+}  // namespace patchseg::nn

@@ -1,0 +1,264 @@
+#include "nn/trainer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "host/core/error.hpp"
+
+namespace patchseg::nn {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  char text[32];
+  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%lds", s);
+  return text;
+}
+
+}  // namespace
+
+std::string format_progress(const TrainingProgress& p) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "epoch %d/%d batch %zu/%zu lr %.2e loss %.4f acc %.3f %.1f samples/s ETA %s",
+                p.epoch + 1, p.epochs, p.batch, p.batches, p.learning_rate, p.loss, p.accuracy,
+                p.samples_per_second, format_duration(p.eta_seconds).c_str());
+  return text;
+}
+
+Trainer::Trainer(Vgg16& model, TrainerOptions options)
+    : model_(&model),
+      options_(std::move(options)),
+      sgd_(model.context(), SgdOptions{static_cast<float>(options_.schedule.start),
+                                       options_.momentum, options_.weight_decay}),
+      loss_(model.context()),
+      rng_(options_.seed) {
+  if (options_.epochs <= 0) throw Error("trainer: epochs must be positive");
+  if (options_.batch_size <= 0) throw Error("trainer: batch_size must be positive");
+  if (options_.samples_per_class < 0) throw Error("trainer: samples_per_class must be >= 0");
+  if (options_.progress_every == 0) throw Error("trainer: progress_every must be positive");
+  options_.schedule.rate(0, options_.epochs);  // validates the schedule
+  if (!options_.on_progress) {
+    options_.on_progress = [](const TrainingProgress& p) {
+      std::cerr << format_progress(p) << "\n";
+    };
+  }
+  state_.epochs = options_.epochs;
+  state_.schedule = options_.schedule;
+  state_.sgd = sgd_.options();
+  state_.batch_size = options_.batch_size;
+  state_.samples_per_class = options_.samples_per_class;
+  state_.seed = options_.seed;
+  std::ostringstream rng_text;
+  rng_text << rng_;
+  state_.sampler_rng = rng_text.str();
+}
+
+void Trainer::resume(const std::string& path) {
+  const Checkpoint c = read_checkpoint(path);
+  const TrainingState& t = c.training;
+  std::vector<std::string> diff;
+  auto differ = [&diff](const std::string& field, const auto& in_file, const auto& in_options) {
+    if (in_file == in_options) return;
+    std::ostringstream s;
+    s << field << " " << in_file << " in the checkpoint, " << in_options << " in the options";
+    diff.push_back(s.str());
+  };
+  // The model seed also seeds the dropout masks.
+  differ("model seed", c.model.seed, model_->options().seed);
+  differ("batch_size", t.batch_size, options_.batch_size);
+  differ("samples_per_class", t.samples_per_class, options_.samples_per_class);
+  differ("seed", t.seed, options_.seed);
+  differ("schedule", schedule_kind_name(t.schedule.kind), schedule_kind_name(options_.schedule.kind));
+  differ("schedule start", t.schedule.start, options_.schedule.start);
+  differ("schedule end", t.schedule.end, options_.schedule.end);
+  differ("momentum", t.sgd.momentum, options_.momentum);
+  differ("weight_decay", t.sgd.weight_decay, options_.weight_decay);
+  if (!diff.empty()) {
+    std::string message = "cannot resume: the training options differ: ";
+    for (std::size_t i = 0; i < diff.size(); ++i) message += (i ? "; " : "") + diff[i];
+    throw InputError(path, message);
+  }
+  std::istringstream rng_text(t.sampler_rng);
+  std::mt19937_64 rng;
+  if (!(rng_text >> rng)) throw InputError(path, "malformed sampler_rng state");
+  restore_checkpoint(c, path, *model_, &sgd_);
+  rng_ = rng;
+  state_ = t;
+  state_.epochs = options_.epochs;
+}
+
+std::uint64_t Trainer::bounded(std::uint64_t n) {
+  // Rejection sampling: accept draws below the largest multiple of n.
+  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
+                              std::numeric_limits<std::uint64_t>::max() % n;
+  std::uint64_t x;
+  do x = rng_(); while (x >= limit);
+  return x % n;
+}
+
+template <typename T>
+void Trainer::shuffle(std::vector<T>& v) {
+  for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[bounded(i)]);
+}
+
+std::vector<std::size_t> Trainer::draw_epoch(const SampleSource& train) {
+  std::vector<std::vector<std::size_t>> by_class;
+  for (std::size_t id = 0; id < train.size(); ++id) {
+    const int label = train.label(id);
+    if (label < 0) continue;
+    if (static_cast<std::size_t>(label) >= by_class.size()) by_class.resize(label + 1);
+    by_class[label].push_back(id);
+  }
+  std::vector<std::size_t> ids;
+  if (options_.samples_per_class == 0) {
+    for (const auto& c : by_class) ids.insert(ids.end(), c.begin(), c.end());
+  } else {
+    const auto k = static_cast<std::size_t>(options_.samples_per_class);
+    for (auto& c : by_class) {
+      if (c.empty()) continue;
+      std::size_t drawn = 0;
+      while (drawn < k) {
+        shuffle(c);
+        const std::size_t take = std::min(k - drawn, c.size());
+        ids.insert(ids.end(), c.begin(), c.begin() + static_cast<std::ptrdiff_t>(take));
+        drawn += take;
+      }
+    }
+  }
+  shuffle(ids);
+  return ids;
+}
+
+EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) {
+  if (state_.epoch >= options_.epochs) {
+    throw Error("trainer: all " + std::to_string(options_.epochs) + " epochs are done");
+  }
+  const Shape expected = model_->input_shape(1);
+  if (!(train.sample_shape() == expected)) {
+    throw Error("trainer: samples are " + train.sample_shape().str() + ", the model takes " +
+                expected.str());
+  }
+  const int epoch = state_.epoch;
+  EpochRecord record;
+  record.epoch = epoch;
+  record.learning_rate = options_.schedule.rate(epoch, options_.epochs);
+  sgd_.set_learning_rate(static_cast<float>(record.learning_rate));
+
+  const std::vector<std::size_t> ids = draw_epoch(train);
+  if (ids.empty()) throw Error("trainer: the training source has no labelled samples");
+  const auto batch_size = static_cast<std::size_t>(options_.batch_size);
+  const std::size_t batches = (ids.size() + batch_size - 1) / batch_size;
+  const int classes = model_->options().classes;
+
+  model_->set_mode(Mode::kTrain);
+  const std::vector<Parameter*> parameters = model_->parameters();
+  const Clock::time_point t0 = Clock::now();
+  double loss_sum = 0.0;
+  std::size_t correct = 0, done = 0;
+  std::vector<std::size_t> part;
+  auto report = [&](std::size_t batch) {
+    TrainingProgress p;
+    p.epoch = epoch;
+    p.epochs = options_.epochs;
+    p.batch = batch;
+    p.batches = batches;
+    p.learning_rate = record.learning_rate;
+    p.loss = done ? loss_sum / static_cast<double>(done) : 0.0;
+    p.accuracy = done ? static_cast<double>(correct) / static_cast<double>(done) : 0.0;
+    const double elapsed = seconds_since(t0);
+    p.samples_per_second = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double remaining = static_cast<double>(ids.size() - done) +
+                             static_cast<double>(ids.size()) * (options_.epochs - epoch - 1);
+    p.eta_seconds = p.samples_per_second > 0 ? remaining / p.samples_per_second
+                                             : std::numeric_limits<double>::infinity();
+    options_.on_progress(p);
+  };
+
+  for (std::size_t b = 0; b < batches; ++b) {
+    const std::size_t first = b * batch_size;
+    const std::size_t last = std::min(ids.size(), first + batch_size);
+    part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
+                ids.begin() + static_cast<std::ptrdiff_t>(last));
+    train.batch(model_->context(), part, inputs_, labels_);
+    const Tensor& logits = model_->forward(inputs_);
+    const float loss = loss_.forward(logits, labels_);
+    const std::vector<int> best = argmax_rows(logits.download(), classes);
+    model_->backward(loss_.backward());
+    sgd_.step(parameters);
+    loss_sum += static_cast<double>(loss) * static_cast<double>(part.size());
+    for (std::size_t i = 0; i < part.size(); ++i) correct += best[i] == labels_[i];
+    done += part.size();
+    ++state_.optimizer_steps;
+    if ((b + 1) % options_.progress_every == 0 || b + 1 == batches) report(b + 1);
+  }
+  model_->context().finish();
+  record.samples = done;
+  record.loss = loss_sum / static_cast<double>(done);
+  record.accuracy = static_cast<double>(correct) / static_cast<double>(done);
+  record.seconds = seconds_since(t0);
+  if (validation != nullptr) {
+    const Evaluation e = evaluate(*model_, *validation, {}, options_.validation_chunk);
+    record.validated = true;
+    record.validation_loss = e.loss;
+    record.validation_accuracy = e.accuracy;
+  }
+
+  state_.epoch = epoch + 1;
+  state_.samples_seen += done;
+  state_.last_loss = record.loss;
+  state_.last_accuracy = record.accuracy;
+  std::ostringstream rng_text;
+  rng_text << rng_;
+  state_.sampler_rng = rng_text.str();
+  write_log(record);
+  if (!options_.checkpoint_path.empty()) {
+    save_checkpoint(options_.checkpoint_path, *model_, &sgd_, state_);
+  }
+  if (options_.on_epoch) options_.on_epoch(record);
+  return record;
+}
+
+std::vector<EpochRecord> Trainer::fit(SampleSource& train, SampleSource* validation) {
+  std::vector<EpochRecord> records;
+  while (state_.epoch < options_.epochs) records.push_back(train_epoch(train, validation));
+  return records;
+}
+
+void Trainer::write_log(const EpochRecord& r) {
+  if (options_.log_path.empty()) return;
+  const bool fresh = r.epoch == 0;
+  std::ofstream out(options_.log_path, fresh ? std::ios::trunc : std::ios::app);
+  if (!out) throw InputError(options_.log_path, "cannot open the training log");
+  if (fresh) {
+    out << "epoch,learning_rate,samples,loss,accuracy,seconds,validation_loss,validation_accuracy\n";
+  }
+  char line[256];
+  if (r.validated) {
+    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,%.9g,%.9g\n", r.epoch,
+                  r.learning_rate, r.samples, r.loss, r.accuracy, r.seconds, r.validation_loss,
+                  r.validation_accuracy);
+  } else {
+    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,,\n", r.epoch, r.learning_rate,
+                  r.samples, r.loss, r.accuracy, r.seconds);
+  }
+  out << line;
+  if (!out) throw InputError(options_.log_path, "writing the training log failed");
+}
+
+}  // namespace patchseg::nn

@@ -1,0 +1,132 @@
+#pragma once
+// The training loop of the classifier: mini-batch SGD with momentum and
+// weight decay on the softmax cross-entropy, a per-epoch learning-rate curve
+// (1e-3 to 1e-9, LearningRateSchedule), class-balanced sampling (the paper
+// draws 5000 random samples per label each epoch), an atomic checkpoint and
+// a CSV log line after every epoch, optional validation, and progress reports.
+//
+// Runs are seeded and deterministic on a device: resuming from the
+// checkpoint of epoch e and training on gives bit-identical weights to an
+// uninterrupted run with the same options.
+//
+// Epoch sampling (samples_per_class = k > 0): for each class with n > 0
+// samples, the class's ids are shuffled and taken cyclically until k are
+// drawn (all distinct when n >= k; when n < k every sample appears
+// floor(k/n) or ceil(k/n) times, a fresh shuffle per cycle); the classes'
+// draws are concatenated and shuffled together, then cut into batches (the
+// last one may be smaller). Classes without samples are skipped, unlabelled
+// samples (label -1) are never drawn. k = 0 uses every labelled sample once,
+// shuffled. Shuffles are Fisher-Yates over one std::mt19937_64 (seeded by
+// `seed`, continued across epochs and stored in the checkpoint) with
+// rejection-sampled bounded integers, so the order does not depend on the
+// standard library.
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "nn/checkpoint.hpp"
+#include "nn/layers/softmax_cross_entropy.hpp"
+#include "nn/models/vgg16.hpp"
+#include "nn/optim/learning_rate_schedule.hpp"
+#include "nn/optim/sgd.hpp"
+#include "nn/predict.hpp"
+#include "nn/sample_source.hpp"
+
+namespace patchseg::nn {
+
+// A progress report, every `progress_every` batches and after each epoch.
+struct TrainingProgress {
+  int epoch = 0;           // 0-based
+  int epochs = 0;
+  std::size_t batch = 0;   // batches done in this epoch
+  std::size_t batches = 0; // batches in this epoch
+  double learning_rate = 0.0;
+  double loss = 0.0;       // mean training loss of the epoch so far
+  double accuracy = 0.0;   // training accuracy of the epoch so far
+  double samples_per_second = 0.0;  // this epoch so far
+  double eta_seconds = 0.0;         // to the end of the run at that speed
+};
+
+// The summary of one epoch (also one line of the CSV log).
+struct EpochRecord {
+  int epoch = 0;  // 0-based
+  double learning_rate = 0.0;
+  std::size_t samples = 0;
+  double loss = 0.0;
+  double accuracy = 0.0;
+  double seconds = 0.0;
+  bool validated = false;
+  double validation_loss = 0.0;
+  double validation_accuracy = 0.0;
+};
+
+// "epoch 3/200 batch 120/625 lr 9.3e-04 loss 1.2345 acc 0.567 1234.5 samples/s ETA 1h02m"
+std::string format_progress(const TrainingProgress& progress);
+
+struct TrainerOptions {
+  int epochs = 200;                // the paper's
+  int batch_size = 64;             // the paper's
+  int samples_per_class = 5000;    // the paper's per-epoch draw; 0 = every sample once
+  LearningRateSchedule schedule{}; // 1e-3 -> 1e-9, exponential by default
+  float momentum = 0.9f;           // the paper is silent (VGG's value)
+  float weight_decay = 5e-4f;      // the paper is silent (VGG's value)
+  std::uint64_t seed = 1;          // sampling order
+  // Written atomically after every epoch when not empty.
+  std::string checkpoint_path;
+  // CSV log, one line per epoch, when not empty: truncated with a header by
+  // a run that starts at epoch 0, appended to by a resumed run.
+  std::string log_path;
+  int validation_chunk = kDefaultInferenceChunk;
+  std::size_t progress_every = 50;  // batches between progress reports
+  // Progress reports; default: one line to stderr (format_progress).
+  std::function<void(const TrainingProgress&)> on_progress;
+  // Called after each epoch (after validation and the checkpoint).
+  std::function<void(const EpochRecord&)> on_epoch;
+};
+
+class Trainer {
+ public:
+  // The model and its context must outlive the trainer. Throws
+  // patchseg::Error on invalid options.
+  Trainer(Vgg16& model, TrainerOptions options = {});
+
+  // Continues from a checkpoint written by a run with the same options
+  // (model and its seed, batch size, sampling, schedule, optimizer and seed; the epoch
+  // count may differ). Throws InputError naming the file and the mismatch.
+  void resume(const std::string& checkpoint_path);
+
+  // Trains one epoch (the next one) and returns its record; validates on
+  // `validation` when given, writes the checkpoint and the log line.
+  EpochRecord train_epoch(SampleSource& train, SampleSource* validation = nullptr);
+  // Trains the remaining epochs.
+  std::vector<EpochRecord> fit(SampleSource& train, SampleSource* validation = nullptr);
+
+  // The ids of the next epoch's samples in training order (advances the
+  // sampler; train_epoch calls it).
+  std::vector<std::size_t> draw_epoch(const SampleSource& train);
+
+  const TrainingState& state() const { return state_; }
+  const TrainerOptions& options() const { return options_; }
+  Vgg16& model() { return *model_; }
+  Sgd& optimizer() { return sgd_; }
+
+ private:
+  std::uint64_t bounded(std::uint64_t n);  // uniform in [0, n)
+  template <typename T>
+  void shuffle(std::vector<T>& v);
+  void write_log(const EpochRecord& record);
+
+  Vgg16* model_;
+  TrainerOptions options_;
+  Sgd sgd_;
+  SoftmaxCrossEntropy loss_;
+  std::mt19937_64 rng_;
+  TrainingState state_;
+  Tensor inputs_;
+  std::vector<int> labels_;
+};
+
+}  // namespace patchseg::nn

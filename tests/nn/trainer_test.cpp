@@ -1,0 +1,219 @@
+// The trainer: class-balanced epoch draws, learning on a separable data set,
+// bit-identical resume, the CSV log and progress reports, option checks.
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "host/core/error.hpp"
+#include "nn/trainer.hpp"
+#include "tests/nn/nn_test_support.hpp"
+#include "tests/nn/training_test_support.hpp"
+
+using namespace patchseg::nn;
+using namespace patchseg::nn::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_path(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "patchseg_trainer_test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TrainerOptions quiet(TrainerOptions o) {
+  o.on_progress = [](const TrainingProgress&) {};
+  return o;
+}
+
+// An unbalanced labelled source: class 0 has 3 samples, class 1 has 50,
+// class 2 none, class 3 has 10, plus 4 unlabelled samples.
+MemorySampleSource unbalanced_source() {
+  std::vector<int> labels;
+  for (int i = 0; i < 3; ++i) labels.push_back(0);
+  for (int i = 0; i < 50; ++i) labels.push_back(1);
+  for (int i = 0; i < 10; ++i) labels.push_back(3);
+  for (int i = 0; i < 4; ++i) labels.push_back(-1);
+  const Shape s{1, 8, 32, 32};
+  return MemorySampleSource(s, std::vector<float>(labels.size() * s.sample_size(), 0.0f), labels);
+}
+
+std::vector<std::vector<float>> state_values(Vgg16& model) {
+  std::vector<std::vector<float>> v;
+  for (const auto& t : model.state_tensors()) v.push_back(t.tensor->download());
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("epochs draw samples_per_class samples of every labelled class", "[nn][trainer]") {
+  Vgg16 model(device(), tiny_vgg16(8));
+  TrainerOptions o;
+  o.samples_per_class = 20;
+  Trainer trainer(model, quiet(o));
+  const MemorySampleSource source = unbalanced_source();
+  const std::vector<std::size_t> ids = trainer.draw_epoch(source);
+  CHECK(ids.size() == 3 * 20u);  // classes 0, 1, 3
+  std::map<int, int> per_class;
+  std::map<std::size_t, int> per_sample;
+  for (const std::size_t id : ids) {
+    ++per_class[source.label(id)];
+    ++per_sample[id];
+  }
+  CHECK(per_class == std::map<int, int>{{0, 20}, {1, 20}, {3, 20}});
+  for (const auto& [id, count] : per_sample) {
+    const int label = source.label(id);
+    INFO("sample " << id << " label " << label);
+    if (label == 0) CHECK((count == 6 || count == 7));  // 20 of 3: floor / ceil
+    if (label == 1) CHECK(count == 1);                  // 20 distinct of 50
+    if (label == 3) CHECK(count == 2);                  // two full cycles of 10
+  }
+  // Classes are mixed, not in blocks.
+  std::set<int> first_ten;
+  for (int i = 0; i < 10; ++i) first_ten.insert(source.label(ids[i]));
+  CHECK(first_ten.size() > 1);
+
+  // The same seed draws the same epochs; the next epoch differs.
+  Trainer again(model, quiet(o));
+  CHECK(again.draw_epoch(source) == ids);
+  CHECK(again.draw_epoch(source) != ids);
+
+  o.samples_per_class = 0;  // every labelled sample once
+  Trainer all(model, quiet(o));
+  const auto every = all.draw_epoch(source);
+  CHECK(std::set<std::size_t>(every.begin(), every.end()).size() == 63u);
+  CHECK(every.size() == 63u);
+}
+
+TEST_CASE("a tiny vgg16 learns a separable pattern data set", "[nn][trainer]") {
+  Vgg16Options mo = tiny_vgg16(8, true, 4);
+  mo.dropout = 0.0f;  // a few dozen steps: no regularization needed
+  Vgg16 model(device(), mo);
+  MemorySampleSource train = pattern_dataset(8, 24, 8, 32, 11);
+  MemorySampleSource validation = pattern_dataset(8, 6, 8, 32, 12);
+  TrainerOptions o;
+  o.epochs = 4;
+  o.batch_size = 16;
+  o.samples_per_class = 24;
+  o.schedule = {ScheduleKind::kExponential, 0.02, 0.005};
+  o.log_path = temp_path("learn.csv").string();
+  int reports = 0;
+  o.on_progress = [&](const TrainingProgress& p) {
+    ++reports;
+    CHECK(p.batches == 12u);
+    CHECK(p.samples_per_second > 0);
+  };
+  o.progress_every = 4;
+  Trainer trainer(model, o);
+  const std::vector<EpochRecord> records = trainer.fit(train, &validation);
+  REQUIRE(records.size() == 4u);
+  for (const EpochRecord& r : records) {
+    INFO("epoch " << r.epoch << " lr " << r.learning_rate << " loss " << r.loss << " acc "
+                  << r.accuracy << " val " << r.validation_loss << " / " << r.validation_accuracy);
+    CHECK(r.samples == 192u);
+    CHECK(r.validated);
+    UNSCOPED_INFO("epoch " << r.epoch << " loss " << r.loss << " acc " << r.accuracy << " val acc "
+                           << r.validation_accuracy);
+  }
+  CHECK(records.back().loss < 0.5 * records.front().loss);
+  CHECK(records.back().accuracy >= 0.6);            // chance is 0.125
+  CHECK(records.back().validation_accuracy >= 0.6);
+  CHECK(reports == 4 * 3);
+  CHECK(trainer.state().epoch == 4);
+  CHECK(trainer.state().optimizer_steps == 48u);
+
+  std::ifstream log(o.log_path);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(log, line)) lines.push_back(line);
+  REQUIRE(lines.size() == 5u);
+  CHECK(lines[0].rfind("epoch,learning_rate,", 0) == 0);
+  CHECK(lines[1].rfind("0,0.02,192,", 0) == 0);
+  CHECK(lines[4].rfind("3,0.005,192,", 0) == 0);
+}
+
+TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run", "[nn][trainer]") {
+  MemorySampleSource train = pattern_dataset(8, 6, 4, 32, 21);
+  TrainerOptions o;
+  o.epochs = 3;
+  o.batch_size = 16;
+  o.samples_per_class = 5;  // 40 samples: batches of 16, 16, 8
+  o.schedule = {ScheduleKind::kExponential, 0.02, 0.002};
+  o.seed = 8;
+  const Vgg16Options model_options = tiny_vgg16(4, true, 6);
+
+  // Uninterrupted.
+  Vgg16 straight(device(), model_options);
+  Trainer t1(straight, quiet(o));
+  t1.fit(train);
+
+  // Two epochs, then a fresh process state resumes for the third.
+  const fs::path ckpt = temp_path("resume.ckpt");
+  fs::remove(ckpt);
+  TrainerOptions first = o;
+  first.checkpoint_path = ckpt.string();
+  {
+    Vgg16 part(device(), model_options);
+    Trainer t2(part, quiet(first));
+    t2.train_epoch(train);
+    t2.train_epoch(train);
+  }
+  Vgg16 resumed(device(), model_options);
+  Trainer t3(resumed, quiet(first));
+  t3.resume(ckpt.string());
+  CHECK(t3.state().epoch == 2);
+  t3.fit(train);
+  CHECK(t3.state().epoch == 3);
+
+  CHECK(state_values(resumed) == state_values(straight));
+  const auto ps = straight.parameters(), pr = resumed.parameters();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    CHECK(t1.optimizer().velocity(*ps[i]).download() == t3.optimizer().velocity(*pr[i]).download());
+  }
+  CHECK(t3.state().optimizer_steps == t1.state().optimizer_steps);
+  CHECK(t3.state().sampler_rng == t1.state().sampler_rng);
+}
+
+TEST_CASE("resume rejects a checkpoint of other training options", "[nn][trainer]") {
+  MemorySampleSource train = pattern_dataset(8, 1, 4, 32, 2);
+  TrainerOptions o;
+  o.epochs = 2;
+  o.batch_size = 8;
+  o.samples_per_class = 1;
+  o.checkpoint_path = temp_path("options.ckpt").string();
+  {
+    Vgg16 model(device(), tiny_vgg16(4));
+    Trainer t(model, quiet(o));
+    t.train_epoch(train);
+  }
+  Vgg16 model(device(), tiny_vgg16(4));
+  TrainerOptions changed = o;
+  changed.batch_size = 16;
+  Trainer t(model, quiet(changed));
+  CHECK_THROWS_WITH(t.resume(o.checkpoint_path),
+                    Catch::Contains(o.checkpoint_path) &&
+                        Catch::Contains("batch_size 8 in the checkpoint, 16 in the options"));
+  MemorySampleSource eight_channels = unbalanced_source();  // the model takes 4
+  CHECK_THROWS_AS(t.train_epoch(eight_channels), patchseg::Error);
+}
+
+TEST_CASE("trainer option checks and the progress line", "[nn][trainer]") {
+  Vgg16 model(device(), tiny_vgg16(4));
+  TrainerOptions o;
+  o.batch_size = 0;
+  CHECK_THROWS_AS(Trainer(model, o), patchseg::Error);
+  TrainingProgress p;
+  p.epoch = 2;
+  p.epochs = 200;
+  p.batch = 120;
+  p.batches = 625;
+  p.learning_rate = 9.3e-4;
+  p.loss = 1.2345;
+  p.accuracy = 0.567;
+  p.samples_per_second = 1234.5;
+  p.eta_seconds = 3725;
+  CHECK(format_progress(p) ==
+        "epoch 3/200 batch 120/625 lr 9.30e-04 loss 1.2345 acc 0.567 1234.5 samples/s ETA 1h02m");
+}
