@@ -135,15 +135,6 @@ std::string channels_str(const std::vector<int>& c) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t hash) {
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= bytes[i];
-    hash *= 1099511628211ull;  // FNV-1a 64-bit prime
-  }
-  return hash;
-}
-
 const CheckpointTensor* Checkpoint::find(const std::string& name) const {
   for (const CheckpointTensor& t : tensors)
     if (t.name == name) return &t;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "host/core/fnv1a.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
 #include "nn/optim/sgd.hpp"
@@ -80,8 +81,6 @@ TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
 std::vector<std::string> architecture_differences(const Vgg16Options& checkpoint,
                                                   const Vgg16Options& model);
 
-// 64-bit FNV-1a of `size` bytes, continuing from `hash`.
-std::uint64_t fnv1a64(const void* data, std::size_t size,
-                      std::uint64_t hash = 14695981039346656037ull);
+using patchseg::fnv1a64;
 
 }  // namespace patchseg::nn

@@ -4,6 +4,7 @@ add_executable(patchseg
   patchseg.cpp
   commands/info_command.cpp
   commands/mannequin_command.cpp
+  commands/preprocess_command.cpp
   commands/geodesic_command.cpp
   commands/patch_command.cpp
   commands/dataset_command.cpp

@@ -2,17 +2,11 @@
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
+#include "host/core/fnv1a.hpp"
 
 namespace patchseg::cl {
 
-std::uint64_t source_hash(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64-bit offset basis
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;  // FNV-1a 64-bit prime
-  }
-  return hash;
-}
+std::uint64_t source_hash(const std::string& text) { return fnv1a64(text.data(), text.size()); }
 
 ::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device,
                           const std::string& source, const std::string& options,

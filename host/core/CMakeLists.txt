@@ -1,3 +1,4 @@
 target_sources(patchseg_host PRIVATE
   atomic_file.cpp
+  progress_meter.cpp
 )

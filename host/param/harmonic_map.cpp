@@ -69,23 +69,33 @@ bool harmonic_map(const TriangleMesh& patch, const std::vector<int>& boundary, i
     map.uv[boundary[k]] = Eigen::Vector2d(std::cos(theta), std::sin(theta));
   }
 
-  bool solved = false;
-  if (options.weights == HarmonicWeights::kIntrinsicDelaunay) {
-    IntrinsicTriangulation intrinsic = intrinsic_delaunay(patch);
-    solved = harmonic_extension(n, intrinsic.faces, intrinsic.lengths, boundary, map.uv);
-    map.faces = std::move(intrinsic.faces);
-  } else {
-    solved = harmonic_extension(n, patch.faces, face_edge_lengths(patch), boundary, map.uv);
-    map.faces = patch.faces;
+  // One solve, Mobius step and fold count with the given weights, from the
+  // boundary values above.
+  const VertexData<Eigen::Vector2d> dirichlet = map.uv;
+  const auto solve_with = [&](HarmonicWeights weights) {
+    map.uv = dirichlet;
+    bool solved = false;
+    if (weights == HarmonicWeights::kIntrinsicDelaunay) {
+      IntrinsicTriangulation intrinsic = intrinsic_delaunay(patch);
+      solved = harmonic_extension(n, intrinsic.faces, intrinsic.lengths, boundary, map.uv);
+      map.faces = std::move(intrinsic.faces);
+    } else {
+      solved = harmonic_extension(n, patch.faces, face_edge_lengths(patch), boundary, map.uv);
+      map.faces = patch.faces;
+    }
+    if (!solved) return false;
+    if (center >= 0) {
+      if (center >= n || !(map.uv[center].squaredNorm() < 1.0)) return false;
+      mobius_center(map, center);
+    }
+    map.flipped_faces = count_flipped_faces(map.uv, map.faces);
+    return true;
+  };
+  if (options.weights == HarmonicWeights::kCotangentThenIntrinsicDelaunay) {
+    if (solve_with(HarmonicWeights::kCotangent) && map.flipped_faces == 0) return true;
+    return solve_with(HarmonicWeights::kIntrinsicDelaunay);
   }
-  if (!solved) return false;
-
-  if (center >= 0) {
-    if (center >= n || !(map.uv[center].squaredNorm() < 1.0)) return false;
-    mobius_center(map, center);
-  }
-  map.flipped_faces = count_flipped_faces(map.uv, map.faces);
-  return true;
+  return solve_with(options.weights);
 }
 
 }  // namespace patchseg

@@ -21,12 +21,15 @@ enum class HarmonicWeights {
   // the map is one-to-one on that triangulation (Tutte's theorem); the map is
   // piecewise linear on the intrinsic triangles, which become map.faces.
   kIntrinsicDelaunay,
+  // The paper's cotangent map where it is one-to-one, and the intrinsic
+  // Delaunay map for the patches where it folds: the fold rate of the
+  // second at about half the cost (measured in docs/METHOD.md).
+  kCotangentThenIntrinsicDelaunay,
 };
 
 struct HarmonicMapOptions {
-  // Default: intrinsic Delaunay, which removes most folds of the cotangent
-  // map (measured rates in docs/METHOD.md).
-  HarmonicWeights weights = HarmonicWeights::kIntrinsicDelaunay;
+  // Default: cotangent, falling back to intrinsic Delaunay where it folds.
+  HarmonicWeights weights = HarmonicWeights::kCotangentThenIntrinsicDelaunay;
 };
 
 // Solves the discrete Laplace equation sum_j w_ij (x_j - x_i) = 0 (eq. 1) at

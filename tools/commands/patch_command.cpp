@@ -23,7 +23,7 @@ struct PatchCommandArgs {
   std::string out = "patch.png";
   int vertex = 0;
   double m = PatchOptions{}.area_divisor;
-  std::string weights = "intrinsic";
+  std::string weights = "auto";
   bool polar = false;
   int resolution = GridOptions{}.resolution;
   int size = 512;
@@ -96,8 +96,9 @@ void run_patch_command(const PatchCommandArgs& args) {
 
   PatchGridOptions options;
   options.patch.area_divisor = args.m;
-  options.harmonic.weights =
-      args.weights == "cotan" ? HarmonicWeights::kCotangent : HarmonicWeights::kIntrinsicDelaunay;
+  options.harmonic.weights = args.weights == "cotan"       ? HarmonicWeights::kCotangent
+                             : args.weights == "intrinsic" ? HarmonicWeights::kIntrinsicDelaunay
+                                                           : HarmonicWeights::kCotangentThenIntrinsicDelaunay;
   options.force_polar = args.polar;
   options.grid.resolution = args.resolution;
   PatchGridBuilder builder(mesh, topology, flow, options);
@@ -163,8 +164,9 @@ void add_patch_command(CLI::App& app) {
   cmd->add_option("--vertex", args->vertex, "Centre vertex of the patch")->required();
   cmd->add_option("--out", args->out, "PNG to write")->capture_default_str();
   cmd->add_option("--m", args->m, "Patch radius divisor: r_p = sqrt(area / m)")->capture_default_str();
-  cmd->add_option("--weights", args->weights, "Harmonic map weights")
-      ->check(CLI::IsMember({"intrinsic", "cotan"}))
+  cmd->add_option("--weights", args->weights,
+                  "Harmonic map weights: cotan, intrinsic (Delaunay), auto (cotan, intrinsic where it folds)")
+      ->check(CLI::IsMember({"auto", "intrinsic", "cotan"}))
       ->capture_default_str();
   cmd->add_flag("--polar", args->polar, "Use the geodesic polar map even for disk patches");
   cmd->add_option("--resolution", args->resolution, "Grid cells per side")->check(CLI::Range(1, 1024))->capture_default_str();

@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     };
 
     PatchGridReport report;
-    nlohmann::json main_line = time_it("grid_maps_intrinsic_delaunay", threads,
+    nlohmann::json main_line = time_it("grid_maps_default", threads,
                                        [&] { compute_grid_maps(mesh, topology, flow, options, &report); });
     main_line["stats"] = summarize(report, options.grid.resolution);
     std::cout << main_line.dump() << std::endl;
@@ -138,8 +138,16 @@ int main(int argc, char** argv) {
     cot_line["stats"] = summarize(cot_report, cot.grid.resolution);
     std::cout << cot_line.dump() << std::endl;
 
+    PatchGridOptions idt = options;
+    idt.harmonic.weights = HarmonicWeights::kIntrinsicDelaunay;
+    PatchGridReport idt_report;
+    nlohmann::json idt_line = time_it("grid_maps_intrinsic_delaunay", threads,
+                                      [&] { compute_grid_maps(mesh, topology, flow, idt, &idt_report); });
+    idt_line["stats"] = summarize(idt_report, idt.grid.resolution);
+    std::cout << idt_line.dump() << std::endl;
+
     if (threads > 1)
-      std::cout << time_it("grid_maps_intrinsic_delaunay", 1,
+      std::cout << time_it("grid_maps_default", 1,
                            [&] { compute_grid_maps(mesh, topology, flow, options); })
                        .dump()
                 << std::endl;

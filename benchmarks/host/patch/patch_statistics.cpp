@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
             cot.weights = HarmonicWeights::kCotangent;
             if (harmonic_map(builder.patch().mesh, builder.topology().loops[0], 0, cot, map))
               cot_folds[v] = map.flipped_faces;
-            if (harmonic_map(builder.patch().mesh, builder.topology().loops[0], 0, {}, map)) {
+            HarmonicMapOptions idt;
+            idt.weights = HarmonicWeights::kIntrinsicDelaunay;
+            if (harmonic_map(builder.patch().mesh, builder.topology().loops[0], 0, idt, map)) {
               idt_folds[v] = map.flipped_faces;
               idt_folds_orig[v] = count_flipped_faces(map.uv, builder.patch().mesh.faces);
             }

@@ -1,0 +1,4 @@
+target_sources(patchseg_host PRIVATE
+  mesh_inputs.cpp
+  preprocess_cache.cpp
+)

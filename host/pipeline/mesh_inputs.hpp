@@ -1,0 +1,28 @@
+#pragma once
+// Everything the network needs from one mesh: the per-vertex descriptor
+// matrix and every vertex's grid map (paper section 3.2). The rasterizer
+// turns the two into the N x C x R x R input tensor.
+
+#include "host/descriptors/shape_descriptors.hpp"
+#include "host/raster/patch_grid_builder.hpp"
+
+namespace patchseg {
+
+struct MeshInputOptions {
+  ShapeDescriptorOptions descriptors;  // feature set "WCA" by default
+  PatchGridOptions grids;              // m, map weights, alignment, resolution
+};
+
+struct MeshInputs {
+  ShapeDescriptors descriptors;  // #V x C, normalized per kind
+  GridMaps grids;                // one grid per vertex, grid i centred on vertex i
+  PatchGridReport report;        // per-vertex map kinds and fold counts
+};
+
+// Computes the descriptors and the grid maps of `mesh` (a validated working
+// mesh). The flow field that orients the grids is solved from the AGD, taken
+// from the descriptors when the feature set has it (min-max normalization is
+// monotone, so the flow's sources and sinks are the same).
+MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options = {});
+
+}  // namespace patchseg

@@ -1,0 +1,171 @@
+#include "host/pipeline/preprocess_cache.hpp"
+
+#include <bit>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "host/core/atomic_file.hpp"
+#include "host/core/error.hpp"
+#include "host/core/fnv1a.hpp"
+
+namespace patchseg {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the cache format is little-endian");
+
+constexpr char kMagic[8] = {'P', 'S', 'G', 'C', 'A', 'C', 'H', 'E'};
+constexpr std::size_t kPreambleBytes = 8 + 4 + 4 + 8 + 8 + 8;
+
+std::string weights_name(HarmonicWeights weights) {
+  switch (weights) {
+    case HarmonicWeights::kCotangent: return "cotangent";
+    case HarmonicWeights::kIntrinsicDelaunay: return "intrinsic_delaunay";
+    case HarmonicWeights::kCotangentThenIntrinsicDelaunay: return "cotangent_then_intrinsic_delaunay";
+  }
+  return "unknown";
+}
+
+template <typename T>
+void append(std::string& bytes, const T* data, std::size_t count) {
+  bytes.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+// Reads `count` values of T at `offset` of the payload, advancing it.
+template <typename T>
+std::vector<T> take(const std::string& payload, std::size_t& offset, std::size_t count, const std::string& path,
+                    const char* what) {
+  if (count > (payload.size() - offset) / sizeof(T))
+    throw InputError(path, std::string("payload too short for the ") + what);
+  std::vector<T> values(count);
+  std::memcpy(values.data(), payload.data() + offset, count * sizeof(T));
+  offset += count * sizeof(T);
+  return values;
+}
+
+}  // namespace
+
+std::string preprocess_fingerprint(const MeshInputOptions& options) {
+  const auto& d = options.descriptors;
+  const auto& g = options.grids;
+  const nlohmann::json fingerprint = {
+      {"feature_set", FeatureSet::parse(d.feature_set).letters()},
+      {"eigenpairs", d.spectrum.num_eigenpairs},
+      {"wks_energies", d.wks.num_energies},
+      {"agd_sources", d.agd.num_sources},
+      {"normalize", d.normalize},
+      {"m", g.patch.area_divisor},
+      {"weights", weights_name(g.harmonic.weights)},
+      {"max_harmonic_flips", g.max_harmonic_flips},
+      {"force_polar", g.force_polar},
+      {"resolution", g.grid.resolution},
+  };
+  return fingerprint.dump();
+}
+
+void write_cache_entry(const std::string& path, const CacheEntry& entry) {
+  const std::size_t v = entry.num_vertices, c = entry.channel_names.size();
+  const std::size_t n = entry.grids.num_grids, cells = entry.grids.cells_per_grid();
+  if (entry.descriptors.size() != v * c || entry.grids.cell_vertices.size() != n * cells * 3 ||
+      entry.grids.cell_weights.size() != n * cells * 3 || entry.grids.center_vertex.size() != n ||
+      entry.vertex_labels.size() != v)
+    throw Error("cache entry " + entry.name + ": array sizes disagree with its counts");
+
+  const nlohmann::json header = {{"name", entry.name},
+                                 {"split", entry.split},
+                                 {"subset", entry.subset},
+                                 {"mesh_path", entry.mesh_path},
+                                 {"fingerprint", entry.fingerprint},
+                                 {"vertices", entry.num_vertices},
+                                 {"channel_names", entry.channel_names},
+                                 {"resolution", entry.grids.resolution},
+                                 {"grids", entry.grids.num_grids}};
+  const std::string header_text = header.dump();
+  std::string payload;
+  append(payload, entry.descriptors.data(), entry.descriptors.size());
+  append(payload, entry.grids.cell_vertices.data(), entry.grids.cell_vertices.size());
+  append(payload, entry.grids.cell_weights.data(), entry.grids.cell_weights.size());
+  append(payload, entry.grids.center_vertex.data(), entry.grids.center_vertex.size());
+  append(payload, entry.vertex_labels.data(), entry.vertex_labels.size());
+
+  const std::uint64_t header_bytes = header_text.size(), payload_bytes = payload.size();
+  const std::uint64_t checksum = fnv1a64(payload.data(), payload.size(), fnv1a64(header_text.data(), header_bytes));
+  const std::uint32_t version = kCacheFormatVersion, reserved = 0;
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(kMagic, 8);
+        out.write(reinterpret_cast<const char*>(&version), 4);
+        out.write(reinterpret_cast<const char*>(&reserved), 4);
+        out.write(reinterpret_cast<const char*>(&header_bytes), 8);
+        out.write(reinterpret_cast<const char*>(&payload_bytes), 8);
+        out.write(reinterpret_cast<const char*>(&checksum), 8);
+        out << header_text << payload;
+      },
+      true);
+}
+
+CacheEntry read_cache_entry(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path, "cannot read the cache entry: " + ec.message());
+  if (size < kPreambleBytes) throw InputError(path, "truncated: shorter than a cache preamble");
+  std::ifstream in(path, std::ios::binary);
+  std::string preamble(kPreambleBytes, '\0');
+  in.read(preamble.data(), kPreambleBytes);
+  if (std::memcmp(preamble.data(), kMagic, 8) != 0) throw InputError(path, "not a PatchSeg cache entry");
+  std::uint32_t version = 0;
+  std::uint64_t header_bytes = 0, payload_bytes = 0, checksum = 0;
+  std::memcpy(&version, preamble.data() + 8, 4);
+  std::memcpy(&header_bytes, preamble.data() + 16, 8);
+  std::memcpy(&payload_bytes, preamble.data() + 24, 8);
+  std::memcpy(&checksum, preamble.data() + 32, 8);
+  if (version != kCacheFormatVersion)
+    throw InputError(path, "cache format version " + std::to_string(version) + ", this build reads version " +
+                               std::to_string(kCacheFormatVersion) + " (run preprocess again)");
+  if (header_bytes > size || payload_bytes > size || kPreambleBytes + header_bytes + payload_bytes != size)
+    throw InputError(path, "truncated or padded: the preamble declares " +
+                               std::to_string(kPreambleBytes + header_bytes + payload_bytes) + " bytes, the file has " +
+                               std::to_string(size));
+  std::string header_text(header_bytes, '\0'), payload(payload_bytes, '\0');
+  in.read(header_text.data(), static_cast<std::streamsize>(header_bytes));
+  in.read(payload.data(), static_cast<std::streamsize>(payload_bytes));
+  if (!in) throw InputError(path, "read error");
+  if (fnv1a64(payload.data(), payload.size(), fnv1a64(header_text.data(), header_text.size())) != checksum)
+    throw InputError(path, "checksum mismatch: the file is corrupt");
+
+  CacheEntry entry;
+  try {
+    const nlohmann::json header = nlohmann::json::parse(header_text);
+    entry.name = header.at("name").get<std::string>();
+    entry.split = header.at("split").get<std::string>();
+    entry.subset = header.at("subset").get<std::string>();
+    entry.mesh_path = header.at("mesh_path").get<std::string>();
+    entry.fingerprint = header.at("fingerprint").get<std::string>();
+    entry.num_vertices = header.at("vertices").get<int>();
+    entry.channel_names = header.at("channel_names").get<std::vector<std::string>>();
+    entry.grids.resolution = header.at("resolution").get<int>();
+    entry.grids.num_grids = header.at("grids").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("malformed header: ") + e.what());
+  }
+  if (entry.num_vertices < 0 || entry.grids.num_grids < 0 || entry.grids.resolution < 1)
+    throw InputError(path, "negative counts in the header");
+  const std::size_t v = entry.num_vertices, c = entry.channel_names.size();
+  const std::size_t n = entry.grids.num_grids, cells = entry.grids.cells_per_grid();
+  std::size_t offset = 0;
+  entry.descriptors = take<float>(payload, offset, v * c, path, "descriptors");
+  entry.grids.cell_vertices = take<std::int32_t>(payload, offset, n * cells * 3, path, "cell vertices");
+  entry.grids.cell_weights = take<float>(payload, offset, n * cells * 3, path, "cell weights");
+  entry.grids.center_vertex = take<std::int32_t>(payload, offset, n, path, "centre vertices");
+  entry.vertex_labels = take<std::int32_t>(payload, offset, v, path, "vertex labels");
+  if (offset != payload.size()) throw InputError(path, "payload longer than its header's counts");
+  for (std::int32_t vertex : entry.grids.cell_vertices)
+    if (vertex < -1 || vertex >= entry.num_vertices)
+      throw InputError(path, "a grid cell names vertex " + std::to_string(vertex) + " of " +
+                                 std::to_string(entry.num_vertices));
+  return entry;
+}
+
+}  // namespace patchseg

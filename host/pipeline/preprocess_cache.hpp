@@ -1,0 +1,55 @@
+#pragma once
+// One preprocessed mesh on disk: its descriptors, grid maps and vertex labels,
+// so training reads grids instead of recomputing geodesics. Format (all
+// little-endian), documented in docs/CACHE.md:
+//
+//   8 bytes  magic "PSGCACHE"
+//   u32      format version (kCacheFormatVersion)
+//   u32      reserved, 0
+//   u64      header bytes H, u64 payload bytes P
+//   u64      FNV-1a 64 of the header and payload
+//   H bytes  JSON header: name, split, subset, mesh path, counts, channel
+//            names and the options that produced the entry (its fingerprint)
+//   P bytes  descriptors f32 #V x C | cell vertices i32 N x R x R x 3 |
+//            cell weights f32 N x R x R x 3 | centre vertex i32 N |
+//            vertex labels i32 #V (0 where unlabelled)
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "host/pipeline/mesh_inputs.hpp"
+
+namespace patchseg {
+
+inline constexpr std::uint32_t kCacheFormatVersion = 1;
+
+struct CacheEntry {
+  std::string name;       // dataset entry name
+  std::string split;      // "train" or "test"
+  std::string subset;
+  std::string mesh_path;
+  std::string fingerprint;  // preprocess_fingerprint of the options used
+  int num_vertices = 0;
+  std::vector<std::string> channel_names;
+  std::vector<float> descriptors;  // #V x C, row-major
+  GridMaps grids;
+  std::vector<std::int32_t> vertex_labels;  // #V, 1..8, 0 where unlabelled
+
+  int num_channels() const { return static_cast<int>(channel_names.size()); }
+};
+
+// A canonical string of every option that changes the cached content; an
+// entry made with other options is stale.
+std::string preprocess_fingerprint(const MeshInputOptions& options);
+
+// Writes `entry` atomically (temporary file, then rename). Throws
+// patchseg::Error when its arrays disagree with its counts.
+void write_cache_entry(const std::string& path, const CacheEntry& entry);
+
+// Reads and verifies an entry; throws InputError naming `path` and the
+// problem (not a cache file, another format version, truncated, checksum
+// mismatch, inconsistent counts).
+CacheEntry read_cache_entry(const std::string& path);
+
+}  // namespace patchseg

@@ -1,0 +1,124 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "host/core/error.hpp"
+#include "host/mesh/mannequin.hpp"
+#include "host/pipeline/preprocess_cache.hpp"
+
+using namespace patchseg;
+
+namespace {
+
+// A coarse mannequin keeps the geodesics and the spectrum fast.
+const Mannequin& figure() {
+  static const Mannequin coarse = make_mannequin({.seed = 5, .cell_size = 0.07});
+  return coarse;
+}
+
+MeshInputOptions small_options() {
+  MeshInputOptions options;
+  options.descriptors.spectrum.num_eigenpairs = 40;
+  options.descriptors.agd.num_sources = 8;
+  options.grids.patch.area_divisor = 50;
+  options.grids.grid.resolution = 8;
+  return options;
+}
+
+CacheEntry make_entry(const MeshInputOptions& options) {
+  const MeshInputs inputs = compute_mesh_inputs(figure().mesh, options);
+  CacheEntry entry;
+  entry.name = "mannequin_5";
+  entry.split = "train";
+  entry.subset = "synthetic";
+  entry.mesh_path = "generated";
+  entry.fingerprint = preprocess_fingerprint(options);
+  entry.num_vertices = figure().mesh.num_vertices();
+  entry.channel_names = inputs.descriptors.channel_names;
+  entry.descriptors.assign(inputs.descriptors.values.data(),
+                           inputs.descriptors.values.data() + inputs.descriptors.values.size());
+  entry.grids = inputs.grids;
+  entry.vertex_labels.assign(figure().vertex_labels.begin(), figure().vertex_labels.end());
+  return entry;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("patchseg_test_" + name)).string();
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+}  // namespace
+
+TEST_CASE("mesh inputs have one grid per vertex and the 31 channels", "[pipeline]") {
+  const MeshInputs inputs = compute_mesh_inputs(figure().mesh, small_options());
+  CHECK(inputs.descriptors.num_channels() == 31);
+  CHECK(inputs.grids.num_grids == figure().mesh.num_vertices());
+  CHECK(inputs.grids.resolution == 8);
+  // Every grid of a closed mesh covers cells, and its cells name real vertices.
+  int covered = 0;
+  for (std::size_t i = 0; i < inputs.grids.cell_vertices.size(); i += 3) covered += inputs.grids.cell_vertices[i] >= 0;
+  CHECK(covered > static_cast<int>(inputs.grids.cell_vertices.size() / 3 * 0.8));
+}
+
+TEST_CASE("a cache entry round-trips bit for bit", "[pipeline]") {
+  const CacheEntry entry = make_entry(small_options());
+  const std::string path = temp_path("roundtrip.psc");
+  write_cache_entry(path, entry);
+  const CacheEntry back = read_cache_entry(path);
+  CHECK(back.name == entry.name);
+  CHECK(back.fingerprint == entry.fingerprint);
+  CHECK(back.channel_names == entry.channel_names);
+  CHECK(back.descriptors == entry.descriptors);
+  CHECK(back.grids.cell_vertices == entry.grids.cell_vertices);
+  CHECK(back.grids.cell_weights == entry.grids.cell_weights);
+  CHECK(back.grids.center_vertex == entry.grids.center_vertex);
+  CHECK(back.vertex_labels == entry.vertex_labels);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("damaged cache entries fail with the file and the problem", "[pipeline]") {
+  const std::string path = temp_path("damaged.psc");
+  write_cache_entry(path, make_entry(small_options()));
+  const std::string good = read_bytes(path);
+  const auto expect_error = [&](const std::string& bytes, const std::string& fragment) {
+    write_bytes(path, bytes);
+    INFO(fragment);
+    CHECK_THROWS_WITH(read_cache_entry(path), Catch::Contains(path) && Catch::Contains(fragment));
+  };
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  expect_error(flipped, "checksum mismatch");
+  expect_error(good.substr(0, good.size() - 1), "truncated");
+  expect_error(good.substr(0, 20), "truncated");
+  expect_error(good + "x", "truncated or padded");
+  std::string other_version = good;
+  other_version[8] = 9;
+  expect_error(other_version, "format version 9");
+  expect_error("not a cache file at all, but long enough to have a preamble", "not a PatchSeg cache entry");
+  std::filesystem::remove(path);
+  CHECK_THROWS_AS(read_cache_entry(path), InputError);
+}
+
+TEST_CASE("the fingerprint changes with every option that changes the content", "[pipeline]") {
+  const MeshInputOptions base = small_options();
+  MeshInputOptions other = base;
+  other.grids.patch.area_divisor = 30;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  other = base;
+  other.descriptors.feature_set = "SWCA";
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  other = base;
+  other.grids.harmonic.weights = HarmonicWeights::kCotangent;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  other = base;
+  other.descriptors.feature_set = "cwa";  // the same set, spelled otherwise
+  CHECK(preprocess_fingerprint(base) == preprocess_fingerprint(other));
+}

@@ -1,0 +1,52 @@
+# The command line end to end: exit codes and messages on good and bad input.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+set(meshes ${PROJECT_SOURCE_DIR}/tests/data/mesh)
+set(datasets ${PROJECT_SOURCE_DIR}/tests/data/datasets)
+
+# patchseg_cli_test(<name> <exit code> <output regex> <patchseg arguments>...)
+function(patchseg_cli_test name code pattern)
+  add_test(NAME cli:${name} COMMAND ${expect} ${code} ${pattern} $<TARGET_FILE:patchseg> ${ARGN})
+endfunction()
+
+# Every malformed mesh file: exit 3 with the file's name in the message.
+foreach(file empty_file.obj no_faces.obj nan_coordinate.obj inf_coordinate.off index_out_of_range.obj
+             negative_index.obj huge_counts.off truncated.off truncated_faces.off broken_header.ply
+             unknown_format.xyz)
+  patchseg_cli_test(info_rejects_${file} 3 "error: .*${file}" info ${meshes}/${file})
+endforeach()
+patchseg_cli_test(info_missing_file 3 "no such file" info ${meshes}/does_not_exist.obj)
+# Repairs and warnings are reported, and the command succeeds.
+patchseg_cli_test(info_reports_inverted 0 "repaired: inverted orientation" info ${meshes}/inverted.obj)
+patchseg_cli_test(info_reports_non_manifold_edge 0 "non-manifold edges" info ${meshes}/non_manifold_edge.obj)
+patchseg_cli_test(info_json 0 "\"euler_characteristic\": 2" info --json ${meshes}/tetrahedron.ply)
+patchseg_cli_test(bad_usage 2 "info" info)
+patchseg_cli_test(geodesic_bad_source 1 "source" geodesic ${meshes}/tetrahedron.obj --source 9
+                  --out ${CMAKE_CURRENT_BINARY_DIR}/never_written.txt)
+patchseg_cli_test(features_bad_set 1 "WXA" features ${meshes}/tetrahedron.obj --set WXA
+                  --out ${CMAKE_CURRENT_BINARY_DIR}/never_written.npy)
+patchseg_cli_test(devices_unknown 4 "nosuch" devices --device nosuch)
+
+# Datasets: consistent fixtures pass, every malformed one names its bad file.
+foreach(layout meshcnn maron generic)
+  patchseg_cli_test(dataset_${layout} 0 "problems none" dataset ${datasets}/${layout})
+endforeach()
+patchseg_cli_test(dataset_meshcnn_malformed 3 "d.eseg: 5 edge labels" dataset ${datasets}/meshcnn_malformed)
+patchseg_cli_test(dataset_maron_malformed 3 "scape_corrected.txt: 7 face labels" dataset ${datasets}/maron_malformed)
+patchseg_cli_test(dataset_generic_malformed 3 "wrong_count.txt: 5 labels" dataset ${datasets}/generic_malformed)
+patchseg_cli_test(dataset_generic_ambiguous 3 "--labels face or --labels vertex" dataset ${datasets}/generic_ambiguous)
+
+# Preprocess a fixture dataset, then again: the second run keeps every entry.
+set(cache ${CMAKE_CURRENT_BINARY_DIR}/preprocess_cache)
+add_test(NAME cli:preprocess_fresh COMMAND ${CMAKE_COMMAND} -E rm -rf ${cache})
+patchseg_cli_test(preprocess_makes 0 "preprocessed 4 meshes, kept 0" preprocess --dataset ${datasets}/meshcnn
+                  --out ${cache} --m 4 --resolution 8)
+patchseg_cli_test(preprocess_resumes 0 "preprocessed 0 meshes, kept 4" preprocess --dataset ${datasets}/meshcnn
+                  --out ${cache} --m 4 --resolution 8)
+patchseg_cli_test(preprocess_remakes_on_new_options 0 "preprocessed 4 meshes, kept 0" preprocess
+                  --dataset ${datasets}/meshcnn --out ${cache} --m 3 --resolution 8)
+set_tests_properties(cli:preprocess_fresh PROPERTIES FIXTURES_SETUP preprocess_cache)
+set_tests_properties(cli:preprocess_makes PROPERTIES FIXTURES_REQUIRED preprocess_cache DEPENDS cli:preprocess_fresh)
+set_tests_properties(cli:preprocess_resumes PROPERTIES DEPENDS cli:preprocess_makes)
+set_tests_properties(cli:preprocess_remakes_on_new_options PROPERTIES DEPENDS cli:preprocess_resumes)
+patchseg_cli_test(preprocess_bad_features 1 "WXA" preprocess --dataset ${datasets}/meshcnn
+                  --out ${CMAKE_CURRENT_BINARY_DIR}/never_made --features WXA)
