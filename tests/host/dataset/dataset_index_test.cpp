@@ -35,13 +35,13 @@ TEST_CASE("MeshCNN layout: splits, subsets from the file names, edge labels", "[
   CHECK(index.problems.empty());
   REQUIRE(index.entries.size() == 4);
   // Sorted by split, subset, name.
-  CHECK(index.entries[0].name == "faust__tr_reg_000");
+  CHECK(index.entries[0].name == "faust__tr_reg_900");
   CHECK(index.entries[0].subset == "faust");
-  CHECK(index.entries[1].name == "MIT_animation__meshes_march1__meshes__mesh_0000");
+  CHECK(index.entries[1].name == "MIT_animation__meshes_march1__meshes__mesh_9000");
   CHECK(index.entries[1].subset == "mit");
   CHECK(index.entries[2].name == "tetra");
   CHECK(index.entries[2].subset == "train");  // no "<subset>__" prefix
-  CHECK(index.entries[3].name == "shrec__1");
+  CHECK(index.entries[3].name == "shrec__16");
   CHECK(index.entries[3].split == Split::kTest);
   CHECK(index.entries[3].subset == "shrec");
   for (const auto& entry : index.entries) {

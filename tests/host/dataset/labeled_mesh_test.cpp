@@ -25,7 +25,7 @@ TEST_CASE("MeshCNN entries: faces and vertices from edge labels", "[dataset][lab
           std::vector<int>{5, 5, 5, 1});
   }
   SECTION("octahedron: edges to the bottom vertex are labelled 7, the others 6") {
-    const auto* entry = find_entry(index, "shrec__1");
+    const auto* entry = find_entry(index, "shrec__16");
     REQUIRE(entry != nullptr);
     const auto labeled = patchseg::load_labeled_mesh(*entry);
     CHECK(labeled.face_labels.values() == std::vector<int>{6, 6, 6, 6, 7, 7, 7, 7});
