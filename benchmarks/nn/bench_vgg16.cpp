@@ -25,17 +25,14 @@
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/sgd.hpp"
+#include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
 using namespace patchseg::nn;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using patchseg::bench::median;
 
 std::string json_escape(const std::string& s) {
   std::string out;

@@ -35,6 +35,7 @@
 #include "host/cl/clblast_tuning.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "benchmarks/bench_median.hpp"
 
 namespace {
 
@@ -59,11 +60,7 @@ std::string json_escape(const std::string& s) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using patchseg::bench::median;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 
 namespace patchseg {
@@ -33,29 +34,14 @@ std::string npy_float32_header(std::size_t rows, std::size_t cols) {
 }
 
 void write_npy_float32(const std::string& path, const float* data, std::size_t rows, std::size_t cols) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot open " + tmp + " for writing");
-    const std::string header = npy_float32_header(rows, cols);
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
-    out.write(reinterpret_cast<const char*>(data),
-              static_cast<std::streamsize>(rows * cols * sizeof(float)));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw InputError(path, "writing " + tmp + " failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError(path, "cannot rename " + tmp + " into place: " + ec.message());
-  }
+  const std::string header = npy_float32_header(rows, cols);
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(header.data(), static_cast<std::streamsize>(header.size()));
+        out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(rows * cols * sizeof(float)));
+      },
+      true);
 }
 
 }  // namespace patchseg

@@ -14,7 +14,7 @@ namespace patchseg {
 // rows x cols float32 C-order array.
 std::string npy_float32_header(std::size_t rows, std::size_t cols);
 
-// Writes to `path` + ".tmp" and renames it over `path`, so readers never see a
+// Writes atomically (write_file_atomically), so readers never see a
 // partial file. Throws patchseg::InputError naming the path when writing fails.
 void write_npy_float32(const std::string& path, const float* data, std::size_t rows, std::size_t cols);
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "host/core/error.hpp"
 #include "host/param/intrinsic_delaunay.hpp"
 #include "host/param/mobius_centering.hpp"
 
@@ -45,6 +46,13 @@ bool harmonic_extension(int num_vertices, const Triangles& faces, const FaceEdge
   for (int v = 0; v < n; ++v)
     if (unknown[v] >= 0) values[v] = x.row(unknown[v]).transpose();
   return true;
+}
+
+HarmonicWeights parse_harmonic_weights(const std::string& name) {
+  if (name == "cotan") return HarmonicWeights::kCotangent;
+  if (name == "intrinsic") return HarmonicWeights::kIntrinsicDelaunay;
+  if (name == "auto") return HarmonicWeights::kCotangentThenIntrinsicDelaunay;
+  throw Error("unknown harmonic map weights '" + name + "' (cotan, intrinsic, auto)");
 }
 
 bool harmonic_map(const TriangleMesh& patch, const std::vector<int>& boundary, int center,

@@ -4,6 +4,7 @@
 // interior vertices solving the discrete Laplace equation, then a Mobius
 // automorphism putting the centre vertex at the origin.
 
+#include <string>
 #include <vector>
 
 #include "host/param/cotangent_laplacian.hpp"
@@ -26,6 +27,10 @@ enum class HarmonicWeights {
   // second at about half the cost (measured in docs/METHOD.md).
   kCotangentThenIntrinsicDelaunay,
 };
+
+// "cotan", "intrinsic" or "auto" (kCotangentThenIntrinsicDelaunay), as the
+// command line spells them; throws patchseg::Error on any other name.
+HarmonicWeights parse_harmonic_weights(const std::string& name);
 
 struct HarmonicMapOptions {
   // Default: cotangent, falling back to intrinsic Delaunay where it folds.

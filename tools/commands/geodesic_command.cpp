@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/mesh_validation.hpp"
@@ -26,10 +27,7 @@ struct GeodesicArgs {
 };
 
 void write_distances(const std::string& path, const VertexData<double>& distance) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp);
-    if (!file) throw InputError(tmp, "cannot open for writing");
+  write_file_atomically(path, [&](std::ostream& file) {
     char buffer[32];
     for (const double d : distance) {
       if (std::isinf(d)) {
@@ -39,15 +37,7 @@ void write_distances(const std::string& path, const VertexData<double>& distance
         file << buffer;
       }
     }
-    file.flush();
-    if (!file) throw InputError(tmp, "write failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) {
-    std::filesystem::remove(tmp);
-    throw InputError(path, "cannot move " + tmp + " into place: " + error.message());
-  }
+  });
 }
 
 }  // namespace

@@ -96,9 +96,7 @@ void run_patch_command(const PatchCommandArgs& args) {
 
   PatchGridOptions options;
   options.patch.area_divisor = args.m;
-  options.harmonic.weights = args.weights == "cotan"       ? HarmonicWeights::kCotangent
-                             : args.weights == "intrinsic" ? HarmonicWeights::kIntrinsicDelaunay
-                                                           : HarmonicWeights::kCotangentThenIntrinsicDelaunay;
+  options.harmonic.weights = parse_harmonic_weights(args.weights);
   options.force_polar = args.polar;
   options.grid.resolution = args.resolution;
   PatchGridBuilder builder(mesh, topology, flow, options);

@@ -35,9 +35,7 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 }
 
 void run_preprocess(PreprocessArgs& args) {
-  args.options.grids.harmonic.weights = args.weights == "cotan"       ? HarmonicWeights::kCotangent
-                                        : args.weights == "intrinsic" ? HarmonicWeights::kIntrinsicDelaunay
-                                                                      : HarmonicWeights::kCotangentThenIntrinsicDelaunay;
+  args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
   FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
   const DatasetIndex index = index_dataset(args.dataset);
   std::vector<DatasetEntry> entries;

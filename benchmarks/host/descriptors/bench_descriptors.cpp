@@ -34,6 +34,7 @@
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_validation.hpp"
+#include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
 
@@ -41,11 +42,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using patchseg::bench::median;
 
 // Median seconds of `reps` runs of `f` after one warm-up run.
 double time_median(int reps, const std::function<void()>& f) {

@@ -23,6 +23,7 @@
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "tests/support/cgal_geodesic_peer.hpp"
+#include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
 
@@ -33,11 +34,7 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+using patchseg::bench::median;
 
 std::string default_mesh() {
   const std::filesystem::path dir = std::filesystem::path(PATCHSEG_SHARED_DATA) / "human_seg" / "train";

@@ -11,6 +11,7 @@
 #include "host/core/error.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
 #include "host/param/flow_field.hpp"
+#include "benchmarks/bench_median.hpp"
 
 namespace patchseg::bench {
 
@@ -40,12 +41,6 @@ inline std::vector<std::string> default_mesh_paths(std::size_t count) {
 
 inline double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-inline double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // The default flow field: sources and sinks from the AGD (host/descriptors).
