@@ -10,6 +10,9 @@ find_package(PNG REQUIRED)
 find_package(zstd REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
+# OpenBLAS: the GEMMs of CPU devices (nn/gemm.hpp) and the benchmarks' peer.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PATCHSEG_OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
 # OpenCL C++ bindings: target OpenCL 1.2 so PoCL and every GPU driver work.
 if(NOT TARGET PatchSeg::OpenCL)

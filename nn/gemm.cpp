@@ -1,7 +1,10 @@
 #include "nn/gemm.hpp"
 
+#include <cblas.h>
 #include <clblast.h>
 
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "host/cl/cl_check.hpp"
@@ -30,7 +33,83 @@ clblast::Transpose to_clblast(Transpose t) {
   return t == Transpose::kNo ? clblast::Transpose::kNo : clblast::Transpose::kYes;
 }
 
+CBLAS_TRANSPOSE to_cblas(Transpose t) { return t == Transpose::kNo ? CblasNoTrans : CblasTrans; }
+
+std::optional<GemmBackend>& chosen_backend() {
+  static std::optional<GemmBackend> chosen;
+  return chosen;
+}
+
+// Maps `buffer` for host access (blocking: waits for the queue's earlier
+// commands) and unmaps it when destroyed, which the queue orders before any
+// later command.
+class MappedBuffer {
+ public:
+  MappedBuffer(const cl::Buffer<float>& buffer, cl_map_flags flags) : buffer_(&buffer) {
+    data_ = static_cast<float*>(PATCHSEG_CL_CHECK(buffer.context().queue().enqueueMapBuffer(
+        buffer.handle(), CL_TRUE, flags, 0, buffer.bytes())));
+  }
+  MappedBuffer(const MappedBuffer&) = delete;
+  MappedBuffer& operator=(const MappedBuffer&) = delete;
+  ~MappedBuffer() {
+    // An unmap failure leaves nothing to recover in a destructor; the next
+    // checked call on the queue reports the device's state.
+    buffer_->context().queue().enqueueUnmapMemObject(buffer_->handle(), data_);
+  }
+  float* data() const { return data_; }
+
+ private:
+  const cl::Buffer<float>* buffer_;
+  float* data_ = nullptr;
+};
+
+void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
+               float alpha, const cl::Buffer<float>& a, std::size_t lda,
+               const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
+               std::size_t ldc) {
+  const MappedBuffer ma(a, CL_MAP_READ);
+  // A and B may be the same buffer as each other but never as C.
+  const MappedBuffer mb(b, CL_MAP_READ);
+  const MappedBuffer mc(c, beta == 0.0f ? CL_MAP_WRITE_INVALIDATE_REGION : CL_MAP_READ | CL_MAP_WRITE);
+  cblas_sgemm(CblasRowMajor, to_cblas(trans_a), to_cblas(trans_b), static_cast<blasint>(m),
+              static_cast<blasint>(n), static_cast<blasint>(k), alpha, ma.data(),
+              static_cast<blasint>(lda), mb.data(), static_cast<blasint>(ldb), beta, mc.data(),
+              static_cast<blasint>(ldc));
+}
+
 }  // namespace
+
+GemmBackend parse_gemm_backend(const std::string& name) {
+  if (name == "auto") return GemmBackend::kAuto;
+  if (name == "clblast") return GemmBackend::kClblast;
+  if (name == "host") return GemmBackend::kHostBlas;
+  throw Error("unknown GEMM backend \"" + name + "\" (expected auto, clblast or host)");
+}
+
+GemmBackend gemm_backend() {
+  if (chosen_backend()) return *chosen_backend();
+  const char* env = std::getenv("PATCHSEG_GEMM");
+  return env != nullptr && *env != '\0' ? parse_gemm_backend(env) : GemmBackend::kAuto;
+}
+
+void set_gemm_backend(GemmBackend backend) { chosen_backend() = backend; }
+
+GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
+  const bool cpu = context.info().type == "CPU";
+  switch (gemm_backend()) {
+    case GemmBackend::kClblast:
+      return GemmBackend::kClblast;
+    case GemmBackend::kHostBlas:
+      if (!cpu) {
+        throw Error("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name +
+                    "\" is a " + context.info().type + " (use clblast or auto)");
+      }
+      return GemmBackend::kHostBlas;
+    case GemmBackend::kAuto:
+      break;
+  }
+  return cpu ? GemmBackend::kHostBlas : GemmBackend::kClblast;
+}
 
 void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
           float alpha, const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b,
@@ -42,6 +121,10 @@ void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, st
   }
   check_matrix("A", a, trans_a, m, k, lda);
   check_matrix("B", b, trans_b, k, n, ldb);
+  if (resolved_gemm_backend(c.context()) == GemmBackend::kHostBlas) {
+    host_gemm(trans_a, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+    return;
+  }
   cl_command_queue queue = c.context().queue()();
   PATCHSEG_CL_CHECK(clblast::Gemm<float>(clblast::Layout::kRowMajor, to_clblast(trans_a),
                                          to_clblast(trans_b), m, n, k, alpha, a.get(), 0, lda,

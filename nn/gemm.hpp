@@ -1,16 +1,39 @@
 #pragma once
-// Row-major single-precision GEMM on the device through CLBlast:
+// Row-major single-precision GEMM on the device buffers:
 //   C = alpha * op(A) * op(B) + beta * C,  op(A) m x k, op(B) k x n, C m x n,
 // with leading dimensions in elements (row strides). Arguments are checked
 // against the buffer sizes before anything is enqueued.
+//
+// Two backends: CLBlast on the device's queue (any OpenCL device), or, on a
+// CPU device, the host's BLAS (OpenBLAS) on the mapped buffers: a CPU device
+// keeps its buffers in host memory, so mapping copies nothing, and OpenBLAS's
+// hand-written kernels run this CPU's GEMMs several times faster than
+// CLBlast's generated OpenCL (benchmarks/nn/bench_vgg_gemm).
 
 #include <cstddef>
+#include <string>
 
 #include "host/cl/buffer.hpp"
 
 namespace patchseg::nn {
 
 enum class Transpose { kNo, kYes };
+
+enum class GemmBackend {
+  kAuto,     // host BLAS on CPU devices, CLBlast elsewhere (the default)
+  kClblast,  // CLBlast on every device
+  kHostBlas, // host BLAS on the mapped buffers (CPU devices only)
+};
+
+// "auto", "clblast" or "host"; throws patchseg::Error on another name.
+GemmBackend parse_gemm_backend(const std::string& name);
+// The process-wide choice: set_gemm_backend, else the PATCHSEG_GEMM
+// environment variable, else kAuto.
+GemmBackend gemm_backend();
+void set_gemm_backend(GemmBackend backend);
+// The backend gemm() uses on `context` under the current choice (never
+// kAuto). Throws patchseg::Error when host BLAS is asked of a non-CPU device.
+GemmBackend resolved_gemm_backend(const cl::DeviceContext& context);
 
 void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
           float alpha, const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b,

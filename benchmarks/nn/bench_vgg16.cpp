@@ -72,19 +72,53 @@ std::vector<double> time_steps(patchseg::cl::DeviceContext& context, int warmup,
   return seconds;
 }
 
+// Median seconds of each layer's forward and backward pass in training mode,
+// the device drained around every call: where a training step's time goes.
+void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Tensor& x,
+                    SoftmaxCrossEntropy& xent, const std::vector<int>& labels, int iterations) {
+  const auto& layers = model.layers();
+  std::vector<std::vector<double>> forward_s(layers.size()), backward_s(layers.size());
+  auto timed = [&](auto&& call) {
+    context.finish();
+    const auto t0 = std::chrono::steady_clock::now();
+    call();
+    context.finish();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  model.set_mode(Mode::kTrain);
+  for (int it = 0; it < iterations; ++it) {
+    const Tensor* h = &x;
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      forward_s[i].push_back(timed([&] { h = &layers[i].layer->forward(*h, Mode::kTrain); }));
+    }
+    xent.forward(*h, labels);
+    const Tensor* g = &xent.backward();
+    for (std::size_t i = layers.size(); i-- > 0;) {
+      backward_s[i].push_back(timed([&] { g = &layers[i].layer->backward(*g); }));
+    }
+  }
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    std::cout << "{\"bench\": \"vgg16_layer\", \"width\": " << model.options().width
+              << ", \"layer\": \"" << layers[i].name << "\", \"forward_ms\": "
+              << 1e3 * median(forward_s[i]) << ", \"backward_ms\": " << 1e3 * median(backward_s[i])
+              << "}" << std::endl;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"VGG16 training and inference speed"};
   std::vector<double> widths = {1.0, 0.5, 0.25};
   int batch = 64, warmup = 1, iterations = 3;
-  bool batch_norm = true;
+  bool batch_norm = true, profile = false;
   std::string device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
   app.add_option("--widths", widths, "width multipliers")->expected(1, 16);
   app.add_option("--batch", batch, "mini-batch size");
   app.add_option("--warmup", warmup, "untimed steps per measurement");
   app.add_option("--iterations", iterations, "timed steps per measurement");
   app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution");
+  app.add_flag("--profile", profile, "also time every layer's forward and backward pass");
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   app.add_option("--peer-python", peer_python, "a Python with torch: runs the PyTorch peer too");
   app.add_option("--peer-script", peer_script, "the PyTorch peer script");
@@ -110,6 +144,7 @@ int main(int argc, char** argv) {
       std::vector<int> labels(batch);
       for (int i = 0; i < batch; ++i) labels[i] = i % o.classes;
       const std::vector<Parameter*> params = model.parameters();
+      if (profile) profile_layers(context, model, x, xent, labels, iterations);
 
       model.set_mode(Mode::kTrain);
       const auto train = time_steps(context, warmup, iterations, [&] {

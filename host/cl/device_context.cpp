@@ -43,6 +43,13 @@ void DeviceContext::enqueue_2d(const ::cl::Kernel& kernel, std::size_t n0, std::
   PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, global, group));
 }
 
+void DeviceContext::enqueue_3d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1,
+                               std::size_t n2) {
+  if (n0 == 0 || n1 == 0 || n2 == 0) return;
+  PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(n0, n1, n2),
+                                                ::cl::NullRange));
+}
+
 void DeviceContext::finish() { PATCHSEG_CL_CHECK(queue_.finish()); }
 
 }  // namespace patchseg::cl

@@ -40,6 +40,9 @@ class DeviceContext {
   // Same for 2-D launches (n0 x n1 work-items, local0 x local1 groups or 0).
   void enqueue_2d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1, std::size_t local0 = 0,
                   std::size_t local1 = 0);
+  // A 3-D launch over exactly n0 x n1 x n2 work-items, the driver choosing
+  // the work-group size. Does nothing when any extent is 0.
+  void enqueue_3d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1, std::size_t n2);
   // Waits for every enqueued command.
   void finish();
 

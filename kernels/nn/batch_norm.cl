@@ -6,14 +6,15 @@
 #define REDUCE_WG 64  // a power of two
 #endif
 
-// Sums `value(n, p)` over a channel's M entries into partial[0].
+// Sums `expr` (of the flat index i_) over a channel's M entries into
+// partial[0]: item l adds the planes of samples l, l + REDUCE_WG, ... in
+// order, then a fixed tree in local memory.
 #define CHANNEL_REDUCE(partial, expr)                                  \
   {                                                                    \
     float acc_ = 0.0f;                                                 \
-    for (int m_ = l; m_ < count; m_ += REDUCE_WG) {                    \
-      const int n_ = m_ / plane;                                       \
-      const size_t i_ = ((size_t)n_ * channels + c) * plane + m_ % plane; \
-      acc_ += (expr);                                                  \
+    for (int n_ = l; n_ < batch; n_ += REDUCE_WG) {                    \
+      const size_t first_ = ((size_t)n_ * channels + c) * plane;       \
+      for (size_t i_ = first_; i_ < first_ + plane; ++i_) acc_ += (expr); \
     }                                                                  \
     partial[l] = acc_;                                                 \
     barrier(CLK_LOCAL_MEM_FENCE);                                      \
@@ -43,15 +44,18 @@ void batch_norm_stats(__global const float* x, const int batch, const int channe
 }
 
 // y = gamma * (x - mean) * inv_std + beta with inv_std = 1 / sqrt(var + eps).
+// One work-item per (channel, sample) plane.
 __kernel void batch_norm_forward(__global const float* x, __global const float* mean,
                                  __global const float* var, __global const float* gamma,
                                  __global const float* beta, const float eps, const int batch,
                                  const int channels, const int plane, __global float* y) {
-  const int i = get_global_id(0);
-  if (i >= batch * channels * plane) return;
-  const int c = (i / plane) % channels;
+  const int c = get_global_id(0);
+  const int n = get_global_id(1);
+  if (c >= channels || n >= batch) return;
   const float inv_std = 1.0f / sqrt(var[c] + eps);
-  y[i] = gamma[c] * ((x[i] - mean[c]) * inv_std) + beta[c];
+  const float mu = mean[c], g = gamma[c], b = beta[c];
+  const size_t first = ((size_t)n * channels + c) * plane;
+  for (size_t i = first; i < first + plane; ++i) y[i] = g * ((x[i] - mu) * inv_std) + b;
 }
 
 // running = (1 - momentum) * running + momentum * batch statistic; the
@@ -91,6 +95,7 @@ void batch_norm_param_grads(__global const float* x, __global const float* dy,
 // Input gradient. Training mode (batch statistics):
 //   dx = gamma * inv_std * (dy - (beta_grad + xhat * gamma_grad) / M)
 // Evaluation mode (fixed statistics): dx = gamma * inv_std * dy.
+// One work-item per (channel, sample) plane.
 __kernel void batch_norm_backward_input(__global const float* x, __global const float* dy,
                                         __global const float* mean, __global const float* var,
                                         __global const float* gamma,
@@ -98,15 +103,20 @@ __kernel void batch_norm_backward_input(__global const float* x, __global const 
                                         __global const float* beta_grad, const float eps,
                                         const int batch, const int channels, const int plane,
                                         const int training, __global float* dx) {
-  const int i = get_global_id(0);
-  if (i >= batch * channels * plane) return;
-  const int c = (i / plane) % channels;
+  const int c = get_global_id(0);
+  const int n = get_global_id(1);
+  if (c >= channels || n >= batch) return;
   const float inv_std = 1.0f / sqrt(var[c] + eps);
+  const float scale = gamma[c] * inv_std;
+  const size_t first = ((size_t)n * channels + c) * plane;
   if (training) {
     const float count = (float)(batch * plane);
-    const float xhat = (x[i] - mean[c]) * inv_std;
-    dx[i] = gamma[c] * inv_std * (dy[i] - (beta_grad[c] + xhat * gamma_grad[c]) / count);
+    const float mu = mean[c], gb = beta_grad[c], gg = gamma_grad[c];
+    for (size_t i = first; i < first + plane; ++i) {
+      const float xhat = (x[i] - mu) * inv_std;
+      dx[i] = scale * (dy[i] - (gb + xhat * gg) / count);
+    }
   } else {
-    dx[i] = gamma[c] * inv_std * dy[i];
+    for (size_t i = first; i < first + plane; ++i) dx[i] = scale * dy[i];
   }
 }

@@ -75,7 +75,7 @@ const Tensor& BatchNorm2d::forward(const Tensor& input, Mode mode) {
   PATCHSEG_CL_CHECK(forward_.setArg(7, s.c));
   PATCHSEG_CL_CHECK(forward_.setArg(8, plane));
   PATCHSEG_CL_CHECK(forward_.setArg(9, output_.handle()));
-  context_->enqueue_1d(forward_, s.count());
+  context_->enqueue_2d(forward_, s.c, s.n);
   return output_;
 }
 
@@ -116,7 +116,7 @@ const Tensor& BatchNorm2d::backward(const Tensor& output_grad) {
   PATCHSEG_CL_CHECK(backward_input_.setArg(10, plane));
   PATCHSEG_CL_CHECK(backward_input_.setArg(11, mode_ == Mode::kTrain ? 1 : 0));
   PATCHSEG_CL_CHECK(backward_input_.setArg(12, input_grad_.handle()));
-  context_->enqueue_1d(backward_input_, s.count());
+  context_->enqueue_2d(backward_input_, s.c, s.n);
   return input_grad_;
 }
 

@@ -55,7 +55,7 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
   PATCHSEG_CL_CHECK(im2col_.setArg(3, s.w));
   PATCHSEG_CL_CHECK(im2col_.setArg(4, columns));
   PATCHSEG_CL_CHECK(im2col_.setArg(5, col_.handle()));
-  context_->enqueue_2d(im2col_, columns, rows);
+  context_->enqueue_3d(im2col_, s.h, s.c, s.n);
 
   gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
        weight_.value.buffer(), rows, col_, columns, 0.0f, knp_, columns);
@@ -66,7 +66,7 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(3, plane));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(4, s.n));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(5, output_.handle()));
-  context_->enqueue_1d(to_nkp_bias_, out_shape.count());
+  context_->enqueue_2d(to_nkp_bias_, out_channels_, s.n);
   return output_;
 }
 
@@ -90,7 +90,7 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   PATCHSEG_CL_CHECK(to_knp_.setArg(2, plane));
   PATCHSEG_CL_CHECK(to_knp_.setArg(3, s.n));
   PATCHSEG_CL_CHECK(to_knp_.setArg(4, knp_.handle()));
-  context_->enqueue_1d(to_knp_, output_grad.size());
+  context_->enqueue_2d(to_knp_, out_channels_, s.n);
 
   // db[k] = sum of row k of dY'
   const std::size_t group = reduction_work_group(*context_);
@@ -113,7 +113,7 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   PATCHSEG_CL_CHECK(col2im_.setArg(3, s.w));
   PATCHSEG_CL_CHECK(col2im_.setArg(4, columns));
   PATCHSEG_CL_CHECK(col2im_.setArg(5, input_grad_.handle()));
-  context_->enqueue_1d(col2im_, s.count());
+  context_->enqueue_3d(col2im_, s.h, s.c, s.n);
   input_ = nullptr;  // col now holds dcol: a second backward needs a new forward
   return input_grad_;
 }

@@ -24,7 +24,7 @@ const Tensor& MaxPool2x2::forward(const Tensor& input, Mode) {
   PATCHSEG_CL_CHECK(forward_.setArg(3, s.w));
   PATCHSEG_CL_CHECK(forward_.setArg(4, output_.handle()));
   PATCHSEG_CL_CHECK(forward_.setArg(5, argmax_.handle()));
-  context_->enqueue_1d(forward_, out.count());
+  context_->enqueue_2d(forward_, out.h, planes);
   return output_;
 }
 
@@ -40,7 +40,7 @@ const Tensor& MaxPool2x2::backward(const Tensor& output_grad) {
   PATCHSEG_CL_CHECK(backward_.setArg(3, s.h));
   PATCHSEG_CL_CHECK(backward_.setArg(4, s.w));
   PATCHSEG_CL_CHECK(backward_.setArg(5, input_grad_.handle()));
-  context_->enqueue_1d(backward_, s.count());
+  context_->enqueue_2d(backward_, s.h, planes);
   return input_grad_;
 }
 

@@ -1,5 +1,6 @@
 patchseg_add_test(test_nn_layers SOURCES
   tensor_test.cpp
+  gemm_test.cpp
   conv3x3_test.cpp
   relu_test.cpp
   max_pool2x2_test.cpp

@@ -7,6 +7,9 @@ using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
 
 TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ScopedGemmBackend scoped(backend);
+  INFO("GEMM backend " << backend_name(backend));
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 100;
   for (const OpCase& s : op.cases) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/gemm.hpp"
 #include "nn/layers/op_description.hpp"
 #include "nn/tensor.hpp"
 #include "tests/support/cl_test_device.hpp"
@@ -35,6 +36,25 @@ inline std::vector<double> random_doubles(std::size_t count, double lo, double h
   std::vector<double> v(count);
   for (auto& x : v) x = value(rng);
   return v;
+}
+
+// Runs the enclosing scope's GEMMs on `backend`, restoring the previous
+// choice on exit. Tests of GEMM users take both backends of the CPU device.
+class ScopedGemmBackend {
+ public:
+  explicit ScopedGemmBackend(GemmBackend backend) : saved_(gemm_backend()) {
+    set_gemm_backend(backend);
+  }
+  ~ScopedGemmBackend() { set_gemm_backend(saved_); }
+  ScopedGemmBackend(const ScopedGemmBackend&) = delete;
+  ScopedGemmBackend& operator=(const ScopedGemmBackend&) = delete;
+
+ private:
+  GemmBackend saved_;
+};
+
+inline const char* backend_name(GemmBackend backend) {
+  return backend == GemmBackend::kClblast ? "clblast" : backend == GemmBackend::kHostBlas ? "host" : "auto";
 }
 
 inline std::vector<double> to_double(const std::vector<float>& v) {

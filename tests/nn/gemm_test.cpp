@@ -1,0 +1,78 @@
+#include "nn/gemm.hpp"
+
+#include "host/core/error.hpp"
+#include "tests/nn/nn_test_support.hpp"
+
+using namespace patchseg::nn;
+using namespace patchseg::nn::testing;
+
+namespace {
+
+// C = alpha op(A) op(B) + beta C in double, row-major with leading dimensions.
+std::vector<double> reference_gemm(bool ta, bool tb, int m, int n, int k, double alpha,
+                                   const std::vector<float>& a, int lda,
+                                   const std::vector<float>& b, int ldb, double beta,
+                                   const std::vector<float>& c, int ldc) {
+  std::vector<double> out(c.begin(), c.end());
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < n; ++j) {
+      double sum = 0.0;
+      for (int p = 0; p < k; ++p) {
+        const double av = ta ? a[static_cast<std::size_t>(p) * lda + i] : a[static_cast<std::size_t>(i) * lda + p];
+        const double bv = tb ? b[static_cast<std::size_t>(j) * ldb + p] : b[static_cast<std::size_t>(p) * ldb + j];
+        sum += av * bv;
+      }
+      const std::size_t at = static_cast<std::size_t>(i) * ldc + j;
+      out[at] = alpha * sum + beta * c[at];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ScopedGemmBackend scoped(backend);
+  struct Case { int m, n, k, pad; float alpha, beta; };
+  const Case cases[] = {{1, 1, 1, 0, 1.0f, 0.0f}, {7, 5, 3, 2, 0.5f, 0.0f},
+                        {33, 17, 65, 0, 1.0f, 0.75f}, {64, 129, 31, 3, -1.0f, 1.0f}};
+  std::uint64_t seed = 900;
+  for (const Case& t : cases) {
+    for (const bool ta : {false, true}) {
+      for (const bool tb : {false, true}) {
+        const int lda = (ta ? t.m : t.k) + t.pad, ldb = (tb ? t.k : t.n) + t.pad, ldc = t.n + t.pad;
+        const int a_rows = ta ? t.k : t.m, b_rows = tb ? t.n : t.k;
+        const auto a = random_values(static_cast<std::size_t>(a_rows) * lda, -1.0f, 1.0f, ++seed);
+        const auto b = random_values(static_cast<std::size_t>(b_rows) * ldb, -1.0f, 1.0f, ++seed);
+        const auto c = random_values(static_cast<std::size_t>(t.m) * ldc, -1.0f, 1.0f, ++seed);
+        patchseg::cl::Buffer<float> da(device(), a), db(device(), b), dc(device(), c);
+        gemm(ta ? Transpose::kYes : Transpose::kNo, tb ? Transpose::kYes : Transpose::kNo, t.m,
+             t.n, t.k, t.alpha, da, lda, db, ldb, t.beta, dc, ldc);
+        const auto want = reference_gemm(ta, tb, t.m, t.n, t.k, t.alpha, a, lda, b, ldb, t.beta, c, ldc);
+        check_close(std::string(backend_name(backend)) + " gemm " + std::to_string(t.m) + "x" +
+                        std::to_string(t.n) + "x" + std::to_string(t.k) + (ta ? " At" : "") +
+                        (tb ? " Bt" : ""),
+                    dc.read(), want, Tolerance{1e-5, 1e-5});
+      }
+    }
+  }
+}
+
+TEST_CASE("gemm backends are chosen by name and per device type", "[nn][gemm]") {
+  CHECK(parse_gemm_backend("auto") == GemmBackend::kAuto);
+  CHECK(parse_gemm_backend("clblast") == GemmBackend::kClblast);
+  CHECK(parse_gemm_backend("host") == GemmBackend::kHostBlas);
+  CHECK_THROWS_AS(parse_gemm_backend("cublas"), patchseg::Error);
+  const ScopedGemmBackend scoped(GemmBackend::kAuto);
+  const GemmBackend resolved = resolved_gemm_backend(device());
+  CHECK(resolved == (device().info().type == "CPU" ? GemmBackend::kHostBlas : GemmBackend::kClblast));
+}
+
+TEST_CASE("gemm rejects buffers smaller than the shapes", "[nn][gemm]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ScopedGemmBackend scoped(backend);
+  patchseg::cl::Buffer<float> a(device(), 6), b(device(), 6), c(device(), 3);
+  CHECK_THROWS_AS(gemm(Transpose::kNo, Transpose::kNo, 2, 2, 3, 1.0f, a, 3, b, 2, 0.0f, c, 2),
+                  patchseg::Error);
+}
