@@ -6,6 +6,8 @@ target_include_directories(patchseg_nn PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(patchseg_nn PUBLIC PatchSeg::host clblast
                       PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD} PkgConfig::PATCHSEG_OPENBLAS)
 patchseg_warnings(patchseg_nn)
+target_compile_definitions(patchseg_nn PRIVATE
+  PATCHSEG_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.psm")
 target_sources(patchseg_nn PRIVATE
   tensor.cpp
   gemm.cpp
@@ -26,6 +28,8 @@ target_sources(patchseg_nn PRIVATE
   models/vgg16.cpp
   checkpoint.cpp
   memory_sample_source.cpp
+  cache_sample_source.cpp
+  segmenter.cpp
   predict.cpp
   trainer.cpp
 )

@@ -94,7 +94,8 @@ json training_to_json(const TrainingState& t) {
           {"samples_per_class", t.samples_per_class},
           {"seed", t.seed},
           {"last_loss", t.last_loss},
-          {"last_accuracy", t.last_accuracy}};
+          {"last_accuracy", t.last_accuracy},
+          {"inputs", t.inputs}};
 }
 
 TrainingState training_from_json(const json& j) {
@@ -115,6 +116,7 @@ TrainingState training_from_json(const json& j) {
   t.seed = j.at("seed").get<std::uint64_t>();
   t.last_loss = j.at("last_loss").get<double>();
   t.last_accuracy = j.at("last_accuracy").get<double>();
+  t.inputs = j.value("inputs", std::string());
   return t;
 }
 

@@ -39,6 +39,10 @@ struct TrainingState {
   std::uint64_t seed = 0;              // the trainer's seed
   double last_loss = 0.0;              // mean training loss of the last epoch
   double last_accuracy = 0.0;          // training accuracy of the last epoch
+  // What the model reads: the preprocess options (preprocess_fingerprint)
+  // and channel names of its training data, as JSON; segmenting a mesh
+  // recomputes its inputs with these. Empty for models trained on other data.
+  std::string inputs;
 };
 
 struct CheckpointTensor {

@@ -1,5 +1,7 @@
 #include "nn/trainer.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +66,7 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
   state_.batch_size = options_.batch_size;
   state_.samples_per_class = options_.samples_per_class;
   state_.seed = options_.seed;
+  state_.inputs = options_.inputs;
   std::ostringstream rng_text;
   rng_text << rng_;
   state_.sampler_rng = rng_text.str();
@@ -89,6 +92,7 @@ void Trainer::resume(const std::string& path) {
   differ("schedule end", t.schedule.end, options_.schedule.end);
   differ("momentum", t.sgd.momentum, options_.momentum);
   differ("weight_decay", t.sgd.weight_decay, options_.weight_decay);
+  differ("inputs", t.inputs, options_.inputs);
   if (!diff.empty()) {
     std::string message = "cannot resume: the training options differ: ";
     for (std::size_t i = 0; i < diff.size(); ++i) message += (i ? "; " : "") + diff[i];
@@ -213,7 +217,21 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   record.accuracy = static_cast<double>(correct) / static_cast<double>(done);
   record.seconds = seconds_since(t0);
   if (validation != nullptr) {
-    const Evaluation e = evaluate(*model_, *validation, {}, options_.validation_chunk);
+    if (validation_ids_.empty()) {
+      for (std::size_t id = 0; id < validation->size(); ++id)
+        if (validation->label(id) >= 0) validation_ids_.push_back(id);
+      if (options_.validation_samples > 0 && options_.validation_samples < validation_ids_.size()) {
+        // A partial Fisher-Yates on its own engine: the sampler's stream is untouched.
+        std::mt19937_64 pick(options_.seed ^ 0x5bd1e9955bd1e995ull);
+        for (std::size_t i = 0; i < options_.validation_samples; ++i) {
+          const std::size_t j = i + pick() % (validation_ids_.size() - i);
+          std::swap(validation_ids_[i], validation_ids_[j]);
+        }
+        validation_ids_.resize(options_.validation_samples);
+        std::sort(validation_ids_.begin(), validation_ids_.end());
+      }
+    }
+    const Evaluation e = evaluate(*model_, *validation, validation_ids_, options_.validation_chunk);
     record.validated = true;
     record.validation_loss = e.loss;
     record.validation_accuracy = e.accuracy;

@@ -74,12 +74,16 @@ struct TrainerOptions {
   float momentum = 0.9f;           // the paper is silent (VGG's value)
   float weight_decay = 5e-4f;      // the paper is silent (VGG's value)
   std::uint64_t seed = 1;          // sampling order
+  std::string inputs;              // stored in the checkpoint (TrainingState::inputs)
   // Written atomically after every epoch when not empty.
   std::string checkpoint_path;
   // CSV log, one line per epoch, when not empty: truncated with a header by
   // a run that starts at epoch 0, appended to by a resumed run.
   std::string log_path;
   int validation_chunk = kDefaultInferenceChunk;
+  // Validate on this many samples of the validation source, a fixed subset
+  // drawn once from `seed` (apart from the sampling order); 0 = all.
+  std::size_t validation_samples = 0;
   std::size_t progress_every = 50;  // batches between progress reports
   // Progress reports; default: one line to stderr (format_progress).
   std::function<void(const TrainingProgress&)> on_progress;
@@ -127,6 +131,7 @@ class Trainer {
   TrainingState state_;
   Tensor inputs_;
   std::vector<int> labels_;
+  std::vector<std::size_t> validation_ids_;  // the fixed subset, drawn on first use
 };
 
 }  // namespace patchseg::nn

@@ -12,6 +12,8 @@ add_executable(patchseg
   commands/devices_command.cpp
   commands/tune_command.cpp
   commands/features_command.cpp
+  commands/train_command.cpp
+  commands/segment_command.cpp
 )
 target_link_libraries(patchseg PRIVATE PatchSeg::host PatchSeg::nn CLI11::CLI11
                       nlohmann_json::nlohmann_json)

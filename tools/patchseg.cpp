@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   patchseg::tools::add_tune_command(app);
   patchseg::tools::add_features_command(app);
   patchseg::tools::add_preprocess_command(app);
+  patchseg::tools::add_train_command(app);
+  patchseg::tools::add_segment_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

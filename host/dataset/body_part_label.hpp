@@ -2,6 +2,8 @@
 // The eight body-part labels of the human segmentation benchmark. Labels are
 // stored as written in the label files, 1..8, everywhere in the host library.
 
+#include <array>
+#include <cstdint>
 #include <string>
 
 namespace patchseg {
@@ -12,6 +14,10 @@ inline constexpr int kFirstBodyPart = 1;  // labels are kFirstBodyPart .. kNumBo
 // 1 head, 2 hand, 3 lower arm, 4 upper arm, 5 torso, 6 upper leg, 7 lower leg, 8 foot.
 // Throws patchseg::Error for a label outside 1..8.
 std::string body_part_name(int label);
+
+// A distinct colour per body part (label 1..8), for meshes and pictures;
+// grey for anything else (unlabelled).
+std::array<std::uint8_t, 3> body_part_color(int label);
 
 inline bool is_body_part_label(int label) {
   return label >= kFirstBodyPart && label < kFirstBodyPart + kNumBodyParts;

@@ -5,20 +5,47 @@
 
 namespace patchseg {
 
-MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options) {
-  MeshInputs inputs;
-  inputs.descriptors = compute_shape_descriptors(mesh, options.descriptors);
-  const MeshTopology topology = build_topology(mesh);
+namespace {
 
+// The flow field orienting the grids, from the AGD: the descriptors' column
+// when the feature set has it (min-max normalization is monotone, so the
+// flow's sources and sinks are the same), else computed.
+FlowField flow_from_agd(const TriangleMesh& mesh, const MeshTopology& topology,
+                        const ShapeDescriptors& descriptors, const ShapeDescriptorOptions& options) {
   VertexData<double> agd(mesh.num_vertices());
-  if (FeatureSet::parse(options.descriptors.feature_set).agd) {
-    const int column = inputs.descriptors.channel_index("agd");
-    for (int v = 0; v < mesh.num_vertices(); ++v) agd[v] = inputs.descriptors.values(v, column);
+  if (FeatureSet::parse(options.feature_set).agd) {
+    const int column = descriptors.channel_index("agd");
+    for (int v = 0; v < mesh.num_vertices(); ++v) agd[v] = descriptors.values(v, column);
   } else {
-    agd = average_geodesic_distance(mesh, options.descriptors.agd).distance;
+    agd = average_geodesic_distance(mesh, options.agd).distance;
   }
-  const FlowField flow = compute_flow_field(mesh, topology, agd);
-  inputs.grids = compute_grid_maps(mesh, topology, flow, options.grids, &inputs.report);
+  return compute_flow_field(mesh, topology, agd);
+}
+
+}  // namespace
+
+MeshInputBuilder::MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options)
+    : mesh_(mesh),
+      options_(options),
+      descriptors_(compute_shape_descriptors(mesh, options.descriptors)),
+      topology_(build_topology(mesh)),
+      flow_(flow_from_agd(mesh, topology_, descriptors_, options.descriptors)) {}
+
+GridMaps MeshInputBuilder::grids(int first, int count, PatchGridReport* report) const {
+  return compute_grid_maps(mesh_, topology_, flow_, options_.grids, first, count, report);
+}
+
+std::size_t MeshInputBuilder::grid_bytes() const {
+  const std::size_t cells = static_cast<std::size_t>(options_.grids.grid.resolution) *
+                            options_.grids.grid.resolution;
+  return cells * 3 * (sizeof(std::int32_t) + sizeof(float));
+}
+
+MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options) {
+  const MeshInputBuilder builder(mesh, options);
+  MeshInputs inputs;
+  inputs.grids = builder.grids(0, mesh.num_vertices(), &inputs.report);
+  inputs.descriptors = builder.descriptors();
   return inputs;
 }
 

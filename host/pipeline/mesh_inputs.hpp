@@ -25,4 +25,24 @@ struct MeshInputs {
 // monotone, so the flow's sources and sinks are the same).
 MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options = {});
 
+// The same in parts, for meshes whose grids do not fit in memory at once:
+// the constructor computes the descriptors and the flow field, grids() the
+// grid maps of one range of vertices at a time (see compute_grid_maps). The
+// mesh must outlive the builder.
+class MeshInputBuilder {
+ public:
+  MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options);
+  const ShapeDescriptors& descriptors() const { return descriptors_; }
+  GridMaps grids(int first, int count, PatchGridReport* report = nullptr) const;
+  // Bytes of the grid maps of one vertex (cell vertices and weights).
+  std::size_t grid_bytes() const;
+
+ private:
+  const TriangleMesh& mesh_;
+  MeshInputOptions options_;
+  ShapeDescriptors descriptors_;
+  MeshTopology topology_;
+  FlowField flow_;
+};
+
 }  // namespace patchseg

@@ -1,5 +1,6 @@
 #include "host/pipeline/preprocess_cache.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +26,14 @@ std::string weights_name(HarmonicWeights weights) {
     case HarmonicWeights::kCotangentThenIntrinsicDelaunay: return "cotangent_then_intrinsic_delaunay";
   }
   return "unknown";
+}
+
+HarmonicWeights weights_from_name(const std::string& name) {
+  for (const HarmonicWeights w : {HarmonicWeights::kCotangent, HarmonicWeights::kIntrinsicDelaunay,
+                                  HarmonicWeights::kCotangentThenIntrinsicDelaunay}) {
+    if (weights_name(w) == name) return w;
+  }
+  throw Error("unknown map weights \"" + name + "\" in preprocess options");
 }
 
 template <typename T>
@@ -62,6 +71,44 @@ std::string preprocess_fingerprint(const MeshInputOptions& options) {
       {"resolution", g.grid.resolution},
   };
   return fingerprint.dump();
+}
+
+MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerprint) {
+  MeshInputOptions options;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(fingerprint);
+    auto& d = options.descriptors;
+    auto& g = options.grids;
+    d.feature_set = j.at("feature_set").get<std::string>();
+    d.spectrum.num_eigenpairs = j.at("eigenpairs").get<int>();
+    d.wks.num_energies = j.at("wks_energies").get<int>();
+    d.agd.num_sources = j.at("agd_sources").get<int>();
+    d.normalize = j.at("normalize").get<bool>();
+    g.patch.area_divisor = j.at("m").get<double>();
+    g.harmonic.weights = weights_from_name(j.at("weights").get<std::string>());
+    g.max_harmonic_flips = j.at("max_harmonic_flips").get<int>();
+    g.force_polar = j.at("force_polar").get<bool>();
+    g.grid.resolution = j.at("resolution").get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("malformed preprocess options: ") + e.what());
+  }
+  FeatureSet::parse(options.descriptors.feature_set);  // validates the letters
+  return options;
+}
+
+std::vector<std::string> list_cache_entries(const std::string& cache_dir, const std::string& split) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(cache_dir) / split;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    throw InputError(folder.string(), "no " + split + " split in this cache (run patchseg preprocess)");
+  }
+  std::vector<std::string> files;
+  for (const auto& item : fs::directory_iterator(folder)) {
+    if (item.is_regular_file() && item.path().extension() == ".psc") files.push_back(item.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 void write_cache_entry(const std::string& path, const CacheEntry& entry) {

@@ -43,6 +43,11 @@ struct CacheEntry {
 // entry made with other options is stale.
 std::string preprocess_fingerprint(const MeshInputOptions& options);
 
+// The options a fingerprint was made from (the inverse of
+// preprocess_fingerprint for every field it holds; others keep their
+// defaults). Throws patchseg::Error on a malformed fingerprint.
+MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerprint);
+
 // Writes `entry` atomically (temporary file, then rename). Throws
 // patchseg::Error when its arrays disagree with its counts.
 void write_cache_entry(const std::string& path, const CacheEntry& entry);
@@ -51,5 +56,9 @@ void write_cache_entry(const std::string& path, const CacheEntry& entry);
 // problem (not a cache file, another format version, truncated, checksum
 // mismatch, inconsistent counts).
 CacheEntry read_cache_entry(const std::string& path);
+
+// The entry files of one split, CACHE/<split>/*.psc, sorted by name. Throws
+// InputError naming the folder when it does not exist.
+std::vector<std::string> list_cache_entries(const std::string& cache_dir, const std::string& split);
 
 }  // namespace patchseg

@@ -36,7 +36,9 @@ void validate_grid_maps(const GridMaps& maps, int num_vertices) {
 }
 
 ClRasterizer::ClRasterizer(cl::DeviceContext& context, ClRasterOptions options)
-    : context_(&context), options_(options) {}
+    : context_(&context),
+      options_(options),
+      kernel_(context.kernel("raster/raster_grid.cl", "raster_grid")) {}
 
 bool ClRasterizer::exact() const {
   const std::string extensions =
@@ -81,45 +83,80 @@ void ClRasterizer::rasterize(const GridMaps& maps,
             static_cast<int>(descriptors.cols()), out);
 }
 
-void ClRasterizer::rasterize(const GridMaps& maps, std::span<const float> descriptors,
-                             int channels, std::vector<float>& out) {
+void ClRasterizer::set_descriptors(std::span<const float> descriptors, int channels) {
   if (channels <= 0 || descriptors.size() % static_cast<std::size_t>(channels) != 0) {
     throw Error("rasterize: descriptor matrix of " + std::to_string(descriptors.size()) +
                 " values is not #V x " + std::to_string(channels));
   }
-  const int num_vertices = static_cast<int>(descriptors.size() / channels);
-  validate_grid_maps(maps, num_vertices);
+  channels_ = channels;
+  num_vertices_ = static_cast<int>(descriptors.size() / channels);
+  d_descriptors_ = cl::Buffer<float>(*context_, descriptors.size(), CL_MEM_READ_ONLY);
+  d_descriptors_.write(descriptors.data(), descriptors.size());
+}
+
+void ClRasterizer::reserve_maps(std::size_t grids, std::size_t cells) {
+  const std::size_t values = grids * cells * 3;
+  if (d_vertices_.size() < values) {
+    d_vertices_ = cl::Buffer<std::int32_t>(*context_, values, CL_MEM_READ_ONLY);
+    d_weights_ = cl::Buffer<float>(*context_, values, CL_MEM_READ_ONLY);
+  }
+}
+
+void ClRasterizer::launch(int count, int resolution, cl::Buffer<float>& out, std::size_t out_offset) {
+  const std::size_t cells = static_cast<std::size_t>(resolution) * resolution;
+  PATCHSEG_CL_CHECK(kernel_.setArg(0, d_descriptors_.handle()));
+  PATCHSEG_CL_CHECK(kernel_.setArg(1, channels_));
+  PATCHSEG_CL_CHECK(kernel_.setArg(2, d_vertices_.handle()));
+  PATCHSEG_CL_CHECK(kernel_.setArg(3, d_weights_.handle()));
+  PATCHSEG_CL_CHECK(kernel_.setArg(4, static_cast<int>(cells)));
+  PATCHSEG_CL_CHECK(kernel_.setArg(5, out.handle()));
+  PATCHSEG_CL_CHECK(kernel_.setArg(6, static_cast<cl_ulong>(out_offset)));
+  PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
+      kernel_, ::cl::NullRange, ::cl::NDRange(cells, channels_, count), ::cl::NullRange));
+  ++last_chunks_;
+}
+
+void ClRasterizer::rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out) {
+  if (channels_ == 0) throw Error("rasterize_batch: no descriptors set");
+  validate_grid_maps(maps, num_vertices_);
+  const std::size_t cells = maps.cells_per_grid();
+  const std::size_t total = static_cast<std::size_t>(maps.num_grids) * channels_ * cells;
+  if (out.size() < total) out = cl::Buffer<float>(*context_, total);
+  last_chunks_ = 0;
+  if (maps.num_grids == 0) return;
+  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels_,
+                                                             d_descriptors_.bytes()));
+  reserve_maps(chunk, cells);
+  for (int first = 0; first < maps.num_grids; first += chunk) {
+    const int count = std::min(chunk, maps.num_grids - first);
+    const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
+    d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
+    d_weights_.write(maps.cell_weights.data() + map_offset, count * cells * 3);
+    launch(count, maps.resolution, out, static_cast<std::size_t>(first) * channels_ * cells);
+  }
+}
+
+void ClRasterizer::rasterize(const GridMaps& maps, std::span<const float> descriptors,
+                             int channels, std::vector<float>& out) {
+  set_descriptors(descriptors, channels);
+  validate_grid_maps(maps, num_vertices_);
   const std::size_t cells = maps.cells_per_grid();
   out.assign(static_cast<std::size_t>(maps.num_grids) * channels * cells, 0.0f);
   last_chunks_ = 0;
   if (maps.num_grids == 0) return;
-
-  cl::DeviceContext& ctx = *context_;
-  cl::Buffer<float> d_descriptors(ctx, static_cast<std::size_t>(num_vertices) * channels,
-                                  CL_MEM_READ_ONLY);
-  d_descriptors.write(descriptors.data(), d_descriptors.size());
+  // One chunk of output on the device at a time, read back after each launch.
   const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels,
-                                                             d_descriptors.bytes()));
-  cl::Buffer<std::int32_t> d_vertices(ctx, chunk * cells * 3, CL_MEM_READ_ONLY);
-  cl::Buffer<float> d_weights(ctx, chunk * cells * 3, CL_MEM_READ_ONLY);
-  cl::Buffer<float> d_out(ctx, chunk * cells * channels, CL_MEM_WRITE_ONLY);
-  ::cl::Kernel kernel = ctx.kernel("raster/raster_grid.cl", "raster_grid");
-  PATCHSEG_CL_CHECK(kernel.setArg(0, d_descriptors.handle()));
-  PATCHSEG_CL_CHECK(kernel.setArg(1, channels));
-  PATCHSEG_CL_CHECK(kernel.setArg(2, d_vertices.handle()));
-  PATCHSEG_CL_CHECK(kernel.setArg(3, d_weights.handle()));
-  PATCHSEG_CL_CHECK(kernel.setArg(4, static_cast<int>(cells)));
-  PATCHSEG_CL_CHECK(kernel.setArg(5, d_out.handle()));
+                                                             d_descriptors_.bytes()));
+  reserve_maps(chunk, cells);
+  cl::Buffer<float> d_out(*context_, chunk * cells * channels, CL_MEM_WRITE_ONLY);
   for (int first = 0; first < maps.num_grids; first += chunk) {
     const int count = std::min(chunk, maps.num_grids - first);
     const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
-    d_vertices.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
-    d_weights.write(maps.cell_weights.data() + map_offset, count * cells * 3);
-    PATCHSEG_CL_CHECK(ctx.queue().enqueueNDRangeKernel(
-        kernel, ::cl::NullRange, ::cl::NDRange(cells, channels, count), ::cl::NullRange));
+    d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
+    d_weights_.write(maps.cell_weights.data() + map_offset, count * cells * 3);
+    launch(count, maps.resolution, d_out, 0);
     d_out.read(out.data() + static_cast<std::size_t>(first) * channels * cells,
                count * cells * channels);
-    ++last_chunks_;
   }
 }
 

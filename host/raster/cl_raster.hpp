@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "host/cl/buffer.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/raster/grid_map.hpp"
 
@@ -49,6 +50,14 @@ class ClRasterizer {
   std::vector<float> rasterize(const GridMaps& maps,
                                const Eigen::Ref<const RasterDescriptors>& descriptors);
 
+  // Batch use (the trainer's sample sources): the descriptor matrix stays on
+  // the device and each batch of grids is rasterized straight into a device
+  // buffer. set_descriptors uploads #V x C floats; rasterize_batch checks
+  // `maps` against them and fills the first N x C x R x R floats of `out`
+  // (resized when smaller) in one launch per chunk.
+  void set_descriptors(std::span<const float> descriptors, int channels);
+  void rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out);
+
   // Grids per launch for C channels at resolution R under the options.
   int grids_per_chunk(int resolution, int channels, std::size_t descriptor_bytes) const;
   // Number of launches the last rasterize call used.
@@ -58,9 +67,21 @@ class ClRasterizer {
   bool exact() const;
 
  private:
+  // Launches the kernel over `count` grids whose maps are in d_vertices_ and
+  // d_weights_, writing from element `out_offset` of `out`.
+  void launch(int count, int resolution, cl::Buffer<float>& out, std::size_t out_offset);
+  // Grows the map buffers to hold `grids` grids.
+  void reserve_maps(std::size_t grids, std::size_t cells);
+
   cl::DeviceContext* context_;
   ClRasterOptions options_;
   int last_chunks_ = 0;
+  int channels_ = 0;
+  int num_vertices_ = 0;
+  cl::Buffer<float> d_descriptors_;
+  cl::Buffer<std::int32_t> d_vertices_;
+  cl::Buffer<float> d_weights_;
+  ::cl::Kernel kernel_;
 };
 
 // Checks that `maps` is consistent for `num_vertices` vertices; throws

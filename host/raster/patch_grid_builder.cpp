@@ -70,10 +70,20 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
                            const FlowField& flow, const PatchGridOptions& options,
                            PatchGridReport* report) {
-  const int n = mesh.num_vertices();
-  GridMaps maps = make_empty_grid_maps(n, options.grid.resolution);
+  return compute_grid_maps(mesh, topology, flow, options, 0, mesh.num_vertices(), report);
+}
+
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
+                           const FlowField& flow, const PatchGridOptions& options, int first,
+                           int count, PatchGridReport* report) {
+  if (first < 0 || count < 0 || first > mesh.num_vertices() - count) {
+    throw Error("compute_grid_maps: vertex range [" + std::to_string(first) + ", " +
+                std::to_string(first) + " + " + std::to_string(count) + ") outside the mesh's " +
+                std::to_string(mesh.num_vertices()) + " vertices");
+  }
+  GridMaps maps = make_empty_grid_maps(count, options.grid.resolution);
   const std::size_t stride = maps.cells_per_grid() * 3;
-  VertexData<PatchGridRecord> records(n);
+  VertexData<PatchGridRecord> records(count);
   const double radius = patch_radius(total_area(mesh), options.patch);
   std::exception_ptr failure;
 #pragma omp parallel
@@ -86,14 +96,15 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
       if (!failure) failure = std::current_exception();
     }
 #pragma omp for schedule(dynamic, 16)
-    for (int v = 0; v < n; ++v) {
+    for (int g = 0; g < count; ++g) {
       if (!builder) continue;
-      maps.center_vertex[v] = v;
+      const int v = first + g;
+      maps.center_vertex[g] = v;
       if (topology.vertex_faces.row_size(v) == 0) continue;  // isolated: empty grid
       try {
-        records[v] = builder->build(
-            v, std::span<std::int32_t>(maps.cell_vertices.data() + v * stride, stride),
-            std::span<float>(maps.cell_weights.data() + v * stride, stride));
+        records[g] = builder->build(
+            v, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
+            std::span<float>(maps.cell_weights.data() + g * stride, stride));
       } catch (...) {
 #pragma omp critical(patchseg_grid_failure)
         if (!failure) failure = std::current_exception();

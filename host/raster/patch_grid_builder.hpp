@@ -93,5 +93,11 @@ struct PatchGridReport {
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
                            const FlowField& flow, const PatchGridOptions& options = {},
                            PatchGridReport* report = nullptr);
+// The grids of vertices first .. first + count - 1 only (grid g centred on
+// vertex first + g; report records likewise), for meshes whose grids do not
+// fit in memory at once. Throws patchseg::Error on a range outside the mesh.
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
+                           const FlowField& flow, const PatchGridOptions& options, int first,
+                           int count, PatchGridReport* report = nullptr);
 
 }  // namespace patchseg

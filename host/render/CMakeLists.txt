@@ -3,4 +3,5 @@ target_sources(patchseg_host PRIVATE
   rgb_image.cpp
   png_writer.cpp
   mesh_renderer.cpp
+  curve_plot.cpp
 )

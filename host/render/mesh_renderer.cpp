@@ -16,6 +16,27 @@ MeshView back_view() {
   return view;
 }
 
+namespace {
+
+MeshView upright_view(const TriangleMesh& mesh, double toward) {
+  MeshView view;
+  if (mesh.num_vertices() == 0) return view;
+  const Eigen::Vector3d extent =
+      (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).transpose();
+  int up = 0, depth = 0;
+  extent.maxCoeff(&up);
+  extent.minCoeff(&depth);
+  if (up == depth) depth = (up + 1) % 3;  // a cube: any two axes
+  view.up = Eigen::Vector3d::Unit(up);
+  view.direction = toward * Eigen::Vector3d::Unit(depth);
+  return view;
+}
+
+}  // namespace
+
+MeshView upright_front_view(const TriangleMesh& mesh) { return upright_view(mesh, -1.0); }
+MeshView upright_back_view(const TriangleMesh& mesh) { return upright_view(mesh, 1.0); }
+
 RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& view,
                      const MeshRenderOptions& options) {
   if (static_cast<int>(face_colors.size()) != mesh.num_faces())

@@ -32,6 +32,11 @@ struct MeshRenderOptions {
 MeshView front_view();
 MeshView back_view();
 
+// Views of a standing figure in any orientation: up along the longest side
+// of the bounding box, looking along the shortest (front: towards -axis).
+MeshView upright_front_view(const TriangleMesh& mesh);
+MeshView upright_back_view(const TriangleMesh& mesh);
+
 // Renders `mesh` with one colour per face (#F entries).
 RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
                      const MeshView& view = {}, const MeshRenderOptions& options = {});

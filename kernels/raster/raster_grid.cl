@@ -9,7 +9,7 @@
 // Without fp64 (or with -DRASTER_FLOAT) the same expression runs in float.
 //
 // One work-item per output element: global size (cells_per_grid, channels,
-// grids in this chunk).
+// grids in this chunk); the chunk's output starts at element out_offset.
 #pragma OPENCL FP_CONTRACT OFF
 
 #if defined(cl_khr_fp64) && !defined(RASTER_FLOAT)
@@ -24,7 +24,8 @@ __kernel void raster_grid(__global const float* descriptors,   // #V x C, row-ma
                           __global const int* cell_vertices,   // chunk x R*R x 3
                           __global const float* cell_weights,  // chunk x R*R x 3
                           const int cells_per_grid,            // R*R
-                          __global float* out) {               // chunk x C x R*R
+                          __global float* out,                 // ... x C x R*R
+                          const ulong out_offset) {            // first element written
   const int cell = get_global_id(0);
   const int c = get_global_id(1);
   const int g = get_global_id(2);
@@ -39,5 +40,5 @@ __kernel void raster_grid(__global const float* descriptors,   // #V x C, row-ma
     }
     value = (float)sum;
   }
-  out[((size_t)g * channels + c) * cells_per_grid + cell] = value;
+  out[out_offset + ((size_t)g * channels + c) * cells_per_grid + cell] = value;
 }

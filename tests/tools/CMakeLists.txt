@@ -50,3 +50,9 @@ set_tests_properties(cli:preprocess_resumes PROPERTIES DEPENDS cli:preprocess_ma
 set_tests_properties(cli:preprocess_remakes_on_new_options PROPERTIES DEPENDS cli:preprocess_resumes)
 patchseg_cli_test(preprocess_bad_features 1 "WXA" preprocess --dataset ${datasets}/meshcnn
                   --out ${CMAKE_CURRENT_BINARY_DIR}/never_made --features WXA)
+
+# The product end to end on generated mannequins: preprocess, train (learning,
+# bit-identical resume), segment (outputs, chunking), evaluate --model, bad input.
+add_test(NAME cli:train_segment_end_to_end
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_segment_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/train_segment)

@@ -16,5 +16,7 @@ void add_evaluate_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_features_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_segment_command(CLI::App& app);
 
 }  // namespace patchseg::tools

@@ -1,7 +1,8 @@
-// patchseg evaluate --dataset DIR --pred DIR [--json]: scores predicted labels
-// against a dataset's ground truth with the paper's area-weighted accuracy
-// (Eq. 5) and prints a table per mesh, the mean, per-class IoU and the
-// confusion matrix. The scoring itself is host/eval/segmentation_score.hpp.
+// patchseg evaluate --dataset DIR (--pred DIR | --model FILE) [--json]:
+// scores predicted labels (files, or a model segmenting every mesh of the
+// split) against a dataset's ground truth with the paper's area-weighted
+// accuracy (Eq. 5) and prints a table per mesh, the mean, per-class IoU and
+// the confusion matrix. The scoring itself is host/eval/segmentation_score.hpp.
 
 #include <cmath>
 #include <functional>
@@ -11,11 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/eval/prediction_file.hpp"
 #include "host/eval/segmentation_score.hpp"
+#include "nn/segmenter.hpp"
 #include "tools/commands/commands.hpp"
 
 namespace patchseg::tools {
@@ -24,6 +27,8 @@ namespace {
 struct EvaluateArgs {
   std::string dataset;
   std::string pred;
+  std::string model;
+  std::string device;
   std::string split = "test";
   std::string layout = "auto";
   std::string labels = "auto";
@@ -35,7 +40,7 @@ struct EvaluateArgs {
   bool json = false;
 };
 
-// Where predictions come from: a folder of files now; a model later.
+// Where predictions come from: a folder of files or a model.
 using PredictionSource = std::function<std::optional<MeshPrediction>(const LabeledMesh&)>;
 
 PredictionSource files_in(const EvaluateArgs& args) {
@@ -50,6 +55,21 @@ PredictionSource files_in(const EvaluateArgs& args) {
                                       n + ".txt; --allow-missing skips it)");
     }
     return read_prediction_file(*file, truth, kind);
+  };
+}
+
+// Segments each mesh with the model; the vote and its tie-break are the
+// scorer's, as for vertex prediction files.
+PredictionSource segmented_by(nn::Segmenter& segmenter) {
+  return [&segmenter](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
+    std::cerr << "evaluate: segmenting " << truth.entry.name << "\n";
+    const nn::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces);
+    MeshPrediction prediction;
+    prediction.vertex_labels = s.vertex_labels;
+    prediction.vertex_confidence = VertexData<double>(s.vertex_confidence.size());
+    for (int v = 0; v < static_cast<int>(s.vertex_confidence.size()); ++v)
+      prediction.vertex_confidence[v] = s.vertex_confidence[v];
+    return prediction;
   };
 }
 
@@ -93,6 +113,7 @@ void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
   nlohmann::json out = {
       {"dataset", args.dataset},
       {"pred", args.pred},
+      {"model", args.model},
       {"split", args.split},
       {"tie_break", args.tie_break},
       {"seed", args.seed},
@@ -158,7 +179,17 @@ void run_evaluate(const EvaluateArgs& args) {
   FaceVoteOptions vote;
   vote.tie_break = parse_vote_tie_break(args.tie_break);
   vote.seed = args.seed;
-  const PredictionSource predict = files_in(args);
+  std::unique_ptr<cl::DeviceContext> context;
+  std::unique_ptr<nn::Segmenter> segmenter;
+  PredictionSource predict;
+  if (!args.model.empty()) {
+    context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
+    segmenter = std::make_unique<nn::Segmenter>(*context, args.model);
+    predict = segmented_by(*segmenter);
+  } else {
+    predict = files_in(args);
+  }
+  const std::string source = args.model.empty() ? args.pred : args.model;
 
   std::vector<MeshScore> scores;
   int skipped = 0;
@@ -179,12 +210,11 @@ void run_evaluate(const EvaluateArgs& args) {
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
-      throw InputError(args.pred, e.what());
+      throw InputError(source, e.what());
     }
   }
   if (scores.empty())
-    throw InputError(args.pred,
-                     "no prediction matched a " + args.split + " mesh of " + args.dataset);
+    throw InputError(source, "no prediction matched a " + args.split + " mesh of " + args.dataset);
   const DatasetScore summary = summarize_scores(scores);
   if (args.json)
     print_json(args, scores, summary, skipped);
@@ -200,9 +230,12 @@ void add_evaluate_command(CLI::App& app) {
       "Score predicted labels against a dataset's ground truth (area-weighted accuracy, IoU)");
   auto args = std::make_shared<EvaluateArgs>();
   cmd->add_option("--dataset", args->dataset, "Dataset folder (docs/DATASETS.md)")->required();
-  cmd->add_option("--pred", args->pred,
-                  "Folder of prediction files <name>.vertex.txt, <name>.face.txt or <name>.txt")
-      ->required();
+  auto* pred = cmd->add_option("--pred", args->pred,
+                               "Folder of prediction files <name>.vertex.txt, <name>.face.txt or <name>.txt");
+  auto* model = cmd->add_option("--model", args->model, "Segment every mesh with this model instead");
+  pred->excludes(model);
+  model->excludes(pred);
+  cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
   cmd->add_option("--split", args->split, "Split to score: test, train or all")
       ->check(CLI::IsMember({"test", "train", "all"}))
       ->capture_default_str();
@@ -230,7 +263,10 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--allow-missing", args->allow_missing, "Skip meshes without a prediction file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
-  cmd->callback([args] { run_evaluate(*args); });
+  cmd->callback([args, pred, model] {
+    if (pred->count() == 0 && model->count() == 0) throw CLI::RequiredError("--pred or --model");
+    run_evaluate(*args);
+  });
 }
 
 }  // namespace patchseg::tools

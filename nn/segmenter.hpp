@@ -1,0 +1,68 @@
+#pragma once
+// Segmentation of one mesh by a trained model: the mesh's inputs are
+// computed with the preprocess options stored in the model's checkpoint,
+// the grids of a chunk of vertices at a time (so memory stays bounded on
+// large meshes), each chunk rasterized on the device and classified; the
+// face labels come from the vote of their vertices (paper Sec. 4.2).
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "host/eval/face_vote.hpp"
+#include "host/mesh/triangle_mesh.hpp"
+#include "host/pipeline/mesh_inputs.hpp"
+#include "nn/models/vgg16.hpp"
+#include "nn/predict.hpp"
+
+namespace patchseg::nn {
+
+struct SegmentOptions {
+  // Most bytes of grid maps held at once; vertices are processed in chunks
+  // of at most this much (at R = 32 a vertex's grid maps take 24 KiB, so the
+  // default 1 GiB is about 43,000 vertices per chunk).
+  std::size_t max_grid_bytes = std::size_t{1} << 30;
+  int inference_chunk = kDefaultInferenceChunk;  // grids per forward pass
+  FaceVoteOptions vote{};
+  // Called after each chunk with (vertices done, vertices in all).
+  std::function<void(int, int)> on_progress;
+};
+
+struct Segmentation {
+  int classes = 0;
+  std::vector<float> probabilities;    // #V x classes, row-major
+  VertexData<int> vertex_labels;       // #V body parts 1..8
+  VertexData<float> vertex_confidence; // #V probability of the chosen label
+  FaceData<int> face_labels;           // #F body parts 1..8, by the vote
+  int chunks = 0;                      // vertex chunks used
+};
+
+// The model `patchseg segment` uses without --model: $PATCHSEG_MODEL, else
+// the bundled models/default.psm of the source tree the binary was built from.
+std::string default_model_path();
+
+class Segmenter {
+ public:
+  // Reads the model checkpoint (InputError naming it when it is damaged, of
+  // another architecture, or carries no preprocess options).
+  Segmenter(cl::DeviceContext& context, const std::string& model_path);
+
+  // Labels of `mesh` (a validated working mesh); `vote_faces` are the faces
+  // that receive labels (e.g. the input file's triangles over the same vertices).
+  Segmentation segment(const TriangleMesh& mesh, const Triangles& vote_faces,
+                       const SegmentOptions& options = {});
+
+  const MeshInputOptions& input_options() const { return input_options_; }
+  const std::vector<std::string>& channel_names() const { return channel_names_; }
+  Vgg16& model() { return *model_; }
+
+ private:
+  cl::DeviceContext* context_;
+  std::string model_path_;
+  MeshInputOptions input_options_;
+  std::vector<std::string> channel_names_;
+  std::unique_ptr<Vgg16> model_;
+};
+
+}  // namespace patchseg::nn

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# train_segment_test.sh PATCHSEG WORKDIR: the whole product on generated
+# mannequins (three poses to train on, one to test): preprocess, train a tiny
+# network, check that it learns, that a resumed run ends bit-identical to an
+# uninterrupted one, that segment writes every output and gives the same
+# labels in one chunk or many, that evaluate --model scores the test pose,
+# and that bad inputs fail with exit 3 and no output file.
+set -euo pipefail
+patchseg="$1"
+work="$2"
+rm -rf "$work"
+mkdir -p "$work/data/train" "$work/data/test"
+fail() { echo "FAIL: $*"; exit 1; }
+expect_exit() {  # CODE PATTERN ARGS...
+  local code="$1" pattern="$2" status=0 output
+  shift 2
+  output="$("$patchseg" "$@" 2>&1)" || status=$?
+  [ "$status" -eq "$code" ] || fail "exit $status, expected $code: patchseg $* -> $output"
+  printf '%s' "$output" | grep -Eq -- "$pattern" || fail "no /$pattern/ in: $output"
+}
+
+for seed in 1 2 3; do
+  "$patchseg" mannequin -o "$work/data/train/pose$seed.obj" --labels "$work/data/train/pose$seed.txt" \
+    --seed "$seed" --cell-size 0.1 > /dev/null
+done
+"$patchseg" mannequin -o "$work/data/test/pose9.obj" --labels "$work/data/test/pose9.txt" --seed 9 \
+  --cell-size 0.1 > /dev/null
+"$patchseg" preprocess --dataset "$work/data" --out "$work/cache" --m 50 > /dev/null 2>&1
+
+train=(train --cache "$work/cache" --width 0.125 --samples-per-class 64 --schedule constant
+       --lr-start 0.02 --dropout 0 --validation-fraction 0 --progress-every 1000)
+"$patchseg" "${train[@]}" --out "$work/full" --epochs 4 > /dev/null 2>&1
+"$patchseg" "${train[@]}" --out "$work/split" --epochs 2 > /dev/null 2>&1
+"$patchseg" "${train[@]}" --out "$work/split" --epochs 4 --resume > /dev/null 2>&1
+cmp "$work/full/checkpoint.psm" "$work/split/checkpoint.psm" || fail "resumed run differs from the uninterrupted one"
+for f in model.psm log.csv curves.png run.json best.json; do [ -s "$work/full/$f" ] || fail "no $f"; done
+# Learning: the last epoch's loss is below the first's, accuracy well above chance (1/8).
+awk -F, 'NR == 2 { first = $4 } END { if (!($4 < first && $5 > 0.3)) { print "no learning: " first " -> " $4 ", accuracy " $5; exit 1 } }' \
+  "$work/full/log.csv" || fail "the network did not learn"
+
+model="$work/full/model.psm"
+"$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/one.ply" > /dev/null 2>&1
+for f in one.ply one.png one.vertex.txt one.face.txt one.confidence.txt; do [ -s "$work/$f" ] || fail "no $f"; done
+"$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/many.ply" --max-grid-memory 1 \
+  --no-png > "$work/many.log" 2>&1
+grep -Eq '\([0-9]+ chunks' "$work/many.log" || fail "one MiB of grids did not split the mesh into chunks"
+cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation differs"
+expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
+
+# Bad input: exit 3 naming the file, nothing written.
+expect_exit 3 "a run is already here" "${train[@]}" --out "$work/full" --epochs 4
+expect_exit 3 "cannot resume: .*seed" "${train[@]}" --out "$work/full" --epochs 5 --seed 7 --resume
+expect_exit 3 "nothing to resume" "${train[@]}" --out "$work/none" --epochs 1 --resume
+expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
+head -c 1000 "$model" > "$work/truncated.psm"
+expect_exit 3 "truncated.psm" segment "$work/data/test/pose9.obj" --model "$work/truncated.psm" -o "$work/bad.ply"
+expect_exit 3 "nan_coordinate.obj" segment "$(dirname "$0")/../data/mesh/nan_coordinate.obj" --model "$model" -o "$work/bad.ply"
+expect_exit 3 "no such model" segment "$work/data/test/pose9.obj" --model "$work/missing.psm" -o "$work/bad.ply"
+[ ! -e "$work/bad.ply" ] || fail "a failed segment left bad.ply"
+echo "train/segment end to end: pass"

@@ -1,0 +1,262 @@
+// patchseg train --cache CACHE --out RUN: trains the VGG16 classifier on the
+// preprocessed training meshes (grids rasterized on the device per batch),
+// validating on a held-out part of them. RUN receives
+//   checkpoint.psm  the latest epoch (atomic; --resume continues from it)
+//   model.psm       the epoch with the best validation accuracy (the model to use)
+//   log.csv         one line per epoch;  curves.png  loss and accuracy curves
+//   run.json        the options and the meshes of each split
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "host/cl/device_context.hpp"
+#include "host/core/atomic_file.hpp"
+#include "host/core/error.hpp"
+#include "host/render/curve_plot.hpp"
+#include "host/render/png_writer.hpp"
+#include "nn/cache_sample_source.hpp"
+#include "nn/checkpoint.hpp"
+#include "nn/trainer.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A recipe's defaults; options given on the command line override them.
+struct Recipe {
+  double width;
+  int epochs;
+  int samples_per_class;
+  double lr_start, lr_end;
+};
+
+// cpu: a quarter-width network for a few epochs, about an hour on two cores;
+// paper: full width, 200 epochs of 5000 samples per label, 1e-3 -> 1e-9.
+const Recipe kCpuRecipe{0.25, 40, 2000, 1e-2, 1e-5};
+const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
+
+struct TrainArgs {
+  std::string cache, out, recipe = "cpu", device, schedule = "exponential";
+  double width = 0, lr_start = 0, lr_end = 0, validation_fraction = 0.1;
+  int epochs = 0, samples_per_class = -1, batch = 64;
+  std::size_t validation_samples = 4000, progress_every = 50;
+  bool batch_norm = true, resume = false;
+  float dropout = 0.5f;
+  std::uint64_t seed = 1;
+};
+
+void apply_recipe(TrainArgs& a) {
+  if (a.recipe != "cpu" && a.recipe != "paper") throw Error("unknown recipe " + a.recipe);
+  const Recipe& r = a.recipe == "cpu" ? kCpuRecipe : kPaperRecipe;
+  if (a.width == 0) a.width = r.width;
+  if (a.epochs == 0) a.epochs = r.epochs;
+  if (a.samples_per_class < 0) a.samples_per_class = r.samples_per_class;
+  if (a.lr_start == 0) a.lr_start = r.lr_start;
+  if (a.lr_end == 0) a.lr_end = r.lr_end;
+}
+
+// The columns of the trainer's CSV log, for the plot.
+struct LogColumns {
+  std::vector<double> loss, accuracy, validation_loss, validation_accuracy;
+};
+
+LogColumns read_log(const std::string& path) {
+  LogColumns c;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) {
+      v.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
+    }
+    if (v.size() < 8) continue;
+    c.loss.push_back(v[3]);
+    c.accuracy.push_back(v[4]);
+    c.validation_loss.push_back(v[6]);
+    c.validation_accuracy.push_back(v[7]);
+  }
+  return c;
+}
+
+void write_curves(const std::string& log_path, const std::string& png_path) {
+  const LogColumns c = read_log(log_path);
+  const Rgb train{31, 119, 180}, validation{214, 39, 40};
+  const std::vector<CurvePanel> panels = {
+      {{{c.loss, train}, {c.validation_loss, validation}}, false},
+      {{{c.accuracy, train}, {c.validation_accuracy, validation}}, true}};
+  write_png(plot_curves(panels), png_path);
+}
+
+std::string inputs_description(const nn::CacheSampleSource& source) {
+  const CacheEntry& e = source.entries().front();
+  return nlohmann::json{{"preprocess", nlohmann::json::parse(e.fingerprint)},
+                        {"channels", e.channel_names}}
+      .dump();
+}
+
+std::vector<std::string> names(const std::vector<CacheEntry>& entries) {
+  std::vector<std::string> n;
+  for (const CacheEntry& e : entries) n.push_back(e.name);
+  return n;
+}
+
+// Best validation accuracy so far, kept beside model.psm across resumes.
+struct Best {
+  int epoch = -1;
+  double accuracy = -1.0;
+};
+
+Best read_best(const fs::path& path) {
+  Best b;
+  std::ifstream in(path);
+  if (!in) return b;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    b.epoch = j.at("epoch").get<int>();
+    b.accuracy = j.at("validation_accuracy").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), std::string("malformed: ") + e.what());
+  }
+  return b;
+}
+
+void run_train(TrainArgs& a) {
+  apply_recipe(a);
+  const fs::path run(a.out);
+  const fs::path checkpoint = run / "checkpoint.psm", model_path = run / "model.psm";
+  const fs::path log = run / "log.csv", best_path = run / "best.json";
+  if (a.resume && !fs::exists(checkpoint)) {
+    throw InputError(checkpoint.string(), "nothing to resume: no checkpoint in " + a.out);
+  }
+  if (!a.resume && fs::exists(checkpoint)) {
+    throw InputError(checkpoint.string(),
+                     "a run is already here: pass --resume to continue it or choose another --out");
+  }
+  fs::create_directories(run);
+
+  std::cerr << "patchseg train: reading " << a.cache << "/train\n";
+  std::vector<CacheEntry> train_entries = nn::read_cache_split(a.cache, "train");
+  std::vector<CacheEntry> validation_entries;
+  nn::split_validation(train_entries, a.validation_fraction, validation_entries);
+  if (train_entries.empty()) throw InputError(a.cache, "every training mesh fell into validation");
+  const std::vector<std::string> train_names = names(train_entries);
+  const std::vector<std::string> validation_names = names(validation_entries);
+
+  cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
+  nn::CacheSampleSource train(context, std::move(train_entries));
+  std::unique_ptr<nn::CacheSampleSource> validation;
+  if (!validation_entries.empty()) {
+    validation = std::make_unique<nn::CacheSampleSource>(context, std::move(validation_entries));
+  }
+
+  nn::Vgg16Options model_options;
+  model_options.input_channels = train.sample_shape().c;
+  model_options.input_size = train.sample_shape().h;
+  model_options.width = a.width;
+  model_options.batch_norm = a.batch_norm;
+  model_options.dropout = a.dropout;
+  model_options.seed = a.seed;
+  nn::Vgg16 model(context, model_options);
+
+  nn::TrainerOptions t;
+  t.epochs = a.epochs;
+  t.batch_size = a.batch;
+  t.samples_per_class = a.samples_per_class;
+  t.schedule = {nn::parse_schedule_kind(a.schedule), a.lr_start, a.lr_end};
+  t.seed = a.seed;
+  t.inputs = inputs_description(train);
+  t.checkpoint_path = checkpoint.string();
+  t.log_path = log.string();
+  t.validation_samples = a.validation_samples;
+  t.progress_every = a.progress_every;
+  Best best = read_best(best_path);
+  t.on_epoch = [&](const nn::EpochRecord& r) {
+    write_curves(log.string(), (run / "curves.png").string());
+    const double score = r.validated ? r.validation_accuracy : r.accuracy;
+    if (score > best.accuracy) {
+      best = {r.epoch, score};
+      fs::copy_file(checkpoint, model_path.string() + ".tmp", fs::copy_options::overwrite_existing);
+      fs::rename(model_path.string() + ".tmp", model_path);
+      const nlohmann::json best_json = {
+          {"epoch", r.epoch}, {"validation_accuracy", score}, {"validated", r.validated}};
+      write_file_atomically(best_path.string(), [&](std::ostream& o) { o << best_json.dump(2) << "\n"; });
+    }
+    std::cerr << "epoch " << r.epoch + 1 << "/" << a.epochs << ": loss " << r.loss << " acc "
+              << r.accuracy;
+    if (r.validated) std::cerr << ", validation loss " << r.validation_loss << " acc " << r.validation_accuracy;
+    std::cerr << " (" << r.seconds << " s)\n";
+  };
+  nn::Trainer trainer(model, t);
+  if (a.resume) trainer.resume(checkpoint.string());
+
+  const nlohmann::json description = {
+      {"cache", a.cache}, {"recipe", a.recipe}, {"device", context.info().name},
+      {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
+      {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
+      {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
+      {"seed", a.seed}, {"validation_fraction", a.validation_fraction},
+      {"validation_samples", a.validation_samples}, {"train_meshes", train_names},
+      {"validation_meshes", validation_names}, {"train_samples", train.size()},
+      {"inputs", nlohmann::json::parse(t.inputs)}};
+  write_file_atomically((run / "run.json").string(),
+                        [&](std::ostream& o) { o << description.dump(2) << "\n"; });
+  std::cerr << "patchseg train: " << nn::describe(model_options) << ", " << model.parameter_count()
+            << " parameters, " << train_names.size() << " training meshes (" << train.size()
+            << " samples), " << validation_names.size() << " validation meshes, on "
+            << context.info().name << "; starting at epoch " << trainer.state().epoch + 1 << "/"
+            << a.epochs << "\n";
+  trainer.fit(train, validation.get());
+  std::cout << "trained " << a.epochs << " epochs; best validation accuracy " << best.accuracy
+            << " at epoch " << best.epoch + 1 << "; model " << model_path.string() << "\n";
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("train", "Train the classifier on a preprocess cache");
+  auto a = std::make_shared<TrainArgs>();
+  cmd->add_option("--cache", a->cache, "Preprocess cache (patchseg preprocess --out)")->required();
+  cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
+  cmd->add_option("--recipe", a->recipe,
+                  "Defaults: cpu (width 0.25, 40 epochs, 2000 samples/label, lr 1e-2 -> 1e-5) or "
+                  "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
+      ->check(CLI::IsMember({"cpu", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--width", a->width, "Channel width multiplier (recipe's if not given)");
+  cmd->add_option("--epochs", a->epochs, "Epochs (recipe's if not given)")->check(CLI::PositiveNumber);
+  cmd->add_option("--samples-per-class", a->samples_per_class,
+                  "Samples drawn per label each epoch, 0 = every sample (recipe's if not given)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lr-start", a->lr_start, "First learning rate (recipe's if not given)");
+  cmd->add_option("--lr-end", a->lr_end, "Last learning rate (recipe's if not given)");
+  cmd->add_option("--schedule", a->schedule, "Learning-rate curve: exponential, linear, constant")
+      ->check(CLI::IsMember({"exponential", "linear", "constant"}))
+      ->capture_default_str();
+  cmd->add_option("--batch", a->batch, "Mini-batch size")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")
+      ->capture_default_str();
+  cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")->capture_default_str();
+  cmd->add_option("--validation-fraction", a->validation_fraction,
+                  "Share of the training meshes held out for validation (by name hash)")
+      ->capture_default_str();
+  cmd->add_option("--validation-samples", a->validation_samples,
+                  "Validation samples scored each epoch (fixed subset), 0 = all")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Initialization and sampling seed")->capture_default_str();
+  cmd->add_option("--device", a->device, "OpenCL device: index or name substring");
+  cmd->add_option("--progress-every", a->progress_every, "Batches between progress lines")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--resume", a->resume, "Continue the run in --out from its checkpoint");
+  cmd->callback([a] { run_train(*a); });
+}
+
+}  // namespace patchseg::tools
