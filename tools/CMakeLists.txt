@@ -14,6 +14,7 @@ add_executable(patchseg
   commands/features_command.cpp
   commands/train_command.cpp
   commands/segment_command.cpp
+  commands/subdivide_command.cpp
 )
 target_link_libraries(patchseg PRIVATE PatchSeg::host PatchSeg::nn CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   patchseg::tools::add_preprocess_command(app);
   patchseg::tools::add_train_command(app);
   patchseg::tools::add_segment_command(app);
+  patchseg::tools::add_subdivide_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,5 +18,6 @@ void add_tune_command(CLI::App& app);
 void add_features_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_segment_command(CLI::App& app);
+void add_subdivide_command(CLI::App& app);
 
 }  // namespace patchseg::tools

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Measures everything docs/RESULTS.md reports and writes it: accuracy of the
+# bundled model on human_seg's test split (as given and after one and two
+# Loop subdivisions), the end-to-end segment time and memory of a ~12k-vertex
+# mesh, preprocessing of the whole dataset, and training/inference throughput
+# of the OpenCL path beside PyTorch. Every figure is printed with the command
+# that produced it, the machine and the date.
+#
+#   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
+#
+# PY is a Python with torch (e.g. a venv with `pip install torch`); without
+# it the PyTorch rows say so. Work files go to build/results/.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+data="$root/../shared/data/human_seg"
+model="$root/models/default.psm"
+torch_python="${PATCHSEG_TORCH_PYTHON:-}"
+skip_preprocess=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --data) data="$2"; shift 2 ;;
+    --model) model="$2"; shift 2 ;;
+    --torch-python) torch_python="$2"; shift 2 ;;
+    --skip-preprocess) skip_preprocess=1; shift ;;
+    *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+build="${PATCHSEG_BUILD_DIR:-$root/build}"
+patchseg="$build/tools/patchseg"
+work="$build/results"
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
+rm -rf "$work"
+mkdir -p "$work" "$POCL_CACHE_DIR"
+log() { echo "results: $*" >&2; }
+# run NAME CMD...: runs CMD with its stdout to $work/NAME.out, records the command line.
+run() {
+  local name="$1"
+  shift
+  printf '%s\n' "$*" > "$work/$name.cmd"
+  log "$*"
+  "$@" > "$work/$name.out"
+}
+
+run evaluate_test "$patchseg" evaluate --dataset "$data" --model "$model" --json
+for levels in 1 2; do
+  run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"
+  run "evaluate_subdivided_$levels" "$patchseg" evaluate --dataset "$work/subdivided_$levels" --model "$model" --json
+done
+# End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
+mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
+printf '%s\n' "$patchseg segment $mesh --model $model -o $work/segment_12k.ply" > "$work/segment_12k.cmd"
+/usr/bin/time -v "$patchseg" segment "$mesh" --model "$model" -o "$work/segment_12k.ply" \
+  > "$work/segment_12k.out" 2> "$work/segment_12k.time"
+if [ "$skip_preprocess" -eq 0 ]; then
+  printf '%s\n' "$patchseg preprocess --dataset $data --out $work/cache --m 50" > "$work/preprocess.cmd"
+  /usr/bin/time -v "$patchseg" preprocess --dataset "$data" --out "$work/cache" --m 50 \
+    > "$work/preprocess.out" 2> "$work/preprocess.time"
+  du -sb "$work/cache" | cut -f1 > "$work/preprocess.bytes"
+  rm -rf "$work/cache"
+fi
+peer=()
+[ -n "$torch_python" ] && peer=(--peer-python "$torch_python")
+run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 "${peer[@]}"
+
+python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" \
+  > "$root/docs/RESULTS.md.tmp"
+mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
+log "wrote docs/RESULTS.md"

@@ -1,0 +1,70 @@
+// patchseg subdivide --dataset DIR --out OUT [--levels N]: the labelled meshes
+// of a dataset split after N Loop subdivisions, as a generic-layout dataset
+// (OUT/<split>/<name>.obj with <name>.face.txt): every new triangle lies in
+// one old triangle and takes its label, so the ground truth is exact at the
+// new resolution. For checking that a model's accuracy holds on finer meshes.
+
+#include <filesystem>
+#include <iostream>
+
+#include "host/core/error.hpp"
+#include "host/dataset/dataset_index.hpp"
+#include "host/dataset/label_file.hpp"
+#include "host/dataset/labeled_mesh.hpp"
+#include "host/mesh/loop_subdivision.hpp"
+#include "host/mesh/mesh_writer.hpp"
+#include "tools/commands/commands.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+struct SubdivideArgs {
+  std::string dataset, out, split = "test";
+  int levels = 1;
+};
+
+void run_subdivide(const SubdivideArgs& a) {
+  const DatasetIndex index = index_dataset(a.dataset);
+  int written = 0;
+  for (const DatasetEntry& entry : index.entries) {
+    if (a.split != "all" && to_string(entry.split) != a.split) continue;
+    const LabeledMesh truth = load_labeled_mesh(entry);
+    TriangleMesh mesh = truth.mesh.input;
+    std::vector<int> labels(truth.face_labels.begin(), truth.face_labels.end());
+    for (int level = 0; level < a.levels; ++level) {
+      const LoopSubdivision s = loop_subdivide(mesh);
+      std::vector<int> child(s.mesh.num_faces());
+      for (int f = 0; f < s.mesh.num_faces(); ++f) child[f] = labels[s.parent_face[f]];
+      mesh = s.mesh;
+      labels = std::move(child);
+    }
+    const std::filesystem::path folder = std::filesystem::path(a.out) / to_string(entry.split);
+    std::filesystem::create_directories(folder);
+    write_mesh((folder / (entry.name + ".obj")).string(), mesh);
+    write_label_file((folder / (entry.name + ".face.txt")).string(), labels);
+    std::cerr << "subdivide: " << entry.name << " " << truth.mesh.input.num_vertices() << " -> "
+              << mesh.num_vertices() << " vertices\n";
+    ++written;
+  }
+  if (written == 0) throw InputError(a.dataset, "no labelled mesh in split '" + a.split + "'");
+  std::cout << "wrote " << written << " meshes subdivided " << a.levels << "x to " << a.out << "\n";
+}
+
+}  // namespace
+
+void add_subdivide_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "subdivide", "Loop-subdivide a dataset's labelled meshes, labels carried over (generic layout)");
+  auto a = std::make_shared<SubdivideArgs>();
+  cmd->add_option("--dataset", a->dataset, "Dataset folder (docs/DATASETS.md)")->required();
+  cmd->add_option("--out", a->out, "Output dataset folder")->required();
+  cmd->add_option("--split", a->split, "Which split")
+      ->check(CLI::IsMember({"all", "train", "test"}))
+      ->capture_default_str();
+  cmd->add_option("--levels", a->levels, "Subdivision steps (each makes 4x the faces)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->callback([a] { run_subdivide(*a); });
+}
+
+}  // namespace patchseg::tools
