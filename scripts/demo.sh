@@ -11,12 +11,14 @@ export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchse
 mkdir -p "$POCL_CACHE_DIR" "$out"
 patchseg="$build/tools/patchseg"
 set -x
-# Until a trained model ships, the demo runs the pipeline as far as it goes:
-# a labelled figure, its validation report, geodesics, descriptors, one
-# vertex's patch with its planar map and grid, and the OpenCL devices.
-"$patchseg" mannequin --seed 7 --out "$out/mannequin.ply" --labels "$out/mannequin.labels.txt"
-"$patchseg" info "$out/mannequin.ply"
-"$patchseg" geodesic "$out/mannequin.ply" --source 0 --out "$out/geodesic_from_0.txt"
-"$patchseg" features "$out/mannequin.ply" --out "$out/features.npy"
-"$patchseg" patch "$out/mannequin.ply" --vertex 100 --m 50 --out "$out/patch_100.png"
+# A generated, labelled human figure (nothing downloaded), segmented by the
+# bundled model (models/default.psm): a PLY with a colour and label per vertex
+# and face, label files and a front/back PNG; then the same figure scored
+# against its own labels, and the OpenCL devices.
+mkdir -p "$out/figure/test"
+"$patchseg" mannequin --seed 7 --cell-size 0.05 --out "$out/figure/test/mannequin.obj" \
+  --labels "$out/figure/test/mannequin.vertex.txt"
+"$patchseg" info "$out/figure/test/mannequin.obj"
+"$patchseg" segment "$out/figure/test/mannequin.obj" -o "$out/mannequin_segmented.ply"
+"$patchseg" evaluate --dataset "$out/figure" --model "$root/models/default.psm"
 "$patchseg" devices

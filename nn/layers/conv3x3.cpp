@@ -77,7 +77,7 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   const int plane = s.h * s.w;
   const int columns = s.n * plane;
   const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
-  input_grad_.ensure(*context_, s);
+  if (input_gradient_) input_grad_.ensure(*context_, s);
   if (columns == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);
@@ -103,6 +103,10 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   // dW (K x C*9) = dY' (K x NHW) * col^T
   gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, knp_, columns, col_,
        columns, 0.0f, weight_.grad.buffer(), rows);
+  if (!input_gradient_) {
+    input_ = nullptr;
+    return input_grad_;
+  }
   // dcol (C*9 x NHW) = W^T * dY', written over col (no longer needed)
   gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f,
        weight_.value.buffer(), rows, knp_, columns, 0.0f, col_, columns);

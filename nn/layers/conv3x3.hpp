@@ -27,6 +27,11 @@ class Conv3x3 final : public Layer {
   std::vector<Parameter*> parameters() override { return {&weight_, &bias_}; }
 
   int in_channels() const { return in_channels_; }
+  // Whether backward() computes d loss / d input (default true). The first
+  // layer of a network has nothing upstream to train, and skipping its input
+  // gradient saves the largest GEMM and col2im of the backward pass;
+  // backward() then returns an empty tensor.
+  void set_input_gradient(bool enabled) { input_gradient_ = enabled; }
   int out_channels() const { return out_channels_; }
   Parameter& weight() { return weight_; }  // K x C x 3 x 3
   Parameter& bias() { return bias_; }      // K x 1 x 1 x 1
@@ -34,6 +39,7 @@ class Conv3x3 final : public Layer {
  private:
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
+  bool input_gradient_ = true;
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;

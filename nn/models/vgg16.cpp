@@ -79,8 +79,9 @@ Vgg16::Vgg16(cl::DeviceContext& context, Vgg16Options options)
   for (int b = 0; b < kBlocks; ++b) {
     for (int i = 0; i < kBlockConvs[b]; ++i, ++c) {
       const std::string suffix = std::to_string(b + 1) + "_" + std::to_string(i + 1);
-      add("conv" + suffix, std::make_unique<Conv3x3>(context, in, channels[c],
-                                                     layer_seed(options_.seed, index++)));
+      auto conv = std::make_unique<Conv3x3>(context, in, channels[c], layer_seed(options_.seed, index++));
+      if (c == 0) conv->set_input_gradient(false);
+      add("conv" + suffix, std::move(conv));
       if (options_.batch_norm) {
         add("bn" + suffix, std::make_unique<BatchNorm2d>(context, channels[c], options_.batch_norm_options));
       }
@@ -132,11 +133,10 @@ const Tensor& Vgg16::forward(const Tensor& input) {
   return *x;
 }
 
-const Tensor& Vgg16::backward(const Tensor& logits_grad) {
+void Vgg16::backward(const Tensor& logits_grad) {
   if (outputs_.empty() || outputs_.back() == nullptr) throw Error("vgg16: backward before forward");
   const Tensor* g = &logits_grad;
   for (std::size_t i = named_layers_.size(); i-- > 0;) g = &named_layers_[i].layer->backward(*g);
-  return *g;
 }
 
 std::vector<Parameter*> Vgg16::parameters() {

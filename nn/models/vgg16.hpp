@@ -94,9 +94,9 @@ class Vgg16 {
   // alive and unchanged until backward().
   const Tensor& forward(const Tensor& input);
   // From d loss / d logits (N x classes x 1 x 1), right after the forward pass
-  // of the same batch: sets every parameter's gradient and returns
-  // d loss / d input.
-  const Tensor& backward(const Tensor& logits_grad);
+  // of the same batch: sets every parameter's gradient. The gradient with
+  // respect to the input grids is not computed (nothing before them learns).
+  void backward(const Tensor& logits_grad);
 
   const std::vector<NamedLayer>& layers() const { return named_layers_; }
   // The output of layer i of the last forward pass (nullptr before one).

@@ -83,3 +83,19 @@ TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
   CHECK_THROWS_AS(conv.forward(x, Mode::kTrain), patchseg::Error);
   CHECK_THROWS_AS(Conv3x3(device(), 0, 4), patchseg::Error);
 }
+
+TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "[nn][conv]") {
+  const Shape in{3, 5, 6, 7};
+  Conv3x3 full(device(), 5, 4, 11), first(device(), 5, 4, 11);
+  first.set_input_gradient(false);
+  const auto x = random_values(in.count(), -1.0f, 1.0f, 12);
+  const Tensor x_dev = make_tensor(in, x);
+  const auto dy = random_values(Shape{3, 4, 6, 7}.count(), -1.0f, 1.0f, 13);
+  const Tensor dy_dev = make_tensor({3, 4, 6, 7}, dy);
+  full.forward(x_dev, Mode::kTrain);
+  CHECK(full.backward(dy_dev).size() == in.count());
+  first.forward(x_dev, Mode::kTrain);
+  CHECK(first.backward(dy_dev).size() == 0);
+  CHECK(first.weight().grad.download() == full.weight().grad.download());
+  CHECK(first.bias().grad.download() == full.bias().grad.download());
+}

@@ -95,6 +95,19 @@ void write_curves(const std::string& log_path, const std::string& png_path) {
   write_png(plot_curves(panels), png_path);
 }
 
+// Every option spelled out: the command that repeats this run exactly.
+std::string canonical_command(const TrainArgs& a) {
+  std::ostringstream c;
+  c << "patchseg train --cache " << a.cache << " --out " << a.out << " --recipe " << a.recipe
+    << " --width " << a.width << " --epochs " << a.epochs << " --samples-per-class "
+    << a.samples_per_class << " --lr-start " << a.lr_start << " --lr-end " << a.lr_end
+    << " --schedule " << a.schedule << " --batch " << a.batch << " --batch-norm "
+    << (a.batch_norm ? "true" : "false") << " --dropout " << a.dropout << " --validation-fraction "
+    << a.validation_fraction << " --validation-samples " << a.validation_samples << " --seed "
+    << a.seed;
+  return c.str();
+}
+
 std::string inputs_description(const nn::CacheSampleSource& source) {
   const CacheEntry& e = source.entries().front();
   return nlohmann::json{{"preprocess", nlohmann::json::parse(e.fingerprint)},
@@ -198,7 +211,7 @@ void run_train(TrainArgs& a) {
   if (a.resume) trainer.resume(checkpoint.string());
 
   const nlohmann::json description = {
-      {"cache", a.cache}, {"recipe", a.recipe}, {"device", context.info().name},
+      {"command", canonical_command(a)}, {"cache", a.cache}, {"recipe", a.recipe}, {"device", context.info().name},
       {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
       {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
       {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},

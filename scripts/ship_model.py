@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Installs a training run's best model as the bundled default:
+models/default.psm and models/default.json (its checksum, the commands that
+made it, its training log and the terms of its data).
+
+    scripts/ship_model.py RUN_DIR [--preprocess "COMMAND"]"""
+
+import argparse
+import csv
+import hashlib
+import json
+import os
+import re
+import shutil
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LIMIT_BYTES = 20 * 2**20
+
+
+def train_command(run):
+    if "command" in run:
+        return run["command"]
+    # Runs from before run.json recorded its command: every option is in run.json.
+    width = re.search(r"width (\S+)", run["model"]).group(1)
+    s = run["schedule"]
+    return (f"patchseg train --cache {run['cache']} --out RUN --recipe {run['recipe']} --width {width} "
+            f"--epochs {run['epochs']} --samples-per-class {run['samples_per_class']} "
+            f"--lr-start {s['start']:g} --lr-end {s['end']:g} --schedule {s['kind']} --batch {run['batch']} "
+            f"--batch-norm {'true' if ' bn ' in run['model'] else 'false'} "
+            f"--validation-fraction {run['validation_fraction']} "
+            f"--validation-samples {run['validation_samples']} --seed {run['seed']}")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("run")
+    ap.add_argument("--preprocess", default="patchseg preprocess --dataset ../shared/data/human_seg "
+                                            "--out CACHE --m {m}")
+    a = ap.parse_args()
+    with open(os.path.join(a.run, "run.json")) as f:
+        run = json.load(f)
+    with open(os.path.join(a.run, "best.json")) as f:
+        best = json.load(f)
+    with open(os.path.join(a.run, "log.csv")) as f:
+        log = [{k: float(v) if v else None for k, v in row.items()} for row in csv.DictReader(f)]
+    model = os.path.join(a.run, "model.psm")
+    size = os.path.getsize(model)
+    if size > LIMIT_BYTES:
+        raise SystemExit(f"{model}: {size} bytes, over the 20 MiB a bundled model may take")
+    with open(model, "rb") as f:
+        sha = hashlib.sha256(f.read()).hexdigest()
+    m = run["inputs"]["preprocess"]["m"]
+    record = {
+        "file": "default.psm",
+        "bytes": size,
+        "sha256": sha,
+        "model": run["model"],
+        "parameters": run["parameters"],
+        "inputs": run["inputs"]["preprocess"],
+        "preprocess_command": a.preprocess.format(m=m),
+        "train_command": train_command(run),
+        "device": run["device"],
+        "data": f"human_seg training split: {len(run['train_meshes'])} training and "
+                f"{len(run['validation_meshes'])} validation meshes (the test split was not read)",
+        "terms": "Trained on meshes from FAUST (non-commercial research only), SCAPE, the MIT "
+                 "animation data and Adobe Fuse; use the weights under the most restrictive of "
+                 "their terms.",
+        "best_epoch": best["epoch"] + 1,
+        "best_validation_accuracy": best["validation_accuracy"],
+        "epochs_trained": len(log),
+        "epochs_planned": run["epochs"],
+        "validation_meshes": run["validation_meshes"],
+        "log": log,
+    }
+    os.makedirs(os.path.join(ROOT, "models"), exist_ok=True)
+    shutil.copyfile(model, os.path.join(ROOT, "models", "default.psm.tmp"))
+    os.replace(os.path.join(ROOT, "models", "default.psm.tmp"), os.path.join(ROOT, "models", "default.psm"))
+    with open(os.path.join(ROOT, "models", "default.json.tmp"), "w") as f:
+        json.dump(record, f, indent=1)
+        f.write("\n")
+    os.replace(os.path.join(ROOT, "models", "default.json.tmp"), os.path.join(ROOT, "models", "default.json"))
+    print(f"models/default.psm: {size} bytes, sha256 {sha}, epoch {record['best_epoch']} of "
+          f"{record['epochs_trained']}, validation accuracy {record['best_validation_accuracy']:.4f}")
+
+
+if __name__ == "__main__":
+    main()
