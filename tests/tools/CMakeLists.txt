@@ -13,6 +13,11 @@ foreach(file empty_file.obj no_faces.obj nan_coordinate.obj inf_coordinate.off i
              negative_index.obj huge_counts.off truncated.off truncated_faces.off broken_header.ply
              unknown_format.xyz)
   patchseg_cli_test(info_rejects_${file} 3 "error: .*${file}" info ${meshes}/${file})
+  # segment reads the mesh before the model, so the mesh's error is the one reported.
+  patchseg_cli_test(segment_rejects_${file} 3 "error: .*${file}" segment ${meshes}/${file}
+                    -o ${CMAKE_CURRENT_BINARY_DIR}/never_segmented.ply)
+  patchseg_cli_test(features_rejects_${file} 3 "error: .*${file}" features ${meshes}/${file}
+                    --out ${CMAKE_CURRENT_BINARY_DIR}/never_written.npy)
 endforeach()
 patchseg_cli_test(info_missing_file 3 "no such file" info ${meshes}/does_not_exist.obj)
 # Repairs and warnings are reported, and the command succeeds.
