@@ -48,15 +48,11 @@ for levels in 1 2; do
 done
 # End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
 mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
-printf '%s\n' "$patchseg segment $mesh --model $model -o $work/segment_12k.ply" > "$work/segment_12k.cmd"
-/usr/bin/time -v "$patchseg" segment "$mesh" --model "$model" -o "$work/segment_12k.ply" \
-  > "$work/segment_12k.out" 2> "$work/segment_12k.time"
+run end_to_end "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$mesh" "$model" "$work/e2e"
 if [ "$skip_preprocess" -eq 0 ]; then
-  printf '%s\n' "$patchseg preprocess --dataset $data --out $work/cache --m 50" > "$work/preprocess.cmd"
-  /usr/bin/time -v "$patchseg" preprocess --dataset "$data" --out "$work/cache" --m 50 \
-    > "$work/preprocess.out" 2> "$work/preprocess.time"
-  du -sb "$work/cache" | cut -f1 > "$work/preprocess.bytes"
-  rm -rf "$work/cache"
+  "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" preprocess "$data" "$work/e2e" 50 >> "$work/end_to_end.out"
+  printf '%s\n' "$root/benchmarks/pipeline/bench_end_to_end.sh $patchseg preprocess $data $work/e2e 50" \
+    > "$work/end_to_end_preprocess.cmd"
 fi
 peer=()
 [ -n "$torch_python" ] && peer=(--peer-python "$torch_python")

@@ -8,7 +8,6 @@ import hashlib
 import json
 import os
 import platform
-import re
 import subprocess
 
 PARTS = ["head", "hand", "lower arm", "upper arm", "torso", "upper leg", "lower leg", "foot"]
@@ -37,15 +36,6 @@ def machine():
         pass
     mem_gb = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30
     return f"{cpu}, {os.cpu_count()} cores, {mem_gb:.0f} GiB, {platform.system()} {platform.release()}"
-
-
-def time_v(text):
-    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (\S+)", text).group(1)
-    seconds = 0.0
-    for part in wall.split(":"):
-        seconds = seconds * 60 + float(part)
-    rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", text).group(1))
-    return seconds, rss_kb / 1024.0
 
 
 def accuracy_section(work, name, title):
@@ -94,16 +84,16 @@ def main():
         out += lines
 
     out += ["## Speed", ""]
-    seconds, rss = time_v(read(w, "segment_12k.time"))
-    verts = re.search(r": (\d+) vertices", read(w, "segment_12k.out")).group(1)
-    out += [f"- End-to-end `segment` of a {verts}-vertex mesh (descriptors, patches, maps, grids, "
-            f"inference, vote, PLY/PNG): {seconds:.1f} s wall, peak RSS {rss:.0f} MiB "
-            f"(`/usr/bin/time -v {command(w, 'segment_12k')}`)."]
-    if os.path.exists(os.path.join(w, "preprocess.time")):
-        seconds, rss = time_v(read(w, "preprocess.time"))
-        size = int(read(w, "preprocess.bytes")) / 2**30
-        out.append(f"- Preprocessing the whole dataset (399 meshes): {seconds / 60:.1f} min wall, peak RSS "
-                   f"{rss:.0f} MiB, cache {size:.1f} GiB (`/usr/bin/time -v {command(w, 'preprocess')}`).")
+    e2e = [json.loads(l) for l in read(w, "end_to_end.out").splitlines() if l.startswith("{")]
+    for r in e2e:
+        if r["bench"] == "segment":
+            out.append(f"- End-to-end `segment` of a {r['vertices']}-vertex mesh (descriptors, patches, maps, "
+                       f"grids, inference, vote, PLY/PNG): {r['wall_s']:.1f} s wall, peak RSS "
+                       f"{r['peak_rss_mib']:.0f} MiB (`{command(w, 'end_to_end')}`).")
+        elif r["bench"] == "preprocess":
+            out.append(f"- Preprocessing the whole dataset ({r['meshes']} meshes, m = {r['m']}): "
+                       f"{r['wall_s'] / 60:.1f} min wall, peak RSS {r['peak_rss_mib']:.0f} MiB, cache "
+                       f"{r['cache_bytes'] / 2**30:.1f} GiB (`{command(w, 'end_to_end_preprocess')}`).")
     out += ["", f"Training and inference throughput, batch 64 of 31 x 32 x 32, same network "
             f"(`{command(w, 'throughput')}`):", "",
             "| width | mode | OpenCL samples/s | PyTorch samples/s | OpenCL / PyTorch |",

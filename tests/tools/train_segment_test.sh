@@ -4,8 +4,10 @@
 # network, check that it learns, that a resumed run ends bit-identical to an
 # uninterrupted one, that segment writes every output and gives the same
 # labels in one chunk or many, that evaluate --model scores the test pose,
-# and that bad inputs fail with exit 3 and no output file.
+# that the bundled model matches its record and runs by default, and that
+# bad inputs fail with exit 3 and no output file.
 set -euo pipefail
+unset PATCHSEG_MODEL
 patchseg="$1"
 work="$2"
 rm -rf "$work"
@@ -46,6 +48,12 @@ for f in one.ply one.png one.vertex.txt one.face.txt one.confidence.txt; do [ -s
 grep -Eq '\([0-9]+ chunks' "$work/many.log" || fail "one MiB of grids did not split the mesh into chunks"
 cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation differs"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
+
+# The bundled model is the one its record describes, and segments without --model.
+models="$(dirname "$0")/../../models"
+recorded="$(grep -o '"sha256": "[0-9a-f]*"' "$models/default.json" | cut -d'"' -f4)"
+[ "$(sha256sum "$models/default.psm" | cut -d' ' -f1)" = "$recorded" ] || fail "models/default.psm does not match models/default.json"
+expect_exit 0 "segmented .*model .*default.psm" segment "$work/data/test/pose9.obj" -o "$work/default.ply" --no-png
 
 # Bad input: exit 3 naming the file, nothing written.
 expect_exit 3 "a run is already here" "${train[@]}" --out "$work/full" --epochs 4
