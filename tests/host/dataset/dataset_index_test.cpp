@@ -71,16 +71,16 @@ TEST_CASE("Maron layout: subsets, shared label files, shrec numbering", "[datase
   REQUIRE(adobe != nullptr);
   CHECK(adobe->subset == "adobe");
   CHECK_FALSE(adobe->labels.shared);
-  const auto* faust = find_entry(index, "faust__tr_reg_001");
+  const auto* faust = find_entry(index, "faust__tr_reg_901");
   REQUIRE(faust != nullptr);
   CHECK(faust->labels.shared);
   CHECK(faust->labels.path == fixture_dataset("maron") + "/segs/train/faust/faust_corrected.txt");
-  const auto* squat = find_entry(index, "MIT_animation__meshes_squat1__meshes__mesh_0000");
+  const auto* squat = find_entry(index, "MIT_animation__meshes_squat1__meshes__mesh_9000");
   REQUIRE(squat != nullptr);
   CHECK(squat->subset == "mit");
   CHECK(squat->labels.path ==
         fixture_dataset("maron") + "/segs/train/mit/mit_squat1_corrected.txt");
-  const auto* scape = find_entry(index, "scape__mesh000");
+  const auto* scape = find_entry(index, "scape__mesh900");
   REQUIRE(scape != nullptr);
   CHECK(scape->labels.path == fixture_dataset("maron") + "/segs/train/scape/scape_corrected.txt");
   const auto* twelve = find_entry(index, "shrec__12_fix_orientation");
@@ -95,7 +95,7 @@ TEST_CASE("Maron layout: a missing shared file is named once", "[dataset][index]
   const auto index = patchseg::index_dataset(fixture_dataset("maron_malformed"));
   CHECK(has_problem(index.problems, "segs/train/faust/faust_corrected.txt",
                     "missing face label file"));
-  CHECK(has_problem(index.problems, "segs/test/shrec/shrec_3_full.txt", "missing face label file"));
+  CHECK(has_problem(index.problems, "segs/test/shrec/shrec_18_full.txt", "missing face label file"));
   CHECK(has_problem(index.problems, "segs/test/shrec/shrec_4_full.txt", "without a mesh"));
   CHECK(index.problems.size() == 3);
   CHECK(index.entries.size() == 2);  // the two scape meshes

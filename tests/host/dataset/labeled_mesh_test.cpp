@@ -46,8 +46,8 @@ TEST_CASE("Maron entries: one label per file face, shared by a subset", "[datase
     CHECK(labeled.vertex_labels[0] == 5);  // base corner: the base triangles hold the most area
   }
   SECTION("every mesh of a shared subset gets the same face labels") {
-    const auto a = patchseg::load_labeled_mesh(*find_entry(index, "faust__tr_reg_000"));
-    const auto b = patchseg::load_labeled_mesh(*find_entry(index, "faust__tr_reg_001"));
+    const auto a = patchseg::load_labeled_mesh(*find_entry(index, "faust__tr_reg_900"));
+    const auto b = patchseg::load_labeled_mesh(*find_entry(index, "faust__tr_reg_901"));
     CHECK(a.face_labels.values() == std::vector<int>{6, 6, 6, 6, 7, 7, 7, 7});
     CHECK(a.face_labels == b.face_labels);
     CHECK(a.vertex_labels == b.vertex_labels);

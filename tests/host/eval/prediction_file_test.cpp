@@ -52,17 +52,17 @@ patchseg::LabeledMesh load(const std::string& dataset, const std::string& name) 
 
 TEST_CASE("prediction files are found by entry name and suffix", "[eval][prediction]") {
   PredictionDir dir("find");
-  CHECK_FALSE(patchseg::find_prediction_file(dir.path.string(), "shrec__1").has_value());
-  dir.write("shrec__1.txt", lines({6, 6, 6, 6, 6, 7}));
-  auto found = patchseg::find_prediction_file(dir.path.string(), "shrec__1");
+  CHECK_FALSE(patchseg::find_prediction_file(dir.path.string(), "shrec__16").has_value());
+  dir.write("shrec__16.txt", lines({6, 6, 6, 6, 6, 7}));
+  auto found = patchseg::find_prediction_file(dir.path.string(), "shrec__16");
   REQUIRE(found.has_value());
   CHECK(found->kind == patchseg::LabelKind::kAuto);
-  dir.write("shrec__1.face.txt", lines({6, 6, 6, 6, 7, 7, 7, 7}));
-  CHECK(patchseg::find_prediction_file(dir.path.string(), "shrec__1")->kind ==
+  dir.write("shrec__16.face.txt", lines({6, 6, 6, 6, 7, 7, 7, 7}));
+  CHECK(patchseg::find_prediction_file(dir.path.string(), "shrec__16")->kind ==
         patchseg::LabelKind::kFace);
-  dir.write("shrec__1.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
-  dir.write("shrec__1.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
-  found = patchseg::find_prediction_file(dir.path.string(), "shrec__1");
+  dir.write("shrec__16.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
+  dir.write("shrec__16.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
+  found = patchseg::find_prediction_file(dir.path.string(), "shrec__16");
   CHECK(found->kind == patchseg::LabelKind::kVertex);
   CHECK_FALSE(found->confidence_path.empty());
 }
@@ -70,7 +70,7 @@ TEST_CASE("prediction files are found by entry name and suffix", "[eval][predict
 TEST_CASE("prediction files are read per vertex or per face", "[eval][prediction]") {
   using Catch::Matchers::Contains;
   PredictionDir dir("read");
-  const auto truth = load("maron", "shrec__1");  // octahedron: 6 vertices, 8 faces
+  const auto truth = load("maron", "shrec__16");  // octahedron: 6 vertices, 8 faces
   dir.write("vertex.txt", lines({6, 6, 6, 6, 6, 7}));
   const auto by_vertex = patchseg::read_prediction_file(file_at(dir.path / "vertex.txt"), truth);
   CHECK(by_vertex.vertex_labels.values() == std::vector<int>{6, 6, 6, 6, 6, 7});
@@ -115,7 +115,7 @@ TEST_CASE("equal vertex and face counts need an explicit kind", "[eval][predicti
 
 TEST_CASE("confidence files go with vertex predictions", "[eval][prediction]") {
   PredictionDir dir("confidence");
-  const auto truth = load("maron", "shrec__1");
+  const auto truth = load("maron", "shrec__16");
   dir.write("p.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
   dir.write("p.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
   const auto file = patchseg::find_prediction_file(dir.path.string(), "p");
