@@ -10,25 +10,10 @@ import csv
 import hashlib
 import json
 import os
-import re
 import shutil
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LIMIT_BYTES = 20 * 2**20
-
-
-def train_command(run):
-    if "command" in run:
-        return run["command"]
-    # Runs from before run.json recorded its command: every option is in run.json.
-    width = re.search(r"width (\S+)", run["model"]).group(1)
-    s = run["schedule"]
-    return (f"patchseg train --cache {run['cache']} --out RUN --recipe {run['recipe']} --width {width} "
-            f"--epochs {run['epochs']} --samples-per-class {run['samples_per_class']} "
-            f"--lr-start {s['start']:g} --lr-end {s['end']:g} --schedule {s['kind']} --batch {run['batch']} "
-            f"--batch-norm {'true' if ' bn ' in run['model'] else 'false'} "
-            f"--validation-fraction {run['validation_fraction']} "
-            f"--validation-samples {run['validation_samples']} --seed {run['seed']}")
 
 
 def main():
@@ -58,7 +43,7 @@ def main():
         "parameters": run["parameters"],
         "inputs": run["inputs"]["preprocess"],
         "preprocess_command": a.preprocess.format(m=m),
-        "train_command": train_command(run),
+        "train_command": run["command"],
         "device": run["device"],
         "data": f"human_seg training split: {len(run['train_meshes'])} training and "
                 f"{len(run['validation_meshes'])} validation meshes (the test split was not read)",

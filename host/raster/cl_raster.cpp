@@ -102,8 +102,22 @@ void ClRasterizer::reserve_maps(std::size_t grids, std::size_t cells) {
   }
 }
 
-void ClRasterizer::launch(int count, int resolution, cl::Buffer<float>& out, std::size_t out_offset) {
-  const std::size_t cells = static_cast<std::size_t>(resolution) * resolution;
+int ClRasterizer::prepare_chunks(const GridMaps& maps) {
+  validate_grid_maps(maps, num_vertices_);
+  last_chunks_ = 0;
+  if (maps.num_grids == 0) return 0;
+  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels_,
+                                                             d_descriptors_.bytes()));
+  reserve_maps(chunk, maps.cells_per_grid());
+  return chunk;
+}
+
+void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out,
+                          std::size_t out_offset) {
+  const std::size_t cells = maps.cells_per_grid();
+  const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
+  d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
+  d_weights_.write(maps.cell_weights.data() + map_offset, count * cells * 3);
   PATCHSEG_CL_CHECK(kernel_.setArg(0, d_descriptors_.handle()));
   PATCHSEG_CL_CHECK(kernel_.setArg(1, channels_));
   PATCHSEG_CL_CHECK(kernel_.setArg(2, d_vertices_.handle()));
@@ -118,45 +132,28 @@ void ClRasterizer::launch(int count, int resolution, cl::Buffer<float>& out, std
 
 void ClRasterizer::rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out) {
   if (channels_ == 0) throw Error("rasterize_batch: no descriptors set");
-  validate_grid_maps(maps, num_vertices_);
-  const std::size_t cells = maps.cells_per_grid();
-  const std::size_t total = static_cast<std::size_t>(maps.num_grids) * channels_ * cells;
+  const std::size_t per_grid = static_cast<std::size_t>(channels_) * maps.cells_per_grid();
+  const std::size_t total = static_cast<std::size_t>(maps.num_grids) * per_grid;
   if (out.size() < total) out = cl::Buffer<float>(*context_, total);
-  last_chunks_ = 0;
-  if (maps.num_grids == 0) return;
-  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels_,
-                                                             d_descriptors_.bytes()));
-  reserve_maps(chunk, cells);
+  const int chunk = prepare_chunks(maps);
   for (int first = 0; first < maps.num_grids; first += chunk) {
-    const int count = std::min(chunk, maps.num_grids - first);
-    const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
-    d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
-    d_weights_.write(maps.cell_weights.data() + map_offset, count * cells * 3);
-    launch(count, maps.resolution, out, static_cast<std::size_t>(first) * channels_ * cells);
+    launch(maps, first, std::min(chunk, maps.num_grids - first), out, first * per_grid);
   }
 }
 
 void ClRasterizer::rasterize(const GridMaps& maps, std::span<const float> descriptors,
                              int channels, std::vector<float>& out) {
   set_descriptors(descriptors, channels);
-  validate_grid_maps(maps, num_vertices_);
-  const std::size_t cells = maps.cells_per_grid();
-  out.assign(static_cast<std::size_t>(maps.num_grids) * channels * cells, 0.0f);
-  last_chunks_ = 0;
-  if (maps.num_grids == 0) return;
+  const std::size_t per_grid = static_cast<std::size_t>(channels) * maps.cells_per_grid();
+  out.assign(static_cast<std::size_t>(maps.num_grids) * per_grid, 0.0f);
+  const int chunk = prepare_chunks(maps);
+  if (chunk == 0) return;
   // One chunk of output on the device at a time, read back after each launch.
-  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels,
-                                                             d_descriptors_.bytes()));
-  reserve_maps(chunk, cells);
-  cl::Buffer<float> d_out(*context_, chunk * cells * channels, CL_MEM_WRITE_ONLY);
+  cl::Buffer<float> d_out(*context_, chunk * per_grid, CL_MEM_WRITE_ONLY);
   for (int first = 0; first < maps.num_grids; first += chunk) {
     const int count = std::min(chunk, maps.num_grids - first);
-    const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
-    d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
-    d_weights_.write(maps.cell_weights.data() + map_offset, count * cells * 3);
-    launch(count, maps.resolution, d_out, 0);
-    d_out.read(out.data() + static_cast<std::size_t>(first) * channels * cells,
-               count * cells * channels);
+    launch(maps, first, count, d_out, 0);
+    d_out.read(out.data() + first * per_grid, count * per_grid);
   }
 }
 

@@ -67,9 +67,13 @@ class ClRasterizer {
   bool exact() const;
 
  private:
-  // Launches the kernel over `count` grids whose maps are in d_vertices_ and
-  // d_weights_, writing from element `out_offset` of `out`.
-  void launch(int count, int resolution, cl::Buffer<float>& out, std::size_t out_offset);
+  // Checks `maps` against the descriptors and sizes the map buffers; returns
+  // the grids per launch (0 for no grids).
+  int prepare_chunks(const GridMaps& maps);
+  // Uploads the maps of grids first .. first + count - 1 and launches the
+  // kernel over them, writing from element `out_offset` of `out`.
+  void launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out,
+              std::size_t out_offset);
   // Grows the map buffers to hold `grids` grids.
   void reserve_maps(std::size_t grids, std::size_t cells);
 
