@@ -8,12 +8,10 @@
 #include "host/core/error.hpp"
 
 namespace patchseg {
+namespace {
 
-NormalizationRange normalization_range(const DescriptorBlock& block,
-                                       const VertexData<unsigned char>& valid,
-                                       const NormalizationOptions& options) {
-  if (!(options.clip_fraction >= 0.0 && options.clip_fraction < 0.5))
-    throw Error("normalization: clip_fraction must be in [0, 0.5)");
+// The valid rows' values, all channels together; throws on a non-finite one.
+std::vector<double> valid_values(const DescriptorBlock& block, const VertexData<unsigned char>& valid) {
   if (valid.size() != static_cast<std::size_t>(block.rows()))
     throw Error("normalization: validity mask size does not match the block's rows");
   std::vector<double> values;
@@ -26,6 +24,41 @@ NormalizationRange normalization_range(const DescriptorBlock& block,
                       ", channel " + std::to_string(c));
         values.push_back(block(v, c));
       }
+  return values;
+}
+
+// The value of nearest rank floor(q (n - 1)), so the result does not depend on order.
+double quantile(std::vector<double>& values, double q) {
+  const auto rank = static_cast<std::size_t>(std::floor(q * static_cast<double>(values.size() - 1)));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank), values.end());
+  return values[rank];
+}
+
+// Applies `map` to the valid entries and zeroes the rest (and everything when !defined).
+template <typename Map>
+void map_block(DescriptorBlock& block, const VertexData<unsigned char>& valid, bool defined, Map map) {
+  for (Eigen::Index v = 0; v < block.rows(); ++v)
+    for (Eigen::Index c = 0; c < block.cols(); ++c) block(v, c) = valid[v] && defined ? map(block(v, c)) : 0.0;
+}
+
+}  // namespace
+
+const char* normalization_mode_name(NormalizationMode mode) {
+  return mode == NormalizationMode::robust ? "robust" : "minmax";
+}
+
+NormalizationMode parse_normalization_mode(const std::string& name) {
+  if (name == "minmax") return NormalizationMode::min_max;
+  if (name == "robust") return NormalizationMode::robust;
+  throw Error("unknown descriptor normalization '" + name + "' (minmax or robust)");
+}
+
+NormalizationRange normalization_range(const DescriptorBlock& block,
+                                       const VertexData<unsigned char>& valid,
+                                       const NormalizationOptions& options) {
+  if (!(options.clip_fraction >= 0.0 && options.clip_fraction < 0.5))
+    throw Error("normalization: clip_fraction must be in [0, 0.5)");
+  std::vector<double> values = valid_values(block, valid);
   NormalizationRange range;
   if (values.empty()) return range;
   if (options.clip_fraction == 0.0) {
@@ -34,28 +67,37 @@ NormalizationRange normalization_range(const DescriptorBlock& block,
     range.high = *hi;
     return range;
   }
-  // Quantiles by rank (nearest rank, floor), so the result does not depend on order.
-  const std::size_t n = values.size();
-  const auto rank = static_cast<std::size_t>(std::floor(options.clip_fraction * (n - 1)));
-  std::nth_element(values.begin(), values.begin() + rank, values.end());
-  range.low = values[rank];
-  std::nth_element(values.begin(), values.begin() + (n - 1 - rank), values.end());
-  range.high = values[n - 1 - rank];
+  range.low = quantile(values, options.clip_fraction);
+  range.high = quantile(values, 1.0 - options.clip_fraction);
   return range;
+}
+
+RobustStatistics robust_statistics(const DescriptorBlock& block, const VertexData<unsigned char>& valid) {
+  std::vector<double> values = valid_values(block, valid);
+  RobustStatistics stats;
+  if (values.empty()) return stats;
+  stats.median = quantile(values, 0.5);
+  stats.interquartile_range = quantile(values, 0.75) - quantile(values, 0.25);
+  return stats;
 }
 
 void normalize_block(DescriptorBlock& block, const VertexData<unsigned char>& valid,
                      const NormalizationOptions& options) {
+  if (options.mode == NormalizationMode::robust) {
+    const RobustStatistics stats = robust_statistics(block, valid);
+    double scale = stats.interquartile_range;
+    if (!(scale > 0.0)) {
+      const NormalizationRange full = normalization_range(block, valid, NormalizationOptions{});
+      scale = full.high - full.low;
+    }
+    map_block(block, valid, scale > 0.0,
+              [&](double x) { return 0.5 + 0.5 * std::tanh((x - stats.median) / scale); });
+    return;
+  }
   const NormalizationRange range = normalization_range(block, valid, options);
   const double span = range.high - range.low;
-  for (Eigen::Index v = 0; v < block.rows(); ++v)
-    for (Eigen::Index c = 0; c < block.cols(); ++c) {
-      if (!valid[v] || !(span > 0.0)) {
-        block(v, c) = 0.0;
-        continue;
-      }
-      block(v, c) = (std::clamp(block(v, c), range.low, range.high) - range.low) / span;
-    }
+  map_block(block, valid, span > 0.0,
+            [&](double x) { return (std::clamp(x, range.low, range.high) - range.low) / span; });
 }
 
 }  // namespace patchseg

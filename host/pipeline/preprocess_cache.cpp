@@ -64,6 +64,8 @@ std::string preprocess_fingerprint(const MeshInputOptions& options) {
       {"wks_energies", d.wks.num_energies},
       {"agd_sources", d.agd.num_sources},
       {"normalize", d.normalize},
+      {"normalization", normalization_mode_name(d.normalization.mode)},
+      {"clip", d.normalization.clip_fraction},
       {"m", g.patch.area_divisor},
       {"weights", weights_name(g.harmonic.weights)},
       {"max_harmonic_flips", g.max_harmonic_flips},
@@ -84,6 +86,9 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     d.wks.num_energies = j.at("wks_energies").get<int>();
     d.agd.num_sources = j.at("agd_sources").get<int>();
     d.normalize = j.at("normalize").get<bool>();
+    // Entries and models made before the normalization became an option used min-max.
+    d.normalization.mode = parse_normalization_mode(j.value("normalization", std::string("minmax")));
+    d.normalization.clip_fraction = j.value("clip", 0.0);
     g.patch.area_divisor = j.at("m").get<double>();
     g.harmonic.weights = weights_from_name(j.at("weights").get<std::string>());
     g.max_harmonic_flips = j.at("max_harmonic_flips").get<int>();

@@ -18,6 +18,7 @@
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/commands/normalization_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -28,6 +29,7 @@ struct FeaturesArgs {
   std::string set = "WCA";
   int eigenpairs = SpectrumOptions{}.num_eigenpairs;
   int agd_sources = AgdOptions{}.num_sources;
+  std::string normalization = "minmax";
   double clip = NormalizationOptions{}.clip_fraction;
   std::string png;
   std::string channel;
@@ -92,10 +94,7 @@ void add_features_command(CLI::App& app) {
                   "AGD quadrature sources (farthest-point); 0 = exact, every vertex")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--clip", args->clip,
-                  "Fraction clipped at each tail of every kind before min-max (0 = the paper's plain min-max)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.49));
+  add_normalization_options(*cmd, args->normalization, args->clip);
   auto* png = cmd->add_option("--png", args->png, "Also render one channel on the mesh to this PNG (front | back)");
   cmd->add_option("--channel", args->channel, "Channel rendered by --png, e.g. agd or wks_03")->needs(png);
   png->needs(cmd->get_option("--channel"));
@@ -105,6 +104,7 @@ void add_features_command(CLI::App& app) {
     options.feature_set = args->set;
     options.spectrum.num_eigenpairs = args->eigenpairs;
     options.agd.num_sources = args->agd_sources;
+    options.normalization.mode = parse_normalization_mode(args->normalization);
     options.normalization.clip_fraction = args->clip;
     FeatureSet::parse(args->set);  // reject a bad set before loading
     const ValidatedMesh mesh = load_mesh(args->mesh);

@@ -11,6 +11,7 @@
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/commands/normalization_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -20,6 +21,7 @@ struct PreprocessArgs {
   std::string out;
   std::string split = "all";
   std::string weights = "auto";
+  std::string normalization = "minmax";
   MeshInputOptions options;
 };
 
@@ -36,6 +38,7 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 
 void run_preprocess(PreprocessArgs& args) {
   args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
+  args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
   FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
   const DatasetIndex index = index_dataset(args.dataset);
   std::vector<DatasetEntry> entries;
@@ -90,6 +93,7 @@ void add_preprocess_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--features", args->options.descriptors.feature_set, "Descriptor set: WCA, SWA, SWCA, ...")
       ->capture_default_str();
+  add_normalization_options(*cmd, args->normalization, args->options.descriptors.normalization.clip_fraction);
   cmd->add_option("--m", args->options.grids.patch.area_divisor, "Patch radius divisor: r_p = sqrt(area / m)")
       ->capture_default_str();
   cmd->add_option("--resolution", args->options.grids.grid.resolution, "Grid cells per side")

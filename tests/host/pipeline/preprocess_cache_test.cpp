@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
@@ -119,6 +120,28 @@ TEST_CASE("the fingerprint changes with every option that changes the content", 
   other.grids.harmonic.weights = HarmonicWeights::kCotangent;
   CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
   other = base;
+  other.descriptors.normalization.mode = NormalizationMode::robust;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  other = base;
+  other.descriptors.normalization.clip_fraction = 0.01;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  other = base;
   other.descriptors.feature_set = "cwa";  // the same set, spelled otherwise
   CHECK(preprocess_fingerprint(base) == preprocess_fingerprint(other));
+}
+
+TEST_CASE("the options read back from a fingerprint make the same fingerprint", "[pipeline]") {
+  MeshInputOptions options = small_options();
+  options.descriptors.normalization.mode = NormalizationMode::robust;
+  options.grids.patch.area_divisor = 75;
+  const std::string fingerprint = preprocess_fingerprint(options);
+  CHECK(preprocess_fingerprint(mesh_input_options_from_fingerprint(fingerprint)) == fingerprint);
+  // Fingerprints written before the normalization was recorded mean min-max.
+  auto older = nlohmann::json::parse(fingerprint);
+  older.erase("normalization");
+  older.erase("clip");
+  const MeshInputOptions read = mesh_input_options_from_fingerprint(older.dump());
+  CHECK(read.descriptors.normalization.mode == NormalizationMode::min_max);
+  CHECK(read.descriptors.normalization.clip_fraction == 0.0);
+  CHECK_THROWS_AS(mesh_input_options_from_fingerprint("{\"m\": 50}"), Error);
 }

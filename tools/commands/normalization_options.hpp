@@ -1,0 +1,25 @@
+#pragma once
+// The descriptor normalization options shared by `features` and `preprocess`
+// (see host/descriptors/descriptor_normalization.hpp and docs/METHOD.md,
+// "Normalization").
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace patchseg::tools {
+
+inline void add_normalization_options(CLI::App& command, std::string& mode, double& clip_fraction) {
+  command.add_option("--normalization", mode,
+                     "Per-kind descriptor normalization: minmax (the paper's) or robust "
+                     "(0.5 + 0.5 tanh((x - median) / IQR))")
+      ->check(CLI::IsMember({"minmax", "robust"}))
+      ->capture_default_str();
+  command
+      .add_option("--clip", clip_fraction,
+                  "minmax only: fraction clipped at each tail of every kind first (0 = plain min-max)")
+      ->check(CLI::Range(0.0, 0.49))
+      ->capture_default_str();
+}
+
+}  // namespace patchseg::tools
