@@ -38,4 +38,16 @@ DatasetCheck check_dataset(const DatasetIndex& index, const LabelTransferOptions
   return check;
 }
 
+void require_loadable(const std::vector<DatasetEntry>& entries, const LabelTransferOptions& options) {
+  for (const DatasetEntry& entry : entries) {
+    try {
+      load_labeled_mesh(entry, options);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(entry.mesh_path, e.what());
+    }
+  }
+}
+
 }  // namespace patchseg

@@ -26,4 +26,9 @@ struct DatasetCheck {
 DatasetCheck check_dataset(const DatasetIndex& index, const LabelTransferOptions& options = {},
                            const std::function<void(const LabeledMesh&)>& on_mesh = {});
 
+// Loads each entry once and rethrows the first one's error (an InputError
+// naming the file), so that a command writing one output per mesh refuses a
+// broken dataset before it writes anything.
+void require_loadable(const std::vector<DatasetEntry>& entries, const LabelTransferOptions& options = {});
+
 }  // namespace patchseg

@@ -181,6 +181,10 @@ bool ValidatedMesh::has(MeshProblem problem) const {
   return std::any_of(issues.begin(), issues.end(), [&](const MeshIssue& i) { return i.problem == problem; });
 }
 
+std::string describe(const MeshIssue& issue) {
+  return to_string(issue.severity) + ": " + to_string(issue.problem) + ": " + issue.detail;
+}
+
 std::string to_string(MeshProblem problem) {
   switch (problem) {
     case MeshProblem::kEmpty: return "empty mesh";
@@ -310,6 +314,11 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
   issues.add(MeshProblem::kZeroAreaFace, Severity::kWarning, zero_area_faces, "face", "kept");
   if (working.empty()) {
     issues.add_count(MeshProblem::kEmpty, Severity::kFatal, 1, "no valid face is left");
+    throw_if_fatal(issues.issues(), path);
+  }
+  // No surface at all (every point on one line or one spot): nothing to measure.
+  if (std::none_of(working_to_input.begin(), working_to_input.end(), [&](int f) { return areas[f] > zero_area; })) {
+    issues.add_count(MeshProblem::kEmpty, Severity::kFatal, 1, "every face has zero area");
     throw_if_fatal(issues.issues(), path);
   }
 

@@ -54,6 +54,8 @@ struct ValidatedMesh {
 
 std::string to_string(MeshProblem problem);
 std::string to_string(Severity severity);
+// "warning: open boundary: 12 boundary edges in 1 loops": one line of a report.
+std::string describe(const MeshIssue& issue);
 
 // Validates and repairs `soup` read from `path`; throws InputError naming the
 // file and every fatal problem.

@@ -11,7 +11,7 @@ endfunction()
 # Every malformed mesh file: exit 3 with the file's name in the message.
 foreach(file empty_file.obj no_faces.obj nan_coordinate.obj inf_coordinate.off index_out_of_range.obj
              negative_index.obj huge_counts.off truncated.off truncated_faces.off broken_header.ply
-             unknown_format.xyz)
+             unknown_format.xyz coincident_points.obj collinear_points.obj)
   patchseg_cli_test(info_rejects_${file} 3 "error: .*${file}" info ${meshes}/${file})
   # segment reads the mesh before the model, so the mesh's error is the one reported.
   patchseg_cli_test(segment_rejects_${file} 3 "error: .*${file}" segment ${meshes}/${file}
@@ -61,3 +61,10 @@ patchseg_cli_test(preprocess_bad_features 1 "WXA" preprocess --dataset ${dataset
 add_test(NAME cli:train_segment_end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_segment_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/train_segment)
+
+# Every malformed input (meshes, label and prediction files, models,
+# checkpoints, caches) through every command that reads it: exit 3 naming the
+# file, no output; hostile but well-formed meshes segmented with a warning.
+add_test(NAME cli:malformed_inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/malformed_inputs_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/malformed_inputs)

@@ -50,7 +50,7 @@ void print_text(const ValidatedMesh& mesh, const MeshStats& s) {
             << "degenerate faces      " << s.degenerate_faces << "\n"
             << "isolated vertices     " << s.isolated_vertices << "\n";
   for (const auto& issue : mesh.issues)
-    std::cout << to_string(issue.severity) << ": " << to_string(issue.problem) << ": " << issue.detail << "\n";
+    std::cout << describe(issue) << "\n";
 }
 
 }  // namespace

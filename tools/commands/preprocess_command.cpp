@@ -7,6 +7,7 @@
 
 #include "host/core/error.hpp"
 #include "host/core/progress_meter.hpp"
+#include "host/dataset/dataset_check.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
@@ -47,6 +48,7 @@ void run_preprocess(PreprocessArgs& args) {
   if (entries.empty()) throw InputError(args.dataset, "no labelled mesh in split '" + args.split + "'");
 
   const std::string fingerprint = preprocess_fingerprint(args.options);
+  require_loadable(entries);
   ProgressMeter progress("preprocess", static_cast<int>(entries.size()), std::cerr);
   int made = 0, kept = 0;
   for (const auto& entry : entries) {

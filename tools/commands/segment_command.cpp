@@ -60,6 +60,7 @@ void run_segment(const SegmentArgs& a) {
     throw InputError(a.out, "the folder " + folder.string() + " does not exist");
   }
   const ValidatedMesh mesh = load_mesh(a.mesh);
+  for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
   const std::string model_path = a.model.empty() ? nn::default_model_path() : a.model;
   if (!std::filesystem::exists(model_path)) {
     throw InputError(model_path, "no such model (train one with patchseg train, or pass --model)");

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "host/core/error.hpp"
+#include "host/dataset/dataset_check.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/label_file.hpp"
 #include "host/dataset/labeled_mesh.hpp"
@@ -25,9 +26,12 @@ struct SubdivideArgs {
 
 void run_subdivide(const SubdivideArgs& a) {
   const DatasetIndex index = index_dataset(a.dataset);
-  int written = 0;
-  for (const DatasetEntry& entry : index.entries) {
-    if (a.split != "all" && to_string(entry.split) != a.split) continue;
+  std::vector<DatasetEntry> entries;
+  for (const DatasetEntry& entry : index.entries)
+    if (a.split == "all" || to_string(entry.split) == a.split) entries.push_back(entry);
+  if (entries.empty()) throw InputError(a.dataset, "no labelled mesh in split '" + a.split + "'");
+  require_loadable(entries);
+  for (const DatasetEntry& entry : entries) {
     const LabeledMesh truth = load_labeled_mesh(entry);
     TriangleMesh mesh = truth.mesh.input;
     std::vector<int> labels(truth.face_labels.begin(), truth.face_labels.end());
@@ -44,10 +48,8 @@ void run_subdivide(const SubdivideArgs& a) {
     write_label_file((folder / (entry.name + ".face.txt")).string(), labels);
     std::cerr << "subdivide: " << entry.name << " " << truth.mesh.input.num_vertices() << " -> "
               << mesh.num_vertices() << " vertices\n";
-    ++written;
   }
-  if (written == 0) throw InputError(a.dataset, "no labelled mesh in split '" + a.split + "'");
-  std::cout << "wrote " << written << " meshes subdivided " << a.levels << "x to " << a.out << "\n";
+  std::cout << "wrote " << entries.size() << " meshes subdivided " << a.levels << "x to " << a.out << "\n";
 }
 
 }  // namespace

@@ -153,8 +153,6 @@ void run_train(TrainArgs& a) {
     throw InputError(checkpoint.string(),
                      "a run is already here: pass --resume to continue it or choose another --out");
   }
-  fs::create_directories(run);
-
   std::cerr << "patchseg train: reading " << a.cache << "/train\n";
   std::vector<CacheEntry> train_entries = nn::read_cache_split(a.cache, "train");
   std::vector<CacheEntry> validation_entries;
@@ -207,6 +205,7 @@ void run_train(TrainArgs& a) {
     if (r.validated) std::cerr << ", validation loss " << r.validation_loss << " acc " << r.validation_accuracy;
     std::cerr << " (" << r.seconds << " s)\n";
   };
+  fs::create_directories(run);  // only once the inputs have been read and the device opened
   nn::Trainer trainer(model, t);
   if (a.resume) trainer.resume(checkpoint.string());
 

@@ -57,6 +57,8 @@ TEST_CASE("fatal problems name the file and the problem", "[mesh][validation]") 
   require_fatal("truncated_faces.off", "ends after 2 of 4 faces");
   require_fatal("broken_header.ply", "cannot parse");
   require_fatal("unknown_format.xyz", "unknown mesh format");
+  require_fatal("coincident_points.obj", "every face has zero area");
+  require_fatal("collinear_points.obj", "every face has zero area");
   require_fatal("does_not_exist.obj", "no such file");
 }
 
