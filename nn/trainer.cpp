@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
 
+#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 
 namespace patchseg::nn {
@@ -105,6 +107,18 @@ void Trainer::resume(const std::string& path) {
   rng_ = rng;
   state_ = t;
   state_.epochs = options_.epochs;
+  truncate_log();
+}
+
+void Trainer::truncate_log() const {
+  if (options_.log_path.empty() || !std::filesystem::exists(options_.log_path)) return;
+  std::ifstream in(options_.log_path);
+  std::vector<std::string> lines;
+  for (std::string line; lines.size() < static_cast<std::size_t>(state_.epoch) + 1 && std::getline(in, line);)
+    lines.push_back(line);
+  write_file_atomically(options_.log_path, [&](std::ostream& out) {
+    for (const std::string& line : lines) out << line << "\n";
+  });
 }
 
 std::uint64_t Trainer::bounded(std::uint64_t n) {
@@ -244,11 +258,13 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   std::ostringstream rng_text;
   rng_text << rng_;
   state_.sampler_rng = rng_text.str();
+  // The checkpoint goes last: whatever the log and on_epoch wrote for this
+  // epoch is redone, identically, by a run resumed after a kill before it.
   write_log(record);
+  if (options_.on_epoch) options_.on_epoch(record);
   if (!options_.checkpoint_path.empty()) {
     save_checkpoint(options_.checkpoint_path, *model_, &sgd_, state_);
   }
-  if (options_.on_epoch) options_.on_epoch(record);
   return record;
 }
 

@@ -78,7 +78,8 @@ struct TrainerOptions {
   // Written atomically after every epoch when not empty.
   std::string checkpoint_path;
   // CSV log, one line per epoch, when not empty: truncated with a header by
-  // a run that starts at epoch 0, appended to by a resumed run.
+  // a run that starts at epoch 0, cut back to the checkpoint's epochs and
+  // appended to by a resumed run (so a kill never leaves a repeated epoch).
   std::string log_path;
   int validation_chunk = kDefaultInferenceChunk;
   // Validate on this many samples of the validation source, a fixed subset
@@ -87,7 +88,9 @@ struct TrainerOptions {
   std::size_t progress_every = 50;  // batches between progress reports
   // Progress reports; default: one line to stderr (format_progress).
   std::function<void(const TrainingProgress&)> on_progress;
-  // Called after each epoch (after validation and the checkpoint).
+  // Called after each epoch, after validation and the log line and before
+  // the checkpoint: what it writes is redone by a run resumed from the
+  // previous checkpoint, so it must be a function of the epoch's state.
   std::function<void(const EpochRecord&)> on_epoch;
 };
 
@@ -122,6 +125,8 @@ class Trainer {
   template <typename T>
   void shuffle(std::vector<T>& v);
   void write_log(const EpochRecord& record);
+  // Keeps the header and the first state_.epoch lines of the log.
+  void truncate_log() const;
 
   Vgg16* model_;
   TrainerOptions options_;

@@ -68,3 +68,9 @@ add_test(NAME cli:train_segment_end_to_end
 add_test(NAME cli:malformed_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/malformed_inputs_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/malformed_inputs)
+
+# Ten SIGKILLs at random moments into preprocess and into train, each resumed:
+# the finished cache and run equal uninterrupted ones byte for byte.
+add_test(NAME cli:kill_and_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)

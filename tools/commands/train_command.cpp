@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "host/cl/device_context.hpp"
@@ -189,13 +190,14 @@ void run_train(TrainArgs& a) {
   t.validation_samples = a.validation_samples;
   t.progress_every = a.progress_every;
   Best best = read_best(best_path);
+  std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
   t.on_epoch = [&](const nn::EpochRecord& r) {
     write_curves(log.string(), (run / "curves.png").string());
     const double score = r.validated ? r.validation_accuracy : r.accuracy;
     if (score > best.accuracy) {
       best = {r.epoch, score};
-      fs::copy_file(checkpoint, model_path.string() + ".tmp", fs::copy_options::overwrite_existing);
-      fs::rename(model_path.string() + ".tmp", model_path);
+      // Weights and state, without the optimizer's velocities (resuming reads checkpoint.psm).
+      nn::save_checkpoint(model_path.string(), trainer->model(), nullptr, trainer->state());
       const nlohmann::json best_json = {
           {"epoch", r.epoch}, {"validation_accuracy", score}, {"validated", r.validated}};
       write_file_atomically(best_path.string(), [&](std::ostream& o) { o << best_json.dump(2) << "\n"; });
@@ -206,8 +208,8 @@ void run_train(TrainArgs& a) {
     std::cerr << " (" << r.seconds << " s)\n";
   };
   fs::create_directories(run);  // only once the inputs have been read and the device opened
-  nn::Trainer trainer(model, t);
-  if (a.resume) trainer.resume(checkpoint.string());
+  trainer.emplace(model, t);
+  if (a.resume) trainer->resume(checkpoint.string());
 
   const nlohmann::json description = {
       {"command", canonical_command(a)}, {"cache", a.cache}, {"recipe", a.recipe}, {"device", context.info().name},
@@ -223,9 +225,9 @@ void run_train(TrainArgs& a) {
   std::cerr << "patchseg train: " << nn::describe(model_options) << ", " << model.parameter_count()
             << " parameters, " << train_names.size() << " training meshes (" << train.size()
             << " samples), " << validation_names.size() << " validation meshes, on "
-            << context.info().name << "; starting at epoch " << trainer.state().epoch + 1 << "/"
+            << context.info().name << "; starting at epoch " << trainer->state().epoch + 1 << "/"
             << a.epochs << "\n";
-  trainer.fit(train, validation.get());
+  trainer->fit(train, validation.get());
   std::cout << "trained " << a.epochs << " epochs; best validation accuracy " << best.accuracy
             << " at epoch " << best.epoch + 1 << "; model " << model_path.string() << "\n";
 }
