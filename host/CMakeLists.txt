@@ -5,7 +5,7 @@ add_library(PatchSeg::host ALIAS patchseg_host)
 target_include_directories(patchseg_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(patchseg_host
   PUBLIC Eigen3::Eigen PatchSeg::OpenCL PatchSeg::kernels clblast OpenMP::OpenMP_CXX
-  PRIVATE OpenMeshCore Spectra::Spectra nlohmann_json::nlohmann_json PNG::PNG ${PATCHSEG_ZSTD})
+  PRIVATE OpenMeshCore OpenMeshTools Spectra::Spectra nlohmann_json::nlohmann_json PNG::PNG ${PATCHSEG_ZSTD})
 patchseg_warnings(patchseg_host)
 
 foreach(module core mesh dataset eval cl geodesic patch param descriptors raster render pipeline)

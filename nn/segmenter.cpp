@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/core/error.hpp"
+#include "host/mesh/mesh_simplification.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
 #include "nn/cache_sample_source.hpp"
 #include "nn/checkpoint.hpp"
@@ -40,8 +41,8 @@ Segmenter::Segmenter(cl::DeviceContext& context, const std::string& model_path)
   restore_checkpoint(checkpoint, model_path, *model_, nullptr);
 }
 
-Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces,
-                                const SegmentOptions& options) {
+std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
+                                                   int& chunks) {
   const int n = mesh.num_vertices();
   const MeshInputBuilder builder(mesh, input_options_);
   if (builder.descriptors().channel_names != channel_names_) {
@@ -51,10 +52,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   const int classes = model_->options().classes;
   const int chunk = static_cast<int>(std::clamp<std::size_t>(options.max_grid_bytes / builder.grid_bytes(), 1,
                                                               static_cast<std::size_t>(std::max(n, 1))));
-  Segmentation result;
-  result.classes = classes;
-  result.probabilities.resize(static_cast<std::size_t>(n) * classes);
-
+  std::vector<float> probabilities(static_cast<std::size_t>(n) * classes);
   const auto& values = builder.descriptors().values;
   for (int first = 0; first < n; first += chunk) {
     const int count = std::min(chunk, n - first);
@@ -69,11 +67,32 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     std::vector<std::size_t> ids(count);
     for (int i = 0; i < count; ++i) ids[i] = i;
     const std::vector<float> p = predict(*model_, source, ids, options.inference_chunk);
-    std::copy(p.begin(), p.end(), result.probabilities.begin() + static_cast<std::ptrdiff_t>(first) * classes);
-    ++result.chunks;
+    std::copy(p.begin(), p.end(), probabilities.begin() + static_cast<std::ptrdiff_t>(first) * classes);
+    ++chunks;
     if (options.on_progress) options.on_progress(first + count, n);
   }
+  return probabilities;
+}
 
+Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces,
+                                const SegmentOptions& options) {
+  const int n = mesh.num_vertices();
+  const int classes = model_->options().classes;
+  Segmentation result;
+  result.classes = classes;
+  if (options.max_vertices > 0 && n > options.max_vertices) {
+    const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
+    result.classified_vertices = simplified.mesh.num_vertices();
+    const std::vector<float> coarse = vertex_probabilities(simplified.mesh, options, result.chunks);
+    result.probabilities.resize(static_cast<std::size_t>(n) * classes);
+    for (int v = 0; v < n; ++v) {
+      std::copy_n(coarse.begin() + static_cast<std::ptrdiff_t>(simplified.representative[v]) * classes, classes,
+                  result.probabilities.begin() + static_cast<std::ptrdiff_t>(v) * classes);
+    }
+  } else {
+    result.classified_vertices = n;
+    result.probabilities = vertex_probabilities(mesh, options, result.chunks);
+  }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);
   VertexData<double> confidence(n);

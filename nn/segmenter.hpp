@@ -24,6 +24,13 @@ struct SegmentOptions {
   // default 1 GiB is about 43,000 vertices per chunk).
   std::size_t max_grid_bytes = std::size_t{1} << 30;
   int inference_chunk = kDefaultInferenceChunk;  // grids per forward pass
+  // Meshes with more vertices are simplified to this many (quadric edge
+  // collapses), classified there, and each vertex takes the probabilities of
+  // the simplified vertex it collapsed into; 0 never simplifies. Patch radii
+  // grow with the surface (r = sqrt(area / m)), so a patch's vertex count,
+  // and the time per vertex, grow with the resolution: simplification keeps
+  // time and memory flat from a few thousand vertices to millions.
+  int max_vertices = 5000;
   FaceVoteOptions vote{};
   // Called after each chunk with (vertices done, vertices in all).
   std::function<void(int, int)> on_progress;
@@ -36,6 +43,7 @@ struct Segmentation {
   VertexData<float> vertex_confidence; // #V probability of the chosen label
   FaceData<int> face_labels;           // #F body parts 1..8, by the vote
   int chunks = 0;                      // vertex chunks used
+  int classified_vertices = 0;         // vertices of the mesh classified (after any simplification)
 };
 
 // The model `patchseg segment` uses without --model: $PATCHSEG_MODEL, else
@@ -58,6 +66,9 @@ class Segmenter {
   Vgg16& model() { return *model_; }
 
  private:
+  // #V x classes probabilities of every vertex of `mesh`, in vertex chunks.
+  std::vector<float> vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
+
   cl::DeviceContext* context_;
   std::string model_path_;
   MeshInputOptions input_options_;

@@ -9,4 +9,5 @@ target_sources(patchseg_host PRIVATE
   mesh_stats.cpp
   mesh_writer.cpp
   mannequin.cpp
+  mesh_simplification.cpp
 )

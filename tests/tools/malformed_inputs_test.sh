@@ -240,6 +240,35 @@ for damage in truncated flipped_byte other_version not_an_entry empty_split mixe
   rejects "$name" train "${common[@]}" --width 0.0625 --epochs 1 --cache "$c" --out "$work/out/run"
 done
 
+# --- OpenCL faults: exit 4 with a message naming the device (or where the
+# drivers were searched) and the limit; nothing written.
+# device_fault PATTERN ARGS...: like rejects, for device errors.
+device_fault() {
+  local pattern="$1" status=0 output
+  shift
+  runs=$((runs + 1))
+  rm -rf "$work/out"
+  mkdir "$work/out"
+  output="$(timeout 300 "$@" 2>&1)" || status=$?
+  [ "$status" -eq 4 ] || { fail "exit $status, expected 4: $* -> $output"; return; }
+  grep -Eq -- "$pattern" <<<"$output" || fail "no /$pattern/ from $*: $output"
+  [ -z "$(ls -A "$work/out")" ] || fail "$* left $(ls -A "$work/out")"
+}
+mkdir -p "$work/no_vendors"
+no_driver=(env OCL_ICD_VENDORS="$work/no_vendors" PATCHSEG_DEVICE= "$patchseg")
+searched="no OpenCL platform found.*OCL_ICD_VENDORS=$work/no_vendors"
+device_fault "$searched" "${no_driver[@]}" devices
+device_fault "$searched" "${no_driver[@]}" segment "$base/data/train/fig.obj" --model "$model" -o "$work/out/s.ply"
+device_fault "$searched" "${no_driver[@]}" evaluate --dataset "$base/data" --split train --model "$model"
+device_fault "$searched" "${no_driver[@]}" train "${common[@]}" --width 0.0625 --epochs 1 --cache "$base/cache" \
+  --out "$work/out/run"
+device_fault 'no OpenCL device matches "no such device"' "$patchseg" segment "$base/data/train/fig.obj" \
+  --model "$model" -o "$work/out/s.ply" --device "no such device"
+# A device of 1 GiB (PoCL's limit): a batch whose buffers exceed its largest allocation.
+device_fault 'buffer of [0-9]+ bytes exceeds CL_DEVICE_MAX_MEM_ALLOC_SIZE \(268435456 bytes\) of device ".+"' \
+  env POCL_MEMORY_LIMIT=1 "$patchseg" train --cache "$base/cache" --out "$work/out/run" --width 1 --batch 512 \
+  --epochs 1 --samples-per-class 100 --validation-fraction 0
+
 echo "malformed inputs: $cases inputs, $runs runs, $failures failures"
 [ "$cases" -ge 40 ] || fail "only $cases malformed inputs"
 

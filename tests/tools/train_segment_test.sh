@@ -47,7 +47,13 @@ for f in one.ply one.png one.vertex.txt one.face.txt one.confidence.txt; do [ -s
   --no-png > "$work/many.log" 2>&1
 grep -Eq '\([0-9]+ chunks' "$work/many.log" || fail "one MiB of grids did not split the mesh into chunks"
 cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation differs"
+# Simplified: classified on 200 vertices, every vertex labelled.
+"$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/coarse.ply" --max-vertices 200 \
+  --no-png > "$work/coarse.log" 2>&1
+grep -q "classified on a simplification to 200 vertices" "$work/coarse.log" || fail "no simplification: $(cat "$work/coarse.log")"
+[ "$(wc -l < "$work/coarse.vertex.txt")" -eq "$(wc -l < "$work/one.vertex.txt")" ] || fail "simplified labels miss vertices"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
+expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --max-vertices 200
 
 # The bundled model is the one its record describes, and segments without --model.
 models="$(dirname "$0")/../../models"

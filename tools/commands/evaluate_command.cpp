@@ -20,6 +20,7 @@
 #include "host/eval/segmentation_score.hpp"
 #include "nn/segmenter.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/commands/max_vertices_option.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -34,6 +35,7 @@ struct EvaluateArgs {
   std::string labels = "auto";
   std::string pred_kind = "auto";
   std::string tie_break = "random";
+  int max_vertices = nn::SegmentOptions{}.max_vertices;
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
   std::uint64_t seed = 0;
   bool allow_missing = false;
@@ -60,10 +62,10 @@ PredictionSource files_in(const EvaluateArgs& args) {
 
 // Segments each mesh with the model; the vote and its tie-break are the
 // scorer's, as for vertex prediction files.
-PredictionSource segmented_by(nn::Segmenter& segmenter) {
-  return [&segmenter](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
+PredictionSource segmented_by(nn::Segmenter& segmenter, const nn::SegmentOptions& options) {
+  return [&segmenter, options](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
     std::cerr << "evaluate: segmenting " << truth.entry.name << "\n";
-    const nn::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces);
+    const nn::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces, options);
     MeshPrediction prediction;
     prediction.vertex_labels = s.vertex_labels;
     prediction.vertex_confidence = VertexData<double>(s.vertex_confidence.size());
@@ -114,6 +116,7 @@ void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
       {"dataset", args.dataset},
       {"pred", args.pred},
       {"model", args.model},
+      {"max_vertices", args.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.max_vertices)},
       {"split", args.split},
       {"tie_break", args.tie_break},
       {"seed", args.seed},
@@ -185,7 +188,9 @@ void run_evaluate(const EvaluateArgs& args) {
   if (!args.model.empty()) {
     context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
     segmenter = std::make_unique<nn::Segmenter>(*context, args.model);
-    predict = segmented_by(*segmenter);
+    nn::SegmentOptions options;
+    options.max_vertices = args.max_vertices;
+    predict = segmented_by(*segmenter, options);
   } else {
     predict = files_in(args);
   }
@@ -236,6 +241,7 @@ void add_evaluate_command(CLI::App& app) {
   pred->excludes(model);
   model->excludes(pred);
   cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
+  add_max_vertices_option(*cmd, args->max_vertices);
   cmd->add_option("--split", args->split, "Split to score: test, train or all")
       ->check(CLI::IsMember({"test", "train", "all"}))
       ->capture_default_str();

@@ -21,6 +21,7 @@
 #include "host/render/png_writer.hpp"
 #include "nn/segmenter.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/commands/max_vertices_option.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -28,6 +29,7 @@ namespace {
 struct SegmentArgs {
   std::string mesh, out, model, device, tie_break = "random";
   std::size_t max_grid_mb = 1024;
+  int max_vertices = nn::SegmentOptions{}.max_vertices;
   int image_size = 512;
   bool no_png = false;
 };
@@ -70,6 +72,7 @@ void run_segment(const SegmentArgs& a) {
 
   nn::SegmentOptions options;
   options.max_grid_bytes = a.max_grid_mb << 20;
+  options.max_vertices = a.max_vertices;
   options.vote.tie_break = parse_vote_tie_break(a.tie_break);
   options.on_progress = [](int done, int total) {
     std::cerr << "segment: " << done << "/" << total << " vertices classified\n";
@@ -100,7 +103,11 @@ void run_segment(const SegmentArgs& a) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "segmented " << a.mesh << ": " << mesh.input.num_vertices() << " vertices, "
             << mesh.input.num_faces() << " faces in " << std::fixed << std::setprecision(1) << seconds
-            << " s (" << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << ", model " << model_path
+            << " s (" << (s.classified_vertices < mesh.working.num_vertices()
+                              ? "classified on a simplification to " + std::to_string(s.classified_vertices) +
+                                    " vertices, "
+                              : "")
+            << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << ", model " << model_path
             << ")\nfaces per part:";
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
     std::cout << " " << body_part_name(l) << " " << counts[static_cast<std::size_t>(l - kFirstBodyPart)] << ";";
@@ -125,6 +132,7 @@ void add_segment_command(CLI::App& app) {
                   "MiB of grid maps held at once; larger meshes are processed in vertex chunks")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
       ->capture_default_str();
+  add_max_vertices_option(*cmd, a->max_vertices);
   cmd->add_option("--image-size", a->image_size, "Pixels per view of the PNG")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();

@@ -207,7 +207,11 @@ void run_train(TrainArgs& a) {
     if (r.validated) std::cerr << ", validation loss " << r.validation_loss << " acc " << r.validation_accuracy;
     std::cerr << " (" << r.seconds << " s)\n";
   };
-  fs::create_directories(run);  // only once the inputs have been read and the device opened
+  // Made only once the inputs have been read and the device opened; a fresh
+  // run that fails before its first checkpoint (a device limit, say) takes
+  // its folder away again, so a failed start leaves nothing behind.
+  const bool new_folder = !fs::exists(run);
+  fs::create_directories(run);
   trainer.emplace(model, t);
   if (a.resume) trainer->resume(checkpoint.string());
 
@@ -227,7 +231,13 @@ void run_train(TrainArgs& a) {
             << " samples), " << validation_names.size() << " validation meshes, on "
             << context.info().name << "; starting at epoch " << trainer->state().epoch + 1 << "/"
             << a.epochs << "\n";
-  trainer->fit(train, validation.get());
+  try {
+    trainer->fit(train, validation.get());
+  } catch (...) {
+    std::error_code ignored;
+    if (new_folder && !fs::exists(checkpoint)) fs::remove_all(run, ignored);
+    throw;
+  }
   std::cout << "trained " << a.epochs << " epochs; best validation accuracy " << best.accuracy
             << " at epoch " << best.epoch + 1 << "; model " << model_path.string() << "\n";
 }

@@ -4,4 +4,5 @@ patchseg_add_test(test_mesh SOURCES
   mesh_primitives_test.cpp
   loop_subdivision_test.cpp
   mannequin_test.cpp
+  mesh_simplification_test.cpp
 )

@@ -1,0 +1,19 @@
+#pragma once
+// --max-vertices, shared by `segment` and `evaluate --model`: larger meshes
+// are simplified before classification (nn::SegmentOptions::max_vertices).
+
+#include <CLI/CLI.hpp>
+
+namespace patchseg::tools {
+
+inline void add_max_vertices_option(CLI::App& command, int& max_vertices) {
+  command
+      .add_option("--max-vertices", max_vertices,
+                  "Classify larger meshes on a simplification to this many vertices, every vertex taking the "
+                  "labels of the one it collapsed into (0: never simplify; time and memory then grow with "
+                  "the square of the vertex count)")
+      ->check(CLI::Range(0, 1 << 30) & !CLI::Range(1, 3))
+      ->capture_default_str();
+}
+
+}  // namespace patchseg::tools
