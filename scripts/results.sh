@@ -2,26 +2,32 @@
 # Measures everything docs/RESULTS.md reports and writes it: accuracy of the
 # bundled model on human_seg's test split (as given and after one and two
 # Loop subdivisions), the end-to-end segment time and memory of a ~12k-vertex
-# mesh, preprocessing of the whole dataset, and training/inference throughput
+# and of a ~1M-vertex mesh, preprocessing of the whole dataset, and training/inference throughput
 # of the OpenCL path beside PyTorch. Every figure is printed with the command
 # that produced it, the machine and the date.
 #
 #   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
+#                      [--keep-throughput]
 #
 # PY is a Python with torch (e.g. a venv with `pip install torch`); without
 # it the PyTorch rows say so. Work files go to build/results/.
+# --keep-throughput reports the throughput measured by an earlier run (its
+# files in build/results/, dated in the report) instead of measuring again:
+# for runs on a machine busy with other work, where timings would mislead.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 data="$root/../shared/data/human_seg"
 model="$root/models/default.psm"
 torch_python="${PATCHSEG_TORCH_PYTHON:-}"
 skip_preprocess=0
+keep_throughput=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --data) data="$2"; shift 2 ;;
     --model) model="$2"; shift 2 ;;
     --torch-python) torch_python="$2"; shift 2 ;;
     --skip-preprocess) skip_preprocess=1; shift ;;
+    --keep-throughput) keep_throughput=1; shift ;;
     *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -29,7 +35,12 @@ build="${PATCHSEG_BUILD_DIR:-$root/build}"
 patchseg="$build/tools/patchseg"
 work="$build/results"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
-rm -rf "$work"
+if [ "$keep_throughput" -eq 1 ]; then
+  [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier throughput in $work to keep" >&2; exit 2; }
+  find "$work" -mindepth 1 -maxdepth 1 ! -name 'throughput.*' -exec rm -rf {} +
+else
+  rm -rf "$work"
+fi
 mkdir -p "$work" "$POCL_CACHE_DIR"
 log() { echo "results: $*" >&2; }
 # run NAME CMD...: runs CMD with its stdout to $work/NAME.out, records the command line.
@@ -54,11 +65,20 @@ if [ "$skip_preprocess" -eq 0 ]; then
   printf '%s\n' "$root/benchmarks/pipeline/bench_end_to_end.sh $patchseg preprocess $data $work/e2e 50" \
     > "$work/end_to_end_preprocess.cmd"
 fi
+# Scale: a generated figure of ~63k vertices after two subdivisions (~1M vertices).
+mkdir -p "$work/scale/test"
+run scale_mannequin "$patchseg" mannequin -o "$work/scale/test/figure.obj" --labels "$work/scale/test/figure.txt" \
+  --seed 2 --cell-size 0.0125
+run scale_subdivide "$patchseg" subdivide --dataset "$work/scale" --levels 2 --out "$work/scale_2"
+run scale "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$work/scale_2/test/figure.obj" \
+  "$model" "$work/scale_e2e"
 peer=()
 [ -n "$torch_python" ] && peer=(--peer-python "$torch_python")
-run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 "${peer[@]}"
+if [ "$keep_throughput" -eq 0 ]; then
+  run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 "${peer[@]}"
+fi
 
-python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" \
+python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" --root "$root" \
   > "$root/docs/RESULTS.md.tmp"
 mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
 log "wrote docs/RESULTS.md"

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds the whole test suite with AddressSanitizer and UndefinedBehaviorSanitizer
+# (-DPATCHSEG_SANITIZE=ON) in build-sanitize/ and runs it. Any report fails the
+# test it occurs in (UBSan halts on the first error; ASan always does).
+# LeakSanitizer ignores the OpenCL driver stack's own allocations, which it
+# keeps until exit by design (tests/support/lsan_suppressions.txt).
+#
+#   scripts/sanitize.sh [ctest arguments, e.g. -R cli:]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${PATCHSEG_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+PATCHSEG_BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATCHSEG_SANITIZE=ON \
+  -DPATCHSEG_BUILD_BENCHMARKS=OFF
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
+mkdir -p "$POCL_CACHE_DIR"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/support/lsan_suppressions.txt:print_suppressions=0}"
+ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 1800 "$@"
