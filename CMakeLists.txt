@@ -13,11 +13,24 @@ option(PATCHSEG_BUILD_TOOLS "Build the patchseg command line" ${PROJECT_IS_TOP_L
 option(PATCHSEG_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(PATCHSEG_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PATCHSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PATCHSEG_FUZZ
+  "Build the libFuzzer targets of tests/fuzz (clang only; every target instrumented for fuzzing, ASan and UBSan)" OFF)
 option(PATCHSEG_KERNELS_FROM_DISK
   "Read OpenCL sources from the source tree at run time instead of the embedded copies" OFF)
 
 if(PATCHSEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PATCHSEG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PATCHSEG_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # Coverage for libFuzzer and both sanitizers in every library; only the fuzz
+  # targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -34,6 +47,9 @@ endif()
 if(PATCHSEG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(PATCHSEG_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)  # otherwise added by tests/
 endif()
 if(PATCHSEG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/core/json_integer.hpp"
 
 namespace patchseg::nn {
 
@@ -63,17 +65,17 @@ Vgg16Options model_from_json(const json& j) {
                 "\" is not vgg16");
   }
   Vgg16Options o;
-  o.input_channels = j.at("input_channels").get<int>();
-  o.input_size = j.at("input_size").get<int>();
-  o.classes = j.at("classes").get<int>();
+  o.input_channels = json_integer_at<int>(j, "input_channels");
+  o.input_size = json_integer_at<int>(j, "input_size");
+  o.classes = json_integer_at<int>(j, "classes");
   o.width = j.at("width").get<double>();
   o.batch_norm = j.at("batch_norm").get<bool>();
   o.batch_norm_options.eps = j.at("batch_norm_eps").get<float>();
   o.batch_norm_options.momentum = j.at("batch_norm_momentum").get<float>();
-  o.pools = j.at("pools").get<int>();
-  o.head_hidden = j.at("head_hidden").get<int>();
+  o.pools = json_integer_at<int>(j, "pools");
+  o.head_hidden = json_integer_at<int>(j, "head_hidden");
   o.dropout = j.at("dropout").get<float>();
-  o.seed = j.at("seed").get<std::uint64_t>();
+  o.seed = json_integer_at<std::uint64_t>(j, "seed");
   return o;
 }
 
@@ -100,10 +102,10 @@ json training_to_json(const TrainingState& t) {
 
 TrainingState training_from_json(const json& j) {
   TrainingState t;
-  t.epoch = j.at("epoch").get<int>();
-  t.epochs = j.at("epochs").get<int>();
-  t.optimizer_steps = j.at("optimizer_steps").get<std::uint64_t>();
-  t.samples_seen = j.at("samples_seen").get<std::uint64_t>();
+  t.epoch = json_integer_at<int>(j, "epoch");
+  t.epochs = json_integer_at<int>(j, "epochs");
+  t.optimizer_steps = json_integer_at<std::uint64_t>(j, "optimizer_steps");
+  t.samples_seen = json_integer_at<std::uint64_t>(j, "samples_seen");
   t.sampler_rng = j.at("sampler_rng").get<std::string>();
   const json& lr = j.at("learning_rate");
   t.schedule.kind = parse_schedule_kind(lr.at("schedule").get<std::string>());
@@ -111,9 +113,9 @@ TrainingState training_from_json(const json& j) {
   t.schedule.end = lr.at("end").get<double>();
   t.sgd.momentum = j.at("sgd").at("momentum").get<float>();
   t.sgd.weight_decay = j.at("sgd").at("weight_decay").get<float>();
-  t.batch_size = j.at("batch_size").get<int>();
-  t.samples_per_class = j.at("samples_per_class").get<int>();
-  t.seed = j.at("seed").get<std::uint64_t>();
+  t.batch_size = json_integer_at<int>(j, "batch_size");
+  t.samples_per_class = json_integer_at<int>(j, "samples_per_class");
+  t.seed = json_integer_at<std::uint64_t>(j, "seed");
   t.last_loss = j.at("last_loss").get<double>();
   t.last_accuracy = j.at("last_accuracy").get<double>();
   t.inputs = j.value("inputs", std::string());
@@ -280,7 +282,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       throw Error("header format is not " + std::string(kFormatName));
     }
     c.model = model_from_json(header.at("model"));
-    c.model_training_steps = header.at("model").at("training_steps").get<std::uint64_t>();
+    c.model_training_steps = json_integer_at<std::uint64_t>(header.at("model"), "training_steps");
     c.training = training_from_json(header.at("training"));
     for (const json& t : header.at("tensors")) {
       CheckpointTensor tensor;
@@ -288,11 +290,14 @@ Checkpoint read_checkpoint(const std::string& path) {
       if (t.at("dtype").get<std::string>() != "float32") {
         throw Error("tensor " + tensor.name + " has unsupported dtype " + t.at("dtype").dump());
       }
-      const auto shape = t.at("shape").get<std::vector<int>>();
-      if (shape.size() != 4) throw Error("tensor " + tensor.name + " does not have 4 dimensions");
-      tensor.shape = {shape[0], shape[1], shape[2], shape[3]};
-      const auto offset = t.at("offset").get<std::uint64_t>();
-      const auto count = t.at("count").get<std::uint64_t>();
+      const json& shape = t.at("shape");
+      if (!shape.is_array() || shape.size() != 4)
+        throw Error("tensor " + tensor.name + " does not have 4 dimensions");
+      const std::string dimension = "a dimension of tensor " + tensor.name;
+      tensor.shape = {json_integer<int>(shape[0], dimension), json_integer<int>(shape[1], dimension),
+                      json_integer<int>(shape[2], dimension), json_integer<int>(shape[3], dimension)};
+      const auto offset = json_integer_at<std::uint64_t>(t, "offset");
+      const auto count = json_integer_at<std::uint64_t>(t, "count");
       if (count != tensor.shape.count() || offset % sizeof(float) != 0 ||
           offset > payload_bytes || count > (payload_bytes - offset) / sizeof(float)) {
         throw Error("tensor " + tensor.name + " (offset " + std::to_string(offset) + ", count " +

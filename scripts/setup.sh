@@ -12,6 +12,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev
   libpng-dev libzstd-dev
   libcgal-dev libopenblas-dev
+  clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
 )
 
 missing=()

@@ -10,3 +10,7 @@ build="${PATCHSEG_BUILD_DIR:-$root/build}"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
 mkdir -p "$POCL_CACHE_DIR"
 ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 900
+# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, then a
+# short libFuzzer run of every reader (about a minute in all).
+"$root/scripts/sanitize.sh"
+"$root/scripts/fuzz.sh" "${PATCHSEG_FUZZ_SECONDS:-8}"

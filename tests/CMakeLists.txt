@@ -25,7 +25,7 @@ foreach(module mesh dataset eval cl geodesic patch param descriptors raster rend
     add_subdirectory(host/${module})
   endif()
 endforeach()
-foreach(dir nn kernels tools)
+foreach(dir nn kernels tools fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

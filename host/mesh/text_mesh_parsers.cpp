@@ -110,7 +110,9 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
   const long long nf = next_count("face count");
   next_count("edge count");
   // Every vertex takes at least 6 bytes ("0 0 0\n") and every face 8 ("3 0 1 2\n").
-  if (nv * 6 + nf * 8 > static_cast<long long>(file_size))
+  // Divisions first: a count near the long long limit must not overflow the product.
+  const auto size = static_cast<long long>(file_size);
+  if (nv > size / 6 || nf > size / 8 || nv * 6 + nf * 8 > size)
     fail(path, line, "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                          " faces, more than a file of " + std::to_string(file_size) + " bytes can hold");
 

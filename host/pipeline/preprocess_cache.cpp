@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/core/json_integer.hpp"
 #include "host/core/fnv1a.hpp"
 
 namespace patchseg {
@@ -82,19 +84,21 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     auto& d = options.descriptors;
     auto& g = options.grids;
     d.feature_set = j.at("feature_set").get<std::string>();
-    d.spectrum.num_eigenpairs = j.at("eigenpairs").get<int>();
-    d.wks.num_energies = j.at("wks_energies").get<int>();
-    d.agd.num_sources = j.at("agd_sources").get<int>();
+    d.spectrum.num_eigenpairs = json_integer_at<int>(j, "eigenpairs");
+    d.wks.num_energies = json_integer_at<int>(j, "wks_energies");
+    d.agd.num_sources = json_integer_at<int>(j, "agd_sources");
     d.normalize = j.at("normalize").get<bool>();
     // Entries and models made before the normalization became an option used min-max.
     d.normalization.mode = parse_normalization_mode(j.value("normalization", std::string("minmax")));
     d.normalization.clip_fraction = j.value("clip", 0.0);
     g.patch.area_divisor = j.at("m").get<double>();
     g.harmonic.weights = weights_from_name(j.at("weights").get<std::string>());
-    g.max_harmonic_flips = j.at("max_harmonic_flips").get<int>();
+    g.max_harmonic_flips = json_integer_at<int>(j, "max_harmonic_flips");
     g.force_polar = j.at("force_polar").get<bool>();
-    g.grid.resolution = j.at("resolution").get<int>();
+    g.grid.resolution = json_integer_at<int>(j, "resolution");
   } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("malformed preprocess options: ") + e.what());
+  } catch (const Error& e) {
     throw Error(std::string("malformed preprocess options: ") + e.what());
   }
   FeatureSet::parse(options.descriptors.feature_set);  // validates the letters
@@ -195,17 +199,23 @@ CacheEntry read_cache_entry(const std::string& path) {
     entry.subset = header.at("subset").get<std::string>();
     entry.mesh_path = header.at("mesh_path").get<std::string>();
     entry.fingerprint = header.at("fingerprint").get<std::string>();
-    entry.num_vertices = header.at("vertices").get<int>();
+    entry.num_vertices = json_integer_at<int>(header, "vertices");
     entry.channel_names = header.at("channel_names").get<std::vector<std::string>>();
-    entry.grids.resolution = header.at("resolution").get<int>();
-    entry.grids.num_grids = header.at("grids").get<int>();
+    entry.grids.resolution = json_integer_at<int>(header, "resolution");
+    entry.grids.num_grids = json_integer_at<int>(header, "grids");
   } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("malformed header: ") + e.what());
+  } catch (const Error& e) {
     throw InputError(path, std::string("malformed header: ") + e.what());
   }
   if (entry.num_vertices < 0 || entry.grids.num_grids < 0 || entry.grids.resolution < 1)
     throw InputError(path, "negative counts in the header");
   const std::size_t v = entry.num_vertices, c = entry.channel_names.size();
   const std::size_t n = entry.grids.num_grids, cells = entry.grids.cells_per_grid();
+  // Checked before multiplying, so that a huge resolution cannot wrap n x R x R x 3 around.
+  if (n != 0 && cells > payload.size() / (3 * n))
+    throw InputError(path, "payload too short for " + std::to_string(n) + " grids of resolution " +
+                               std::to_string(entry.grids.resolution));
   std::size_t offset = 0;
   entry.descriptors = take<float>(payload, offset, v * c, path, "descriptors");
   entry.grids.cell_vertices = take<std::int32_t>(payload, offset, n * cells * 3, path, "cell vertices");

@@ -20,22 +20,27 @@ fail() {
   failures=$((failures + 1))
 }
 
-# rejects NAME ARGS...: `patchseg ARGS` exits 3 with an error that names the
-# file NAME ("NAME: problem"); out/ stays empty.
-rejects() {
-  local name="$1" status=0 output
+# refuses CODE COMMAND...: COMMAND, run with an empty out/, exits CODE and
+# leaves out/ empty; its output is left in $output for the caller's checks.
+refuses() {
+  local code="$1" status=0
   shift
   runs=$((runs + 1))
   rm -rf "$work/out"
   mkdir "$work/out"
-  output="$(timeout 300 "$patchseg" "$@" 2>&1)" || status=$?
-  if [ "$status" -ne 3 ]; then
-    fail "exit $status, expected 3: patchseg $* -> $output"
-    return
-  fi
+  output="$(timeout 300 "$@" 2>&1)" || status=$?
+  [ "$status" -eq "$code" ] || { fail "exit $status, expected $code: $* -> $output"; return 1; }
+  [ -z "$(ls -A "$work/out")" ] || { fail "$* left $(ls -A "$work/out")"; return 1; }
+}
+
+# rejects NAME ARGS...: `patchseg ARGS` exits 3 with an error that names the
+# file NAME ("NAME: problem"), and writes nothing.
+rejects() {
+  local name="$1"
+  shift
+  refuses 3 "$patchseg" "$@" || return 0
   { grep -q "error: " <<<"$output" && grep -Fq "$name: " <<<"$output"; } ||
     fail "no error naming '$name: ' from patchseg $*: $output"
-  [ -z "$(ls -A "$work/out")" ] || fail "patchseg $* left $(ls -A "$work/out")"
 }
 
 # A labelled figure, the base of every dataset below.
@@ -242,17 +247,12 @@ done
 
 # --- OpenCL faults: exit 4 with a message naming the device (or where the
 # drivers were searched) and the limit; nothing written.
-# device_fault PATTERN ARGS...: like rejects, for device errors.
+# device_fault PATTERN COMMAND...: exit 4 with a message matching PATTERN, nothing written.
 device_fault() {
-  local pattern="$1" status=0 output
+  local pattern="$1"
   shift
-  runs=$((runs + 1))
-  rm -rf "$work/out"
-  mkdir "$work/out"
-  output="$(timeout 300 "$@" 2>&1)" || status=$?
-  [ "$status" -eq 4 ] || { fail "exit $status, expected 4: $* -> $output"; return; }
+  refuses 4 "$@" || return 0
   grep -Eq -- "$pattern" <<<"$output" || fail "no /$pattern/ from $*: $output"
-  [ -z "$(ls -A "$work/out")" ] || fail "$* left $(ls -A "$work/out")"
 }
 mkdir -p "$work/no_vendors"
 no_driver=(env OCL_ICD_VENDORS="$work/no_vendors" PATCHSEG_DEVICE= "$patchseg")

@@ -144,4 +144,10 @@ TEST_CASE("the options read back from a fingerprint make the same fingerprint", 
   CHECK(read.descriptors.normalization.mode == NormalizationMode::min_max);
   CHECK(read.descriptors.normalization.clip_fraction == 0.0);
   CHECK_THROWS_AS(mesh_input_options_from_fingerprint("{\"m\": 50}"), Error);
+  // A count must be an integer that fits: 1e300 once made an undefined cast (issue 8).
+  for (const double bad : {1e300, 2.5, -1e300}) {
+    auto wrong = nlohmann::json::parse(fingerprint);
+    wrong["eigenpairs"] = bad;
+    CHECK_THROWS_WITH(mesh_input_options_from_fingerprint(wrong.dump()), Catch::Contains("\"eigenpairs\""));
+  }
 }
