@@ -47,7 +47,7 @@ for name in "${targets[@]}"; do
   status=0
   "$build/tests/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$artifacts/" -print_final_stats=1 "${keep_going[@]}" "$work" >"$log" 2>&1 || status=$?
-  grep -E '^#[0-9]+:? +(DONE|cov)|^Done [0-9]+ runs' "$log" | tail -n 1 || true
+  grep -aE '^#[0-9]+:? +(DONE|cov)|^Done [0-9]+ runs' "$log" | tail -n 1 || true
   found=$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \))
   if [ "$status" -ne 0 ] || [ -n "$found" ]; then
     echo "fuzz: $name FAILED (exit $status); see $log"
