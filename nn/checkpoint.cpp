@@ -296,6 +296,9 @@ Checkpoint read_checkpoint(const std::string& path) {
       const std::string dimension = "a dimension of tensor " + tensor.name;
       tensor.shape = {json_integer<int>(shape[0], dimension), json_integer<int>(shape[1], dimension),
                       json_integer<int>(shape[2], dimension), json_integer<int>(shape[3], dimension)};
+      // Negative dimensions could multiply (mod 2^64) to a plausible count.
+      if (tensor.shape.n < 0 || tensor.shape.c < 0 || tensor.shape.h < 0 || tensor.shape.w < 0)
+        throw Error("tensor " + tensor.name + " has a negative dimension: " + shape.dump());
       const auto offset = json_integer_at<std::uint64_t>(t, "offset");
       const auto count = json_integer_at<std::uint64_t>(t, "count");
       if (count != tensor.shape.count() || offset % sizeof(float) != 0 ||
@@ -305,7 +308,8 @@ Checkpoint read_checkpoint(const std::string& path) {
                     std::to_string(payload_bytes) + "-byte payload");
       }
       tensor.values.resize(count);
-      std::memcpy(tensor.values.data(), bytes.data() + payload_start + offset, count * sizeof(float));
+      if (count != 0)  // memcpy to the null data() of an empty vector is undefined
+        std::memcpy(tensor.values.data(), bytes.data() + payload_start + offset, count * sizeof(float));
       c.tensors.push_back(std::move(tensor));
     }
   } catch (const InputError&) {

@@ -7,6 +7,8 @@
 #
 # PATCHSEG_FUZZ_TARGETS picks targets (default: all, "obj off ply stl labels
 # dataset cache checkpoint"); PATCHSEG_JOBS the build's parallelism;
+# PATCHSEG_FUZZ_SEED fixes libFuzzer's random seed (default 0: a new seed
+# each run; a fixed seed makes short runs repeat the same inputs);
 # PATCHSEG_FUZZ_KEEP_GOING=1 keeps fuzzing past a crash, leak or timeout for
 # the whole time (libFuzzer's -fork=1 -ignore_*: still one process at a
 # time), collecting every artifact instead of stopping at the first. Each
@@ -46,11 +48,12 @@ for name in "${targets[@]}"; do
   echo "fuzz: $name for ${seconds}s (log $log)"
   status=0
   "$build/tests/fuzz/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix="$artifacts/" -print_final_stats=1 "${keep_going[@]}" "$work" >"$log" 2>&1 || status=$?
+    -seed="${PATCHSEG_FUZZ_SEED:-0}" -artifact_prefix="$artifacts/" -print_final_stats=1 "${keep_going[@]}" "$work" >"$log" 2>&1 || status=$?
   grep -aE '^#[0-9]+:? +(DONE|cov)|^Done [0-9]+ runs' "$log" | tail -n 1 || true
   found=$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \))
   if [ "$status" -ne 0 ] || [ -n "$found" ]; then
     echo "fuzz: $name FAILED (exit $status); see $log"
+    grep -aE 'ERROR|runtime error|SUMMARY|uncaught|terminate' "$log" | head -n 20 || true
     for artifact in $found; do echo "  $artifact"; done
     failed+=("$name")
   fi

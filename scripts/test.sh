@@ -11,6 +11,7 @@ export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchse
 mkdir -p "$POCL_CACHE_DIR"
 ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 900
 # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, then a
-# short libFuzzer run of every reader (about a minute in all).
+# short libFuzzer run of every reader (about a minute in all), from a fixed
+# seed so that a test run repeats (scripts/fuzz.sh alone draws new seeds).
 "$root/scripts/sanitize.sh"
-"$root/scripts/fuzz.sh" "${PATCHSEG_FUZZ_SECONDS:-8}"
+PATCHSEG_FUZZ_SEED="${PATCHSEG_FUZZ_SEED:-1}" "$root/scripts/fuzz.sh" "${PATCHSEG_FUZZ_SECONDS:-8}"

@@ -254,6 +254,9 @@ void check_declared_counts(const std::string& path, const std::string& ext, std:
       elements.back().properties.push_back(property);
     } else if (word == "end_header") {
       if (!has_format) throw malformed("end_header before the format line");
+      // OpenMesh starts the body right after the keyword, so text after it
+      // on the line would shift every value read below against OpenMesh's.
+      if (fields >> extra) throw malformed("text after end_header");
       check_ply_list_lengths(in, elements, ascii, big_endian, size, path);
       return;
     } else {

@@ -50,7 +50,8 @@ std::vector<T> take(const std::string& payload, std::size_t& offset, std::size_t
   if (count > (payload.size() - offset) / sizeof(T))
     throw InputError(path, std::string("payload too short for the ") + what);
   std::vector<T> values(count);
-  std::memcpy(values.data(), payload.data() + offset, count * sizeof(T));
+  // memcpy from or to the null data() of an empty vector is undefined.
+  if (count != 0) std::memcpy(values.data(), payload.data() + offset, count * sizeof(T));
   offset += count * sizeof(T);
   return values;
 }

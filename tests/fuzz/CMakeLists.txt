@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader (issue 8). With PATCHSEG_FUZZ (clang) each
+# libFuzzer targets, one per reader. With PATCHSEG_FUZZ (clang) each
 # target links libFuzzer's main and is run by scripts/fuzz.sh; in every other
 # build the same source links replay_main.cpp, and one CTest test per target
 # re-runs its seed corpus (corpus/<name>/) and every input that once crashed

@@ -8,9 +8,11 @@
 #include <sstream>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "host/core/error.hpp"
+#include "host/core/fnv1a.hpp"
 #include "nn/checkpoint.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "tests/nn/nn_test_support.hpp"
@@ -206,6 +208,24 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     const fs::path p = temp_path("foreign.ckpt");
     write_bytes(p, "# OBJ file\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     check_load_fails(p, "not a PatchSeg checkpoint");
+  }
+  SECTION("a tensor shape of negative dimensions whose product wraps to its count") {
+    // Re-sealed with the header's new length and checksum, so that only the shape is wrong.
+    std::uint64_t header_bytes = 0;
+    std::memcpy(&header_bytes, bytes.data() + 16, 8);
+    nlohmann::json header = nlohmann::json::parse(bytes.substr(40, header_bytes));
+    nlohmann::json& tensor = header.at("tensors").at(0);
+    const int channels = tensor.at("shape").at(1).get<int>();
+    tensor["shape"] = {-1, -channels, 1, 1};  // (2^64 - 1)(2^64 - c) = c mod 2^64
+    const std::string header_text = header.dump(1);
+    std::string b = bytes.substr(0, 40) + header_text + bytes.substr(40 + header_bytes);
+    const std::uint64_t new_header_bytes = header_text.size();
+    std::memcpy(b.data() + 16, &new_header_bytes, 8);
+    const std::uint64_t hash = fnv1a64(b.data() + 40, b.size() - 40);
+    std::memcpy(b.data() + 32, &hash, 8);
+    const fs::path p = temp_path("negative_shape.ckpt");
+    write_bytes(p, b);
+    check_load_fails(p, "negative dimension");
   }
   SECTION("a future format version") {
     std::string b = bytes;

@@ -56,6 +56,7 @@ TEST_CASE("fatal problems name the file and the problem", "[mesh][validation]") 
   require_fatal("truncated.off", "declares");
   require_fatal("truncated_faces.off", "ends after 2 of 4 faces");
   require_fatal("broken_header.ply", "cannot parse");
+  require_fatal("text_after_end_header.ply", "text after end_header");
   require_fatal("unknown_format.xyz", "unknown mesh format");
   require_fatal("coincident_points.obj", "every face has zero area");
   require_fatal("collinear_points.obj", "every face has zero area");

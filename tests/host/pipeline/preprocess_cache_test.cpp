@@ -85,6 +85,23 @@ TEST_CASE("a cache entry round-trips bit for bit", "[pipeline]") {
   std::filesystem::remove(path);
 }
 
+TEST_CASE("a cache entry without vertices or grids round-trips", "[pipeline]") {
+  // Every array is empty: reading them back must not touch their (null) data.
+  CacheEntry entry;
+  entry.name = "empty";
+  entry.fingerprint = preprocess_fingerprint(small_options());
+  entry.grids.resolution = 32;
+  const std::string path = temp_path("empty.psc");
+  write_cache_entry(path, entry);
+  const CacheEntry back = read_cache_entry(path);
+  CHECK(back.num_vertices == 0);
+  CHECK(back.grids.num_grids == 0);
+  CHECK(back.descriptors.empty());
+  CHECK(back.grids.cell_vertices.empty());
+  CHECK(back.vertex_labels.empty());
+  std::filesystem::remove(path);
+}
+
 TEST_CASE("damaged cache entries fail with the file and the problem", "[pipeline]") {
   const std::string path = temp_path("damaged.psc");
   write_cache_entry(path, make_entry(small_options()));
@@ -144,7 +161,7 @@ TEST_CASE("the options read back from a fingerprint make the same fingerprint", 
   CHECK(read.descriptors.normalization.mode == NormalizationMode::min_max);
   CHECK(read.descriptors.normalization.clip_fraction == 0.0);
   CHECK_THROWS_AS(mesh_input_options_from_fingerprint("{\"m\": 50}"), Error);
-  // A count must be an integer that fits: 1e300 once made an undefined cast (issue 8).
+  // A count must be an integer that fits: 1e300 once made an undefined cast.
   for (const double bad : {1e300, 2.5, -1e300}) {
     auto wrong = nlohmann::json::parse(fingerprint);
     wrong["eigenpairs"] = bad;
