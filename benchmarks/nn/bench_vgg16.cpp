@@ -25,6 +25,7 @@
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/sgd.hpp"
+#include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
@@ -32,16 +33,8 @@ using namespace patchseg::nn;
 
 namespace {
 
+using patchseg::bench::json_escape;
 using patchseg::bench::median;
-
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out;
-}
 
 // Multiply-adds x 2 of one forward pass of the convolutions and linear layers.
 double forward_flops(Vgg16& model, int batch) {

@@ -3,10 +3,12 @@
 // tuning store applied ("tuned", host/cl/clblast_tuning.hpp) and OpenBLAS's
 // cblas_sgemm on the same shapes, in the same run, interleaved repetition by
 // repetition so that load on the machine affects all three alike. Also the
-// 1024^3 square case.
+// 1024^3 square case, and the CPU's measured FMA peak on OpenBLAS's threads
+// (cpu_fma_peak.hpp), the ceiling of both on a CPU device.
 //
 // Output: JSON lines on stdout. One "setup" line (device, driver, tuning file,
-// OpenBLAS core and the OPENBLAS_* environment), one line per distinct GEMM
+// OpenBLAS core and the OPENBLAS_* environment), one "cpu_peak" line, one
+// line per distinct GEMM
 // (median seconds, GFLOP/s, ratios, the layers using it), one line per pass
 // (forward, weight_grad, input_grad) summing the GEMMs of the whole network.
 //
@@ -30,11 +32,13 @@
 #include <tuple>
 #include <vector>
 
+#include "benchmarks/nn/cpu_fma_peak.hpp"
 #include "benchmarks/nn/vgg_gemm_shapes.hpp"
 #include "host/cl/cl_check.hpp"
 #include "host/cl/clblast_tuning.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
 
 namespace {
@@ -51,15 +55,7 @@ struct Options {
   std::string only;  // one layer name, or all
 };
 
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out;
-}
-
+using patchseg::bench::json_escape;
 using patchseg::bench::median;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -231,6 +227,12 @@ int main(int argc, char** argv) {
               << ", \"OPENBLAS_NUM_THREADS\": " << env_or_unset("OPENBLAS_NUM_THREADS")
               << ", \"width\": " << options.width << ", \"batch\": 64, \"reps\": " << options.reps
               << ", \"warmup\": " << options.warmup << "}" << std::endl;
+    const int peak_threads = openblas_get_num_threads();
+    const std::optional<double> peak = patchseg::bench::cpu_fma_peak_gflops(peak_threads);
+    std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"cpu_peak\", \"threads\": " << peak_threads
+              << ", \"fma_peak_gflops\": " << (peak ? std::to_string(*peak) : "null") << "}" << std::endl;
+    // The fraction of the peak a GEMM reached, or null without a peak.
+    const auto of_peak = [&](double gflops) { return peak ? std::to_string(gflops / *peak) : "null"; };
     if (!tuning) {
       std::cerr << "bench_vgg_gemm: no CLBlast tuning for \"" << info.name
                 << "\": tuned equals untuned\n";
@@ -272,6 +274,8 @@ int main(int argc, char** argv) {
            << ", \"openblas_gflops\": " << flops / t.openblas * 1e-9
            << ", \"tuned_over_openblas\": " << t.openblas / t.tuned
            << ", \"tuned_over_untuned\": " << t.untuned / t.tuned
+           << ", \"tuned_of_peak\": " << of_peak(flops / t.tuned * 1e-9)
+           << ", \"openblas_of_peak\": " << of_peak(flops / t.openblas * 1e-9)
            << ", \"rel_diff_untuned\": " << t.diff_untuned
            << ", \"rel_diff_tuned\": " << t.diff_tuned << "}";
       std::cout << line.str() << std::endl;
