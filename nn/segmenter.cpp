@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/core/error.hpp"
+#include "host/eval/probability_smoothing.hpp"
 #include "host/mesh/mesh_simplification.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
 #include "nn/cache_sample_source.hpp"
@@ -83,7 +84,8 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   if (options.max_vertices > 0 && n > options.max_vertices) {
     const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
     result.classified_vertices = simplified.mesh.num_vertices();
-    const std::vector<float> coarse = vertex_probabilities(simplified.mesh, options, result.chunks);
+    std::vector<float> coarse = vertex_probabilities(simplified.mesh, options, result.chunks);
+    smooth_vertex_probabilities(simplified.mesh, coarse, classes, options.smoothing_iterations);
     result.probabilities.resize(static_cast<std::size_t>(n) * classes);
     for (int v = 0; v < n; ++v) {
       std::copy_n(coarse.begin() + static_cast<std::ptrdiff_t>(simplified.representative[v]) * classes, classes,
@@ -92,6 +94,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   } else {
     result.classified_vertices = n;
     result.probabilities = vertex_probabilities(mesh, options, result.chunks);
+    smooth_vertex_probabilities(mesh, result.probabilities, classes, options.smoothing_iterations);
   }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);

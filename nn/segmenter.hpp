@@ -31,6 +31,10 @@ struct SegmentOptions {
   // and the time per vertex, grow with the resolution: simplification keeps
   // time and memory flat from a few thousand vertices to millions.
   int max_vertices = 5000;
+  // Iterations of probability smoothing over the classified mesh's edges
+  // before the labels are taken (host/eval/probability_smoothing.hpp); 0 is
+  // the paper's plain per-vertex argmax.
+  int smoothing_iterations = 0;
   FaceVoteOptions vote{};
   // Called after each chunk with (vertices done, vertices in all).
   std::function<void(int, int)> on_progress;

@@ -20,7 +20,7 @@
 #include "host/eval/segmentation_score.hpp"
 #include "nn/segmenter.hpp"
 #include "tools/commands/commands.hpp"
-#include "tools/commands/max_vertices_option.hpp"
+#include "tools/commands/segment_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -36,6 +36,7 @@ struct EvaluateArgs {
   std::string pred_kind = "auto";
   std::string tie_break = "random";
   int max_vertices = nn::SegmentOptions{}.max_vertices;
+  int smoothing_iterations = nn::SegmentOptions{}.smoothing_iterations;
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
   std::uint64_t seed = 0;
   bool allow_missing = false;
@@ -117,6 +118,7 @@ void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
       {"pred", args.pred},
       {"model", args.model},
       {"max_vertices", args.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.max_vertices)},
+      {"smoothing", args.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.smoothing_iterations)},
       {"split", args.split},
       {"tie_break", args.tie_break},
       {"seed", args.seed},
@@ -190,6 +192,7 @@ void run_evaluate(const EvaluateArgs& args) {
     segmenter = std::make_unique<nn::Segmenter>(*context, args.model);
     nn::SegmentOptions options;
     options.max_vertices = args.max_vertices;
+    options.smoothing_iterations = args.smoothing_iterations;
     predict = segmented_by(*segmenter, options);
   } else {
     predict = files_in(args);
@@ -242,6 +245,7 @@ void add_evaluate_command(CLI::App& app) {
   model->excludes(pred);
   cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
   add_max_vertices_option(*cmd, args->max_vertices);
+  add_smoothing_option(*cmd, args->smoothing_iterations);
   cmd->add_option("--split", args->split, "Split to score: test, train or all")
       ->check(CLI::IsMember({"test", "train", "all"}))
       ->capture_default_str();

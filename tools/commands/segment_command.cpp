@@ -21,7 +21,7 @@
 #include "host/render/png_writer.hpp"
 #include "nn/segmenter.hpp"
 #include "tools/commands/commands.hpp"
-#include "tools/commands/max_vertices_option.hpp"
+#include "tools/commands/segment_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -30,6 +30,7 @@ struct SegmentArgs {
   std::string mesh, out, model, device, tie_break = "random";
   std::size_t max_grid_mb = 1024;
   int max_vertices = nn::SegmentOptions{}.max_vertices;
+  int smoothing_iterations = nn::SegmentOptions{}.smoothing_iterations;
   int image_size = 512;
   bool no_png = false;
 };
@@ -73,6 +74,7 @@ void run_segment(const SegmentArgs& a) {
   nn::SegmentOptions options;
   options.max_grid_bytes = a.max_grid_mb << 20;
   options.max_vertices = a.max_vertices;
+  options.smoothing_iterations = a.smoothing_iterations;
   options.vote.tie_break = parse_vote_tie_break(a.tie_break);
   options.on_progress = [](int done, int total) {
     std::cerr << "segment: " << done << "/" << total << " vertices classified\n";
@@ -133,6 +135,7 @@ void add_segment_command(CLI::App& app) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
       ->capture_default_str();
   add_max_vertices_option(*cmd, a->max_vertices);
+  add_smoothing_option(*cmd, a->smoothing_iterations);
   cmd->add_option("--image-size", a->image_size, "Pixels per view of the PNG")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();

@@ -1,6 +1,6 @@
 #pragma once
-// --max-vertices, shared by `segment` and `evaluate --model`: larger meshes
-// are simplified before classification (nn::SegmentOptions::max_vertices).
+// The classification options shared by `segment` and `evaluate --model`
+// (nn::SegmentOptions).
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +13,15 @@ inline void add_max_vertices_option(CLI::App& command, int& max_vertices) {
                   "labels of the one it collapsed into (0: never simplify; time and memory then grow with "
                   "the square of the vertex count)")
       ->check(CLI::Range(0, 1 << 30) & !CLI::Range(1, 3))
+      ->capture_default_str();
+}
+
+inline void add_smoothing_option(CLI::App& command, int& smoothing_iterations) {
+  command
+      .add_option("--smoothing", smoothing_iterations,
+                  "Iterations of smoothing the vertex probabilities over the mesh's edges before taking labels "
+                  "(each: half a vertex's own, half its neighbours' mean; 0: plain per-vertex argmax)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
 }
 

@@ -1,0 +1,75 @@
+#include "host/eval/probability_smoothing.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "host/core/error.hpp"
+#include "host/mesh/mesh_primitives.hpp"
+
+using namespace patchseg;
+
+namespace {
+
+// Two classes on a plane grid: class 1 left of x = 0.5, class 0 right of it,
+// each vertex fully sure.
+std::vector<float> split_plane(const TriangleMesh& mesh) {
+  std::vector<float> p(static_cast<std::size_t>(mesh.num_vertices()) * 2);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const bool left = mesh.vertices(v, 0) < 0.5;
+    p[2 * v] = left ? 0.0f : 1.0f;
+    p[2 * v + 1] = left ? 1.0f : 0.0f;
+  }
+  return p;
+}
+
+int argmax2(const std::vector<float>& p, int v) { return p[2 * v + 1] > p[2 * v] ? 1 : 0; }
+
+}  // namespace
+
+TEST_CASE("smoothing: zero iterations and constant fields change nothing", "[eval][smoothing]") {
+  const TriangleMesh mesh = make_plane_grid(9, 9, 1.0, 1.0);
+  std::vector<float> p = split_plane(mesh);
+  const std::vector<float> original = p;
+  smooth_vertex_probabilities(mesh, p, 2, 0);
+  CHECK(p == original);
+  std::vector<float> constant(static_cast<std::size_t>(mesh.num_vertices()) * 2);
+  for (std::size_t i = 0; i < constant.size(); i += 2) {
+    constant[i] = 0.3f;
+    constant[i + 1] = 0.7f;
+  }
+  smooth_vertex_probabilities(mesh, constant, 2, 5);
+  for (std::size_t i = 0; i < constant.size(); i += 2) {
+    CHECK(constant[i] == Approx(0.3f));
+    CHECK(constant[i + 1] == Approx(0.7f));
+  }
+}
+
+TEST_CASE("smoothing: a lone wrong vertex is outvoted, a straight boundary stays", "[eval][smoothing]") {
+  const TriangleMesh mesh = make_plane_grid(9, 9, 1.0, 1.0);
+  std::vector<float> p = split_plane(mesh);
+  // The interior vertex nearest (0.125, 0.5), deep in class 1, says class 0.
+  int lone = 0;
+  double nearest = 1e9;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const double d = std::hypot(mesh.vertices(v, 0) - 0.125, mesh.vertices(v, 1) - 0.5);
+    if (d < nearest) nearest = d, lone = v;
+  }
+  p[2 * lone] = 1.0f;
+  p[2 * lone + 1] = 0.0f;
+  // One iteration ties it (half its own, half its unanimous neighbours'); two outvote it.
+  smooth_vertex_probabilities(mesh, p, 2, 2);
+  CHECK(argmax2(p, lone) == 1);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    INFO("vertex " << v);
+    CHECK(p[2 * v] + p[2 * v + 1] == Approx(1.0f));
+    // Away from the boundary column (x = 0.5) every vertex keeps its side.
+    if (std::abs(mesh.vertices(v, 0) - 0.5) > 0.2) CHECK(argmax2(p, v) == (mesh.vertices(v, 0) < 0.5 ? 1 : 0));
+  }
+}
+
+TEST_CASE("smoothing: sizes and iterations are checked", "[eval][smoothing]") {
+  const TriangleMesh mesh = make_plane_grid(3, 3, 1.0, 1.0);
+  std::vector<float> p(static_cast<std::size_t>(mesh.num_vertices()) * 2, 0.5f);
+  CHECK_THROWS_AS(smooth_vertex_probabilities(mesh, p, 3, 1), Error);
+  CHECK_THROWS_AS(smooth_vertex_probabilities(mesh, p, 2, -1), Error);
+}
