@@ -247,4 +247,35 @@ FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh,
   return labels;
 }
 
+namespace {
+
+Eigen::Vector3d face_centroid(const TriangleMesh& mesh, int f) {
+  return (mesh.vertex(mesh.faces(f, 0)) + mesh.vertex(mesh.faces(f, 1)) + mesh.vertex(mesh.faces(f, 2))) / 3.0;
+}
+
+}  // namespace
+
+FaceData<int> face_labels_by_nearest_face(const TriangleMesh& source, const FaceData<int>& source_labels,
+                                          const TriangleMesh& target) {
+  const int ns = source.num_faces(), nt = target.num_faces();
+  if (source_labels.size() != static_cast<std::size_t>(ns))
+    throw Error(std::to_string(source_labels.size()) + " face labels for " + std::to_string(ns) + " faces");
+  if (ns == 0) throw Error("no source faces to take labels from");
+  std::vector<Eigen::Vector3d> centroids(static_cast<std::size_t>(ns));
+  for (int f = 0; f < ns; ++f) centroids[static_cast<std::size_t>(f)] = face_centroid(source, f);
+  FaceData<int> labels(static_cast<std::size_t>(nt), kUnlabelled);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < nt; ++t) {
+    const Eigen::Vector3d c = face_centroid(target, t);
+    int best = 0;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < ns; ++f) {
+      const double d = (centroids[static_cast<std::size_t>(f)] - c).squaredNorm();
+      if (d < best_distance) best_distance = d, best = f;
+    }
+    labels[static_cast<std::size_t>(t)] = source_labels[static_cast<std::size_t>(best)];
+  }
+  return labels;
+}
+
 }  // namespace patchseg

@@ -59,4 +59,11 @@ VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh,
 FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh,
                                              const VertexData<int>& vertex_labels);
 
+// Per face of `target`, a resampling of the surface of `source` (a
+// remeshing): the label of the source face whose centroid is nearest its
+// centroid (ties: the smaller index). Brute force, #F_source x #F_target
+// distances, meant for benchmark-sized meshes.
+FaceData<int> face_labels_by_nearest_face(const TriangleMesh& source, const FaceData<int>& source_labels,
+                                          const TriangleMesh& target);
+
 }  // namespace patchseg

@@ -3,7 +3,13 @@
 // (OUT/<split>/<name>.obj with <name>.face.txt): every new triangle lies in
 // one old triangle and takes its label, so the ground truth is exact at the
 // new resolution. For checking that a model's accuracy holds on finer meshes.
+// --remesh RATIO then simplifies each subdivided mesh to RATIO x its input's
+// vertex count (quadric edge collapses): the same surface with new
+// connectivity, every face labelled by the nearest subdivided face. For
+// checking that accuracy holds on another tessellation of the same shapes.
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -11,8 +17,10 @@
 #include "host/dataset/dataset_check.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/label_file.hpp"
+#include "host/dataset/label_transfer.hpp"
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/mesh/loop_subdivision.hpp"
+#include "host/mesh/mesh_simplification.hpp"
 #include "host/mesh/mesh_writer.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -22,6 +30,7 @@ namespace {
 struct SubdivideArgs {
   std::string dataset, out, split = "test";
   int levels = 1;
+  double remesh_ratio = 0.0;  // 0: keep the subdivided mesh
 };
 
 void run_subdivide(const SubdivideArgs& a) {
@@ -42,6 +51,12 @@ void run_subdivide(const SubdivideArgs& a) {
       mesh = s.mesh;
       labels = std::move(child);
     }
+    if (a.remesh_ratio > 0.0) {
+      const int target = std::max(4, static_cast<int>(std::lround(a.remesh_ratio * truth.mesh.input.num_vertices())));
+      const TriangleMesh remeshed = simplify_mesh(mesh, target).mesh;
+      labels = face_labels_by_nearest_face(mesh, FaceData<int>(labels), remeshed).values();
+      mesh = remeshed;
+    }
     const std::filesystem::path folder = std::filesystem::path(a.out) / to_string(entry.split);
     std::filesystem::create_directories(folder);
     write_mesh((folder / (entry.name + ".obj")).string(), mesh);
@@ -49,7 +64,9 @@ void run_subdivide(const SubdivideArgs& a) {
     std::cerr << "subdivide: " << entry.name << " " << truth.mesh.input.num_vertices() << " -> "
               << mesh.num_vertices() << " vertices\n";
   }
-  std::cout << "wrote " << entries.size() << " meshes subdivided " << a.levels << "x to " << a.out << "\n";
+  std::cout << "wrote " << entries.size() << " meshes subdivided " << a.levels << "x";
+  if (a.remesh_ratio > 0.0) std::cout << " and remeshed to " << a.remesh_ratio << "x their vertices";
+  std::cout << " to " << a.out << "\n";
 }
 
 }  // namespace
@@ -65,6 +82,11 @@ void add_subdivide_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--levels", a->levels, "Subdivision steps (each makes 4x the faces)")
       ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  cmd->add_option("--remesh", a->remesh_ratio,
+                  "Then simplify each mesh to this many times its input's vertex count (new connectivity, "
+                  "labels of the nearest subdivided face; 0: keep the subdivided mesh)")
+      ->check(CLI::Range(0.0, 64.0))
       ->capture_default_str();
   cmd->callback([a] { run_subdivide(*a); });
 }

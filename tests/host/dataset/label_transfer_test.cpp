@@ -1,8 +1,12 @@
 #include "host/dataset/label_transfer.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "host/core/error.hpp"
+#include "host/mesh/loop_subdivision.hpp"
+#include "host/mesh/mesh_primitives.hpp"
+#include "host/mesh/mesh_simplification.hpp"
 
 namespace {
 
@@ -154,4 +158,34 @@ TEST_CASE("face labels from vertices: majority, else the widest corner",
             mesh, VertexData<int>(std::vector<int>{4, 6, 6}))[0] == 6);
   CHECK(patchseg::face_labels_from_vertex_labels(
             mesh, VertexData<int>(std::vector<int>{3, 6, 3}))[0] == 3);
+}
+
+TEST_CASE("face labels carried to a remeshing by the nearest face", "[dataset][label_transfer]") {
+  using namespace patchseg;
+  // A plane labelled 1 left of x = 0.5 and 2 right of it, subdivided and
+  // simplified back to its vertex count: new triangles, the same surface.
+  const TriangleMesh plane = make_plane_grid(12, 12, 1.0, 1.0);
+  const TriangleMesh fine = loop_subdivide(plane).mesh;
+  const auto side = [](const TriangleMesh& mesh, int f) {
+    double x = 0.0;
+    for (int k = 0; k < 3; ++k) x += mesh.vertices(mesh.faces(f, k), 0) / 3.0;
+    return x;
+  };
+  FaceData<int> fine_labels(static_cast<std::size_t>(fine.num_faces()));
+  for (int f = 0; f < fine.num_faces(); ++f) fine_labels[static_cast<std::size_t>(f)] = side(fine, f) < 0.5 ? 1 : 2;
+  const TriangleMesh remeshed = simplify_mesh(fine, plane.num_vertices()).mesh;
+  REQUIRE(remeshed.num_faces() > 0);
+  const FaceData<int> labels = face_labels_by_nearest_face(fine, fine_labels, remeshed);
+  REQUIRE(labels.size() == static_cast<std::size_t>(remeshed.num_faces()));
+  int away = 0;
+  for (int f = 0; f < remeshed.num_faces(); ++f) {
+    const double x = side(remeshed, f);
+    if (std::abs(x - 0.5) < 0.1) continue;  // a face straddling the boundary may go either way
+    ++away;
+    CHECK(labels[static_cast<std::size_t>(f)] == (x < 0.5 ? 1 : 2));
+  }
+  CHECK(away > remeshed.num_faces() / 2);
+  // The same mesh as its own remeshing keeps every label.
+  CHECK(face_labels_by_nearest_face(fine, fine_labels, fine).values() == fine_labels.values());
+  CHECK_THROWS_AS(face_labels_by_nearest_face(fine, FaceData<int>(3), remeshed), Error);
 }
