@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Measures everything docs/RESULTS.md reports and writes it: accuracy of the
-# bundled model on human_seg's test split (as given and after one and two
-# Loop subdivisions), the end-to-end segment time and memory of a ~12k-vertex
+# bundled model on human_seg's test split (as given, after one and two
+# Loop subdivisions and remeshed), the end-to-end segment time and memory of a ~12k-vertex
 # and of a ~1M-vertex mesh, preprocessing of the whole dataset, and training/inference throughput
 # of the OpenCL path beside PyTorch. Every figure is printed with the command
 # that produced it, the machine and the date.
@@ -57,6 +57,9 @@ for levels in 1 2; do
   run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"
   run "evaluate_subdivided_$levels" "$patchseg" evaluate --dataset "$work/subdivided_$levels" --model "$model" --json
 done
+# Remeshed: subdivided once, then simplified back to the input's vertex count (new connectivity).
+run remeshed "$patchseg" subdivide --dataset "$data" --levels 1 --remesh 1 --out "$work/remeshed"
+run evaluate_remeshed "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" --json
 # End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
 mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
 run end_to_end "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$mesh" "$model" "$work/e2e"

@@ -89,6 +89,11 @@ def main():
                                     f"{levels} subdivision{'s' if levels > 1 else ''} "
                                     f"(`{command(w, f'subdivide_{levels}')}`)")
         out += lines
+    lines, _ = accuracy_section(w, "evaluate_remeshed",
+                                f"Remeshed (`{command(w, 'remeshed')}`): subdivided once, then simplified back "
+                                "to 752 vertices by quadric edge collapses, so the same surface with other, less "
+                                "regular triangles; each face labelled by the nearest subdivided face")
+    out += lines
     out += ["Above 5000 vertices (`--max-vertices`), `segment` and `evaluate --model` classify a quadric "
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
             "\"Large meshes\"); the 12k-vertex meshes above went that way.", ""]
