@@ -33,8 +33,9 @@ struct SegmentOptions {
   int max_vertices = 5000;
   // Iterations of probability smoothing over the classified mesh's edges
   // before the labels are taken (host/eval/probability_smoothing.hpp); 0 is
-  // the paper's plain per-vertex argmax.
-  int smoothing_iterations = 0;
+  // the paper's plain per-vertex argmax. 2 was best on the validation split
+  // (docs/METHOD.md, "Probability smoothing").
+  int smoothing_iterations = 2;
   FaceVoteOptions vote{};
   // Called after each chunk with (vertices done, vertices in all).
   std::function<void(int, int)> on_progress;

@@ -3,7 +3,10 @@
 models/default.psm and models/default.json (its checksum, the commands that
 made it, its training log and the terms of its data).
 
-    scripts/ship_model.py RUN_DIR [--preprocess "COMMAND"]"""
+    scripts/ship_model.py RUN_DIR [--preprocess "COMMAND"]
+
+The preprocess command defaults to the one the run's recorded inputs imply
+(human_seg at ../shared/data, the run's m, normalization and clip)."""
 
 import argparse
 import csv
@@ -19,8 +22,7 @@ LIMIT_BYTES = 20 * 2**20
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("run")
-    ap.add_argument("--preprocess", default="patchseg preprocess --dataset ../shared/data/human_seg "
-                                            "--out CACHE --m {m}")
+    ap.add_argument("--preprocess", help="the preprocess command (default: the one the run's inputs record)")
     a = ap.parse_args()
     with open(os.path.join(a.run, "run.json")) as f:
         run = json.load(f)
@@ -34,15 +36,19 @@ def main():
         raise SystemExit(f"{model}: {size} bytes, over the 20 MiB a bundled model may take")
     with open(model, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
-    m = run["inputs"]["preprocess"]["m"]
+    inputs = run["inputs"]["preprocess"]
+    preprocess = a.preprocess or (
+        f"patchseg preprocess --dataset ../shared/data/human_seg --out CACHE --m {inputs['m']}"
+        + (f" --normalization {inputs['normalization']}" if inputs.get("normalization", "minmax") != "minmax" else "")
+        + (f" --clip {inputs['clip']}" if inputs.get("clip", 0.0) else ""))
     record = {
         "file": "default.psm",
         "bytes": size,
         "sha256": sha,
         "model": run["model"],
         "parameters": run["parameters"],
-        "inputs": run["inputs"]["preprocess"],
-        "preprocess_command": a.preprocess.format(m=m),
+        "inputs": inputs,
+        "preprocess_command": preprocess,
         "train_command": run["command"],
         "device": run["device"],
         "data": f"human_seg training split: {len(run['train_meshes'])} training and "
