@@ -79,6 +79,10 @@ def main():
            f"Model: `{os.path.relpath(a.model, ROOT)}`, {size_mb:.1f} MiB, sha256 `{sha}`. "
            "How it was trained: `models/default.json` (command, epochs, validation accuracy).", "",
            "## Accuracy on human_seg (18 test meshes)", ""]
+    first = json.loads(read(w, "evaluate_test.out"))
+    out += [f"Every evaluation below classifies with `--smoothing {first['smoothing']}` and "
+            f"`--max-vertices {first['max_vertices']}` (the defaults; docs/METHOD.md, \"Probability "
+            f"smoothing\" and \"Large meshes\") and votes face labels with the `{first['tie_break']}` tie-break.", ""]
     lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)")
     out += lines
     out += ["## Resolution", "",
