@@ -129,7 +129,7 @@ struct PlyElement {
 // integer type. False at the end of the file; throws InputError naming the
 // element and row on an ASCII value that does not read as its type.
 bool read_ply_value(std::istream& in, const std::string& type, bool ascii, bool big_endian, long long& value,
-                    const std::string& path, const std::string& where) {
+                    const std::string& path, const PlyElement& element, std::uintmax_t row) {
   if (ascii) {
     bool read = false;
     if (type == "double" || type == "float64") {
@@ -143,7 +143,7 @@ bool read_ply_value(std::istream& in, const std::string& type, bool ascii, bool 
     }
     if (read) return true;
     if (in.eof()) return false;
-    throw InputError(path, where + ": a value that is not a PLY " + type);
+    throw InputError(path, element.name + " " + std::to_string(row) + ": a value that is not a PLY " + type);
   }
   const std::size_t bytes = ply_type_bytes(type);
   unsigned char raw[8] = {};
@@ -167,19 +167,19 @@ void check_ply_list_lengths(std::istream& in, const std::vector<PlyElement>& ele
   long long value = 0;
   for (const PlyElement& element : elements) {
     for (std::uintmax_t row = 0; row < element.count; ++row) {
-      const std::string where = element.name + " " + std::to_string(row);
       for (const PlyProperty& property : element.properties) {
         std::uintmax_t entries = 1;
         if (!property.length_type.empty()) {
-          if (!read_ply_value(in, property.length_type, ascii, big_endian, value, path, where)) return;
+          if (!read_ply_value(in, property.length_type, ascii, big_endian, value, path, element, row)) return;
           if (value < 0 || static_cast<std::uintmax_t>(value) > size)
-            throw InputError(path, where + " has a list of length " + std::to_string(value) +
+            throw InputError(path, element.name + " " + std::to_string(row) + " has a list of length " +
+                                       std::to_string(value) +
                                        (value < 0 ? "" : ", more than a file of " + std::to_string(size) +
                                                              " bytes can hold"));
           entries = static_cast<std::uintmax_t>(value);
         }
         for (std::uintmax_t k = 0; k < entries; ++k)
-          if (!read_ply_value(in, property.type, ascii, big_endian, value, path, where)) return;
+          if (!read_ply_value(in, property.type, ascii, big_endian, value, path, element, row)) return;
       }
     }
   }
