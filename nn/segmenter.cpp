@@ -19,66 +19,107 @@ std::string default_model_path() {
   return PATCHSEG_DEFAULT_MODEL;
 }
 
-Segmenter::Segmenter(cl::DeviceContext& context, const std::string& model_path)
-    : context_(&context), model_path_(model_path) {
-  const Checkpoint checkpoint = read_checkpoint(model_path);
+Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
+  const Checkpoint checkpoint = read_checkpoint(path);
   if (checkpoint.training.inputs.empty()) {
-    throw InputError(model_path, "the model carries no preprocess options (train it with patchseg train)");
+    throw InputError(path, "the model carries no preprocess options (train it with patchseg train)");
   }
+  Member member;
+  member.path = path;
   try {
     const nlohmann::json inputs = nlohmann::json::parse(checkpoint.training.inputs);
-    input_options_ = mesh_input_options_from_fingerprint(inputs.at("preprocess").dump());
-    channel_names_ = inputs.at("channels").get<std::vector<std::string>>();
+    member.input_options = mesh_input_options_from_fingerprint(inputs.at("preprocess").dump());
+    member.channel_names = inputs.at("channels").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(model_path, std::string("malformed inputs record: ") + e.what());
+    throw InputError(path, std::string("malformed inputs record: ") + e.what());
   } catch (const Error& e) {
-    throw InputError(model_path, e.what());
+    throw InputError(path, e.what());
   }
-  if (static_cast<int>(channel_names_.size()) != checkpoint.model.input_channels ||
-      input_options_.grids.grid.resolution != checkpoint.model.input_size) {
-    throw InputError(model_path, "its inputs record disagrees with the model's input shape");
+  if (static_cast<int>(member.channel_names.size()) != checkpoint.model.input_channels ||
+      member.input_options.grids.grid.resolution != checkpoint.model.input_size) {
+    throw InputError(path, "its inputs record disagrees with the model's input shape");
   }
-  model_ = std::make_unique<Vgg16>(context, checkpoint.model);
-  restore_checkpoint(checkpoint, model_path, *model_, nullptr);
+  member.input_fingerprint = preprocess_fingerprint(member.input_options);
+  member.model = std::make_unique<Vgg16>(context, checkpoint.model);
+  restore_checkpoint(checkpoint, path, *member.model, nullptr);
+  return member;
 }
+
+Segmenter::Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths)
+    : context_(&context) {
+  if (model_paths.empty()) throw Error("segment: no model given");
+  for (const std::string& path : model_paths) {
+    members_.push_back(read_member(context, path));
+    if (members_.back().model->options().classes != classes()) {
+      throw InputError(path, "classifies " + std::to_string(members_.back().model->options().classes) +
+                                 " parts, " + members_.front().path + " " + std::to_string(classes()));
+    }
+  }
+}
+
+int Segmenter::classes() const { return members_.front().model->options().classes; }
 
 std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
                                                    int& chunks) {
   const int n = mesh.num_vertices();
-  const MeshInputBuilder builder(mesh, input_options_);
-  if (builder.descriptors().channel_names != channel_names_) {
-    throw Error("segment: the descriptors computed for this mesh have other channels than the model " +
-                model_path_ + " was trained on");
+  const int classes = this->classes();
+  std::vector<float> sum(static_cast<std::size_t>(n) * classes, 0.0f);
+  // Models trained on the same inputs share one computation of them.
+  std::vector<std::vector<Member*>> groups;
+  for (Member& member : members_) {
+    auto same = std::find_if(groups.begin(), groups.end(), [&](const std::vector<Member*>& g) {
+      return g.front()->input_fingerprint == member.input_fingerprint;
+    });
+    if (same == groups.end()) {
+      groups.push_back({&member});
+    } else {
+      same->push_back(&member);
+    }
   }
-  const int classes = model_->options().classes;
-  const int chunk = static_cast<int>(std::clamp<std::size_t>(options.max_grid_bytes / builder.grid_bytes(), 1,
-                                                              static_cast<std::size_t>(std::max(n, 1))));
-  std::vector<float> probabilities(static_cast<std::size_t>(n) * classes);
-  const auto& values = builder.descriptors().values;
-  for (int first = 0; first < n; first += chunk) {
-    const int count = std::min(chunk, n - first);
-    std::vector<CacheEntry> part(1);
-    part[0].name = "segment";
-    part[0].num_vertices = n;
-    part[0].channel_names = channel_names_;
-    part[0].descriptors.assign(values.data(), values.data() + values.size());
-    part[0].vertex_labels.assign(n, 0);
-    part[0].grids = builder.grids(first, count);
-    CacheSampleSource source(*context_, std::move(part));
-    std::vector<std::size_t> ids(count);
-    for (int i = 0; i < count; ++i) ids[i] = i;
-    const std::vector<float> p = predict(*model_, source, ids, options.inference_chunk);
-    std::copy(p.begin(), p.end(), probabilities.begin() + static_cast<std::ptrdiff_t>(first) * classes);
-    ++chunks;
-    if (options.on_progress) options.on_progress(first + count, n);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<Member*>& group = groups[g];
+    const MeshInputBuilder builder(mesh, group.front()->input_options);
+    const auto& values = builder.descriptors().values;
+    for (const Member* member : group) {
+      if (builder.descriptors().channel_names != member->channel_names) {
+        throw Error("segment: the descriptors computed for this mesh have other channels than the model " +
+                    member->path + " was trained on");
+      }
+    }
+    const int chunk = static_cast<int>(std::clamp<std::size_t>(options.max_grid_bytes / builder.grid_bytes(), 1,
+                                                                static_cast<std::size_t>(std::max(n, 1))));
+    for (int first = 0; first < n; first += chunk) {
+      const int count = std::min(chunk, n - first);
+      std::vector<CacheEntry> part(1);
+      part[0].name = "segment";
+      part[0].num_vertices = n;
+      part[0].channel_names = group.front()->channel_names;
+      part[0].descriptors.assign(values.data(), values.data() + values.size());
+      part[0].vertex_labels.assign(n, 0);
+      part[0].grids = builder.grids(first, count);
+      CacheSampleSource source(*context_, std::move(part));
+      std::vector<std::size_t> ids(count);
+      for (int i = 0; i < count; ++i) ids[i] = i;
+      float* out = sum.data() + static_cast<std::ptrdiff_t>(first) * classes;
+      for (Member* member : group) {
+        const std::vector<float> p = predict(*member->model, source, ids, options.inference_chunk);
+        for (std::size_t k = 0; k < p.size(); ++k) out[k] += p[k];
+      }
+      ++chunks;
+      if (options.on_progress) {
+        options.on_progress(static_cast<int>(g) * n + first + count, static_cast<int>(groups.size()) * n);
+      }
+    }
   }
-  return probabilities;
+  const float scale = 1.0f / static_cast<float>(members_.size());
+  for (float& p : sum) p *= scale;
+  return sum;
 }
 
 Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces,
                                 const SegmentOptions& options) {
   const int n = mesh.num_vertices();
-  const int classes = model_->options().classes;
+  const int classes = this->classes();
   Segmentation result;
   result.classes = classes;
   if (options.max_vertices > 0 && n > options.max_vertices) {

@@ -1,12 +1,14 @@
 #pragma once
-// Segmentation of one mesh by a trained model: the mesh's inputs are
-// computed with the preprocess options stored in the model's checkpoint,
+// Segmentation of one mesh by a trained model (or the mean of several): the
+// mesh's inputs are computed with the preprocess options stored in the
+// model's checkpoint,
 // the grids of a chunk of vertices at a time (so memory stays bounded on
 // large meshes), each chunk rasterized on the device and classified; the
 // face labels come from the vote of their vertices (paper Sec. 4.2).
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,7 +49,7 @@ struct Segmentation {
   VertexData<int> vertex_labels;       // #V body parts 1..8
   VertexData<float> vertex_confidence; // #V probability of the chosen label
   FaceData<int> face_labels;           // #F body parts 1..8, by the vote
-  int chunks = 0;                      // vertex chunks used
+  int chunks = 0;                      // vertex chunks used (summed over the models' input sets)
   int classified_vertices = 0;         // vertices of the mesh classified (after any simplification)
 };
 
@@ -57,28 +59,36 @@ std::string default_model_path();
 
 class Segmenter {
  public:
-  // Reads the model checkpoint (InputError naming it when it is damaged, of
-  // another architecture, or carries no preprocess options).
-  Segmenter(cl::DeviceContext& context, const std::string& model_path);
+  // Reads the model checkpoints (InputError naming one that is damaged, of
+  // another architecture, carries no preprocess options, or has another
+  // class count than the first). With several models the segmentation
+  // averages their probabilities (an ensemble); each model sees the inputs it
+  // was trained on, computed once for the models that share them.
+  Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths);
 
   // Labels of `mesh` (a validated working mesh); `vote_faces` are the faces
   // that receive labels (e.g. the input file's triangles over the same vertices).
   Segmentation segment(const TriangleMesh& mesh, const Triangles& vote_faces,
                        const SegmentOptions& options = {});
 
-  const MeshInputOptions& input_options() const { return input_options_; }
-  const std::vector<std::string>& channel_names() const { return channel_names_; }
-  Vgg16& model() { return *model_; }
+  int classes() const;
 
  private:
-  // #V x classes probabilities of every vertex of `mesh`, in vertex chunks.
+  struct Member {
+    std::string path;
+    MeshInputOptions input_options;
+    std::string input_fingerprint;  // preprocess_fingerprint(input_options)
+    std::vector<std::string> channel_names;
+    std::unique_ptr<Vgg16> model;
+  };
+  static Member read_member(cl::DeviceContext& context, const std::string& path);
+
+  // #V x classes probabilities of every vertex of `mesh`, in vertex chunks,
+  // the mean over the models.
   std::vector<float> vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
 
   cl::DeviceContext* context_;
-  std::string model_path_;
-  MeshInputOptions input_options_;
-  std::vector<std::string> channel_names_;
-  std::unique_ptr<Vgg16> model_;
+  std::vector<Member> members_;
 };
 
 }  // namespace patchseg::nn

@@ -3,7 +3,8 @@
 # mannequins (three poses to train on, one to test): preprocess, train a tiny
 # network, check that it learns, that a resumed run ends bit-identical to an
 # uninterrupted one, that segment writes every output and gives the same
-# labels in one chunk or many, that evaluate --model scores the test pose,
+# labels in one chunk or many, that an ensemble of models runs, that
+# evaluate --model scores the test pose,
 # that the bundled model matches its record and runs by default, and that
 # bad inputs fail with exit 3 and no output file.
 set -euo pipefail
@@ -53,6 +54,16 @@ cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation
 grep -q "classified on a simplification to 200 vertices" "$work/coarse.log" || fail "no simplification: $(cat "$work/coarse.log")"
 [ "$(wc -l < "$work/coarse.vertex.txt")" -eq "$(wc -l < "$work/one.vertex.txt")" ] || fail "simplified labels miss vertices"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
+# An ensemble averages probabilities: a model with itself gives its own labels
+# and confidences; with a model trained from another seed it runs both.
+"$patchseg" "${train[@]}" --out "$work/seed7" --epochs 2 --seed 7 > /dev/null 2>&1
+"$patchseg" segment "$work/data/test/pose9.obj" --model "$model" --model "$model" -o "$work/twice.ply" \
+  --no-png > /dev/null 2>&1
+cmp "$work/one.vertex.txt" "$work/twice.vertex.txt" || fail "a model averaged with itself changed the labels"
+cmp "$work/one.confidence.txt" "$work/twice.confidence.txt" || fail "a model averaged with itself changed the confidences"
+expect_exit 0 "models .*full/model.psm .*seed7/model.psm" segment "$work/data/test/pose9.obj" --model "$model" \
+  --model "$work/seed7/model.psm" -o "$work/pair.ply" --no-png
+expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --model "$work/seed7/model.psm"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --max-vertices 200
 
 # The bundled model is the one its record describes, and segments without --model.
@@ -68,6 +79,8 @@ expect_exit 3 "nothing to resume" "${train[@]}" --out "$work/none" --epochs 1 --
 expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
 head -c 1000 "$model" > "$work/truncated.psm"
 expect_exit 3 "truncated.psm" segment "$work/data/test/pose9.obj" --model "$work/truncated.psm" -o "$work/bad.ply"
+expect_exit 3 "truncated.psm" segment "$work/data/test/pose9.obj" --model "$model" --model "$work/truncated.psm" \
+  -o "$work/bad.ply"
 expect_exit 3 "nan_coordinate.obj" segment "$(dirname "$0")/../data/mesh/nan_coordinate.obj" --model "$model" -o "$work/bad.ply"
 expect_exit 3 "no such model" segment "$work/data/test/pose9.obj" --model "$work/missing.psm" -o "$work/bad.ply"
 [ ! -e "$work/bad.ply" ] || fail "a failed segment left bad.ply"

@@ -28,15 +28,14 @@ namespace {
 struct EvaluateArgs {
   std::string dataset;
   std::string pred;
-  std::string model;
+  std::vector<std::string> models;  // averaged when several
   std::string device;
   std::string split = "test";
   std::string layout = "auto";
   std::string labels = "auto";
   std::string pred_kind = "auto";
   std::string tie_break = "random";
-  int max_vertices = nn::SegmentOptions{}.max_vertices;
-  int smoothing_iterations = nn::SegmentOptions{}.smoothing_iterations;
+  nn::SegmentOptions classification;  // with --model
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
   std::uint64_t seed = 0;
   bool allow_missing = false;
@@ -116,9 +115,11 @@ void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
   nlohmann::json out = {
       {"dataset", args.dataset},
       {"pred", args.pred},
-      {"model", args.model},
-      {"max_vertices", args.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.max_vertices)},
-      {"smoothing", args.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.smoothing_iterations)},
+      {"model", args.models.size() == 1 ? nlohmann::json(args.models.front()) : nlohmann::json(args.models)},
+      {"max_vertices",
+       args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.max_vertices)},
+      {"smoothing",
+       args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.smoothing_iterations)},
       {"split", args.split},
       {"tie_break", args.tie_break},
       {"seed", args.seed},
@@ -187,17 +188,15 @@ void run_evaluate(const EvaluateArgs& args) {
   std::unique_ptr<cl::DeviceContext> context;
   std::unique_ptr<nn::Segmenter> segmenter;
   PredictionSource predict;
-  if (!args.model.empty()) {
+  if (!args.models.empty()) {
     context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
-    segmenter = std::make_unique<nn::Segmenter>(*context, args.model);
-    nn::SegmentOptions options;
-    options.max_vertices = args.max_vertices;
-    options.smoothing_iterations = args.smoothing_iterations;
-    predict = segmented_by(*segmenter, options);
+    segmenter = std::make_unique<nn::Segmenter>(*context, args.models);
+    predict = segmented_by(*segmenter, args.classification);
   } else {
     predict = files_in(args);
   }
-  const std::string source = args.model.empty() ? args.pred : args.model;
+  std::string source = args.pred;
+  for (const std::string& path : args.models) source += (source.empty() ? "" : ", ") + path;
 
   std::vector<MeshScore> scores;
   int skipped = 0;
@@ -240,12 +239,14 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--dataset", args->dataset, "Dataset folder (docs/DATASETS.md)")->required();
   auto* pred = cmd->add_option("--pred", args->pred,
                                "Folder of prediction files <name>.vertex.txt, <name>.face.txt or <name>.txt");
-  auto* model = cmd->add_option("--model", args->model, "Segment every mesh with this model instead");
+  auto* model = cmd->add_option("--model", args->models,
+                                "Segment every mesh with this model instead; repeated, the models' probabilities "
+                                "are averaged")
+                    ->allow_extra_args(false);
   pred->excludes(model);
   model->excludes(pred);
   cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
-  add_max_vertices_option(*cmd, args->max_vertices);
-  add_smoothing_option(*cmd, args->smoothing_iterations);
+  add_classification_options(*cmd, args->classification);
   cmd->add_option("--split", args->split, "Split to score: test, train or all")
       ->check(CLI::IsMember({"test", "train", "all"}))
       ->capture_default_str();

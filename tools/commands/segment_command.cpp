@@ -27,10 +27,10 @@ namespace patchseg::tools {
 namespace {
 
 struct SegmentArgs {
-  std::string mesh, out, model, device, tie_break = "random";
+  std::string mesh, out, device, tie_break = "random";
+  std::vector<std::string> models;
   std::size_t max_grid_mb = 1024;
-  int max_vertices = nn::SegmentOptions{}.max_vertices;
-  int smoothing_iterations = nn::SegmentOptions{}.smoothing_iterations;
+  nn::SegmentOptions classification;
   int image_size = 512;
   bool no_png = false;
 };
@@ -64,20 +64,20 @@ void run_segment(const SegmentArgs& a) {
   }
   const ValidatedMesh mesh = load_mesh(a.mesh);
   for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
-  const std::string model_path = a.model.empty() ? nn::default_model_path() : a.model;
-  if (!std::filesystem::exists(model_path)) {
-    throw InputError(model_path, "no such model (train one with patchseg train, or pass --model)");
+  const std::vector<std::string> models = a.models.empty() ? std::vector{nn::default_model_path()} : a.models;
+  for (const std::string& path : models) {
+    if (!std::filesystem::exists(path)) {
+      throw InputError(path, "no such model (train one with patchseg train, or pass --model)");
+    }
   }
   cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
-  nn::Segmenter segmenter(context, model_path);
+  nn::Segmenter segmenter(context, models);
 
-  nn::SegmentOptions options;
+  nn::SegmentOptions options = a.classification;
   options.max_grid_bytes = a.max_grid_mb << 20;
-  options.max_vertices = a.max_vertices;
-  options.smoothing_iterations = a.smoothing_iterations;
   options.vote.tie_break = parse_vote_tie_break(a.tie_break);
   options.on_progress = [](int done, int total) {
-    std::cerr << "segment: " << done << "/" << total << " vertices classified\n";
+    std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
   const nn::Segmentation s = segmenter.segment(mesh.working, mesh.input.faces, options);
 
@@ -109,8 +109,9 @@ void run_segment(const SegmentArgs& a) {
                               ? "classified on a simplification to " + std::to_string(s.classified_vertices) +
                                     " vertices, "
                               : "")
-            << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << ", model " << model_path
-            << ")\nfaces per part:";
+            << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << (models.size() == 1 ? ", model" : ", models");
+  for (const std::string& path : models) std::cout << " " << path;
+  std::cout << ")\nfaces per part:";
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
     std::cout << " " << body_part_name(l) << " " << counts[static_cast<std::size_t>(l - kFirstBodyPart)] << ";";
   std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + replace_extension(a.out, ".png"))
@@ -124,7 +125,10 @@ void add_segment_command(CLI::App& app) {
   auto a = std::make_shared<SegmentArgs>();
   cmd->add_option("mesh", a->mesh, "Mesh file (OBJ, OFF, PLY, STL)")->required();
   cmd->add_option("-o,--out", a->out, "Output .ply; label files and the .png go beside it")->required();
-  cmd->add_option("--model", a->model, "Model checkpoint (default: $PATCHSEG_MODEL, else the bundled model)");
+  cmd->add_option("--model", a->models,
+                  "Model checkpoint (default: $PATCHSEG_MODEL, else the bundled model); repeated, the models' "
+                  "probabilities are averaged")
+      ->allow_extra_args(false);
   cmd->add_option("--device", a->device, "OpenCL device: index or name substring");
   cmd->add_option("--tie-break", a->tie_break,
                   "Faces whose three vertex labels differ: random (the paper) or confident")
@@ -134,8 +138,7 @@ void add_segment_command(CLI::App& app) {
                   "MiB of grid maps held at once; larger meshes are processed in vertex chunks")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
       ->capture_default_str();
-  add_max_vertices_option(*cmd, a->max_vertices);
-  add_smoothing_option(*cmd, a->smoothing_iterations);
+  add_classification_options(*cmd, a->classification);
   cmd->add_option("--image-size", a->image_size, "Pixels per view of the PNG")
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();

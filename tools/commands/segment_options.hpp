@@ -4,21 +4,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "nn/segmenter.hpp"
+
 namespace patchseg::tools {
 
-inline void add_max_vertices_option(CLI::App& command, int& max_vertices) {
+inline void add_classification_options(CLI::App& command, nn::SegmentOptions& options) {
   command
-      .add_option("--max-vertices", max_vertices,
+      .add_option("--max-vertices", options.max_vertices,
                   "Classify larger meshes on a simplification to this many vertices, every vertex taking the "
                   "labels of the one it collapsed into (0: never simplify; time and memory then grow with "
                   "the square of the vertex count)")
       ->check(CLI::Range(0, 1 << 30) & !CLI::Range(1, 3))
       ->capture_default_str();
-}
-
-inline void add_smoothing_option(CLI::App& command, int& smoothing_iterations) {
   command
-      .add_option("--smoothing", smoothing_iterations,
+      .add_option("--smoothing", options.smoothing_iterations,
                   "Iterations of smoothing the vertex probabilities over the mesh's edges before taking labels "
                   "(each: half a vertex's own, half its neighbours' mean; 0: plain per-vertex argmax)")
       ->check(CLI::Range(0, 1000))
