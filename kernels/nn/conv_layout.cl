@@ -25,3 +25,31 @@ __kernel void conv_nkp_to_knp(__global const float* y, const int channels, const
   __global float* dst = t + ((size_t)k * batch + n) * plane;
   for (int p = 0; p < plane; ++p) dst[p] = src[p];
 }
+
+// Evaluation-mode convolution + batch norm + ReLU in one pass: the batch norm
+// (running statistics) and the bias fold into a per-channel affine map,
+//   scale[k] = gamma[k] / sqrt(var[k] + eps),
+//   offset[k] = beta[k] + scale[k] * (bias[k] - mean[k]).
+__kernel void conv_bn_eval_affine(__global const float* gamma, __global const float* beta,
+                                  __global const float* mean, __global const float* var,
+                                  const float eps, __global const float* bias, const int channels,
+                                  __global float* scale, __global float* offset) {
+  const int k = get_global_id(0);
+  if (k >= channels) return;
+  const float s = gamma[k] / sqrt(var[k] + eps);
+  scale[k] = s;
+  offset[k] = beta[k] + s * (bias[k] - mean[k]);
+}
+
+// y[n][k][p] = max(0, scale[k] * t[k][n*P + p] + offset[k])
+__kernel void conv_knp_to_nkp_affine_relu(__global const float* t, __global const float* scale,
+                                          __global const float* offset, const int channels,
+                                          const int plane, const int batch, __global float* y) {
+  const int k = get_global_id(0);
+  const int n = get_global_id(1);
+  if (k >= channels) return;
+  __global const float* src = t + ((size_t)k * batch + n) * plane;
+  __global float* dst = y + ((size_t)n * channels + k) * plane;
+  const float s = scale[k], o = offset[k];
+  for (int p = 0; p < plane; ++p) dst[p] = fmax(s * src[p] + o, 0.0f);
+}

@@ -26,6 +26,10 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   to_nkp_bias_ = context.kernel("nn/conv_layout.cl", "conv_knp_to_nkp_bias");
   to_knp_ = context.kernel("nn/conv_layout.cl", "conv_nkp_to_knp");
   row_sums_ = context.kernel("nn/bias.cl", "row_sums", reduction_build_options(context));
+  eval_affine_ = context.kernel("nn/conv_layout.cl", "conv_bn_eval_affine");
+  to_nkp_affine_relu_ = context.kernel("nn/conv_layout.cl", "conv_knp_to_nkp_affine_relu");
+  scale_ = Tensor(context, b_shape);
+  offset_ = Tensor(context, b_shape);
 }
 
 Shape Conv3x3::output_shape(const Shape& input) const {
@@ -36,15 +40,10 @@ Shape Conv3x3::output_shape(const Shape& input) const {
   return {input.n, out_channels_, input.h, input.w};
 }
 
-const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
-  const Shape out_shape = output_shape(input.shape());
+void Conv3x3::convolve(const Tensor& input) {
   const Shape& s = input.shape();
-  const int plane = s.h * s.w;
-  const int columns = s.n * plane;
+  const int columns = s.n * s.h * s.w;
   const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
-  input_ = &input;
-  output_.ensure(*context_, out_shape);
-  if (columns == 0) return output_;
   if (col_.size() < rows * columns) col_ = cl::Buffer<float>(*context_, rows * columns);
   const std::size_t knp = static_cast<std::size_t>(out_channels_) * columns;
   if (knp_.size() < knp) knp_ = cl::Buffer<float>(*context_, knp);
@@ -59,14 +58,59 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
 
   gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
        weight_.value.buffer(), rows, col_, columns, 0.0f, knp_, columns);
+}
 
+const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
+  const Shape out_shape = output_shape(input.shape());
+  const Shape& s = input.shape();
+  input_ = &input;
+  output_.ensure(*context_, out_shape);
+  if (s.n * s.h * s.w == 0) return output_;
+  convolve(input);
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(0, knp_.handle()));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(1, bias_.value.handle()));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(2, out_channels_));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(3, plane));
+  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(3, s.h * s.w));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(4, s.n));
   PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(5, output_.handle()));
   context_->enqueue_2d(to_nkp_bias_, out_channels_, s.n);
+  return output_;
+}
+
+const Tensor& Conv3x3::forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn) {
+  const Shape out_shape = output_shape(input.shape());
+  if (bn != nullptr && bn->channels() != out_channels_) {
+    throw Error("conv3x3: a batch norm of " + std::to_string(bn->channels()) + " channels after " +
+                std::to_string(out_channels_) + " output channels");
+  }
+  const Shape& s = input.shape();
+  input_ = nullptr;  // the output is not the convolution's: no backward from here
+  output_.ensure(*context_, out_shape);
+  if (s.n * s.h * s.w == 0) return output_;
+  if (bn == nullptr) {
+    scale_.fill(1.0f);
+    offset_.buffer().copy_from(bias_.value.buffer());
+  } else {
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(0, bn->gamma().value.handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(1, bn->beta().value.handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(2, bn->running_mean().handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(3, bn->running_var().handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(4, bn->options().eps));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(5, bias_.value.handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(6, out_channels_));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(7, scale_.handle()));
+    PATCHSEG_CL_CHECK(eval_affine_.setArg(8, offset_.handle()));
+    context_->enqueue_1d(eval_affine_, out_channels_);
+  }
+  convolve(input);
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(0, knp_.handle()));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(1, scale_.handle()));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(2, offset_.handle()));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(3, out_channels_));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(4, s.h * s.w));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(5, s.n));
+  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(6, output_.handle()));
+  context_->enqueue_2d(to_nkp_affine_relu_, out_channels_, s.n);
   return output_;
 }
 

@@ -8,9 +8,12 @@
 // kernel adds the bias while reordering K x N x HW to N x K x HW. Backward:
 // dW = dY' col^T and dcol = W^T dY' (two GEMMs over the batch), col2im
 // gathers dx, and the bias gradient is a fixed-order row reduction of dY'.
+// For inference, forward_eval_bn_relu() folds a following batch norm and ReLU
+// into the layout kernel.
 
 #include <cstdint>
 
+#include "nn/layers/batch_norm2d.hpp"
 #include "nn/layers/layer.hpp"
 
 namespace patchseg::nn {
@@ -26,6 +29,11 @@ class Conv3x3 final : public Layer {
   const Tensor& backward(const Tensor& output_grad) override;
   std::vector<Parameter*> parameters() override { return {&weight_, &bias_}; }
 
+  // relu(bn(conv(x))) in evaluation mode, the batch norm (with its running
+  // statistics; nullptr for none) and the ReLU applied as the GEMM output is
+  // reordered: two passes over the activations fewer. No backward follows.
+  const Tensor& forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn);
+
   int in_channels() const { return in_channels_; }
   // Whether backward() computes d loss / d input (default true). The first
   // layer of a network has nothing upstream to train, and skipping its input
@@ -37,6 +45,9 @@ class Conv3x3 final : public Layer {
   Parameter& bias() { return bias_; }      // K x 1 x 1 x 1
 
  private:
+  // im2col and the GEMM of the forward pass: knp_ = W * col(input), K x (N*H*W).
+  void convolve(const Tensor& input);
+
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
@@ -45,7 +56,8 @@ class Conv3x3 final : public Layer {
   Tensor output_, input_grad_;
   cl::Buffer<float> col_;  // (C*9) x (N*H*W); dcol in backward
   cl::Buffer<float> knp_;  // K x (N*H*W): GEMM output, then dY'
-  ::cl::Kernel im2col_, col2im_, to_nkp_bias_, to_knp_, row_sums_;
+  Tensor scale_, offset_;   // K: the folded affine map of forward_eval_bn_relu
+  ::cl::Kernel im2col_, col2im_, to_nkp_bias_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_relu_;
 };
 
 }  // namespace patchseg::nn

@@ -126,6 +126,20 @@ const Tensor& Vgg16::forward(const Tensor& input) {
   }
   const Tensor* x = &input;
   for (std::size_t i = 0; i < named_layers_.size(); ++i) {
+    auto* conv = dynamic_cast<Conv3x3*>(named_layers_[i].layer);
+    if (mode_ == Mode::kEval && conv != nullptr) {
+      // Inference runs conv, [bn], relu as one pass; each of the three
+      // reports its output.
+      BatchNorm2d* bn = options_.batch_norm ? dynamic_cast<BatchNorm2d*>(named_layers_.at(i + 1).layer) : nullptr;
+      const std::size_t relu = i + (options_.batch_norm ? 2 : 1);
+      if ((options_.batch_norm && bn == nullptr) || dynamic_cast<Relu*>(named_layers_.at(relu).layer) == nullptr) {
+        throw Error("vgg16: " + named_layers_[i].name + " is not followed by its batch norm and ReLU");
+      }
+      x = &conv->forward_eval_bn_relu(*x, bn);
+      for (std::size_t j = i; j <= relu; ++j) outputs_[j] = x;
+      i = relu;
+      continue;
+    }
     x = &named_layers_[i].layer->forward(*x, mode_);
     outputs_[i] = x;
   }

@@ -1,5 +1,6 @@
 #include "nn/layers/conv3x3.hpp"
 
+#include "nn/layers/reference/batch_norm2d_reference.hpp"
 #include "nn/layers/reference/conv3x3_reference.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
@@ -98,4 +99,51 @@ TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "
   CHECK(first.backward(dy_dev).size() == 0);
   CHECK(first.weight().grad.download() == full.weight().grad.download());
   CHECK(first.bias().grad.download() == full.bias().grad.download());
+}
+
+TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation",
+          "[nn][conv][bn]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ScopedGemmBackend scoped(backend);
+  INFO("GEMM backend " << backend_name(backend));
+  const OpDescription& op = conv3x3_description();
+  std::uint64_t seed = 300;
+  for (const OpCase& s : op.cases) {
+    for (const bool with_bn : {true, false}) {
+      const std::string label = op.name + (with_bn ? " + bn + relu " : " + relu ") + s.str();
+      Conv3x3 conv(device(), s.c, s.k, ++seed);
+      BatchNorm2d bn(device(), s.k);
+      const Shape in{s.n, s.c, s.h, s.w};
+      const auto x = random_values(in.count(), op.input_min, op.input_max, ++seed);
+      const auto w = random_values(conv.weight().value.size(), op.input_min, op.input_max, ++seed);
+      const auto b = random_values(s.k, op.input_min, op.input_max, ++seed);
+      const auto gamma = random_values(s.k, 0.5f, 1.5f, ++seed);
+      const auto beta = random_values(s.k, -0.5f, 0.5f, ++seed);
+      const auto mean = random_values(s.k, -0.2f, 0.2f, ++seed);
+      const auto var = random_values(s.k, 0.5f, 2.0f, ++seed);
+      conv.weight().value.upload(w);
+      conv.bias().value.upload(b);
+      bn.gamma().value.upload(gamma);
+      bn.beta().value.upload(beta);
+      bn.running_mean().upload(mean);
+      bn.running_var().upload(var);
+      const Tensor& y = conv.forward_eval_bn_relu(make_tensor(in, x), with_bn ? &bn : nullptr);
+      CHECK(y.shape() == Shape{s.n, s.k, s.h, s.w});
+      std::vector<double> want = reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
+                                                            to_double(b), s.k);
+      if (with_bn) {
+        want = reference::batch_norm2d_forward(want, s.n, s.k, s.h, s.w, to_double(gamma), to_double(beta),
+                                               to_double(mean), to_double(var), false, bn.options().eps,
+                                               bn.options().momentum)
+                   .output;
+      }
+      for (double& v : want) v = std::max(v, 0.0);
+      check_close(label, y.download(), want, op.forward);
+      CHECK_THROWS_WITH(conv.backward(y), Catch::Contains("before forward"));
+    }
+  }
+  Conv3x3 conv(device(), 2, 3);
+  BatchNorm2d other(device(), 4);
+  CHECK_THROWS_WITH(conv.forward_eval_bn_relu(make_tensor({1, 2, 4, 4}, std::vector<float>(32, 0.0f)), &other),
+                    Catch::Contains("batch norm of 4 channels"));
 }

@@ -177,3 +177,32 @@ TEST_CASE("vgg16 initialization and inference are deterministic", "[nn][vgg16]")
   const std::vector<float> second = a.forward(x).download();
   CHECK(first == second);
 }
+
+TEST_CASE("vgg16 inference with fused conv, batch norm and ReLU equals the layer-by-layer pass",
+          "[nn][vgg16]") {
+  for (const bool batch_norm : {true, false}) {
+    Vgg16 model(device(), tiny_vgg16(8, batch_norm));
+    std::uint64_t seed = 40;
+    for (const Vgg16::NamedLayer& l : model.layers()) {  // running statistics far from 0 and 1
+      if (auto* bn = dynamic_cast<BatchNorm2d*>(l.layer)) {
+        bn->gamma().value.upload(random_values(bn->channels(), 0.5f, 1.5f, ++seed));
+        bn->beta().value.upload(random_values(bn->channels(), -0.5f, 0.5f, ++seed));
+        bn->running_mean().upload(random_values(bn->channels(), -0.3f, 0.3f, ++seed));
+        bn->running_var().upload(random_values(bn->channels(), 0.5f, 2.0f, ++seed));
+      }
+    }
+    const Shape in = model.input_shape(3);
+    const Tensor x = make_tensor(in, random_values(in.count(), -1, 1, 11));
+    model.set_mode(Mode::kEval);
+    const std::vector<float> fused = model.forward(x).download();
+    const Tensor* y = &x;
+    for (const Vgg16::NamedLayer& l : model.layers()) y = &l.layer->forward(*y, Mode::kEval);
+    const std::vector<float> separate = y->download();
+    REQUIRE(fused.size() == separate.size());
+    double scale = 0.0;
+    for (const float v : separate) scale = std::max(scale, std::abs(static_cast<double>(v)));
+    INFO("batch norm " << batch_norm << ", largest logit " << scale);
+    REQUIRE(scale > 1e-3);
+    for (std::size_t i = 0; i < fused.size(); ++i) CHECK(std::abs(fused[i] - separate[i]) <= 1e-5 * scale);
+  }
+}
