@@ -77,6 +77,14 @@ expect_exit 3 "a run is already here" "${train[@]}" --out "$work/full" --epochs 
 expect_exit 3 "cannot resume: .*seed" "${train[@]}" --out "$work/full" --epochs 5 --seed 7 --resume
 expect_exit 3 "nothing to resume" "${train[@]}" --out "$work/none" --epochs 1 --resume
 expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
+# Pooled caches: the same options train on both; other options are refused.
+"$patchseg" preprocess --dataset "$work/data" --out "$work/cache_m40" --m 40 > /dev/null 2>&1
+expect_exit 3 "cache_m40: made with other preprocess options" "${train[@]}" --cache "$work/cache_m40" \
+  --out "$work/none" --epochs 1
+cp -r "$work/cache" "$work/cache_copy"
+"$patchseg" "${train[@]}" --cache "$work/cache_copy" --out "$work/pooled" --epochs 1 > "$work/pooled.log" 2>&1
+grep -q "6 training meshes" "$work/pooled.log" || fail "pooled caches: $(cat "$work/pooled.log")"
+grep -q -- "--cache $work/cache --cache $work/cache_copy" "$work/pooled/run.json" || fail "run.json lacks both caches"
 head -c 1000 "$model" > "$work/truncated.psm"
 expect_exit 3 "truncated.psm" segment "$work/data/test/pose9.obj" --model "$work/truncated.psm" -o "$work/bad.ply"
 expect_exit 3 "truncated.psm" segment "$work/data/test/pose9.obj" --model "$model" --model "$work/truncated.psm" \

@@ -1,13 +1,15 @@
-// patchseg train --cache CACHE --out RUN: trains the VGG16 classifier on the
-// preprocessed training meshes (grids rasterized on the device per batch),
+// patchseg train --cache CACHE [--cache CACHE2 ...] --out RUN: trains the
+// VGG16 classifier on the preprocessed training meshes (grids rasterized on the device per batch),
 // validating on a held-out part of them. RUN receives
 //   checkpoint.psm  the latest epoch (atomic; --resume continues from it)
 //   model.psm       the epoch with the best validation accuracy (the model to use)
 //   log.csv         one line per epoch;  curves.png  loss and accuracy curves
 //   run.json        the options and the meshes of each split
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -43,7 +45,8 @@ const Recipe kCpuRecipe{0.25, 40, 2000, 1e-2, 1e-5};
 const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
 
 struct TrainArgs {
-  std::string cache, out, recipe = "cpu", device, schedule = "exponential";
+  std::vector<std::string> caches;  // their training splits are pooled
+  std::string out, recipe = "cpu", device, schedule = "exponential";
   double width = 0, lr_start = 0, lr_end = 0, validation_fraction = 0.1;
   int epochs = 0, samples_per_class = -1, batch = 64;
   std::size_t validation_samples = 4000, progress_every = 50;
@@ -99,7 +102,9 @@ void write_curves(const std::string& log_path, const std::string& png_path) {
 // Every option spelled out: the command that repeats this run exactly.
 std::string canonical_command(const TrainArgs& a) {
   std::ostringstream c;
-  c << "patchseg train --cache " << a.cache << " --out " << a.out << " --recipe " << a.recipe
+  c << "patchseg train";
+  for (const std::string& cache : a.caches) c << " --cache " << cache;
+  c << " --out " << a.out << " --recipe " << a.recipe
     << " --width " << a.width << " --epochs " << a.epochs << " --samples-per-class "
     << a.samples_per_class << " --lr-start " << a.lr_start << " --lr-end " << a.lr_end
     << " --schedule " << a.schedule << " --batch " << a.batch << " --batch-norm "
@@ -154,11 +159,20 @@ void run_train(TrainArgs& a) {
     throw InputError(checkpoint.string(),
                      "a run is already here: pass --resume to continue it or choose another --out");
   }
-  std::cerr << "patchseg train: reading " << a.cache << "/train\n";
-  std::vector<CacheEntry> train_entries = nn::read_cache_split(a.cache, "train");
+  std::vector<CacheEntry> train_entries;
+  for (const std::string& cache : a.caches) {
+    std::cerr << "patchseg train: reading " << cache << "/train\n";
+    std::vector<CacheEntry> entries = nn::read_cache_split(cache, "train");
+    if (!train_entries.empty() && entries.front().fingerprint != train_entries.front().fingerprint) {
+      throw InputError(cache, "made with other preprocess options than " + a.caches.front() +
+                                  " (preprocess every cache with the same options)");
+    }
+    std::move(entries.begin(), entries.end(), std::back_inserter(train_entries));
+  }
+  // By name: copies of a mesh in several caches (say, remeshed) all land on one side.
   std::vector<CacheEntry> validation_entries;
   nn::split_validation(train_entries, a.validation_fraction, validation_entries);
-  if (train_entries.empty()) throw InputError(a.cache, "every training mesh fell into validation");
+  if (train_entries.empty()) throw InputError(a.caches.front(), "every training mesh fell into validation");
   const std::vector<std::string> train_names = names(train_entries);
   const std::vector<std::string> validation_names = names(validation_entries);
 
@@ -216,7 +230,7 @@ void run_train(TrainArgs& a) {
   if (a.resume) trainer->resume(checkpoint.string());
 
   const nlohmann::json description = {
-      {"command", canonical_command(a)}, {"cache", a.cache}, {"recipe", a.recipe}, {"device", context.info().name},
+      {"command", canonical_command(a)}, {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)}, {"recipe", a.recipe}, {"device", context.info().name},
       {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
       {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
       {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
@@ -247,7 +261,11 @@ void run_train(TrainArgs& a) {
 void add_train_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("train", "Train the classifier on a preprocess cache");
   auto a = std::make_shared<TrainArgs>();
-  cmd->add_option("--cache", a->cache, "Preprocess cache (patchseg preprocess --out)")->required();
+  cmd->add_option("--cache", a->caches,
+                  "Preprocess cache (patchseg preprocess --out); repeated, the caches' training meshes are pooled "
+                  "(same preprocess options; a mesh name in several caches goes to one side of the validation split)")
+      ->required()
+      ->allow_extra_args(false);
   cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
   cmd->add_option("--recipe", a->recipe,
                   "Defaults: cpu (width 0.25, 40 epochs, 2000 samples/label, lr 1e-2 -> 1e-5) or "
