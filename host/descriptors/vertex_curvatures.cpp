@@ -5,9 +5,38 @@
 #include <numbers>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+
+#include "host/core/error.hpp"
+#include "host/descriptors/laplace_beltrami.hpp"
 #include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg {
+namespace {
+
+// (M + t L) k_s = M k for each channel, t from the smoothing length.
+void diffuse(const TriangleMesh& mesh, const CurvatureOptions& options, VertexCurvatures& c) {
+  LaplaceBeltramiOptions lb_options;
+  lb_options.corners = options.corners;
+  const LaplaceBeltrami lb = laplace_beltrami(mesh, lb_options);
+  const int nv = mesh.num_vertices();
+  double area = 0.0;
+  for (int v = 0; v < nv; ++v) area += lb.unsupported[v] ? 0.0 : lb.mass[v];
+  const double length = options.smoothing_length * std::sqrt(area);
+  const double t = length * length / 4.0;
+  Eigen::SparseMatrix<double> system = t * lb.stiffness;
+  for (int v = 0; v < nv; ++v) system.coeffRef(v, v) += lb.mass[v];
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success) throw Error("curvature smoothing: the diffusion system is not positive definite");
+  for (VertexData<double>* channel : {&c.minimal, &c.maximal, &c.mean, &c.gaussian}) {
+    Eigen::VectorXd rhs(nv);
+    for (int v = 0; v < nv; ++v) rhs[v] = lb.mass[v] * (*channel)[v];
+    const Eigen::VectorXd smoothed = solver.solve(rhs);
+    for (int v = 0; v < nv; ++v) (*channel)[v] = smoothed[v];
+  }
+}
+
+}  // namespace
 
 VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOptions& options) {
   const int nv = mesh.num_vertices();
@@ -80,6 +109,7 @@ VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOpti
     c.mean[v] = sums[2] / count;
     c.gaussian[v] = sums[3] / count;
   }
+  if (options.smoothing_length > 0.0 && nv > 0) diffuse(mesh, options, c);
   return c;
 }
 

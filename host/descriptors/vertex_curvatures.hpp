@@ -7,6 +7,12 @@
 // with n the area-weighted vertex normal. Sign convention: H > 0 on a convex
 // surface whose faces are counter-clockwise seen from outside (a sphere of
 // radius R has H = k_min = k_max = 1/R, K = 1/R^2).
+//
+// One-ring operators follow the triangulation: on a coarse mesh the same
+// surface meshed twice gives quite different values. Optionally each of the
+// four is then diffused over a fixed share of the surface (implicit heat
+// flow, (M + t L) k_s = M k), which leaves constant curvature unchanged and
+// makes the values depend on the surface rather than on its triangles.
 
 #include "host/descriptors/triangle_corner_geometry.hpp"
 
@@ -14,6 +20,10 @@ namespace patchseg {
 
 struct CurvatureOptions {
   CornerGeometryOptions corners;
+  // Diffusion length as a fraction of sqrt(total area): t = (l sqrt(A))^2 / 4,
+  // so heat spreads about l sqrt(A) (a patch radius at m = 50 is 0.14). 0 keeps
+  // the one-ring values.
+  double smoothing_length = 0.0;
 };
 
 struct VertexCurvatures {

@@ -61,7 +61,7 @@ std::vector<T> take(const std::string& payload, std::size_t& offset, std::size_t
 std::string preprocess_fingerprint(const MeshInputOptions& options) {
   const auto& d = options.descriptors;
   const auto& g = options.grids;
-  const nlohmann::json fingerprint = {
+  nlohmann::json fingerprint = {
       {"feature_set", FeatureSet::parse(d.feature_set).letters()},
       {"eigenpairs", d.spectrum.num_eigenpairs},
       {"wks_energies", d.wks.num_energies},
@@ -75,6 +75,8 @@ std::string preprocess_fingerprint(const MeshInputOptions& options) {
       {"force_polar", g.force_polar},
       {"resolution", g.grid.resolution},
   };
+  // Only when on, so caches and models made before the option keep their fingerprint.
+  if (d.curvature.smoothing_length > 0.0) fingerprint["curvature_smoothing"] = d.curvature.smoothing_length;
   return fingerprint.dump();
 }
 
@@ -92,6 +94,7 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     // Entries and models made before the normalization became an option used min-max.
     d.normalization.mode = parse_normalization_mode(j.value("normalization", std::string("minmax")));
     d.normalization.clip_fraction = j.value("clip", 0.0);
+    d.curvature.smoothing_length = j.value("curvature_smoothing", 0.0);
     g.patch.area_divisor = j.at("m").get<double>();
     g.harmonic.weights = weights_from_name(j.at("weights").get<std::string>());
     g.max_harmonic_flips = json_integer_at<int>(j, "max_harmonic_flips");

@@ -18,7 +18,7 @@
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
 #include "tools/commands/commands.hpp"
-#include "tools/commands/normalization_options.hpp"
+#include "tools/commands/descriptor_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -31,6 +31,7 @@ struct FeaturesArgs {
   int agd_sources = AgdOptions{}.num_sources;
   std::string normalization = "minmax";
   double clip = NormalizationOptions{}.clip_fraction;
+  double curvature_smoothing = CurvatureOptions{}.smoothing_length;
   std::string png;
   std::string channel;
 };
@@ -95,6 +96,7 @@ void add_features_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   add_normalization_options(*cmd, args->normalization, args->clip);
+  add_curvature_smoothing_option(*cmd, args->curvature_smoothing);
   auto* png = cmd->add_option("--png", args->png, "Also render one channel on the mesh to this PNG (front | back)");
   cmd->add_option("--channel", args->channel, "Channel rendered by --png, e.g. agd or wks_03")->needs(png);
   png->needs(cmd->get_option("--channel"));
@@ -106,6 +108,7 @@ void add_features_command(CLI::App& app) {
     options.agd.num_sources = args->agd_sources;
     options.normalization.mode = parse_normalization_mode(args->normalization);
     options.normalization.clip_fraction = args->clip;
+    options.curvature.smoothing_length = args->curvature_smoothing;
     FeatureSet::parse(args->set);  // reject a bad set before loading
     const ValidatedMesh mesh = load_mesh(args->mesh);
     const ShapeDescriptors d = compute_shape_descriptors(mesh.working, options);

@@ -12,7 +12,7 @@
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
 #include "tools/commands/commands.hpp"
-#include "tools/commands/normalization_options.hpp"
+#include "tools/commands/descriptor_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -96,6 +96,7 @@ void add_preprocess_command(CLI::App& app) {
   cmd->add_option("--features", args->options.descriptors.feature_set, "Descriptor set: WCA, SWA, SWCA, ...")
       ->capture_default_str();
   add_normalization_options(*cmd, args->normalization, args->options.descriptors.normalization.clip_fraction);
+  add_curvature_smoothing_option(*cmd, args->options.descriptors.curvature.smoothing_length);
   cmd->add_option("--m", args->options.grids.patch.area_divisor, "Patch radius divisor: r_p = sqrt(area / m)")
       ->capture_default_str();
   cmd->add_option("--resolution", args->options.grids.grid.resolution, "Grid cells per side")

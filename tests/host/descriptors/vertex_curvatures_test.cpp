@@ -2,7 +2,9 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
+#include "host/descriptors/laplace_beltrami.hpp"
 #include "tests/host/descriptors/descriptor_test_support.hpp"
 
 using namespace patchseg;
@@ -98,4 +100,44 @@ TEST_CASE("a plane has zero curvature and its boundary is extrapolated", "[descr
   int extrapolated = 0;
   for (unsigned char e : c.extrapolated) extrapolated += e;
   CHECK(extrapolated == 2 * (10 + 8));
+}
+
+TEST_CASE("curvature smoothing follows the surface, not the triangles", "[descriptors][curvature]") {
+  // The unit sphere with its vertices slid along the surface: the same
+  // surface, irregular triangles, noisy one-ring curvatures.
+  TriangleMesh sphere = make_icosphere(1.0, 3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.04, 0.04);
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const Eigen::Vector3d p = sphere.vertex(v) + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+    sphere.vertices.row(v) = p.normalized().transpose();
+  }
+  const VertexCurvatures raw = vertex_curvatures(sphere);
+  CurvatureOptions options;
+  options.smoothing_length = 0.2;
+  const VertexCurvatures smooth = vertex_curvatures(sphere, options);
+  const VertexData<double> mass = laplace_beltrami(sphere).mass;
+  auto worst = [](const VertexData<double>& k, double want) {
+    double e = 0.0;
+    for (const double x : k) e = std::max(e, std::abs(x - want));
+    return e;
+  };
+  auto weighted_sum = [&](const VertexData<double>& k) {
+    double s = 0.0;
+    for (int v = 0; v < sphere.num_vertices(); ++v) s += mass[v] * k[v];
+    return s;
+  };
+  INFO("H error " << worst(raw.mean, 1.0) << " -> " << worst(smooth.mean, 1.0) << ", K error "
+                  << worst(raw.gaussian, 1.0) << " -> " << worst(smooth.gaussian, 1.0));
+  CHECK(worst(raw.mean, 1.0) > 0.05);  // the jitter does make the one-ring values noisy
+  CHECK(worst(smooth.mean, 1.0) < 0.3 * worst(raw.mean, 1.0));
+  CHECK(worst(smooth.gaussian, 1.0) < 0.3 * worst(raw.gaussian, 1.0));
+  // Diffusion moves curvature around and keeps its integral.
+  CHECK(weighted_sum(smooth.gaussian) == Approx(weighted_sum(raw.gaussian)).epsilon(1e-9));
+  CHECK(weighted_sum(smooth.mean) == Approx(weighted_sum(raw.mean)).epsilon(1e-9));
+
+  // A constant curvature stays: the regular icosphere's H is 1/R up to 1e-3.
+  const TriangleMesh regular = make_icosphere(2.0, 4);
+  const VertexCurvatures flat = vertex_curvatures(regular, options);
+  CHECK(worst(flat.mean, 0.5) < 2e-3);
 }

@@ -160,6 +160,13 @@ TEST_CASE("the options read back from a fingerprint make the same fingerprint", 
   const MeshInputOptions read = mesh_input_options_from_fingerprint(older.dump());
   CHECK(read.descriptors.normalization.mode == NormalizationMode::min_max);
   CHECK(read.descriptors.normalization.clip_fraction == 0.0);
+  // Curvature smoothing is recorded only when on, so older caches keep matching.
+  CHECK(fingerprint.find("curvature_smoothing") == std::string::npos);
+  CHECK(read.descriptors.curvature.smoothing_length == 0.0);
+  options.descriptors.curvature.smoothing_length = 0.05;
+  const std::string smoothed = preprocess_fingerprint(options);
+  CHECK(smoothed != fingerprint);
+  CHECK(mesh_input_options_from_fingerprint(smoothed).descriptors.curvature.smoothing_length == 0.05);
   CHECK_THROWS_AS(mesh_input_options_from_fingerprint("{\"m\": 50}"), Error);
   // A count must be an integer that fits: 1e300 once made an undefined cast.
   for (const double bad : {1e300, 2.5, -1e300}) {

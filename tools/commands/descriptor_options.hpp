@@ -1,7 +1,7 @@
 #pragma once
-// The descriptor normalization options shared by `features` and `preprocess`
-// (see host/descriptors/descriptor_normalization.hpp and docs/METHOD.md,
-// "Normalization").
+// The descriptor options shared by `features` and `preprocess` (see
+// host/descriptors/descriptor_normalization.hpp, vertex_curvatures.hpp and
+// docs/METHOD.md, "Normalization" and "Curvatures").
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +19,14 @@ inline void add_normalization_options(CLI::App& command, std::string& mode, doub
       .add_option("--clip", clip_fraction,
                   "minmax only: fraction clipped at each tail of every kind first (0 = plain min-max)")
       ->check(CLI::Range(0.0, 0.49))
+      ->capture_default_str();
+}
+
+inline void add_curvature_smoothing_option(CLI::App& command, double& smoothing_length) {
+  command
+      .add_option("--curvature-smoothing", smoothing_length,
+                  "Diffuse the four curvatures over this fraction of sqrt(surface area) (0: the one-ring values)")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
 }
 
