@@ -6,7 +6,9 @@ made it, its training log and the terms of its data).
     scripts/ship_model.py RUN_DIR [--preprocess "COMMAND"]
 
 The preprocess command defaults to the one the run's recorded inputs imply
-(human_seg at ../shared/data, the run's m, normalization and clip)."""
+(human_seg at ../shared/data, the run's m, normalization, clip and curvature
+smoothing); a run on several caches needs --preprocess with the commands
+that made each."""
 
 import argparse
 import csv
@@ -37,10 +39,15 @@ def main():
     with open(model, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
     inputs = run["inputs"]["preprocess"]
+    if isinstance(run["cache"], list) and not a.preprocess:
+        raise SystemExit(f"{a.run} trained on {len(run['cache'])} caches: give --preprocess with the commands "
+                         "that made them")
     preprocess = a.preprocess or (
         f"patchseg preprocess --dataset ../shared/data/human_seg --out CACHE --m {inputs['m']}"
         + (f" --normalization {inputs['normalization']}" if inputs.get("normalization", "minmax") != "minmax" else "")
-        + (f" --clip {inputs['clip']}" if inputs.get("clip", 0.0) else ""))
+        + (f" --clip {inputs['clip']}" if inputs.get("clip", 0.0) else "")
+        + (f" --curvature-smoothing {inputs['curvature_smoothing']}" if inputs.get("curvature_smoothing") else ""))
+    train, validation = run["train_meshes"], run["validation_meshes"]
     record = {
         "file": "default.psm",
         "bytes": size,
@@ -51,8 +58,9 @@ def main():
         "preprocess_command": preprocess,
         "train_command": run["command"],
         "device": run["device"],
-        "data": f"human_seg training split: {len(run['train_meshes'])} training and "
-                f"{len(run['validation_meshes'])} validation meshes (the test split was not read)",
+        "data": f"human_seg training split: {len(set(train))} training and {len(set(validation))} validation "
+                f"meshes" + (f" ({len(train)} and {len(validation)} entries over {len(run['cache'])} caches)"
+                             if isinstance(run["cache"], list) else "") + " (the test split was not read)",
         "terms": "Trained on meshes from FAUST (non-commercial research only), SCAPE, the MIT "
                  "animation data and Adobe Fuse; use the weights under the most restrictive of "
                  "their terms.",
