@@ -38,7 +38,11 @@ FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan&
     const double gx = g.dot(e1), gy = g.dot(e2);
     const double length = std::hypot(gx, gy);
     if (!(length > 0.0)) continue;
-    const double psi = (w.start_angle + std::atan2(gy, gx)) * to_turn;
+    const double from_edge = std::atan2(gy, gx);
+    const double in_fan = options.angle_reference == FlowAngleReference::kWedgeCentre
+                              ? 0.5 * w.corner_angle + std::remainder(from_edge - 0.5 * w.corner_angle, 2.0 * std::numbers::pi)
+                              : from_edge;
+    const double psi = (w.start_angle + in_fan) * to_turn;
     sum += area * length * Eigen::Vector2d(std::cos(psi), std::sin(psi));
     length_sum += area * length;
   }

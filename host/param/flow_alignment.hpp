@@ -13,11 +13,23 @@
 
 namespace patchseg {
 
+// Where a face gradient's angle around the centre is measured from. On a cone
+// (angle sum != 2 pi) a direction that leaves its wedge has two readings, one
+// past each edge, which differ by the angle deficit.
+enum class FlowAngleReference : std::uint8_t {
+  kWedgeCentre,  // from the middle of the face's wedge, at most half a turn
+                 // either way: the same from either edge, so a mirrored mesh
+                 // gets the mirrored alignment (default)
+  kFirstEdge,    // from the wedge's first edge (caches and models made before
+                 // the option): depends on the order of the fan
+};
+
 struct FlowAlignmentOptions {
   // The flow "vanishes" at the centre when the length of the area-weighted
   // mean of the fan's face gradients is below this fraction of the mean
   // gradient length (it cancels at sources and sinks) or is zero (flat u).
   double min_flow_ratio = 1e-3;
+  FlowAngleReference angle_reference = FlowAngleReference::kWedgeCentre;
 };
 
 enum class FlowDirectionSource : std::uint8_t {
@@ -35,7 +47,8 @@ struct FlowDirection {
 };
 
 // phi projected into the centre's tangent plane: the face gradients of the
-// fan, each expressed in the unfolded tangent plane, rescaled to a full turn
+// fan, each expressed in the unfolded tangent plane (angle per
+// options.angle_reference), rescaled to a full turn
 // (angles times 2 pi / total_angle) and averaged with face-area weights.
 FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan,
                                        const FlowField& flow,

@@ -23,6 +23,7 @@ struct PreprocessArgs {
   std::string split = "all";
   std::string weights = "auto";
   std::string normalization = "minmax";
+  std::string flow_angles = "wedge-centre";
   MeshInputOptions options;
 };
 
@@ -39,6 +40,8 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 
 void run_preprocess(PreprocessArgs& args) {
   args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
+  args.options.grids.alignment.angle_reference =
+      args.flow_angles == "first-edge" ? FlowAngleReference::kFirstEdge : FlowAngleReference::kWedgeCentre;
   args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
   FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
   const DatasetIndex index = index_dataset(args.dataset);
@@ -105,6 +108,12 @@ void add_preprocess_command(CLI::App& app) {
   cmd->add_option("--weights", args->weights,
                   "Harmonic map weights: cotan, intrinsic (Delaunay), auto (cotan, intrinsic where it folds)")
       ->check(CLI::IsMember({"auto", "intrinsic", "cotan"}))
+      ->capture_default_str();
+  cmd->add_option("--flow-angles", args->flow_angles,
+                  "Flow direction at a patch centre from face gradients measured from the middle of their wedge "
+                  "(wedge-centre: mirror images align alike) or from its first edge (first-edge: caches made "
+                  "before this option)")
+      ->check(CLI::IsMember({"wedge-centre", "first-edge"}))
       ->capture_default_str();
   cmd->callback([args] { run_preprocess(*args); });
 }

@@ -157,9 +157,16 @@ TEST_CASE("the options read back from a fingerprint make the same fingerprint", 
   auto older = nlohmann::json::parse(fingerprint);
   older.erase("normalization");
   older.erase("clip");
+  older.erase("flow_angles");
   const MeshInputOptions read = mesh_input_options_from_fingerprint(older.dump());
   CHECK(read.descriptors.normalization.mode == NormalizationMode::min_max);
   CHECK(read.descriptors.normalization.clip_fraction == 0.0);
+  // Older fingerprints mean first-edge flow angles; new ones say wedge centre.
+  CHECK(read.grids.alignment.angle_reference == FlowAngleReference::kFirstEdge);
+  CHECK(nlohmann::json::parse(fingerprint).at("flow_angles") == "wedge_centre");
+  auto unknown = nlohmann::json::parse(fingerprint);
+  unknown["flow_angles"] = "sideways";
+  CHECK_THROWS_WITH(mesh_input_options_from_fingerprint(unknown.dump()), Catch::Contains("flow_angles"));
   // Curvature smoothing is recorded only when on, so older caches keep matching.
   CHECK(fingerprint.find("curvature_smoothing") == std::string::npos);
   CHECK(read.descriptors.curvature.smoothing_length == 0.0);
