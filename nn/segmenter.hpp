@@ -39,7 +39,8 @@ struct SegmentOptions {
   // (docs/METHOD.md, "Probability smoothing").
   int smoothing_iterations = 2;
   FaceVoteOptions vote{};
-  // Called after each chunk with (vertices done, vertices in all).
+  // Called after each chunk with (grids classified, grids in all): one grid per
+  // vertex for each distinct set of model inputs.
   std::function<void(int, int)> on_progress;
 };
 

@@ -27,7 +27,9 @@ void diffuse(const TriangleMesh& mesh, const CurvatureOptions& options, VertexCu
   Eigen::SparseMatrix<double> system = t * lb.stiffness;
   for (int v = 0; v < nv; ++v) system.coeffRef(v, v) += lb.mass[v];
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success) throw Error("curvature smoothing: the diffusion system is not positive definite");
+  if (solver.info() != Eigen::Success) {
+    throw Error("curvature smoothing: the diffusion system is not positive definite");
+  }
   for (VertexData<double>* channel : {&c.minimal, &c.maximal, &c.mean, &c.gaussian}) {
     Eigen::VectorXd rhs(nv);
     for (int v = 0; v < nv; ++v) rhs[v] = lb.mass[v] * (*channel)[v];

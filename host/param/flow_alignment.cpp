@@ -39,8 +39,9 @@ FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan&
     const double length = std::hypot(gx, gy);
     if (!(length > 0.0)) continue;
     const double from_edge = std::atan2(gy, gx);
+    const double half = 0.5 * w.corner_angle;
     const double in_fan = options.angle_reference == FlowAngleReference::kWedgeCentre
-                              ? 0.5 * w.corner_angle + std::remainder(from_edge - 0.5 * w.corner_angle, 2.0 * std::numbers::pi)
+                              ? half + std::remainder(from_edge - half, 2.0 * std::numbers::pi)
                               : from_edge;
     const double psi = (w.start_angle + in_fan) * to_turn;
     sum += area * length * Eigen::Vector2d(std::cos(psi), std::sin(psi));

@@ -230,7 +230,9 @@ void run_train(TrainArgs& a) {
   if (a.resume) trainer->resume(checkpoint.string());
 
   const nlohmann::json description = {
-      {"command", canonical_command(a)}, {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)}, {"recipe", a.recipe}, {"device", context.info().name},
+      {"command", canonical_command(a)},
+      {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)},
+      {"recipe", a.recipe}, {"device", context.info().name},
       {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
       {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
       {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
