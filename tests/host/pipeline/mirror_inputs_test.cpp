@@ -65,7 +65,8 @@ TEST_CASE("the inputs of a mirrored mesh are the mirrored inputs", "[pipeline]")
     options.grids.alignment.angle_reference = reference;
     const MeshInputs original = compute_mesh_inputs(figure.mesh, options);
     const MeshInputs reflected = compute_mesh_inputs(mirrored, options);
-    REQUIRE(original.descriptors.values == reflected.descriptors.values);  // intrinsic
+    // Descriptors are intrinsic (and orientation-aware): the same per vertex.
+    REQUIRE((original.descriptors.values - reflected.descriptors.values).cwiseAbs().maxCoeff() < 1e-5f);
     GridMaps flipped = original.grids;
     mirror_grid_rows(flipped);
     const int n = original.grids.num_grids;
