@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "host/core/error.hpp"
+
 namespace patchseg {
 namespace {
 
@@ -15,6 +17,21 @@ double wrap(double angle, double period) {
 }
 
 }  // namespace
+
+const char* to_string(FlowAngleReference reference) {
+  switch (reference) {
+    case FlowAngleReference::kWedgeCentre: return "wedge-centre";
+    case FlowAngleReference::kFirstEdge: return "first-edge";
+  }
+  return "unknown";
+}
+
+FlowAngleReference parse_flow_angle_reference(const std::string& name) {
+  for (const FlowAngleReference r : {FlowAngleReference::kWedgeCentre, FlowAngleReference::kFirstEdge}) {
+    if (name == to_string(r)) return r;
+  }
+  throw Error("unknown flow angle reference \"" + name + "\" (wedge-centre or first-edge)");
+}
 
 FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan,
                                        const FlowField& flow, const FlowAlignmentOptions& options) {

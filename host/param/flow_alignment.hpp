@@ -7,6 +7,8 @@
 // into, which is the same rule for a conformal map and stays exact for the
 // polar map and for maps that are not conformal.
 
+#include <string>
+
 #include "host/param/flow_field.hpp"
 #include "host/param/planar_map.hpp"
 #include "host/patch/center_fan.hpp"
@@ -23,6 +25,12 @@ enum class FlowAngleReference : std::uint8_t {
   kFirstEdge,    // from the wedge's first edge (caches and models made before
                  // the option): depends on the order of the fan
 };
+
+// "wedge-centre" or "first-edge": the names `preprocess --flow-angles` and the
+// preprocess fingerprints use.
+const char* to_string(FlowAngleReference reference);
+// Throws patchseg::Error on any other name.
+FlowAngleReference parse_flow_angle_reference(const std::string& name);
 
 struct FlowAlignmentOptions {
   // The flow "vanishes" at the centre when the length of the area-weighted

@@ -78,7 +78,9 @@ std::string preprocess_fingerprint(const MeshInputOptions& options) {
   // Recorded only when they differ from what caches and models made before
   // these options used, so those keep their fingerprint (and their meaning).
   if (d.curvature.smoothing_length > 0.0) fingerprint["curvature_smoothing"] = d.curvature.smoothing_length;
-  if (g.alignment.angle_reference == FlowAngleReference::kWedgeCentre) fingerprint["flow_angles"] = "wedge_centre";
+  if (g.alignment.angle_reference != FlowAngleReference::kFirstEdge) {
+    fingerprint["flow_angles"] = to_string(g.alignment.angle_reference);
+  }
   return fingerprint.dump();
 }
 
@@ -97,12 +99,12 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     d.normalization.mode = parse_normalization_mode(j.value("normalization", std::string("minmax")));
     d.normalization.clip_fraction = j.value("clip", 0.0);
     d.curvature.smoothing_length = j.value("curvature_smoothing", 0.0);
-    const std::string flow_angles = j.value("flow_angles", std::string("first_edge"));
-    if (flow_angles != "wedge_centre" && flow_angles != "first_edge") {
-      throw Error("unknown flow_angles \"" + flow_angles + "\" in preprocess options");
+    try {
+      g.alignment.angle_reference =
+          parse_flow_angle_reference(j.value("flow_angles", std::string(to_string(FlowAngleReference::kFirstEdge))));
+    } catch (const Error& e) {
+      throw Error(std::string("\"flow_angles\" in preprocess options: ") + e.what());
     }
-    g.alignment.angle_reference =
-        flow_angles == "wedge_centre" ? FlowAngleReference::kWedgeCentre : FlowAngleReference::kFirstEdge;
     g.patch.area_divisor = j.at("m").get<double>();
     g.harmonic.weights = weights_from_name(j.at("weights").get<std::string>());
     g.max_harmonic_flips = json_integer_at<int>(j, "max_harmonic_flips");

@@ -23,7 +23,7 @@ struct PreprocessArgs {
   std::string split = "all";
   std::string weights = "auto";
   std::string normalization = "minmax";
-  std::string flow_angles = "wedge-centre";
+  std::string flow_angles = to_string(FlowAlignmentOptions{}.angle_reference);
   MeshInputOptions options;
 };
 
@@ -40,8 +40,7 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 
 void run_preprocess(PreprocessArgs& args) {
   args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
-  args.options.grids.alignment.angle_reference =
-      args.flow_angles == "first-edge" ? FlowAngleReference::kFirstEdge : FlowAngleReference::kWedgeCentre;
+  args.options.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
   args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
   FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
   const DatasetIndex index = index_dataset(args.dataset);
@@ -113,7 +112,7 @@ void add_preprocess_command(CLI::App& app) {
                   "Flow direction at a patch centre from face gradients measured from the middle of their wedge "
                   "(wedge-centre: mirror images align alike) or from its first edge (first-edge: caches made "
                   "before this option)")
-      ->check(CLI::IsMember({"wedge-centre", "first-edge"}))
+      ->check(CLI::IsMember({to_string(FlowAngleReference::kWedgeCentre), to_string(FlowAngleReference::kFirstEdge)}))
       ->capture_default_str();
   cmd->callback([args] { run_preprocess(*args); });
 }

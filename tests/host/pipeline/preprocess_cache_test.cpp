@@ -163,7 +163,7 @@ TEST_CASE("the options read back from a fingerprint make the same fingerprint", 
   CHECK(read.descriptors.normalization.clip_fraction == 0.0);
   // Older fingerprints mean first-edge flow angles; new ones say wedge centre.
   CHECK(read.grids.alignment.angle_reference == FlowAngleReference::kFirstEdge);
-  CHECK(nlohmann::json::parse(fingerprint).at("flow_angles") == "wedge_centre");
+  CHECK(nlohmann::json::parse(fingerprint).at("flow_angles") == "wedge-centre");
   auto unknown = nlohmann::json::parse(fingerprint);
   unknown["flow_angles"] = "sideways";
   CHECK_THROWS_WITH(mesh_input_options_from_fingerprint(unknown.dump()), Catch::Contains("flow_angles"));
