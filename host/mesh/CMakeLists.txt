@@ -10,4 +10,5 @@ target_sources(patchseg_host PRIVATE
   mesh_writer.cpp
   mannequin.cpp
   mesh_simplification.cpp
+  mesh_stretch.cpp
 )

@@ -5,4 +5,5 @@ patchseg_add_test(test_mesh SOURCES
   loop_subdivision_test.cpp
   mannequin_test.cpp
   mesh_simplification_test.cpp
+  mesh_stretch_test.cpp
 )
