@@ -4,7 +4,7 @@
 # network, check that it learns, that a resumed run ends bit-identical to an
 # uninterrupted one, that segment writes every output and gives the same
 # labels in one chunk or many, that an ensemble of models runs, that
-# evaluate --model scores the test pose,
+# evaluate --model scores the test pose and --held-out a run's validation mesh,
 # that the bundled model matches its record and runs by default, and that
 # bad inputs fail with exit 3 and no output file.
 set -euo pipefail
@@ -56,7 +56,11 @@ grep -q "classified on a simplification to 200 vertices" "$work/coarse.log" || f
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
 # An ensemble averages probabilities: a model with itself gives its own labels
 # and confidences; with a model trained from another seed it runs both.
-"$patchseg" "${train[@]}" --out "$work/seed7" --epochs 2 --seed 7 > /dev/null 2>&1
+# seed7 also holds out a validation mesh: pose3, whose name hashes below 0.6 (docs/METHOD.md,
+# "Validation split").
+"$patchseg" train --cache "$work/cache" --width 0.125 --samples-per-class 64 --schedule constant \
+  --lr-start 0.02 --dropout 0 --validation-fraction 0.6 --progress-every 1000 --out "$work/seed7" --epochs 2 \
+  --seed 7 > /dev/null 2>&1
 "$patchseg" segment "$work/data/test/pose9.obj" --model "$model" --model "$model" -o "$work/twice.ply" \
   --no-png > /dev/null 2>&1
 cmp "$work/one.vertex.txt" "$work/twice.vertex.txt" || fail "a model averaged with itself changed the labels"
@@ -65,6 +69,12 @@ expect_exit 0 "models .*full/model.psm .*seed7/model.psm" segment "$work/data/te
   --model "$work/seed7/model.psm" -o "$work/pair.ply" --no-png
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --model "$work/seed7/model.psm"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --max-vertices 200
+# --held-out scores the run's validation meshes only.
+expect_exit 0 "mean \(1 meshes\)" evaluate --dataset "$work/data" --model "$model" --held-out "$work/seed7"
+"$patchseg" evaluate --dataset "$work/data" --model "$model" --held-out "$work/seed7" 2> /dev/null |
+  grep -q "^pose3 " || fail "evaluate --held-out did not score pose3"
+expect_exit 3 "full/run.json: the run held out no validation mesh" evaluate --dataset "$work/data" \
+  --model "$model" --held-out "$work/full"
 
 # The bundled model is the one its record describes, and segments without --model.
 models="$(dirname "$0")/../../models"

@@ -3,13 +3,19 @@
 // split) against a dataset's ground truth with the paper's area-weighted
 // accuracy (Eq. 5) and prints a table per mesh, the mean, per-class IoU and
 // the confusion matrix. The scoring itself is host/eval/segmentation_score.hpp.
+// --held-out RUN scores only the training meshes the run held out for
+// validation (RUN/run.json), in this dataset or in a copy of it made by
+// `patchseg subdivide`: the run's own validation split, mesh for mesh.
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "host/cl/device_context.hpp"
@@ -31,6 +37,7 @@ struct EvaluateArgs {
   std::vector<std::string> models;  // averaged when several
   std::string device;
   std::string split = "test";
+  std::string held_out;  // a training run's folder: score its validation meshes only
   std::string layout = "auto";
   std::string labels = "auto";
   std::string pred_kind = "auto";
@@ -41,6 +48,25 @@ struct EvaluateArgs {
   bool allow_missing = false;
   bool json = false;
 };
+
+// The names of the meshes the training run in folder `run` held out for
+// validation, from its run.json.
+std::set<std::string> held_out_meshes(const std::string& run) {
+  const std::string path = (std::filesystem::path(run) / "run.json").string();
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot read it (is " + run + " a patchseg train --out folder?)");
+  std::set<std::string> names;
+  try {
+    const nlohmann::json record = nlohmann::json::parse(in);
+    const nlohmann::json& list = record.at("validation_meshes");
+    if (!list.is_array()) throw InputError(path, "validation_meshes is not a list of mesh names");
+    for (const auto& name : list) names.insert(name.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("malformed: ") + e.what());
+  }
+  if (names.empty()) throw InputError(path, "the run held out no validation mesh");
+  return names;
+}
 
 // Where predictions come from: a folder of files or a model.
 using PredictionSource = std::function<std::optional<MeshPrediction>(const LabeledMesh&)>;
@@ -198,10 +224,22 @@ void run_evaluate(const EvaluateArgs& args) {
   std::string source = args.pred;
   for (const std::string& path : args.models) source += (source.empty() ? "" : ", ") + path;
 
+  std::set<std::string> only;  // empty: every mesh of the split
+  if (!args.held_out.empty()) {
+    only = held_out_meshes(args.held_out);
+    std::set<std::string> missing = only;
+    for (const auto& entry : index.entries)
+      if (entry.split == Split::kTrain) missing.erase(entry.name);
+    if (!missing.empty()) {
+      throw InputError(args.dataset, "has no training mesh " + *missing.begin() + ", which " + args.held_out +
+                                         " held out (" + std::to_string(missing.size()) + " missing)");
+    }
+  }
   std::vector<MeshScore> scores;
   int skipped = 0;
   for (const auto& entry : index.entries) {
     if (args.split != "all" && entry.split != parse_split(args.split)) continue;
+    if (!only.empty() && !only.count(entry.name)) continue;
     const LabeledMesh truth = load_labeled_mesh(entry, transfer);
     const auto prediction = predict(truth);
     if (!prediction) {
@@ -247,9 +285,13 @@ void add_evaluate_command(CLI::App& app) {
   model->excludes(pred);
   cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
   add_classification_options(*cmd, args->classification);
-  cmd->add_option("--split", args->split, "Split to score: test, train or all")
-      ->check(CLI::IsMember({"test", "train", "all"}))
-      ->capture_default_str();
+  auto* split = cmd->add_option("--split", args->split, "Split to score: test, train or all")
+                    ->check(CLI::IsMember({"test", "train", "all"}))
+                    ->capture_default_str();
+  cmd->add_option("--held-out", args->held_out,
+                  "Score only the training meshes that this patchseg train --out folder held out for "
+                  "validation (its run.json; the split is then train)")
+      ->excludes(split);
   cmd->add_option("--layout", args->layout, "Dataset layout: auto, meshcnn, maron or generic")
       ->check(CLI::IsMember({"auto", "meshcnn", "maron", "generic"}))
       ->capture_default_str();
@@ -276,6 +318,7 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
   cmd->callback([args, pred, model] {
     if (pred->count() == 0 && model->count() == 0) throw CLI::RequiredError("--pred or --model");
+    if (!args->held_out.empty()) args->split = "train";
     run_evaluate(*args);
   });
 }
