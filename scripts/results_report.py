@@ -60,6 +60,44 @@ def accuracy_section(work, name, title):
     return lines, m
 
 
+def ablation_section(work):
+    """The --ablation runs: options, best epoch, validation and test accuracy."""
+    runs = []
+    while os.path.exists(os.path.join(work, f"ablation_{len(runs)}.label")):
+        i = len(runs)
+        runs.append((read(work, f"ablation_{i}.label").strip(),
+                     json.loads(read(work, f"ablation_{i}.run.json")),
+                     json.loads(read(work, f"ablation_{i}.best.json")),
+                     json.loads(read(work, f"ablation_{i}_validation.out"))["mean"],
+                     json.loads(read(work, f"ablation_{i}_test.out"))["mean"]))
+    if not runs:
+        return []
+    lines = ["## Ablations", "",
+             "Each run trained with the cpu recipe unless its command says otherwise; its model (the epoch "
+             "best on the validation subset) scored on the whole meshes the run held out for validation "
+             "(`evaluate --held-out RUN`), on which options are chosen, and on the test split. Area-weighted %.",
+             "", "| run | features | normalization | m | flow angles | width | caches pooled | best epoch | "
+             "validation % | test % | test mean IoU % |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for label, run, best, val, test in runs:
+        p = run["inputs"]["preprocess"]
+        caches = run["cache"] if isinstance(run["cache"], list) else [run["cache"]]
+        width = run["model"].split("width ")[1].split()[0]
+        features = p["feature_set"]
+        if p.get("curvature_smoothing"):
+            features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
+        lines.append(f"| {label} | {features} | {p['normalization']} | {p['m']:g} | "
+                     f"{p.get('flow_angles', 'first-edge')} | {width} | {len(caches)} | {best['epoch']} of "
+                     f"{run['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
+                     f"{pct(test['area_accuracy'])} | {pct(test['mean_iou'])} |")
+    lines += ["", "The commands:", ""]
+    for i, (label, run, _, _, _) in enumerate(runs):
+        lines.append(f"- {label}: `{run['command']}`; scored by `{command(work, f'ablation_{i}_validation')}` "
+                     f"and `{command(work, f'ablation_{i}_test')}`")
+    lines.append("")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--work", required=True)
@@ -102,6 +140,7 @@ def main():
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
             "\"Large meshes\"); the 12k-vertex meshes above went that way.", ""]
 
+    out += ablation_section(w)
     out += ["## Speed", ""]
     e2e = [json.loads(l) for l in read(w, "end_to_end.out").splitlines() if l.startswith("{")]
     for r in e2e:
