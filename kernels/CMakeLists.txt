@@ -4,6 +4,7 @@ set(PATCHSEG_KERNEL_FILES
   smoke/smoke_axpy.cl
   raster/raster_grid.cl
   nn/im2col.cl
+  nn/winograd.cl
   nn/conv_layout.cl
   nn/bias.cl
   nn/relu.cl

@@ -39,6 +39,18 @@ void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, st
           float alpha, const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b,
           std::size_t ldb, float beta, cl::Buffer<float>& c, std::size_t ldc);
 
+// `batch` GEMMs of the same shape on matrices `stride_*` elements apart in
+// each buffer: C_i = alpha op(A_i) op(B_i) + beta C_i, X_i at element
+// i * stride_x of its buffer (CLBlast's GemmStridedBatched; host BLAS loops).
+struct GemmBatch {
+  std::size_t count = 1;
+  std::size_t stride_a = 0, stride_b = 0, stride_c = 0;
+};
+void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n,
+                  std::size_t k, float alpha, const cl::Buffer<float>& a, std::size_t lda,
+                  const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
+                  std::size_t ldc, const GemmBatch& batch);
+
 // 2 m n k: the multiply-adds of one GEMM, counted as two operations each.
 inline double gemm_flops(std::size_t m, std::size_t n, std::size_t k) {
   return 2.0 * static_cast<double>(m) * static_cast<double>(n) * static_cast<double>(k);

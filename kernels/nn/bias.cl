@@ -23,15 +23,17 @@ __kernel void column_sums(__global const float* dy, const int rows, const int co
   grad[c] = sum;
 }
 
-// grad[r] = sum over c of m[r][c] (convolution bias gradient over the
-// K x (N*H*W) layout). One work-group of REDUCE_WG items per row: item l sums
-// columns l, l + REDUCE_WG, ... in order, then a fixed tree in local memory.
+// grad[r] = sum over c of row r of the matrix at element `offset` of m
+// (convolution bias gradients: over dY in the K x (N*H*W) layout, or over one
+// of Winograd's 16 slices).
+// One work-group of REDUCE_WG items per row: item l sums columns l,
+// l + REDUCE_WG, ... in order, then a fixed tree in local memory.
 __kernel __attribute__((reqd_work_group_size(REDUCE_WG, 1, 1)))
-void row_sums(__global const float* m, const int cols, __global float* grad) {
+void row_sums(__global const float* m, const int offset, const int cols, __global float* grad) {
   __local float partial[REDUCE_WG];
   const int l = get_local_id(0);
   const int r = get_group_id(0);
-  __global const float* row = m + (size_t)r * cols;
+  __global const float* row = m + offset + (size_t)r * cols;
   float sum = 0.0f;
   for (int c = l; c < cols; c += REDUCE_WG) sum += row[c];
   partial[l] = sum;

@@ -2,19 +2,6 @@
 // K x (N*H*W) matrices, tensors are N x K x H x W. One work-item per
 // (k, n) plane of P = H*W contiguous values, looped.
 
-// y[n][k][p] = t[k][n*P + p] + bias[k]
-__kernel void conv_knp_to_nkp_bias(__global const float* t, __global const float* bias,
-                                   const int channels, const int plane, const int batch,
-                                   __global float* y) {
-  const int k = get_global_id(0);
-  const int n = get_global_id(1);
-  if (k >= channels) return;
-  __global const float* src = t + ((size_t)k * batch + n) * plane;
-  __global float* dst = y + ((size_t)n * channels + k) * plane;
-  const float b = bias[k];
-  for (int p = 0; p < plane; ++p) dst[p] = src[p] + b;
-}
-
 // t[k][n*P + p] = y[n][k][p]
 __kernel void conv_nkp_to_knp(__global const float* y, const int channels, const int plane,
                               const int batch, __global float* t) {
@@ -26,8 +13,9 @@ __kernel void conv_nkp_to_knp(__global const float* y, const int channels, const
   for (int p = 0; p < plane; ++p) dst[p] = src[p];
 }
 
-// Evaluation-mode convolution + batch norm + ReLU in one pass: the batch norm
-// (running statistics) and the bias fold into a per-channel affine map,
+// The per-channel affine map applied as the GEMM output is reordered: scale 1
+// and offset b for the plain convolution, or an evaluation-mode batch norm
+// (running statistics) and the bias folded into one,
 //   scale[k] = gamma[k] / sqrt(var[k] + eps),
 //   offset[k] = beta[k] + scale[k] * (bias[k] - mean[k]).
 __kernel void conv_bn_eval_affine(__global const float* gamma, __global const float* beta,
@@ -41,15 +29,21 @@ __kernel void conv_bn_eval_affine(__global const float* gamma, __global const fl
   offset[k] = beta[k] + s * (bias[k] - mean[k]);
 }
 
-// y[n][k][p] = max(0, scale[k] * t[k][n*P + p] + offset[k])
-__kernel void conv_knp_to_nkp_affine_relu(__global const float* t, __global const float* scale,
-                                          __global const float* offset, const int channels,
-                                          const int plane, const int batch, __global float* y) {
+// y[n][k][p] = f(scale[k] * t[k][n*P + p] + offset[k]), f the ReLU when
+// `relu` is non-zero, else the identity.
+__kernel void conv_knp_to_nkp_affine(__global const float* t, __global const float* scale,
+                                     __global const float* offset, const int relu,
+                                     const int channels, const int plane, const int batch,
+                                     __global float* y) {
   const int k = get_global_id(0);
   const int n = get_global_id(1);
   if (k >= channels) return;
   __global const float* src = t + ((size_t)k * batch + n) * plane;
   __global float* dst = y + ((size_t)n * channels + k) * plane;
   const float s = scale[k], o = offset[k];
-  for (int p = 0; p < plane; ++p) dst[p] = fmax(s * src[p] + o, 0.0f);
+  if (relu) {
+    for (int p = 0; p < plane; ++p) dst[p] = fmax(s * src[p] + o, 0.0f);
+  } else {
+    for (int p = 0; p < plane; ++p) dst[p] = s * src[p] + o;
+  }
 }

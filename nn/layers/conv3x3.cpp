@@ -1,12 +1,68 @@
 #include "nn/layers/conv3x3.hpp"
 
+#include <limits>
+
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
+#include "host/core/process_choice.hpp"
 #include "nn/gemm.hpp"
 #include "nn/init.hpp"
 #include "nn/reduction_work_group.hpp"
 
 namespace patchseg::nn {
+namespace {
+
+constexpr int kTileSlots = 16;  // the 4 x 4 Winograd tile
+// The slot whose row of dM sums to the bias gradient: with A^T = [1 1 1 0;
+// 0 1 -1 -1], A^T e_1 = (1, 1), so the sum of a 2 x 2 output tile of dY is
+// (A dY A^T)[1][1], slot 4 * 1 + 1.
+constexpr int kBiasSlot = 5;
+
+// Elements from one Winograd slice (rows x columns) to the next: rounded up
+// to 4 KiB and 128 bytes more, so the 16 values of a tile, one per slice,
+// fall on different cache sets (kernels/nn/winograd.cl).
+int tile_slice(std::size_t rows, std::size_t columns) {
+  constexpr std::size_t kPage = 1024, kOffset = 32;  // floats
+  const std::size_t slice = (rows * columns + kPage - 1) / kPage * kPage + kOffset;
+  if (slice * kTileSlots > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw Error("conv3x3: Winograd buffers of " + std::to_string(slice * kTileSlots) +
+                " floats exceed the kernels' int indexing; use a smaller batch");
+  return static_cast<int>(slice);
+}
+
+ProcessChoice<ConvAlgorithm>& algorithm_choice() {
+  static ProcessChoice<ConvAlgorithm> choice("PATCHSEG_CONV", ConvAlgorithm::kAuto, parse_conv_algorithm);
+  return choice;
+}
+
+// Grows `buffer` to at least `size` elements (its contents are not kept).
+void reserve(cl::Buffer<float>& buffer, cl::DeviceContext& context, std::size_t size) {
+  if (buffer.size() < size) buffer = cl::Buffer<float>(context, size);
+}
+
+GemmBatch batch_of_slices(int a, int b, int c) {
+  return GemmBatch{kTileSlots, static_cast<std::size_t>(a), static_cast<std::size_t>(b),
+                   static_cast<std::size_t>(c)};
+}
+
+template <typename... Args>
+void set_args(::cl::Kernel& kernel, const Args&... args) {
+  cl_uint index = 0;
+  (PATCHSEG_CL_CHECK(kernel.setArg(index++, args)), ...);
+}
+
+}  // namespace
+
+ConvAlgorithm parse_conv_algorithm(const std::string& name) {
+  if (name == "auto") return ConvAlgorithm::kAuto;
+  if (name == "im2col") return ConvAlgorithm::kIm2col;
+  if (name == "winograd") return ConvAlgorithm::kWinograd;
+  throw Error("unknown convolution algorithm \"" + name + "\" (expected auto, im2col or winograd)");
+}
+
+ConvAlgorithm conv_algorithm() { return algorithm_choice().get(); }
+
+void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice().set(algorithm); }
 
 Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
                  std::uint64_t seed)
@@ -23,13 +79,23 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
            Tensor(context, b_shape)};
   im2col_ = context.kernel("nn/im2col.cl", "im2col_3x3");
   col2im_ = context.kernel("nn/im2col.cl", "col2im_3x3");
-  to_nkp_bias_ = context.kernel("nn/conv_layout.cl", "conv_knp_to_nkp_bias");
   to_knp_ = context.kernel("nn/conv_layout.cl", "conv_nkp_to_knp");
   row_sums_ = context.kernel("nn/bias.cl", "row_sums", reduction_build_options(context));
   eval_affine_ = context.kernel("nn/conv_layout.cl", "conv_bn_eval_affine");
-  to_nkp_affine_relu_ = context.kernel("nn/conv_layout.cl", "conv_knp_to_nkp_affine_relu");
+  to_nkp_affine_ = context.kernel("nn/conv_layout.cl", "conv_knp_to_nkp_affine");
+  wino_weight_ = context.kernel("nn/winograd.cl", "winograd_weight_transform");
+  wino_weight_grad_ = context.kernel("nn/winograd.cl", "winograd_weight_gradient");
+  wino_input_ = context.kernel("nn/winograd.cl", "winograd_input_transform");
+  wino_tile_grad_ = context.kernel("nn/winograd.cl", "winograd_tile_gradient");
+  wino_input_grad_ = context.kernel("nn/winograd.cl", "winograd_input_gradient");
+  wino_output_ = context.kernel("nn/winograd.cl", "winograd_output_transform");
+  wino_output_grad_ = context.kernel("nn/winograd.cl", "winograd_output_gradient");
   scale_ = Tensor(context, b_shape);
   offset_ = Tensor(context, b_shape);
+  weight_slice_ = tile_slice(out_channels, in_channels);
+  const std::size_t slots = static_cast<std::size_t>(kTileSlots) * weight_slice_;
+  winograd_weight_ = cl::Buffer<float>(context, slots);
+  winograd_weight_grad_ = cl::Buffer<float>(context, slots);
 }
 
 Shape Conv3x3::output_shape(const Shape& input) const {
@@ -40,24 +106,52 @@ Shape Conv3x3::output_shape(const Shape& input) const {
   return {input.n, out_channels_, input.h, input.w};
 }
 
-void Conv3x3::convolve(const Tensor& input) {
+void Conv3x3::set_affine(BatchNorm2d* bn) {
+  if (bn == nullptr) {
+    scale_.fill(1.0f);
+    offset_.buffer().copy_from(bias_.value.buffer());
+    return;
+  }
+  set_args(eval_affine_, bn->gamma().value.handle(), bn->beta().value.handle(),
+           bn->running_mean().handle(), bn->running_var().handle(), bn->options().eps,
+           bias_.value.handle(), out_channels_, scale_.handle(), offset_.handle());
+  context_->enqueue_1d(eval_affine_, out_channels_);
+}
+
+void Conv3x3::convolve(const Tensor& input, bool relu) {
   const Shape& s = input.shape();
-  const int columns = s.n * s.h * s.w;
-  const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
-  if (col_.size() < rows * columns) col_ = cl::Buffer<float>(*context_, rows * columns);
-  const std::size_t knp = static_cast<std::size_t>(out_channels_) * columns;
-  if (knp_.size() < knp) knp_ = cl::Buffer<float>(*context_, knp);
-
-  PATCHSEG_CL_CHECK(im2col_.setArg(0, input.handle()));
-  PATCHSEG_CL_CHECK(im2col_.setArg(1, s.c));
-  PATCHSEG_CL_CHECK(im2col_.setArg(2, s.h));
-  PATCHSEG_CL_CHECK(im2col_.setArg(3, s.w));
-  PATCHSEG_CL_CHECK(im2col_.setArg(4, columns));
-  PATCHSEG_CL_CHECK(im2col_.setArg(5, col_.handle()));
-  context_->enqueue_3d(im2col_, s.h, s.c, s.n);
-
-  gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
-       weight_.value.buffer(), rows, col_, columns, 0.0f, knp_, columns);
+  const ConvAlgorithm algorithm = conv_algorithm();
+  winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
+  const int relu_flag = relu ? 1 : 0;
+  if (!winograd_) {
+    const int columns = s.n * s.h * s.w;
+    const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
+    reserve(lowered_, *context_, rows * columns);
+    reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
+    set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
+    context_->enqueue_3d(im2col_, s.h, s.c, s.n);
+    gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
+         weight_.value.buffer(), rows, lowered_, columns, 0.0f, product_, columns);
+    set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
+             out_channels_, s.h * s.w, s.n, output_.handle());
+    context_->enqueue_2d(to_nkp_affine_, out_channels_, s.n);
+    return;
+  }
+  const int columns = s.n * (s.h / 2) * (s.w / 2);
+  const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
+  reserve(lowered_, *context_, static_cast<std::size_t>(kTileSlots) * v_slice);
+  reserve(product_, *context_, static_cast<std::size_t>(kTileSlots) * m_slice);
+  set_args(wino_weight_, weight_.value.handle(), out_channels_, in_channels_, weight_slice_,
+           winograd_weight_.handle());
+  context_->enqueue_2d(wino_weight_, in_channels_, out_channels_);
+  set_args(wino_input_, input.handle(), s.c, s.h, s.w, columns, v_slice, lowered_.handle());
+  context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
+  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f,
+               winograd_weight_, in_channels_, lowered_, columns, 0.0f, product_, columns,
+               batch_of_slices(weight_slice_, v_slice, m_slice));
+  set_args(wino_output_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
+           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
+  context_->enqueue_3d(wino_output_, s.h / 2, out_channels_, s.n);
 }
 
 const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
@@ -66,14 +160,8 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
   input_ = &input;
   output_.ensure(*context_, out_shape);
   if (s.n * s.h * s.w == 0) return output_;
-  convolve(input);
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(0, knp_.handle()));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(1, bias_.value.handle()));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(2, out_channels_));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(3, s.h * s.w));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(4, s.n));
-  PATCHSEG_CL_CHECK(to_nkp_bias_.setArg(5, output_.handle()));
-  context_->enqueue_2d(to_nkp_bias_, out_channels_, s.n);
+  set_affine(nullptr);
+  convolve(input, false);
   return output_;
 }
 
@@ -87,30 +175,8 @@ const Tensor& Conv3x3::forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn
   input_ = nullptr;  // the output is not the convolution's: no backward from here
   output_.ensure(*context_, out_shape);
   if (s.n * s.h * s.w == 0) return output_;
-  if (bn == nullptr) {
-    scale_.fill(1.0f);
-    offset_.buffer().copy_from(bias_.value.buffer());
-  } else {
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(0, bn->gamma().value.handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(1, bn->beta().value.handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(2, bn->running_mean().handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(3, bn->running_var().handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(4, bn->options().eps));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(5, bias_.value.handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(6, out_channels_));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(7, scale_.handle()));
-    PATCHSEG_CL_CHECK(eval_affine_.setArg(8, offset_.handle()));
-    context_->enqueue_1d(eval_affine_, out_channels_);
-  }
-  convolve(input);
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(0, knp_.handle()));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(1, scale_.handle()));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(2, offset_.handle()));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(3, out_channels_));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(4, s.h * s.w));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(5, s.n));
-  PATCHSEG_CL_CHECK(to_nkp_affine_relu_.setArg(6, output_.handle()));
-  context_->enqueue_2d(to_nkp_affine_relu_, out_channels_, s.n);
+  set_affine(bn);
+  convolve(input, true);
   return output_;
 }
 
@@ -118,52 +184,69 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   if (input_ == nullptr) throw Error("conv3x3: backward before forward");
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), output_shape(s), "conv3x3 backward");
-  const int plane = s.h * s.w;
-  const int columns = s.n * plane;
-  const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
   if (input_gradient_) input_grad_.ensure(*context_, s);
-  if (columns == 0) {
+  if (s.n * s.h * s.w == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);
-    return input_grad_;
+  } else if (winograd_) {
+    backward_winograd(output_grad, s);
+  } else {
+    backward_im2col(output_grad, s);
   }
+  input_ = nullptr;  // the lowered input now holds its gradient: a second backward needs a new forward
+  return input_grad_;
+}
 
-  // dY' = K x (N*HW)
-  PATCHSEG_CL_CHECK(to_knp_.setArg(0, output_grad.handle()));
-  PATCHSEG_CL_CHECK(to_knp_.setArg(1, out_channels_));
-  PATCHSEG_CL_CHECK(to_knp_.setArg(2, plane));
-  PATCHSEG_CL_CHECK(to_knp_.setArg(3, s.n));
-  PATCHSEG_CL_CHECK(to_knp_.setArg(4, knp_.handle()));
-  context_->enqueue_2d(to_knp_, out_channels_, s.n);
-
-  // db[k] = sum of row k of dY'
+void Conv3x3::sum_bias_gradient(int offset, int columns) {
   const std::size_t group = reduction_work_group(*context_);
-  PATCHSEG_CL_CHECK(row_sums_.setArg(0, knp_.handle()));
-  PATCHSEG_CL_CHECK(row_sums_.setArg(1, columns));
-  PATCHSEG_CL_CHECK(row_sums_.setArg(2, bias_.grad.handle()));
+  set_args(row_sums_, product_.handle(), offset, columns, bias_.grad.handle());
   PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
       row_sums_, ::cl::NullRange, ::cl::NDRange(group * out_channels_), ::cl::NDRange(group)));
+}
 
+void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
+  const int columns = s.n * s.h * s.w;
+  const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
+  // product_ = dY' = K x (N*HW)
+  set_args(to_knp_, output_grad.handle(), out_channels_, s.h * s.w, s.n, product_.handle());
+  context_->enqueue_2d(to_knp_, out_channels_, s.n);
+  sum_bias_gradient(0, columns);
   // dW (K x C*9) = dY' (K x NHW) * col^T
-  gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, knp_, columns, col_,
-       columns, 0.0f, weight_.grad.buffer(), rows);
-  if (!input_gradient_) {
-    input_ = nullptr;
-    return input_grad_;
-  }
-  // dcol (C*9 x NHW) = W^T * dY', written over col (no longer needed)
+  gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, product_, columns,
+       lowered_, columns, 0.0f, weight_.grad.buffer(), rows);
+  if (!input_gradient_) return;
+  // dcol (C*9 x NHW) = W^T * dY', written over col
   gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f,
-       weight_.value.buffer(), rows, knp_, columns, 0.0f, col_, columns);
-
-  PATCHSEG_CL_CHECK(col2im_.setArg(0, col_.handle()));
-  PATCHSEG_CL_CHECK(col2im_.setArg(1, s.c));
-  PATCHSEG_CL_CHECK(col2im_.setArg(2, s.h));
-  PATCHSEG_CL_CHECK(col2im_.setArg(3, s.w));
-  PATCHSEG_CL_CHECK(col2im_.setArg(4, columns));
-  PATCHSEG_CL_CHECK(col2im_.setArg(5, input_grad_.handle()));
+       weight_.value.buffer(), rows, product_, columns, 0.0f, lowered_, columns);
+  set_args(col2im_, lowered_.handle(), s.c, s.h, s.w, columns, input_grad_.handle());
   context_->enqueue_3d(col2im_, s.h, s.c, s.n);
-  input_ = nullptr;  // col now holds dcol: a second backward needs a new forward
-  return input_grad_;
+}
+
+void Conv3x3::backward_winograd(const Tensor& output_grad, const Shape& s) {
+  const int columns = s.n * (s.h / 2) * (s.w / 2);
+  const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
+  // dM = A dY A^T per tile
+  set_args(wino_output_grad_, output_grad.handle(), out_channels_, s.h, s.w, columns, m_slice,
+           product_.handle());
+  context_->enqueue_3d(wino_output_grad_, s.h / 2, out_channels_, s.n);
+  sum_bias_gradient(kBiasSlot * m_slice, columns);
+  // dU[xi] (K x C) = dM[xi] (K x NT) * V[xi]^T, then dW = G^T dU G
+  gemm_batched(Transpose::kNo, Transpose::kYes, out_channels_, in_channels_, columns, 1.0f,
+               product_, columns, lowered_, columns, 0.0f, winograd_weight_grad_, in_channels_,
+               batch_of_slices(m_slice, v_slice, weight_slice_));
+  set_args(wino_weight_grad_, winograd_weight_grad_.handle(), out_channels_, in_channels_,
+           weight_slice_, weight_.grad.handle());
+  context_->enqueue_2d(wino_weight_grad_, in_channels_, out_channels_);
+  if (!input_gradient_) return;
+  // dV[xi] (C x NT) = U[xi]^T dM[xi], over V; then B dV B^T per tile, gathered per pixel
+  gemm_batched(Transpose::kYes, Transpose::kNo, in_channels_, columns, out_channels_, 1.0f,
+               winograd_weight_, in_channels_, product_, columns, 0.0f, lowered_, columns,
+               batch_of_slices(weight_slice_, m_slice, v_slice));
+  set_args(wino_tile_grad_, lowered_.handle(), in_channels_, s.h / 2, s.w / 2, columns, v_slice);
+  context_->enqueue_3d(wino_tile_grad_, s.h / 2, in_channels_, s.n);
+  set_args(wino_input_grad_, lowered_.handle(), in_channels_, s.h, s.w, columns, v_slice,
+           input_grad_.handle());
+  context_->enqueue_3d(wino_input_grad_, s.h, in_channels_, s.n);
 }
 
 }  // namespace patchseg::nn

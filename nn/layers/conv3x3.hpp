@@ -3,20 +3,42 @@
 //   y[n][k][i][j] = b[k] + sum_c sum_dy sum_dx W[k][c][dy][dx] x[n][c][i+dy-1][j+dx-1]
 // x N x C x H x W -> y N x K x H x W; W K x C x 3 x 3, b K.
 //
-// The whole mini-batch is one GEMM: im2col builds col (C*9) x (N*H*W)
-// (kernels/nn/im2col.cl), CLBlast computes W (K x C*9) * col, and a layout
-// kernel adds the bias while reordering K x N x HW to N x K x HW. Backward:
-// dW = dY' col^T and dcol = W^T dY' (two GEMMs over the batch), col2im
-// gathers dx, and the bias gradient is a fixed-order row reduction of dY'.
+// Two algorithms, each turning the whole mini-batch into GEMMs (nn/gemm.hpp):
+//
+// im2col: col (C*9) x (N*H*W) (kernels/nn/im2col.cl), one GEMM W (K x C*9) *
+// col, and a layout kernel that adds the bias while reordering K x N x HW to
+// N x K x HW. Backward: dW = dY' col^T and dcol = W^T dY', col2im gathers dx,
+// and the bias gradient is a fixed-order row reduction of dY'.
+//
+// Winograd F(2x2, 3x3) (kernels/nn/winograd.cl), for even H and W: the
+// weights and the 4 x 4 input tiles are transformed, 16 GEMMs K x C by
+// C x (N*H*W/4) multiply them, and the output transform writes N x K x H x W
+// with the bias: 2.25 times fewer multiply-adds and a lowered input of 4 C N H W
+// values instead of 9. Backward runs the transposes of the same steps.
+//
 // For inference, forward_eval_bn_relu() folds a following batch norm and ReLU
-// into the layout kernel.
+// into the kernel that writes the output.
 
 #include <cstdint>
+#include <string>
 
 #include "nn/layers/batch_norm2d.hpp"
 #include "nn/layers/layer.hpp"
 
 namespace patchseg::nn {
+
+enum class ConvAlgorithm {
+  kAuto,      // Winograd where H and W are even, im2col elsewhere (the default)
+  kIm2col,    // im2col everywhere
+  kWinograd,  // Winograd where H and W are even (it needs them even), im2col elsewhere
+};
+
+// "auto", "im2col" or "winograd"; throws patchseg::Error on another name.
+ConvAlgorithm parse_conv_algorithm(const std::string& name);
+// The process-wide choice: set_conv_algorithm, else the PATCHSEG_CONV
+// environment variable, else kAuto.
+ConvAlgorithm conv_algorithm();
+void set_conv_algorithm(ConvAlgorithm algorithm);
 
 class Conv3x3 final : public Layer {
  public:
@@ -45,19 +67,34 @@ class Conv3x3 final : public Layer {
   Parameter& bias() { return bias_; }      // K x 1 x 1 x 1
 
  private:
-  // im2col and the GEMM of the forward pass: knp_ = W * col(input), K x (N*H*W).
-  void convolve(const Tensor& input);
+  // scale_, offset_ = the affine map after the convolution: the bias alone
+  // (bn nullptr) or the bias and an evaluation-mode batch norm.
+  void set_affine(BatchNorm2d* bn);
+  // The forward pass: lowers the input and multiplies (into product_), then
+  // writes output_ = f(scale_ * conv + offset_), f the ReLU if `relu`.
+  void convolve(const Tensor& input, bool relu);
+  void backward_im2col(const Tensor& output_grad, const Shape& s);
+  void backward_winograd(const Tensor& output_grad, const Shape& s);
+  void sum_bias_gradient(int offset, int columns);
 
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
+  bool winograd_ = false;  // the algorithm of the last forward
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
-  cl::Buffer<float> col_;  // (C*9) x (N*H*W); dcol in backward
-  cl::Buffer<float> knp_;  // K x (N*H*W): GEMM output, then dY'
-  Tensor scale_, offset_;   // K: the folded affine map of forward_eval_bn_relu
-  ::cl::Kernel im2col_, col2im_, to_nkp_bias_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_relu_;
+  // The lowered input: im2col's (C*9) x (N*H*W) or Winograd's 16 x C x (N*H*W/4)
+  // tiles; their gradients in backward.
+  cl::Buffer<float> lowered_;
+  // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4); then dY' or dM in backward.
+  cl::Buffer<float> product_;
+  cl::Buffer<float> winograd_weight_, winograd_weight_grad_;  // 16 x K x C
+  int weight_slice_ = 0;  // elements between their slices
+  Tensor scale_, offset_;  // K
+  ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
+  ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
+      wino_output_, wino_output_grad_;
 };
 
 }  // namespace patchseg::nn

@@ -9,8 +9,10 @@ using namespace patchseg::nn::testing;
 
 TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedGemmBackend scoped(backend);
-  INFO("GEMM backend " << backend_name(backend));
+  const ScopedConvAlgorithm scoped_algorithm(algorithm);
+  INFO("GEMM backend " << backend_name(backend) << ", " << algorithm_name(algorithm));
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 100;
   for (const OpCase& s : op.cases) {
@@ -78,6 +80,19 @@ TEST_CASE("conv3x3 with a centred delta kernel copies its input", "[nn][conv]") 
   for (std::size_t i = 0; i < x.size(); ++i) CHECK(y[i] == x[i] + 0.5f);
 }
 
+TEST_CASE("conv3x3 algorithms are chosen by name", "[nn][conv]") {
+  CHECK(parse_conv_algorithm("auto") == ConvAlgorithm::kAuto);
+  CHECK(parse_conv_algorithm("im2col") == ConvAlgorithm::kIm2col);
+  CHECK(parse_conv_algorithm("winograd") == ConvAlgorithm::kWinograd);
+  CHECK_THROWS_WITH(parse_conv_algorithm("fft"), Catch::Contains("expected auto, im2col or winograd"));
+  const ConvAlgorithm before = conv_algorithm();
+  {
+    const ScopedConvAlgorithm scoped(ConvAlgorithm::kIm2col);
+    CHECK(conv_algorithm() == ConvAlgorithm::kIm2col);
+  }
+  CHECK(conv_algorithm() == before);
+}
+
 TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
   Conv3x3 conv(device(), 3, 4);
   const Tensor x(device(), Shape{1, 2, 4, 4});
@@ -86,13 +101,16 @@ TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
 }
 
 TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "[nn][conv]") {
-  const Shape in{3, 5, 6, 7};
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ScopedConvAlgorithm scoped_algorithm(algorithm);
+  INFO(algorithm_name(algorithm));
+  const Shape in{3, 5, 6, 8};
   Conv3x3 full(device(), 5, 4, 11), first(device(), 5, 4, 11);
   first.set_input_gradient(false);
   const auto x = random_values(in.count(), -1.0f, 1.0f, 12);
   const Tensor x_dev = make_tensor(in, x);
-  const auto dy = random_values(Shape{3, 4, 6, 7}.count(), -1.0f, 1.0f, 13);
-  const Tensor dy_dev = make_tensor({3, 4, 6, 7}, dy);
+  const auto dy = random_values(Shape{3, 4, 6, 8}.count(), -1.0f, 1.0f, 13);
+  const Tensor dy_dev = make_tensor({3, 4, 6, 8}, dy);
   full.forward(x_dev, Mode::kTrain);
   CHECK(full.backward(dy_dev).size() == in.count());
   first.forward(x_dev, Mode::kTrain);
@@ -101,11 +119,34 @@ TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "
   CHECK(first.bias().grad.download() == full.bias().grad.download());
 }
 
+TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]") {
+  // W = 1 everywhere, x = 1, bias 0: y = C x (the 3 x 3 window's pixels inside the
+  // image): 9 C inside, 6 C along an edge, 4 C at a corner; exact in float.
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ScopedConvAlgorithm scoped_algorithm(algorithm);
+  INFO(algorithm_name(algorithm));
+  const int c = 3, h = 6, w = 4;
+  Conv3x3 conv(device(), c, 2);
+  conv.weight().value.fill(1.0f);
+  conv.bias().value.fill(0.0f);
+  const Tensor x_dev = make_tensor({2, c, h, w}, std::vector<float>(2 * c * h * w, 1.0f));
+  const auto y = conv.forward(x_dev, Mode::kEval).download();
+  for (int i = 0; i < 2 * 2; ++i)
+    for (int r = 0; r < h; ++r)
+      for (int q = 0; q < w; ++q) {
+        const int rows = 3 - (r == 0) - (r == h - 1);
+        const int cols = 3 - (q == 0) - (q == w - 1);
+        CHECK(y[(static_cast<std::size_t>(i) * h + r) * w + q] == static_cast<float>(c * rows * cols));
+      }
+}
+
 TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation",
           "[nn][conv][bn]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedGemmBackend scoped(backend);
-  INFO("GEMM backend " << backend_name(backend));
+  const ScopedConvAlgorithm scoped_algorithm(algorithm);
+  INFO("GEMM backend " << backend_name(backend) << ", " << algorithm_name(algorithm));
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 300;
   for (const OpCase& s : op.cases) {

@@ -76,3 +76,35 @@ TEST_CASE("gemm rejects buffers smaller than the shapes", "[nn][gemm]") {
   CHECK_THROWS_AS(gemm(Transpose::kNo, Transpose::kNo, 2, 2, 3, 1.0f, a, 3, b, 2, 0.0f, c, 2),
                   patchseg::Error);
 }
+
+TEST_CASE("batched gemm equals one gemm per matrix on both backends", "[nn][gemm]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ScopedGemmBackend scoped(backend);
+  // Three products C_i (5 x 7) = A_i^T (5 x 4) B_i (4 x 7), matrices padded
+  // apart in their buffers (strides larger than the matrices).
+  const int m = 5, n = 7, k = 4, count = 3;
+  const std::size_t stride_a = k * m + 3, stride_b = k * n + 5, stride_c = m * n + 2;
+  const auto a = random_values(count * stride_a, -1.0f, 1.0f, 31);
+  const auto b = random_values(count * stride_b, -1.0f, 1.0f, 32);
+  const auto c = random_values(count * stride_c, -1.0f, 1.0f, 33);
+  patchseg::cl::Buffer<float> da(device(), a), db(device(), b), dc(device(), c);
+  gemm_batched(Transpose::kYes, Transpose::kNo, m, n, k, 1.0f, da, m, db, n, 0.5f, dc, n,
+               GemmBatch{count, stride_a, stride_b, stride_c});
+  const auto got = dc.read();
+  for (int i = 0; i < count; ++i) {
+    const auto part = [](const std::vector<float>& v, std::size_t from, std::size_t size) {
+      return std::vector<float>(v.begin() + static_cast<std::ptrdiff_t>(from),
+                                v.begin() + static_cast<std::ptrdiff_t>(from + size));
+    };
+    const auto want = reference_gemm(true, false, m, n, k, 1.0, part(a, i * stride_a, k * m), m,
+                                     part(b, i * stride_b, k * n), n, 0.5, part(c, i * stride_c, m * n), n);
+    check_close(std::string(backend_name(backend)) + " batch " + std::to_string(i),
+                part(got, i * stride_c, m * n), want, Tolerance{1e-5, 1e-5});
+    // The padding between matrices is left as it was.
+    for (std::size_t p = i * stride_c + m * n; p < (i + 1) * stride_c; ++p) CHECK(got[p] == c[p]);
+  }
+  patchseg::cl::Buffer<float> short_c(device(), 2 * stride_c);
+  CHECK_THROWS_AS(gemm_batched(Transpose::kYes, Transpose::kNo, m, n, k, 1.0f, da, m, db, n, 0.0f, short_c,
+                               n, GemmBatch{count, stride_a, stride_b, stride_c}),
+                  patchseg::Error);
+}

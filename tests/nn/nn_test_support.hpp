@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "nn/gemm.hpp"
+#include "nn/layers/conv3x3.hpp"
 #include "nn/layers/op_description.hpp"
 #include "nn/tensor.hpp"
 #include "tests/support/cl_test_device.hpp"
@@ -40,21 +41,27 @@ inline std::vector<double> random_doubles(std::size_t count, double lo, double h
 
 // Runs the enclosing scope's GEMMs on `backend`, restoring the previous
 // choice on exit. Tests of GEMM users take both backends of the CPU device.
-class ScopedGemmBackend {
+// Sets a process-wide choice for one scope and restores the previous one.
+template <typename T, T (*Get)(), void (*Set)(T)>
+class ScopedChoice {
  public:
-  explicit ScopedGemmBackend(GemmBackend backend) : saved_(gemm_backend()) {
-    set_gemm_backend(backend);
-  }
-  ~ScopedGemmBackend() { set_gemm_backend(saved_); }
-  ScopedGemmBackend(const ScopedGemmBackend&) = delete;
-  ScopedGemmBackend& operator=(const ScopedGemmBackend&) = delete;
+  explicit ScopedChoice(T value) : saved_(Get()) { Set(value); }
+  ~ScopedChoice() { Set(saved_); }
+  ScopedChoice(const ScopedChoice&) = delete;
+  ScopedChoice& operator=(const ScopedChoice&) = delete;
 
  private:
-  GemmBackend saved_;
+  T saved_;
 };
+using ScopedGemmBackend = ScopedChoice<GemmBackend, gemm_backend, set_gemm_backend>;
+using ScopedConvAlgorithm = ScopedChoice<ConvAlgorithm, conv_algorithm, set_conv_algorithm>;
 
 inline const char* backend_name(GemmBackend backend) {
   return backend == GemmBackend::kClblast ? "clblast" : backend == GemmBackend::kHostBlas ? "host" : "auto";
+}
+
+inline const char* algorithm_name(ConvAlgorithm algorithm) {
+  return algorithm == ConvAlgorithm::kIm2col ? "im2col" : algorithm == ConvAlgorithm::kWinograd ? "winograd" : "auto";
 }
 
 inline std::vector<double> to_double(const std::vector<float>& v) {

@@ -1,0 +1,3 @@
+patchseg_add_test(test_core SOURCES
+  process_choice_test.cpp
+)
