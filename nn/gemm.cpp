@@ -3,7 +3,13 @@
 #include <cblas.h>
 #include <clblast.h>
 
+#include <omp.h>
+
+#include <algorithm>
+#include <functional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
@@ -64,20 +70,58 @@ class MappedBuffer {
   float* data_ = nullptr;
 };
 
+// Runs body(t) for t in [0, tasks) on up to omp_get_max_threads() threads,
+// task t on thread t mod T. The helper threads live for one call: pooled
+// threads (OpenBLAS's, OpenMP's) spin after each call before they sleep, and
+// on a CPU device they then take the cores from the OpenCL kernels that follow.
+void run_on_threads(std::size_t tasks, const std::function<void(std::size_t)>& body) {
+  const std::size_t threads =
+      std::min(tasks, static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  const auto share = [&](std::size_t first) {
+    for (std::size_t t = first; t < tasks; t += threads) body(t);
+  };
+  std::vector<std::thread> helpers;
+  for (std::size_t r = 1; r < threads; ++r) helpers.emplace_back(share, r);
+  share(0);
+  for (std::thread& helper : helpers) helper.join();
+}
+
+// The host GEMMs run as single-threaded OpenBLAS calls, each on one matrix of
+// the batch or a share of its columns, on run_on_threads: OpenBLAS's own
+// threads spin for about 2^28 cycles after every call (its
+// OPENBLAS_THREAD_TIMEOUT), which made the width-0.25 training step 1.3 times
+// slower on two cores.
 void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
                float alpha, const cl::Buffer<float>& a, std::size_t lda,
                const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
                std::size_t ldc, const GemmBatch& batch) {
+  static const bool single_threaded_blas = [] {
+    openblas_set_num_threads(1);
+    return true;
+  }();
+  (void)single_threaded_blas;
   const MappedBuffer ma(a, CL_MAP_READ);
   // A and B may be the same buffer as each other but never as C.
   const MappedBuffer mb(b, CL_MAP_READ);
   const MappedBuffer mc(c, beta == 0.0f ? CL_MAP_WRITE_INVALIDATE_REGION : CL_MAP_READ | CL_MAP_WRITE);
-  for (std::size_t i = 0; i < batch.count; ++i) {
+  // Tasks: every matrix of the batch, its columns cut into `blocks` pieces of
+  // a multiple of 16 so every thread has work even for a batch of one.
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  const std::size_t blocks = std::min((threads + batch.count - 1) / batch.count, (n + 15) / 16);
+  const std::size_t width = ((n + blocks - 1) / blocks + 15) / 16 * 16;
+  run_on_threads(batch.count * blocks, [&](std::size_t t) {
+    const std::size_t i = t / blocks;
+    const std::size_t first = t % blocks * width;
+    if (first >= n) return;
+    const std::size_t columns = std::min(width, n - first);
+    // Column j of op(B) starts at element j (no transpose) or j * ldb (transposed).
+    const std::size_t b_offset = trans_b == Transpose::kNo ? first : first * ldb;
     cblas_sgemm(CblasRowMajor, to_cblas(trans_a), to_cblas(trans_b), static_cast<blasint>(m),
-                static_cast<blasint>(n), static_cast<blasint>(k), alpha, ma.data() + i * batch.stride_a,
-                static_cast<blasint>(lda), mb.data() + i * batch.stride_b, static_cast<blasint>(ldb),
-                beta, mc.data() + i * batch.stride_c, static_cast<blasint>(ldc));
-  }
+                static_cast<blasint>(columns), static_cast<blasint>(k), alpha,
+                ma.data() + i * batch.stride_a, static_cast<blasint>(lda),
+                mb.data() + i * batch.stride_b + b_offset, static_cast<blasint>(ldb), beta,
+                mc.data() + i * batch.stride_c + first, static_cast<blasint>(ldc));
+  });
 }
 
 }  // namespace
