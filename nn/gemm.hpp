@@ -8,7 +8,9 @@
 // CPU device, the host's BLAS (OpenBLAS) on the mapped buffers: a CPU device
 // keeps its buffers in host memory, so mapping copies nothing, and OpenBLAS's
 // hand-written kernels run this CPU's GEMMs several times faster than
-// CLBlast's generated OpenCL (benchmarks/nn/bench_vgg_gemm).
+// CLBlast's generated OpenCL (benchmarks/nn/bench_vgg_gemm). The host backend
+// shares each call out over omp_get_max_threads() threads of its own and sets
+// OpenBLAS to one thread per call for the whole process (gemm.cpp says why).
 
 #include <cstddef>
 #include <string>
