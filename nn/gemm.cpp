@@ -133,6 +133,18 @@ GemmBackend parse_gemm_backend(const std::string& name) {
   throw Error("unknown GEMM backend \"" + name + "\" (expected auto, clblast or host)");
 }
 
+const char* gemm_backend_name(GemmBackend backend) {
+  switch (backend) {
+    case GemmBackend::kClblast:
+      return "clblast";
+    case GemmBackend::kHostBlas:
+      return "host";
+    case GemmBackend::kAuto:
+      break;
+  }
+  return "auto";
+}
+
 GemmBackend gemm_backend() { return backend_choice().get(); }
 
 void set_gemm_backend(GemmBackend backend) { backend_choice().set(backend); }

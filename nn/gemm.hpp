@@ -29,6 +29,7 @@ enum class GemmBackend {
 
 // "auto", "clblast" or "host"; throws patchseg::Error on another name.
 GemmBackend parse_gemm_backend(const std::string& name);
+const char* gemm_backend_name(GemmBackend backend);  // the inverse
 // The process-wide choice: set_gemm_backend, else the PATCHSEG_GEMM
 // environment variable, else kAuto.
 GemmBackend gemm_backend();

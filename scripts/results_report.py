@@ -166,6 +166,7 @@ def main():
     rows = [json.loads(l) for l in read(w, "throughput.out").splitlines() if l.startswith("{")]
     torch_rows = {(r["mode"], r["width"]): r for r in rows if r.get("path") == "torch" and "mode" in r}
     setup = [r for r in rows if r.get("kind") == "setup" and r.get("path") == "torch"]
+    ours_setup = [r for r in rows if r.get("kind") == "setup" and "conv_algorithm" in r]
     for r in rows:
         if r.get("path") != "opencl":
             continue
@@ -174,6 +175,10 @@ def main():
         theirs = f"{t['samples_per_s']:.1f}" if t else "not run"
         ratio = f"{ours / t['samples_per_s']:.2f}" if t else "-"
         out.append(f"| {r['width']} | {r['mode']} | {ours:.1f} | {theirs} | {ratio} |")
+    if ours_setup:
+        out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{ours_setup[0]['conv_algorithm']}` "
+                f"(Winograd F(2x2, 3x3) on every VGG16 layer), GEMM backend `{ours_setup[0]['gemm_backend']}` "
+                "(docs/METHOD.md, \"Convolution\" and \"GEMM backend\")."]
     if setup:
         out += ["", f"PyTorch {setup[0]['torch']} on the CPU, {setup[0]['threads']} threads."]
     out.append("")

@@ -7,6 +7,8 @@
 //    "median_s": ..., "samples_per_s": ..., "gflops": ...}
 // Training is one SGD step (forward, cross-entropy, backward, update);
 // inference is one evaluation-mode forward pass with the logits read back.
+// The first line ("kind": "setup") names the device, the convolution algorithm
+// (PATCHSEG_CONV) and the GEMM backend (PATCHSEG_GEMM) resolved for it.
 // Few iterations by default: a width-1 training step takes seconds on a CPU.
 
 #include <CLI/CLI.hpp>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "host/cl/device_context.hpp"
+#include "nn/gemm.hpp"
 #include "nn/layers/conv3x3.hpp"
 #include "nn/layers/linear.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
@@ -122,7 +125,9 @@ int main(int argc, char** argv) {
     std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
               << json_escape(context.info().name) << "\", \"batch\": " << batch
               << ", \"input\": [31, 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
-              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << "}" << std::endl;
+              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations
+              << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
+              << gemm_backend_name(resolved_gemm_backend(context)) << "\"}" << std::endl;
     for (const double width : widths) {
       Vgg16Options o;
       o.width = width;

@@ -60,6 +60,18 @@ ConvAlgorithm parse_conv_algorithm(const std::string& name) {
   throw Error("unknown convolution algorithm \"" + name + "\" (expected auto, im2col or winograd)");
 }
 
+const char* conv_algorithm_name(ConvAlgorithm algorithm) {
+  switch (algorithm) {
+    case ConvAlgorithm::kIm2col:
+      return "im2col";
+    case ConvAlgorithm::kWinograd:
+      return "winograd";
+    case ConvAlgorithm::kAuto:
+      break;
+  }
+  return "auto";
+}
+
 ConvAlgorithm conv_algorithm() { return algorithm_choice().get(); }
 
 void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice().set(algorithm); }

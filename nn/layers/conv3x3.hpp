@@ -35,6 +35,7 @@ enum class ConvAlgorithm {
 
 // "auto", "im2col" or "winograd"; throws patchseg::Error on another name.
 ConvAlgorithm parse_conv_algorithm(const std::string& name);
+const char* conv_algorithm_name(ConvAlgorithm algorithm);  // the inverse
 // The process-wide choice: set_conv_algorithm, else the PATCHSEG_CONV
 // environment variable, else kAuto.
 ConvAlgorithm conv_algorithm();

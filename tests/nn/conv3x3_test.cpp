@@ -12,7 +12,7 @@ TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
   const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
-  INFO("GEMM backend " << backend_name(backend) << ", " << algorithm_name(algorithm));
+  INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 100;
   for (const OpCase& s : op.cases) {
@@ -85,6 +85,8 @@ TEST_CASE("conv3x3 algorithms are chosen by name", "[nn][conv]") {
   CHECK(parse_conv_algorithm("im2col") == ConvAlgorithm::kIm2col);
   CHECK(parse_conv_algorithm("winograd") == ConvAlgorithm::kWinograd);
   CHECK_THROWS_WITH(parse_conv_algorithm("fft"), Catch::Contains("expected auto, im2col or winograd"));
+  for (const ConvAlgorithm a : {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd})
+    CHECK(parse_conv_algorithm(conv_algorithm_name(a)) == a);
   const ConvAlgorithm before = conv_algorithm();
   {
     const ScopedConvAlgorithm scoped(ConvAlgorithm::kIm2col);
@@ -103,7 +105,7 @@ TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
 TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "[nn][conv]") {
   const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
-  INFO(algorithm_name(algorithm));
+  INFO(conv_algorithm_name(algorithm));
   const Shape in{3, 5, 6, 8};
   Conv3x3 full(device(), 5, 4, 11), first(device(), 5, 4, 11);
   first.set_input_gradient(false);
@@ -124,7 +126,7 @@ TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]"
   // image): 9 C inside, 6 C along an edge, 4 C at a corner; exact in float.
   const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
-  INFO(algorithm_name(algorithm));
+  INFO(conv_algorithm_name(algorithm));
   const int c = 3, h = 6, w = 4;
   Conv3x3 conv(device(), c, 2);
   conv.weight().value.fill(1.0f);
@@ -146,7 +148,7 @@ TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in eval
   const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
-  INFO("GEMM backend " << backend_name(backend) << ", " << algorithm_name(algorithm));
+  INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 300;
   for (const OpCase& s : op.cases) {

@@ -50,7 +50,7 @@ TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
         gemm(ta ? Transpose::kYes : Transpose::kNo, tb ? Transpose::kYes : Transpose::kNo, t.m,
              t.n, t.k, t.alpha, da, lda, db, ldb, t.beta, dc, ldc);
         const auto want = reference_gemm(ta, tb, t.m, t.n, t.k, t.alpha, a, lda, b, ldb, t.beta, c, ldc);
-        check_close(std::string(backend_name(backend)) + " gemm " + std::to_string(t.m) + "x" +
+        check_close(std::string(gemm_backend_name(backend)) + " gemm " + std::to_string(t.m) + "x" +
                         std::to_string(t.n) + "x" + std::to_string(t.k) + (ta ? " At" : "") +
                         (tb ? " Bt" : ""),
                     dc.read(), want, Tolerance{1e-5, 1e-5});
@@ -64,6 +64,8 @@ TEST_CASE("gemm backends are chosen by name and per device type", "[nn][gemm]") 
   CHECK(parse_gemm_backend("clblast") == GemmBackend::kClblast);
   CHECK(parse_gemm_backend("host") == GemmBackend::kHostBlas);
   CHECK_THROWS_AS(parse_gemm_backend("cublas"), patchseg::Error);
+  for (const GemmBackend b : {GemmBackend::kAuto, GemmBackend::kClblast, GemmBackend::kHostBlas})
+    CHECK(parse_gemm_backend(gemm_backend_name(b)) == b);
   const ScopedGemmBackend scoped(GemmBackend::kAuto);
   const GemmBackend resolved = resolved_gemm_backend(device());
   CHECK(resolved == (device().info().type == "CPU" ? GemmBackend::kHostBlas : GemmBackend::kClblast));
@@ -98,7 +100,7 @@ TEST_CASE("batched gemm equals one gemm per matrix on both backends", "[nn][gemm
     };
     const auto want = reference_gemm(true, false, m, n, k, 1.0, part(a, i * stride_a, k * m), m,
                                      part(b, i * stride_b, k * n), n, 0.5, part(c, i * stride_c, m * n), n);
-    check_close(std::string(backend_name(backend)) + " batch " + std::to_string(i),
+    check_close(std::string(gemm_backend_name(backend)) + " batch " + std::to_string(i),
                 part(got, i * stride_c, m * n), want, Tolerance{1e-5, 1e-5});
     // The padding between matrices is left as it was.
     for (std::size_t p = i * stride_c + m * n; p < (i + 1) * stride_c; ++p) CHECK(got[p] == c[p]);

@@ -9,7 +9,7 @@ using namespace patchseg::nn::testing;
 TEST_CASE("linear forward and backward match the reference", "[nn][linear]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
-  INFO("GEMM backend " << backend_name(backend));
+  INFO("GEMM backend " << gemm_backend_name(backend));
   const OpDescription& op = linear_description();
   std::uint64_t seed = 500;
   for (const OpCase& s : op.cases) {

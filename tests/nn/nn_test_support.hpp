@@ -56,14 +56,6 @@ class ScopedChoice {
 using ScopedGemmBackend = ScopedChoice<GemmBackend, gemm_backend, set_gemm_backend>;
 using ScopedConvAlgorithm = ScopedChoice<ConvAlgorithm, conv_algorithm, set_conv_algorithm>;
 
-inline const char* backend_name(GemmBackend backend) {
-  return backend == GemmBackend::kClblast ? "clblast" : backend == GemmBackend::kHostBlas ? "host" : "auto";
-}
-
-inline const char* algorithm_name(ConvAlgorithm algorithm) {
-  return algorithm == ConvAlgorithm::kIm2col ? "im2col" : algorithm == ConvAlgorithm::kWinograd ? "winograd" : "auto";
-}
-
 inline std::vector<double> to_double(const std::vector<float>& v) {
   return std::vector<double>(v.begin(), v.end());
 }
