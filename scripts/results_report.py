@@ -176,9 +176,11 @@ def main():
         ratio = f"{ours / t['samples_per_s']:.2f}" if t else "-"
         out.append(f"| {r['width']} | {r['mode']} | {ours:.1f} | {theirs} | {ratio} |")
     if ours_setup:
-        out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{ours_setup[0]['conv_algorithm']}` "
-                f"(Winograd F(2x2, 3x3) on every VGG16 layer), GEMM backend `{ours_setup[0]['gemm_backend']}` "
-                "(docs/METHOD.md, \"Convolution\" and \"GEMM backend\")."]
+        conv = ours_setup[0]["conv_algorithm"]
+        # Every VGG16 layer on 32 x 32 grids has an even size, so auto means Winograd throughout.
+        conv_note = " (Winograd F(2x2, 3x3) on every layer)" if conv in ("auto", "winograd") else ""
+        out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{conv}`{conv_note}, GEMM backend "
+                f"`{ours_setup[0]['gemm_backend']}` (docs/METHOD.md, \"Convolution\" and \"GEMM backend\")."]
     if setup:
         out += ["", f"PyTorch {setup[0]['torch']} on the CPU, {setup[0]['threads']} threads."]
     out.append("")
