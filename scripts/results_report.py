@@ -86,13 +86,17 @@ def ablation_section(work):
         features = p["feature_set"]
         if p.get("curvature_smoothing"):
             features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
-        lines.append(f"| {label} | {features} | {p['normalization']} | {p['m']:g} | "
+        # Runs made before the normalization became an option used min-max (as the reader assumes).
+        normalization = p.get("normalization", "minmax") if p.get("normalize", True) else "none"
+        lines.append(f"| {label} | {features} | {normalization} | {p['m']:g} | "
                      f"{p.get('flow_angles', 'first-edge')} | {width} | {len(caches)} | {best['epoch']} of "
                      f"{run['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
                      f"{pct(test['area_accuracy'])} | {pct(test['mean_iou'])} |")
     lines += ["", "The commands:", ""]
     for i, (label, run, _, _, _) in enumerate(runs):
-        lines.append(f"- {label}: `{run['command']}`; scored by `{command(work, f'ablation_{i}_validation')}` "
+        trained = (f"`{run['command']}`" if "command" in run else
+                   f"recipe {run['recipe']} on {run['cache']} (its run.json predates the recorded command)")
+        lines.append(f"- {label}: {trained}; scored by `{command(work, f'ablation_{i}_validation')}` "
                      f"and `{command(work, f'ablation_{i}_test')}`")
     lines.append("")
     return lines
