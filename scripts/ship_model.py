@@ -6,8 +6,8 @@ made it, its training log and the terms of its data).
     scripts/ship_model.py RUN_DIR [--preprocess "COMMAND"]
 
 The preprocess command defaults to the one the run's recorded inputs imply
-(human_seg at ../shared/data, the run's m, normalization, clip and curvature
-smoothing); a run on several caches needs --preprocess with the commands
+(human_seg at ../shared/data, the run's m, normalization, clip, curvature
+smoothing, feature set and flow angles); a run on several caches needs --preprocess with the commands
 that made each."""
 
 import argparse
@@ -46,7 +46,10 @@ def main():
         f"patchseg preprocess --dataset ../shared/data/human_seg --out CACHE --m {inputs['m']}"
         + (f" --normalization {inputs['normalization']}" if inputs.get("normalization", "minmax") != "minmax" else "")
         + (f" --clip {inputs['clip']}" if inputs.get("clip", 0.0) else "")
-        + (f" --curvature-smoothing {inputs['curvature_smoothing']}" if inputs.get("curvature_smoothing") else ""))
+        + (f" --curvature-smoothing {inputs['curvature_smoothing']}" if inputs.get("curvature_smoothing") else "")
+        + (f" --features {inputs['feature_set']}" if inputs.get("feature_set", "WCA") != "WCA" else "")
+        # Always explicit: the default changed, and inputs made before the option have no entry (first-edge).
+        + f" --flow-angles {inputs.get('flow_angles', 'first-edge')}")
     train, validation = run["train_meshes"], run["validation_meshes"]
     record = {
         "file": "default.psm",
