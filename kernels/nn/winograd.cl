@@ -12,9 +12,9 @@
 //   V  16 x C x (N*T)    transformed input tiles, column n*T + ty*(W/2) + tx
 //   M  16 x K x (N*T)    their products
 // Slice xi of each starts at xi * `slice` elements: padded, so that the 16
-// streams of a tile do not fall on the same cache sets (unpadded slices of
-// C*N*T are multiples of 4 KiB, and the 16-way conflict made the input
-// transform 2.3 times slower on a Zen CPU).
+// streams of a tile do not fall on the same cache sets (unpadded, the slices
+// of a batch of 64 at 32 x 32 hold C * 16384 floats, a multiple of 4 KiB, and
+// the 16-way conflict made the input transform 2.3 times slower on a Zen CPU).
 // Tile (ty, tx) covers input rows 2ty-1 .. 2ty+2 and columns 2tx-1 .. 2tx+2
 // (0 outside the image) and output rows 2ty, 2ty+1, columns 2tx, 2tx+1.
 //
