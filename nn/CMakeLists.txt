@@ -11,6 +11,7 @@ target_compile_definitions(patchseg_nn PRIVATE
 target_sources(patchseg_nn PRIVATE
   tensor.cpp
   gemm.cpp
+  openblas_kernels.cpp
   init.cpp
   layers/op_description.cpp
   layers/conv3x3.cpp

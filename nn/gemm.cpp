@@ -14,6 +14,7 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/process_choice.hpp"
+#include "nn/openblas_kernels.hpp"
 
 namespace patchseg::nn {
 namespace {
@@ -95,11 +96,12 @@ void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t 
                float alpha, const cl::Buffer<float>& a, std::size_t lda,
                const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
                std::size_t ldc, const GemmBatch& batch) {
-  static const bool single_threaded_blas = [] {
+  static const bool blas_ready = [] {
+    select_openblas_kernels();
     openblas_set_num_threads(1);
     return true;
   }();
-  (void)single_threaded_blas;
+  (void)blas_ready;
   const MappedBuffer ma(a, CL_MAP_READ);
   // A and B may be the same buffer as each other but never as C.
   const MappedBuffer mb(b, CL_MAP_READ);

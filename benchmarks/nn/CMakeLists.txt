@@ -1,6 +1,6 @@
 # GEMM speed of the VGG16 layers: CLBlast untuned, CLBlast tuned and OpenBLAS.
 add_executable(bench_vgg_gemm bench_vgg_gemm.cpp)
-target_link_libraries(bench_vgg_gemm PRIVATE PatchSeg::host PkgConfig::PATCHSEG_OPENBLAS)
+target_link_libraries(bench_vgg_gemm PRIVATE PatchSeg::nn PkgConfig::PATCHSEG_OPENBLAS)
 target_include_directories(bench_vgg_gemm PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(bench_vgg_gemm)
 add_executable(bench_vgg16 bench_vgg16.cpp)

@@ -27,6 +27,7 @@
 #include "nn/layers/linear.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
+#include "nn/openblas_kernels.hpp"
 #include "nn/optim/sgd.hpp"
 #include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
               << ", \"input\": [31, 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
               << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations
               << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
-              << gemm_backend_name(resolved_gemm_backend(context)) << "\"}" << std::endl;
+              << gemm_backend_name(resolved_gemm_backend(context)) << "\", \"openblas_kernels\": \""
+              << json_escape(select_openblas_kernels()) << "\"}" << std::endl;
     for (const double width : widths) {
       Vgg16Options o;
       o.width = width;

@@ -38,6 +38,7 @@
 #include "host/cl/clblast_tuning.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "nn/openblas_kernels.hpp"
 #include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
 
@@ -220,7 +221,7 @@ int main(int argc, char** argv) {
               << (tuning ? "\"" + json_escape(tuning->file().string()) + "\"" : "null")
               << ", \"tuning_driver_matches\": "
               << (tuning && tuning->driver_matches() ? "true" : "false")
-              << ", \"openblas_core\": \"" << json_escape(openblas_get_corename())
+              << ", \"openblas_core\": \"" << json_escape(patchseg::nn::select_openblas_kernels())
               << "\", \"openblas_threads\": " << openblas_get_num_threads()
               << ", \"OPENBLAS_CORETYPE\": " << env_or_unset("OPENBLAS_CORETYPE")
               << ", \"OPENBLAS_L2_SIZE\": " << env_or_unset("OPENBLAS_L2_SIZE")

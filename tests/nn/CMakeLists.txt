@@ -12,4 +12,9 @@ patchseg_add_test(test_nn_layers SOURCES
   determinism_test.cpp
   LIBS PatchSeg::nn
 )
+# The OpenBLAS kernel choice again with the user's OPENBLAS_CORETYPE set.
+add_test(NAME "test_nn_layers:OpenBLAS kernels set by OPENBLAS_CORETYPE"
+         COMMAND test_nn_layers "host GEMMs run the user's OpenBLAS kernels*")
+set_tests_properties("test_nn_layers:OpenBLAS kernels set by OPENBLAS_CORETYPE"
+                     PROPERTIES ENVIRONMENT OPENBLAS_CORETYPE=Haswell)
 add_subdirectory(models)

@@ -1,6 +1,9 @@
 #include "nn/gemm.hpp"
 
+#include <cstdlib>
+
 #include "host/core/error.hpp"
+#include "nn/openblas_kernels.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg::nn;
@@ -57,6 +60,33 @@ TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
       }
     }
   }
+}
+
+// Also run with OPENBLAS_CORETYPE=Haswell set (tests/nn/CMakeLists.txt).
+TEST_CASE("host GEMMs run the user's OpenBLAS kernels, else never the Prescott fallback on a newer CPU",
+          "[nn][gemm]") {
+  const char* user_choice = std::getenv("OPENBLAS_CORETYPE");
+  const std::string asked = user_choice != nullptr ? user_choice : "";
+  const std::string kernels = select_openblas_kernels();
+  CHECK(select_openblas_kernels() == kernels);
+  const char* after = std::getenv("OPENBLAS_CORETYPE");
+  CHECK((after != nullptr ? after : "") == asked);
+  if (!openblas_kernels_for_cpu().empty()) {
+    if (asked.empty())
+      CHECK(kernels != "Prescott");
+    else
+      CHECK(kernels == asked);
+  }
+  // The kernels chosen compute: one host GEMM against the double reference.
+  const ScopedGemmBackend scoped(GemmBackend::kHostBlas);
+  const int m = 48, n = 80, k = 40;
+  const auto a = random_values(static_cast<std::size_t>(m) * k, -1.0f, 1.0f, 31);
+  const auto b = random_values(static_cast<std::size_t>(k) * n, -1.0f, 1.0f, 32);
+  const std::vector<float> c(static_cast<std::size_t>(m) * n, 0.0f);
+  patchseg::cl::Buffer<float> da(device(), a), db(device(), b), dc(device(), c);
+  gemm(Transpose::kNo, Transpose::kNo, m, n, k, 1.0f, da, k, db, n, 0.0f, dc, n);
+  check_close(kernels + " gemm", dc.read(), reference_gemm(false, false, m, n, k, 1.0, a, k, b, n, 0.0, c, n),
+              Tolerance{1e-5, 1e-5});
 }
 
 TEST_CASE("gemm backends are chosen by name and per device type", "[nn][gemm]") {
