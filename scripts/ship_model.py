@@ -7,8 +7,8 @@ made it, its training log and the terms of its data).
 
 The preprocess command defaults to the one the run's recorded inputs imply
 (human_seg at ../shared/data, the run's m, normalization, clip, curvature
-smoothing, feature set and flow angles); a run on several caches needs --preprocess with the commands
-that made each."""
+smoothing, feature set and flow angles); a run on several caches needs
+--preprocess with the commands that made each."""
 
 import argparse
 import csv
