@@ -7,16 +7,16 @@
 # that produced it, the machine and the date.
 #
 #   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
-#                      [--keep-throughput] [--ablation LABEL=RUN ...]
+#                      [--keep-throughput | --render-only]
 #
 # PY is a Python with torch (e.g. a venv with `pip install torch`); without
 # it the PyTorch rows say so. Work files go to build/results/.
 # --keep-throughput reports the throughput measured by an earlier run (its
 # files in build/results/, dated in the report) instead of measuring again:
 # for runs on a machine busy with other work, where timings would mislead.
-# --ablation LABEL=RUN (repeatable) adds the training run in folder RUN (a
-# `patchseg train --out`) to the ablation table: its model scored on the
-# meshes it held out for validation and on the test split, beside its options.
+# --render-only writes the report again from the files of the last run (after a
+# new record in docs/ablations/, which scripts/record_ablation.sh writes: the
+# ablation table renders every record there, with the date and machine of each).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 data="$root/../shared/data/human_seg"
@@ -24,7 +24,7 @@ model="$root/models/default.psm"
 torch_python="${PATCHSEG_TORCH_PYTHON:-}"
 skip_preprocess=0
 keep_throughput=0
-ablations=()
+render_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --data) data="$2"; shift 2 ;;
@@ -32,21 +32,25 @@ while [ $# -gt 0 ]; do
     --torch-python) torch_python="$2"; shift 2 ;;
     --skip-preprocess) skip_preprocess=1; shift ;;
     --keep-throughput) keep_throughput=1; shift ;;
-    --ablation)
-      [[ "${2:-}" == *=* ]] || { echo "results.sh: --ablation takes LABEL=RUN, got '${2:-}'" >&2; exit 2; }
-      ablations+=("$2"); shift 2 ;;
+    --render-only) render_only=1; shift ;;
     *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
   esac
-done
-for ablation in "${ablations[@]}"; do
-  for f in run.json best.json model.psm; do
-    [ -s "${ablation#*=}/$f" ] || { echo "results.sh: --ablation $ablation: no $f in ${ablation#*=}" >&2; exit 2; }
-  done
 done
 build="${PATCHSEG_BUILD_DIR:-$root/build}"
 patchseg="$build/tools/patchseg"
 work="$build/results"
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
+report() {
+  python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" --root "$root" \
+    > "$root/docs/RESULTS.md.tmp"
+  mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
+  echo "results: wrote docs/RESULTS.md" >&2
+}
+if [ "$render_only" -eq 1 ]; then
+  [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier run in $work to render" >&2; exit 2; }
+  report
+  exit 0
+fi
 if [ "$keep_throughput" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier throughput in $work to keep" >&2; exit 2; }
   find "$work" -mindepth 1 -maxdepth 1 ! -name 'throughput.*' -exec rm -rf {} +
@@ -87,24 +91,10 @@ run scale_mannequin "$patchseg" mannequin -o "$work/scale/test/figure.obj" --lab
 run scale_subdivide "$patchseg" subdivide --dataset "$work/scale" --levels 2 --out "$work/scale_2"
 run scale "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$work/scale_2/test/figure.obj" \
   "$model" "$work/scale_e2e"
-# Ablations: each run's model on its own validation meshes and on the test split.
-for i in "${!ablations[@]}"; do
-  label="${ablations[$i]%%=*}"
-  run_dir="${ablations[$i]#*=}"
-  printf '%s\n' "$label" > "$work/ablation_$i.label"
-  cp "$run_dir/run.json" "$work/ablation_$i.run.json"
-  cp "$run_dir/best.json" "$work/ablation_$i.best.json"
-  run "ablation_${i}_validation" "$patchseg" evaluate --dataset "$data" --held-out "$run_dir" \
-    --model "$run_dir/model.psm" --json
-  run "ablation_${i}_test" "$patchseg" evaluate --dataset "$data" --model "$run_dir/model.psm" --json
-done
 peer=()
 [ -n "$torch_python" ] && peer=(--peer-python "$torch_python")
 if [ "$keep_throughput" -eq 0 ]; then
   run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 "${peer[@]}"
 fi
 
-python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" --root "$root" \
-  > "$root/docs/RESULTS.md.tmp"
-mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
-log "wrote docs/RESULTS.md"
+report

@@ -60,44 +60,39 @@ def accuracy_section(work, name, title):
     return lines, m
 
 
-def ablation_section(work):
-    """The --ablation runs: options, best epoch, validation and test accuracy."""
-    runs = []
-    while os.path.exists(os.path.join(work, f"ablation_{len(runs)}.label")):
-        i = len(runs)
-        runs.append((read(work, f"ablation_{i}.label").strip(),
-                     json.loads(read(work, f"ablation_{i}.run.json")),
-                     json.loads(read(work, f"ablation_{i}.best.json")),
-                     json.loads(read(work, f"ablation_{i}_validation.out"))["mean"],
-                     json.loads(read(work, f"ablation_{i}_test.out"))["mean"]))
-    if not runs:
+def ablation_section(records_dir):
+    """The rows scripts/record_ablation.sh wrote: options, best epoch, validation and test accuracy,
+    best on the validation meshes first."""
+    records = []
+    for name in sorted(os.listdir(records_dir)) if os.path.isdir(records_dir) else []:
+        if name.endswith(".json"):
+            with open(os.path.join(records_dir, name)) as f:
+                records.append(json.load(f))
+    if not records:
         return []
+    records.sort(key=lambda r: -r["validation"]["area_accuracy"])
     lines = ["## Ablations", "",
              "Each run trained with the cpu recipe unless its command says otherwise; its model (the epoch "
              "best on the validation subset) scored on the whole meshes the run held out for validation "
-             "(`evaluate --held-out RUN`), on which options are chosen, and on the test split. Area-weighted %.",
+             "(`evaluate --held-out RUN`), on which options are chosen, and on the test split. Area-weighted %, "
+             "best on the validation meshes first. Each row is a record in `docs/ablations/` "
+             "(`scripts/record_ablation.sh LABEL RUN`), kept with the machine and date it was measured on.",
              "", "| run | features | normalization | m | flow angles | width | caches pooled | best epoch | "
              "validation % | test % | test mean IoU % |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for label, run, best, val, test in runs:
-        p = run["inputs"]["preprocess"]
-        caches = run["cache"] if isinstance(run["cache"], list) else [run["cache"]]
-        width = run["model"].split("width ")[1].split()[0]
-        features = p["feature_set"]
-        if p.get("curvature_smoothing"):
-            features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
-        # Runs made before the normalization became an option used min-max (as the reader assumes).
-        normalization = p.get("normalization", "minmax") if p.get("normalize", True) else "none"
-        lines.append(f"| {label} | {features} | {normalization} | {p['m']:g} | "
-                     f"{p.get('flow_angles', 'first-edge')} | {width} | {len(caches)} | {best['epoch']} of "
-                     f"{run['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
+    for r in records:
+        val, test = r["validation"], r["test"]
+        lines.append(f"| {r['label']} | {r['features']} | {r['normalization']} | {r['m']:g} | "
+                     f"{r['flow_angles']} | {r['width']} | {r['caches']} | {r['best_epoch']} of "
+                     f"{r['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
                      f"{pct(test['area_accuracy'])} | {pct(test['mean_iou'])} |")
     lines += ["", "The commands:", ""]
-    for i, (label, run, _, _, _) in enumerate(runs):
-        trained = (f"`{run['command']}`" if "command" in run else
-                   f"recipe {run['recipe']} on {run['cache']} (its run.json predates the recorded command)")
-        lines.append(f"- {label}: {trained}; scored by `{command(work, f'ablation_{i}_validation')}` "
-                     f"and `{command(work, f'ablation_{i}_test')}`")
+    for r in records:
+        trained = (f"`{r['train_command']}`" if r["train_command"] else
+                   f"recipe {r['recipe']} on {', '.join(r['cache'])} (its run.json predates the recorded command)")
+        lines.append(f"- {r['label']}: {trained}; scored by `{r['validation_command']}` and "
+                     f"`{r['test_command']}`; trained on {r['device'] or 'a device not recorded'}, scored "
+                     f"{r['date']} on {r['machine']}" + (f"; carried from {r['source']}." if "source" in r else "."))
     lines.append("")
     return lines
 
@@ -144,7 +139,7 @@ def main():
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
             "\"Large meshes\"); the 12k-vertex meshes above went that way.", ""]
 
-    out += ablation_section(w)
+    out += ablation_section(os.path.join(ROOT, "docs", "ablations"))
     out += ["## Speed", ""]
     e2e = [json.loads(l) for l in read(w, "end_to_end.out").splitlines() if l.startswith("{")]
     for r in e2e:

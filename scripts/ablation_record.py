@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Writes one row of the ablation table of docs/RESULTS.md: a training run's
+options, best epoch and scores (from scripts/record_ablation.sh's work folder)
+as docs/ablations/RUN.json, which scripts/results_report.py renders. Records
+stay in the repository, so the table keeps rows measured on earlier machines."""
+
+import argparse
+import datetime
+import json
+import os
+
+from results_report import machine
+
+SCORES = ("area_accuracy", "face_accuracy", "vertex_accuracy", "mean_iou", "meshes")
+
+
+def scores(path):
+    with open(path) as f:
+        mean = json.load(f)["mean"]
+    return {k: mean[k] for k in SCORES}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--label", required=True)
+    ap.add_argument("--run", required=True, help="the `patchseg train --out` folder")
+    ap.add_argument("--work", required=True, help="folder with validation.{cmd,out} and test.{cmd,out}")
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    with open(os.path.join(a.run, "run.json")) as f:
+        run = json.load(f)
+    with open(os.path.join(a.run, "best.json")) as f:
+        best = json.load(f)
+    p = run["inputs"]["preprocess"]
+    features = p["feature_set"]
+    if p.get("curvature_smoothing"):
+        features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
+    caches = run["cache"] if isinstance(run["cache"], list) else [run["cache"]]
+
+    def command(name):
+        with open(os.path.join(a.work, name + ".cmd")) as f:
+            return f.read().strip().replace(a.root + "/", "")
+
+    record = {
+        "label": a.label,
+        "features": features,
+        # Runs made before the normalization became an option used min-max (as the reader assumes).
+        "normalization": p.get("normalization", "minmax") if p.get("normalize", True) else "none",
+        "m": p["m"],
+        "flow_angles": p.get("flow_angles", "first-edge"),
+        "width": run["model"].split("width ")[1].split()[0],
+        "caches": len(caches),
+        "best_epoch": best["epoch"],
+        "epochs": run["epochs"],
+        "validation": scores(os.path.join(a.work, "validation.out")),
+        "test": scores(os.path.join(a.work, "test.out")),
+        # None for runs made before run.json recorded the command line.
+        "train_command": run.get("command"),
+        "recipe": run["recipe"],
+        "cache": caches,
+        "validation_command": command("validation"),
+        "test_command": command("test"),
+        "machine": machine(),
+        "device": run.get("device"),
+        "date": datetime.date.today().isoformat(),
+    }
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(record, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, a.out)
+
+
+if __name__ == "__main__":
+    main()
