@@ -51,7 +51,7 @@ def main():
         "flow_angles": p.get("flow_angles", "first-edge"),
         "width": run["model"].split("width ")[1].split()[0],
         "caches": len(caches),
-        "best_epoch": best["epoch"],
+        "best_epoch": best["epoch"] + 1,  # best.json counts from 0, the training log from 1
         "epochs": run["epochs"],
         "validation": scores(os.path.join(a.work, "validation.out")),
         "test": scores(os.path.join(a.work, "test.out")),
