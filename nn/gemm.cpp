@@ -13,6 +13,7 @@
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/core/process_choice.hpp"
 #include "nn/openblas_kernels.hpp"
 
@@ -128,24 +129,12 @@ void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t 
 
 }  // namespace
 
-GemmBackend parse_gemm_backend(const std::string& name) {
-  if (name == "auto") return GemmBackend::kAuto;
-  if (name == "clblast") return GemmBackend::kClblast;
-  if (name == "host") return GemmBackend::kHostBlas;
-  throw Error("unknown GEMM backend \"" + name + "\" (expected auto, clblast or host)");
-}
+constexpr NamedValue<GemmBackend> kBackendNames[] = {
+    {GemmBackend::kAuto, "auto"}, {GemmBackend::kClblast, "clblast"}, {GemmBackend::kHostBlas, "host"}};
 
-const char* gemm_backend_name(GemmBackend backend) {
-  switch (backend) {
-    case GemmBackend::kClblast:
-      return "clblast";
-    case GemmBackend::kHostBlas:
-      return "host";
-    case GemmBackend::kAuto:
-      break;
-  }
-  return "auto";
-}
+GemmBackend parse_gemm_backend(const std::string& name) { return value_named(kBackendNames, name, "GEMM backend"); }
+
+const char* gemm_backend_name(GemmBackend backend) { return name_of(kBackendNames, backend); }
 
 GemmBackend gemm_backend() { return backend_choice().get(); }
 

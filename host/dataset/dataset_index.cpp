@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/mesh/mesh_reader.hpp"
 
 namespace patchseg {
@@ -273,52 +274,21 @@ void index_generic(const fs::path& root, DatasetIndex& index, LabelKind forced) 
 
 }  // namespace
 
-std::string to_string(DatasetLayout layout) {
-  switch (layout) {
-    case DatasetLayout::kMeshCnn:
-      return "meshcnn";
-    case DatasetLayout::kMaron:
-      return "maron";
-    case DatasetLayout::kGeneric:
-      return "generic";
-  }
-  return "unknown";
-}
+constexpr NamedValue<DatasetLayout> kLayoutNames[] = {
+    {DatasetLayout::kMeshCnn, "meshcnn"}, {DatasetLayout::kMaron, "maron"}, {DatasetLayout::kGeneric, "generic"}};
+constexpr NamedValue<Split> kSplitNames[] = {{Split::kTrain, "train"}, {Split::kTest, "test"}};
+constexpr NamedValue<LabelKind> kLabelKindNames[] = {
+    {LabelKind::kEdge, "edge"}, {LabelKind::kFace, "face"}, {LabelKind::kVertex, "vertex"}, {LabelKind::kAuto, "auto"}};
 
-std::string to_string(Split split) { return split == Split::kTrain ? "train" : "test"; }
-
-std::string to_string(LabelKind kind) {
-  switch (kind) {
-    case LabelKind::kEdge:
-      return "edge";
-    case LabelKind::kFace:
-      return "face";
-    case LabelKind::kVertex:
-      return "vertex";
-    case LabelKind::kAuto:
-      return "auto";
-  }
-  return "unknown";
-}
+std::string to_string(DatasetLayout layout) { return name_of(kLayoutNames, layout); }
+std::string to_string(Split split) { return name_of(kSplitNames, split); }
+std::string to_string(LabelKind kind) { return name_of(kLabelKindNames, kind); }
 
 DatasetLayout parse_dataset_layout(const std::string& name) {
-  for (DatasetLayout layout :
-       {DatasetLayout::kMeshCnn, DatasetLayout::kMaron, DatasetLayout::kGeneric})
-    if (name == to_string(layout)) return layout;
-  throw Error("unknown dataset layout '" + name + "' (expected meshcnn, maron or generic)");
+  return value_named(kLayoutNames, name, "dataset layout");
 }
-
-Split parse_split(const std::string& name) {
-  if (name == "train") return Split::kTrain;
-  if (name == "test") return Split::kTest;
-  throw Error("unknown split '" + name + "' (expected train or test)");
-}
-
-LabelKind parse_label_kind(const std::string& name) {
-  for (LabelKind kind : {LabelKind::kEdge, LabelKind::kFace, LabelKind::kVertex, LabelKind::kAuto})
-    if (name == to_string(kind)) return kind;
-  throw Error("unknown label kind '" + name + "' (expected edge, face, vertex or auto)");
-}
+Split parse_split(const std::string& name) { return value_named(kSplitNames, name, "split"); }
+LabelKind parse_label_kind(const std::string& name) { return value_named(kLabelKindNames, name, "label kind"); }
 
 DatasetLayout detect_dataset_layout(const std::string& dir) {
   const fs::path root(dir);

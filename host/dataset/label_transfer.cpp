@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 
 namespace patchseg {
@@ -126,20 +127,13 @@ FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshT
   return labels;
 }
 
-std::string to_string(VertexLabelRule rule) {
-  switch (rule) {
-    case VertexLabelRule::kEdgeLengthMajority:
-      return "edge-length";
-    case VertexLabelRule::kFaceAreaMajority:
-      return "face-area";
-  }
-  return "unknown";
-}
+constexpr NamedValue<VertexLabelRule> kVertexLabelRuleNames[] = {
+    {VertexLabelRule::kEdgeLengthMajority, "edge-length"}, {VertexLabelRule::kFaceAreaMajority, "face-area"}};
+
+std::string to_string(VertexLabelRule rule) { return name_of(kVertexLabelRuleNames, rule); }
 
 VertexLabelRule parse_vertex_label_rule(const std::string& name) {
-  if (name == "edge-length") return VertexLabelRule::kEdgeLengthMajority;
-  if (name == "face-area") return VertexLabelRule::kFaceAreaMajority;
-  throw Error("unknown vertex label rule '" + name + "' (expected edge-length or face-area)");
+  return value_named(kVertexLabelRuleNames, name, "vertex label rule");
 }
 
 VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh,

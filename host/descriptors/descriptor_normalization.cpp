@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 
 namespace patchseg {
 namespace {
@@ -43,14 +44,13 @@ void map_block(DescriptorBlock& block, const VertexData<unsigned char>& valid, b
 
 }  // namespace
 
-const char* normalization_mode_name(NormalizationMode mode) {
-  return mode == NormalizationMode::robust ? "robust" : "minmax";
-}
+constexpr NamedValue<NormalizationMode> kNormalizationNames[] = {{NormalizationMode::min_max, "minmax"},
+                                                                  {NormalizationMode::robust, "robust"}};
+
+const char* normalization_mode_name(NormalizationMode mode) { return name_of(kNormalizationNames, mode); }
 
 NormalizationMode parse_normalization_mode(const std::string& name) {
-  if (name == "minmax") return NormalizationMode::min_max;
-  if (name == "robust") return NormalizationMode::robust;
-  throw Error("unknown descriptor normalization '" + name + "' (minmax or robust)");
+  return value_named(kNormalizationNames, name, "descriptor normalization");
 }
 
 NormalizationRange normalization_range(const DescriptorBlock& block,

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 
 namespace patchseg {
 namespace {
@@ -24,14 +25,13 @@ void check_sizes(const Triangles& faces, const VertexData<int>& vertex_labels) {
 
 }  // namespace
 
-std::string to_string(VoteTieBreak tie_break) {
-  return tie_break == VoteTieBreak::kRandom ? "random" : "confident";
-}
+constexpr NamedValue<VoteTieBreak> kTieBreakNames[] = {{VoteTieBreak::kRandom, "random"},
+                                                       {VoteTieBreak::kMostConfident, "confident"}};
+
+std::string to_string(VoteTieBreak tie_break) { return name_of(kTieBreakNames, tie_break); }
 
 VoteTieBreak parse_vote_tie_break(const std::string& name) {
-  if (name == "random") return VoteTieBreak::kRandom;
-  if (name == "confident") return VoteTieBreak::kMostConfident;
-  throw Error("unknown tie-break '" + name + "' (expected random or confident)");
+  return value_named(kTieBreakNames, name, "tie-break");
 }
 
 FaceData<int> vote_face_labels(const Triangles& faces, const VertexData<int>& vertex_labels,

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 
 namespace patchseg {
 namespace {
@@ -18,19 +19,13 @@ double wrap(double angle, double period) {
 
 }  // namespace
 
-const char* to_string(FlowAngleReference reference) {
-  switch (reference) {
-    case FlowAngleReference::kWedgeCentre: return "wedge-centre";
-    case FlowAngleReference::kFirstEdge: return "first-edge";
-  }
-  return "unknown";
-}
+constexpr NamedValue<FlowAngleReference> kAngleReferenceNames[] = {
+    {FlowAngleReference::kWedgeCentre, "wedge-centre"}, {FlowAngleReference::kFirstEdge, "first-edge"}};
+
+const char* to_string(FlowAngleReference reference) { return name_of(kAngleReferenceNames, reference); }
 
 FlowAngleReference parse_flow_angle_reference(const std::string& name) {
-  for (const FlowAngleReference r : {FlowAngleReference::kWedgeCentre, FlowAngleReference::kFirstEdge}) {
-    if (name == to_string(r)) return r;
-  }
-  throw Error("unknown flow angle reference \"" + name + "\" (wedge-centre or first-edge)");
+  return value_named(kAngleReferenceNames, name, "flow angle reference");
 }
 
 FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan,

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/param/intrinsic_delaunay.hpp"
 #include "host/param/mobius_centering.hpp"
 
@@ -48,11 +49,12 @@ bool harmonic_extension(int num_vertices, const Triangles& faces, const FaceEdge
   return true;
 }
 
+constexpr NamedValue<HarmonicWeights> kWeightNames[] = {{HarmonicWeights::kCotangent, "cotan"},
+                                                        {HarmonicWeights::kIntrinsicDelaunay, "intrinsic"},
+                                                        {HarmonicWeights::kCotangentThenIntrinsicDelaunay, "auto"}};
+
 HarmonicWeights parse_harmonic_weights(const std::string& name) {
-  if (name == "cotan") return HarmonicWeights::kCotangent;
-  if (name == "intrinsic") return HarmonicWeights::kIntrinsicDelaunay;
-  if (name == "auto") return HarmonicWeights::kCotangentThenIntrinsicDelaunay;
-  throw Error("unknown harmonic map weights '" + name + "' (cotan, intrinsic, auto)");
+  return value_named(kWeightNames, name, "harmonic map weights");
 }
 
 bool harmonic_map(const TriangleMesh& patch, const std::vector<int>& boundary, int center,

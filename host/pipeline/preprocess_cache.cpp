@@ -10,6 +10,7 @@
 
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/core/json_integer.hpp"
 #include "host/core/fnv1a.hpp"
 
@@ -21,21 +22,16 @@ static_assert(std::endian::native == std::endian::little, "the cache format is l
 constexpr char kMagic[8] = {'P', 'S', 'G', 'C', 'A', 'C', 'H', 'E'};
 constexpr std::size_t kPreambleBytes = 8 + 4 + 4 + 8 + 8 + 8;
 
-std::string weights_name(HarmonicWeights weights) {
-  switch (weights) {
-    case HarmonicWeights::kCotangent: return "cotangent";
-    case HarmonicWeights::kIntrinsicDelaunay: return "intrinsic_delaunay";
-    case HarmonicWeights::kCotangentThenIntrinsicDelaunay: return "cotangent_then_intrinsic_delaunay";
-  }
-  return "unknown";
-}
+// The names a cache's options record (longer than the command line's, and fixed by the format).
+constexpr NamedValue<HarmonicWeights> kCachedWeightNames[] = {
+    {HarmonicWeights::kCotangent, "cotangent"},
+    {HarmonicWeights::kIntrinsicDelaunay, "intrinsic_delaunay"},
+    {HarmonicWeights::kCotangentThenIntrinsicDelaunay, "cotangent_then_intrinsic_delaunay"}};
+
+std::string weights_name(HarmonicWeights weights) { return name_of(kCachedWeightNames, weights); }
 
 HarmonicWeights weights_from_name(const std::string& name) {
-  for (const HarmonicWeights w : {HarmonicWeights::kCotangent, HarmonicWeights::kIntrinsicDelaunay,
-                                  HarmonicWeights::kCotangentThenIntrinsicDelaunay}) {
-    if (weights_name(w) == name) return w;
-  }
-  throw Error("unknown map weights \"" + name + "\" in preprocess options");
+  return value_named(kCachedWeightNames, name, "map weights");
 }
 
 template <typename T>

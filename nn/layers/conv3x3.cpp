@@ -4,6 +4,7 @@
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/core/process_choice.hpp"
 #include "nn/gemm.hpp"
 #include "nn/init.hpp"
@@ -53,24 +54,14 @@ void set_args(::cl::Kernel& kernel, const Args&... args) {
 
 }  // namespace
 
+constexpr NamedValue<ConvAlgorithm> kAlgorithmNames[] = {
+    {ConvAlgorithm::kAuto, "auto"}, {ConvAlgorithm::kIm2col, "im2col"}, {ConvAlgorithm::kWinograd, "winograd"}};
+
 ConvAlgorithm parse_conv_algorithm(const std::string& name) {
-  if (name == "auto") return ConvAlgorithm::kAuto;
-  if (name == "im2col") return ConvAlgorithm::kIm2col;
-  if (name == "winograd") return ConvAlgorithm::kWinograd;
-  throw Error("unknown convolution algorithm \"" + name + "\" (expected auto, im2col or winograd)");
+  return value_named(kAlgorithmNames, name, "convolution algorithm");
 }
 
-const char* conv_algorithm_name(ConvAlgorithm algorithm) {
-  switch (algorithm) {
-    case ConvAlgorithm::kIm2col:
-      return "im2col";
-    case ConvAlgorithm::kWinograd:
-      return "winograd";
-    case ConvAlgorithm::kAuto:
-      break;
-  }
-  return "auto";
-}
+const char* conv_algorithm_name(ConvAlgorithm algorithm) { return name_of(kAlgorithmNames, algorithm); }
 
 ConvAlgorithm conv_algorithm() { return algorithm_choice().get(); }
 

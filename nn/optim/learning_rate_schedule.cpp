@@ -3,24 +3,18 @@
 #include <cmath>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 
 namespace patchseg::nn {
 
-std::string schedule_kind_name(ScheduleKind kind) {
-  switch (kind) {
-    case ScheduleKind::kExponential: return "exponential";
-    case ScheduleKind::kLinear: return "linear";
-    case ScheduleKind::kConstant: return "constant";
-  }
-  throw Error("learning rate schedule: unknown kind");
-}
+constexpr NamedValue<ScheduleKind> kScheduleNames[] = {{ScheduleKind::kExponential, "exponential"},
+                                                       {ScheduleKind::kLinear, "linear"},
+                                                       {ScheduleKind::kConstant, "constant"}};
+
+std::string schedule_kind_name(ScheduleKind kind) { return name_of(kScheduleNames, kind); }
 
 ScheduleKind parse_schedule_kind(const std::string& name) {
-  if (name == "exponential") return ScheduleKind::kExponential;
-  if (name == "linear") return ScheduleKind::kLinear;
-  if (name == "constant") return ScheduleKind::kConstant;
-  throw Error("learning rate schedule: unknown kind \"" + name +
-              "\" (expected exponential, linear or constant)");
+  return value_named(kScheduleNames, name, "learning rate schedule");
 }
 
 double LearningRateSchedule::rate(int epoch, int epochs) const {
