@@ -9,7 +9,8 @@ import datetime
 import json
 import os
 
-from results_report import machine
+import results_report
+from results_report import command, machine
 
 SCORES = ("area_accuracy", "face_accuracy", "vertex_accuracy", "mean_iou", "meshes")
 
@@ -28,6 +29,7 @@ def main():
     ap.add_argument("--root", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
+    results_report.ROOT = a.root  # the commands are recorded with paths relative to it
     with open(os.path.join(a.run, "run.json")) as f:
         run = json.load(f)
     with open(os.path.join(a.run, "best.json")) as f:
@@ -37,10 +39,6 @@ def main():
     if p.get("curvature_smoothing"):
         features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
     caches = run["cache"] if isinstance(run["cache"], list) else [run["cache"]]
-
-    def command(name):
-        with open(os.path.join(a.work, name + ".cmd")) as f:
-            return f.read().strip().replace(a.root + "/", "")
 
     record = {
         "label": a.label,
@@ -59,8 +57,8 @@ def main():
         "train_command": run.get("command"),
         "recipe": run["recipe"],
         "cache": caches,
-        "validation_command": command("validation"),
-        "test_command": command("test"),
+        "validation_command": command(a.work, "validation"),
+        "test_command": command(a.work, "test"),
         "machine": machine(),
         "device": run.get("device"),
         "date": datetime.date.today().isoformat(),
