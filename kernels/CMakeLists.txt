@@ -13,6 +13,7 @@ set(PATCHSEG_KERNEL_FILES
   nn/sgd.cl
   nn/batch_norm.cl
   nn/dropout.cl
+  nn/mirror_rows.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

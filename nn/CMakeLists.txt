@@ -21,6 +21,7 @@ target_sources(patchseg_nn PRIVATE
   layers/batch_norm2d.cpp
   layers/softmax_cross_entropy.cpp
   layers/dropout.cpp
+  grid_mirror.cpp
   optim/sgd.cpp
 )
 # VGG16, checkpoints, sample sources, inference and the trainer.

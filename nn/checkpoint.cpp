@@ -95,6 +95,7 @@ json training_to_json(const TrainingState& t) {
           {"batch_size", t.batch_size},
           {"samples_per_class", t.samples_per_class},
           {"seed", t.seed},
+          {"mirror_probability", t.mirror_probability},
           {"last_loss", t.last_loss},
           {"last_accuracy", t.last_accuracy},
           {"inputs", t.inputs}};
@@ -116,6 +117,7 @@ TrainingState training_from_json(const json& j) {
   t.batch_size = json_integer_at<int>(j, "batch_size");
   t.samples_per_class = json_integer_at<int>(j, "samples_per_class");
   t.seed = json_integer_at<std::uint64_t>(j, "seed");
+  t.mirror_probability = j.value("mirror_probability", 0.0);
   t.last_loss = j.at("last_loss").get<double>();
   t.last_accuracy = j.at("last_accuracy").get<double>();
   t.inputs = j.value("inputs", std::string());

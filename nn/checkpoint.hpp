@@ -37,6 +37,7 @@ struct TrainingState {
   int batch_size = 0;
   int samples_per_class = 0;           // 0: every sample once per epoch
   std::uint64_t seed = 0;              // the trainer's seed
+  double mirror_probability = 0.0;     // share of training samples mirrored (nn/grid_mirror.hpp)
   double last_loss = 0.0;              // mean training loss of the last epoch
   double last_accuracy = 0.0;          // training accuracy of the last epoch
   // What the model reads: the preprocess options (preprocess_fingerprint)

@@ -5,14 +5,19 @@
 #include <numeric>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
+#include "nn/grid_mirror.hpp"
 #include "nn/memory_sample_source.hpp"
 
 namespace patchseg::nn {
 
 namespace {
 
+constexpr NamedValue<TestTimeMirror> kTestTimeMirrorNames[] = {{TestTimeMirror::kOff, "off"},
+                                                               {TestTimeMirror::kAverage, "average"}};
+
 // Runs `model` in evaluation mode over `ids` in chunks; calls
-// `consume(first, logits)` with each chunk's host logits.
+// `consume(first, inputs, labels)` with each chunk's batch on the device.
 template <typename Consume>
 void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
                     int chunk, Consume consume) {
@@ -28,7 +33,7 @@ void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::s
       part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
                   ids.begin() + static_cast<std::ptrdiff_t>(last));
       source.batch(model.context(), part, inputs, labels);
-      consume(first, model.forward(inputs).download(), labels);
+      consume(first, inputs, labels);
     }
   } catch (...) {
     model.set_mode(saved);
@@ -38,6 +43,12 @@ void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::s
 }
 
 }  // namespace
+
+std::string to_string(TestTimeMirror mirror) { return name_of(kTestTimeMirrorNames, mirror); }
+
+TestTimeMirror parse_test_time_mirror(const std::string& name) {
+  return value_named(kTestTimeMirrorNames, name, "test-time mirror");
+}
 
 std::vector<float> softmax_rows(const std::vector<float>& logits, int classes) {
   std::vector<float> p(logits.size());
@@ -61,19 +72,23 @@ std::vector<int> argmax_rows(const std::vector<float>& values, int classes) {
 }
 
 std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
-                           int chunk) {
+                           int chunk, TestTimeMirror mirror) {
   const int classes = model.options().classes;
   std::vector<float> probabilities(ids.size() * classes);
-  for_each_chunk(model, source, ids, chunk,
-                 [&](std::size_t first, const std::vector<float>& logits, const std::vector<int>&) {
-                   const std::vector<float> p = softmax_rows(logits, classes);
-                   std::copy(p.begin(), p.end(),
-                             probabilities.begin() + static_cast<std::ptrdiff_t>(first * classes));
-                 });
+  GridMirror mirrors(model.context());
+  for_each_chunk(model, source, ids, chunk, [&](std::size_t first, Tensor& inputs, const std::vector<int>&) {
+    std::vector<float> p = softmax_rows(model.forward(inputs).download(), classes);
+    if (mirror == TestTimeMirror::kAverage) {
+      mirrors.mirror_all(inputs);
+      const std::vector<float> q = softmax_rows(model.forward(inputs).download(), classes);
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = 0.5f * (p[k] + q[k]);
+    }
+    std::copy(p.begin(), p.end(), probabilities.begin() + static_cast<std::ptrdiff_t>(first * classes));
+  });
   return probabilities;
 }
 
-std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk) {
+std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk, TestTimeMirror mirror) {
   const Shape sample = model.input_shape(1);
   if (inputs.size() % sample.sample_size() != 0) {
     throw Error("predict: " + std::to_string(inputs.size()) +
@@ -83,7 +98,7 @@ std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int c
   MemorySampleSource source(sample, inputs, std::vector<int>(n, -1));
   std::vector<std::size_t> ids(n);
   std::iota(ids.begin(), ids.end(), std::size_t{0});
-  return predict(model, source, ids, chunk);
+  return predict(model, source, ids, chunk, mirror);
 }
 
 Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t> ids, int chunk) {
@@ -98,7 +113,8 @@ Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t>
   double loss = 0.0;
   std::size_t correct = 0;
   for_each_chunk(model, source, ids, chunk,
-                 [&](std::size_t first, const std::vector<float>& logits, const std::vector<int>& labels) {
+                 [&](std::size_t first, Tensor& inputs, const std::vector<int>& labels) {
+                   const std::vector<float> logits = model.forward(inputs).download();
                    const std::vector<int> best = argmax_rows(logits, classes);
                    for (std::size_t i = 0; i < labels.size(); ++i) {  // sample of the chunk
                      if (labels[i] < 0 || labels[i] >= classes) {

@@ -5,6 +5,7 @@
 // labelled set (the trainer's validation).
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "nn/models/vgg16.hpp"
@@ -14,13 +15,20 @@ namespace patchseg::nn {
 
 inline constexpr int kDefaultInferenceChunk = 256;  // samples per forward pass
 
+// Test-time augmentation: each grid classified alone, or its probabilities
+// averaged with those of its mirror image (nn/grid_mirror.hpp), at twice the
+// inference cost.
+enum class TestTimeMirror { kOff, kAverage };
+std::string to_string(TestTimeMirror mirror);                     // "off", "average"
+TestTimeMirror parse_test_time_mirror(const std::string& name);  // throws patchseg::Error
+
 // Probabilities ids.size() x classes, row-major (rows sum to 1), of the
 // samples `ids` of `source`, `chunk` samples per forward pass.
 std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
-                           int chunk = kDefaultInferenceChunk);
+                           int chunk = kDefaultInferenceChunk, TestTimeMirror mirror = TestTimeMirror::kOff);
 // The same for host inputs N x C x R x R (N = inputs.size() / (C R R)).
 std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs,
-                           int chunk = kDefaultInferenceChunk);
+                           int chunk = kDefaultInferenceChunk, TestTimeMirror mirror = TestTimeMirror::kOff);
 
 // Row-wise softmax of `rows` x `classes` logits, in double, rounded to float.
 std::vector<float> softmax_rows(const std::vector<float>& logits, int classes);

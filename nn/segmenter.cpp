@@ -102,7 +102,7 @@ std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, con
       for (int i = 0; i < count; ++i) ids[i] = i;
       float* out = sum.data() + static_cast<std::ptrdiff_t>(first) * classes;
       for (Member* member : group) {
-        const std::vector<float> p = predict(*member->model, source, ids, options.inference_chunk);
+        const std::vector<float> p = predict(*member->model, source, ids, options.inference_chunk, options.mirror);
         for (std::size_t k = 0; k < p.size(); ++k) out[k] += p[k];
       }
       ++chunks;

@@ -38,6 +38,8 @@ struct SegmentOptions {
   // the paper's plain per-vertex argmax. 2 was best on the validation split
   // (docs/METHOD.md, "Probability smoothing").
   int smoothing_iterations = 2;
+  // Each grid alone, or averaged with its mirror image (nn/predict.hpp).
+  TestTimeMirror mirror = TestTimeMirror::kOff;
   FaceVoteOptions vote{};
   // Called after each chunk with (grids classified, grids in all): one grid per
   // vertex for each distinct set of model inputs.

@@ -51,11 +51,15 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
       sgd_(model.context(), SgdOptions{static_cast<float>(options_.schedule.start),
                                        options_.momentum, options_.weight_decay}),
       loss_(model.context()),
-      rng_(options_.seed) {
+      rng_(options_.seed),
+      mirror_(model.context()) {
   if (options_.epochs <= 0) throw Error("trainer: epochs must be positive");
   if (options_.batch_size <= 0) throw Error("trainer: batch_size must be positive");
   if (options_.samples_per_class < 0) throw Error("trainer: samples_per_class must be >= 0");
   if (options_.progress_every == 0) throw Error("trainer: progress_every must be positive");
+  if (!(options_.mirror_probability >= 0.0 && options_.mirror_probability <= 1.0)) {
+    throw Error("trainer: mirror_probability must be in [0, 1], got " + std::to_string(options_.mirror_probability));
+  }
   options_.schedule.rate(0, options_.epochs);  // validates the schedule
   if (!options_.on_progress) {
     options_.on_progress = [](const TrainingProgress& p) {
@@ -68,6 +72,7 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
   state_.batch_size = options_.batch_size;
   state_.samples_per_class = options_.samples_per_class;
   state_.seed = options_.seed;
+  state_.mirror_probability = options_.mirror_probability;
   state_.inputs = options_.inputs;
   std::ostringstream rng_text;
   rng_text << rng_;
@@ -89,6 +94,7 @@ void Trainer::resume(const std::string& path) {
   differ("batch_size", t.batch_size, options_.batch_size);
   differ("samples_per_class", t.samples_per_class, options_.samples_per_class);
   differ("seed", t.seed, options_.seed);
+  differ("mirror_probability", t.mirror_probability, options_.mirror_probability);
   differ("schedule", schedule_kind_name(t.schedule.kind), schedule_kind_name(options_.schedule.kind));
   differ("schedule start", t.schedule.start, options_.schedule.start);
   differ("schedule end", t.schedule.end, options_.schedule.end);
@@ -163,6 +169,15 @@ std::vector<std::size_t> Trainer::draw_epoch(const SampleSource& train) {
   return ids;
 }
 
+std::vector<std::int32_t> Trainer::draw_mirrors(std::size_t count) {
+  std::vector<std::int32_t> flags(count, 0);
+  if (options_.mirror_probability == 0.0) return flags;
+  constexpr std::uint64_t kSteps = std::uint64_t{1} << 32;
+  const auto threshold = static_cast<std::uint64_t>(options_.mirror_probability * static_cast<double>(kSteps));
+  for (std::int32_t& f : flags) f = bounded(kSteps) < threshold;
+  return flags;
+}
+
 EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) {
   if (state_.epoch >= options_.epochs) {
     throw Error("trainer: all " + std::to_string(options_.epochs) + " epochs are done");
@@ -180,6 +195,7 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
 
   const std::vector<std::size_t> ids = draw_epoch(train);
   if (ids.empty()) throw Error("trainer: the training source has no labelled samples");
+  const std::vector<std::int32_t> mirrors = draw_mirrors(ids.size());
   const auto batch_size = static_cast<std::size_t>(options_.batch_size);
   const std::size_t batches = (ids.size() + batch_size - 1) / batch_size;
   const int classes = model_->options().classes;
@@ -190,6 +206,7 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   double loss_sum = 0.0;
   std::size_t correct = 0, done = 0;
   std::vector<std::size_t> part;
+  std::vector<std::int32_t> part_mirrors;
   auto report = [&](std::size_t batch) {
     TrainingProgress p;
     p.epoch = epoch;
@@ -214,6 +231,9 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
                 ids.begin() + static_cast<std::ptrdiff_t>(last));
     train.batch(model_->context(), part, inputs_, labels_);
+    part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
+                        mirrors.begin() + static_cast<std::ptrdiff_t>(last));
+    mirror_.mirror(inputs_, part_mirrors);
     const Tensor& logits = model_->forward(inputs_);
     const float loss = loss_.forward(logits, labels_);
     const std::vector<int> best = argmax_rows(logits.download(), classes);

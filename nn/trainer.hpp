@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "nn/checkpoint.hpp"
+#include "nn/grid_mirror.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
@@ -74,6 +75,9 @@ struct TrainerOptions {
   float momentum = 0.9f;           // the paper is silent (VGG's value)
   float weight_decay = 5e-4f;      // the paper is silent (VGG's value)
   std::uint64_t seed = 1;          // sampling order
+  // Share of the training samples mirrored across the flow direction
+  // (nn/grid_mirror.hpp), drawn per sample and epoch from the sampler's engine.
+  double mirror_probability = 0.0;
   std::string inputs;              // stored in the checkpoint (TrainingState::inputs)
   // Written atomically after every epoch when not empty.
   std::string checkpoint_path;
@@ -114,6 +118,9 @@ class Trainer {
   // The ids of the next epoch's samples in training order (advances the
   // sampler; train_epoch calls it).
   std::vector<std::size_t> draw_epoch(const SampleSource& train);
+  // Which of `count` samples to mirror (1) this epoch; all 0, drawing
+  // nothing, when mirror_probability is 0.
+  std::vector<std::int32_t> draw_mirrors(std::size_t count);
 
   const TrainingState& state() const { return state_; }
   const TrainerOptions& options() const { return options_; }
@@ -134,6 +141,7 @@ class Trainer {
   SoftmaxCrossEntropy loss_;
   std::mt19937_64 rng_;
   TrainingState state_;
+  GridMirror mirror_;
   Tensor inputs_;
   std::vector<int> labels_;
   std::vector<std::size_t> validation_ids_;  // the fixed subset, drawn on first use

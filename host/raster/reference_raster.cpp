@@ -1,5 +1,8 @@
 #include "host/raster/reference_raster.hpp"
 
+#include <algorithm>
+#include <string>
+
 #include "host/core/error.hpp"
 
 namespace patchseg {
@@ -38,6 +41,26 @@ std::vector<float> reference_raster(const GridMaps& maps, std::span<const float>
     }
   }
   return out;
+}
+
+void mirror_raster_rows(std::span<float> values, int channels, int resolution,
+                        const std::vector<std::int32_t>& flags) {
+  const std::size_t size = static_cast<std::size_t>(resolution);
+  const std::size_t plane = size * size;
+  if (values.size() != flags.size() * static_cast<std::size_t>(channels) * plane) {
+    throw Error("mirror: " + std::to_string(values.size()) + " values are not " + std::to_string(flags.size()) +
+                " grids of " + std::to_string(channels) + " x " + std::to_string(resolution) + " x " +
+                std::to_string(resolution));
+  }
+  for (std::size_t n = 0; n < flags.size(); ++n) {
+    if (flags[n] == 0) continue;
+    for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c) {
+      float* grid = values.data() + (n * static_cast<std::size_t>(channels) + c) * plane;
+      for (std::size_t row = 0; row < size / 2; ++row) {
+        std::swap_ranges(grid + row * size, grid + (row + 1) * size, grid + (size - 1 - row) * size);
+      }
+    }
+  }
 }
 
 }  // namespace patchseg

@@ -9,6 +9,7 @@ patchseg_add_test(test_nn_layers SOURCES
   softmax_cross_entropy_test.cpp
   sgd_test.cpp
   dropout_test.cpp
+  grid_mirror_test.cpp
   determinism_test.cpp
   LIBS PatchSeg::nn
 )

@@ -1,10 +1,12 @@
 // Inference: probabilities are the softmax of the evaluation-mode logits,
 // rows sum to 1, chunking does not change them, and evaluate() counts
-// correct predictions.
+// correct predictions; mirror averaging is the mean over a grid and its
+// mirror image.
 
 #include <cmath>
 #include <numeric>
 
+#include "host/raster/reference_raster.hpp"
 #include "nn/predict.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
@@ -40,6 +42,24 @@ TEST_CASE("predict gives chunk-independent softmax probabilities", "[nn][predict
   const Tensor x = make_tensor(in, inputs);
   const std::vector<float> direct = softmax_rows(model.forward(x).download(), 8);
   check_close("predict vs forward", whole, direct, tolerances::kDeviceFloat);
+}
+
+TEST_CASE("mirror averaging is the mean of the grids' and their mirrors' probabilities", "[nn][predict]") {
+  Vgg16 model(device(), tiny_vgg16(8));
+  const int n = 5;
+  const Shape in = model.input_shape(n);
+  const std::vector<float> inputs = random_values(in.count(), -1, 1, 43);
+  std::vector<float> mirrored = inputs;
+  patchseg::mirror_raster_rows(mirrored, in.c, in.h, std::vector<std::int32_t>(n, 1));
+  const std::vector<float> plain = predict(model, inputs, 2);
+  const std::vector<float> of_mirrors = predict(model, mirrored, 2);
+  const std::vector<float> averaged = predict(model, inputs, 2, TestTimeMirror::kAverage);
+  std::vector<float> mean(plain.size());
+  for (std::size_t k = 0; k < mean.size(); ++k) mean[k] = 0.5f * (plain[k] + of_mirrors[k]);
+  check_close("averaged vs mean", averaged, mean, tolerances::kDeviceFloat);
+  CHECK(averaged != plain);  // the network is not symmetric by itself
+  CHECK(parse_test_time_mirror(to_string(TestTimeMirror::kAverage)) == TestTimeMirror::kAverage);
+  CHECK_THROWS_WITH(parse_test_time_mirror("both"), Catch::Contains("expected off or average"));
 }
 
 TEST_CASE("evaluate scores predictions against labels", "[nn][predict]") {

@@ -1,6 +1,7 @@
 // The trainer: class-balanced epoch draws, learning on a separable data set,
 // bit-identical resume, the CSV log and progress reports, option checks.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -135,8 +136,11 @@ TEST_CASE("a tiny vgg16 learns a separable pattern data set", "[nn][trainer]") {
 }
 
 TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run", "[nn][trainer]") {
+  const double mirror_probability = GENERATE(0.0, 0.5);
+  INFO("mirror_probability " << mirror_probability);
   MemorySampleSource train = pattern_dataset(8, 6, 4, 32, 21);
   TrainerOptions o;
+  o.mirror_probability = mirror_probability;
   o.epochs = 3;
   o.batch_size = 16;
   o.samples_per_class = 5;  // 40 samples: batches of 16, 16, 8
@@ -176,6 +180,32 @@ TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run",
   CHECK(t3.state().sampler_rng == t1.state().sampler_rng);
 }
 
+TEST_CASE("mirroring draws its share of the samples and changes the training", "[nn][trainer]") {
+  MemorySampleSource train = pattern_dataset(8, 6, 4, 32, 21);
+  TrainerOptions o;
+  o.epochs = 1;
+  o.batch_size = 16;
+  o.samples_per_class = 5;
+  o.schedule = {ScheduleKind::kConstant, 0.02, 0.02};
+  std::vector<std::vector<float>> weights;
+  for (const double p : {0.0, 0.5}) {
+    o.mirror_probability = p;
+    Vgg16 model(device(), tiny_vgg16(4, true, 6));
+    Trainer t(model, quiet(o));
+    t.fit(train);
+    weights.push_back(state_values(model).front());
+  }
+  CHECK(weights[0] != weights[1]);
+  Vgg16 model(device(), tiny_vgg16(4));
+  o.mirror_probability = 0.25;
+  Trainer t(model, quiet(o));
+  const std::vector<std::int32_t> flags = t.draw_mirrors(20000);
+  const double share = std::count(flags.begin(), flags.end(), 1) / 20000.0;
+  CHECK(share == Approx(0.25).margin(0.02));
+  o.mirror_probability = 1.5;
+  CHECK_THROWS_WITH(Trainer(model, quiet(o)), Catch::Contains("mirror_probability must be in [0, 1]"));
+}
+
 TEST_CASE("resume rejects a checkpoint of other training options", "[nn][trainer]") {
   MemorySampleSource train = pattern_dataset(8, 1, 4, 32, 2);
   TrainerOptions o;
@@ -195,6 +225,11 @@ TEST_CASE("resume rejects a checkpoint of other training options", "[nn][trainer
   CHECK_THROWS_WITH(t.resume(o.checkpoint_path),
                     Catch::Contains(o.checkpoint_path) &&
                         Catch::Contains("batch_size 8 in the checkpoint, 16 in the options"));
+  TrainerOptions mirrored = o;
+  mirrored.mirror_probability = 0.5;
+  Trainer t_mirrored(model, quiet(mirrored));
+  CHECK_THROWS_WITH(t_mirrored.resume(o.checkpoint_path),
+                    Catch::Contains("mirror_probability 0 in the checkpoint, 0.5 in the options"));
   MemorySampleSource eight_channels = unbalanced_source();  // the model takes 4
   CHECK_THROWS_AS(t.train_epoch(eight_channels), patchseg::Error);
 }

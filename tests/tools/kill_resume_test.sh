@@ -62,13 +62,14 @@ done
 [ -z "$(find "$work/cache" -name '*.tmp*')" ] || fail "temporary files left in the cache"
 
 # --- train: the checkpoint of each epoch is written atomically; a restart
-# resumes from the last one (or starts afresh before the first).
+# resumes from the last one (or starts afresh before the first), given only
+# the run folder (the other options come from its run.json).
 train=(train --cache "$work/cache_whole" --width 0.0625 --samples-per-class 32 --epochs 8 --schedule exponential
-       --lr-start 0.02 --lr-end 0.002 --validation-fraction 0.2 --progress-every 1000)
+       --lr-start 0.02 --lr-end 0.002 --validation-fraction 0.2 --mirror 0.5 --progress-every 1000)
 "$patchseg" "${train[@]}" --out "$work/whole" > /dev/null 2>&1
 train_resuming() {  # --resume once a checkpoint exists; exec, so that the kill reaches patchseg
   if [ -e "$work/killed/checkpoint.psm" ]; then
-    exec "$patchseg" "${train[@]}" --out "$work/killed" --resume
+    exec "$patchseg" train --out "$work/killed" --resume --progress-every 1000
   else
     exec "$patchseg" "${train[@]}" --out "$work/killed"
   fi

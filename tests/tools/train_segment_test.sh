@@ -86,6 +86,13 @@ expect_exit 0 "segmented .*model .*default.psm" segment "$work/data/test/pose9.o
 expect_exit 3 "a run is already here" "${train[@]}" --out "$work/full" --epochs 4
 expect_exit 3 "cannot resume: .*seed" "${train[@]}" --out "$work/full" --epochs 5 --seed 7 --resume
 expect_exit 3 "nothing to resume" "${train[@]}" --out "$work/none" --epochs 1 --resume
+expect_exit 3 "nothing to resume" train --out "$work/none" --resume
+expect_exit 2 "--cache is required" train --out "$work/none"
+# Resumed from the folder alone: the options, paths with spaces and quotes included, come from run.json.
+cp -r "$work/cache" "$work/odd 'cache'"
+"$patchseg" train --cache "$work/odd 'cache'" --out "$work/odd run" --width 0.125 --samples-per-class 8 \
+  --epochs 1 --validation-fraction 0 > /dev/null 2>&1
+expect_exit 0 "trained 2 epochs" train --out "$work/odd run" --epochs 2 --resume
 expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
 # Pooled caches: the same options train on both; other options are refused.
 "$patchseg" preprocess --dataset "$work/data" --out "$work/cache_m40" --m 40 > /dev/null 2>&1

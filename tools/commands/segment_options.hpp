@@ -22,6 +22,13 @@ inline void add_classification_options(CLI::App& command, nn::SegmentOptions& op
                   "(each: half a vertex's own, half its neighbours' mean; 0: plain per-vertex argmax)")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          "--mirror", [&options](const std::string& name) { options.mirror = nn::parse_test_time_mirror(name); },
+          "Classify each vertex's grid alone (off) or average it with its mirror image across the flow "
+          "direction (average: left and right limbs are mirror images; twice the inference time)")
+      ->check(CLI::IsMember({"off", "average"}))
+      ->default_str(nn::to_string(options.mirror));
 }
 
 }  // namespace patchseg::tools

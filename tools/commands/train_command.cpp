@@ -9,12 +9,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <iterator>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "host/cl/device_context.hpp"
 #include "host/core/atomic_file.hpp"
@@ -47,7 +50,7 @@ const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
 struct TrainArgs {
   std::vector<std::string> caches;  // their training splits are pooled
   std::string out, recipe = "cpu", device, schedule = "exponential";
-  double width = 0, lr_start = 0, lr_end = 0, validation_fraction = 0.1;
+  double width = 0, lr_start = 0, lr_end = 0, validation_fraction = 0.1, mirror = 0;
   int epochs = 0, samples_per_class = -1, batch = 64;
   std::size_t validation_samples = 4000, progress_every = 50;
   bool batch_norm = true, resume = false;
@@ -99,18 +102,61 @@ void write_curves(const std::string& log_path, const std::string& png_path) {
   write_png(plot_curves(panels), png_path);
 }
 
+// `word` as one POSIX shell word: single-quoted unless it is plain.
+std::string shell_word(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || std::string_view("_./:=+-,@%").find(ch) != std::string_view::npos;
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (const char ch : word) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return quoted + "'";
+}
+
+// The words of a command line written by canonical_command (plain words,
+// single-quoted pieces and backslash-escaped characters; adjacent pieces
+// join into one word).
+std::vector<std::string> shell_words(const std::string& line) {
+  std::vector<std::string> words;
+  std::string word;
+  bool in_word = false, quoted = false, escaped = false;
+  for (const char ch : line) {
+    if (escaped) {
+      word += ch;
+      escaped = false;
+    } else if (quoted) {
+      if (ch == '\'') quoted = false;
+      else word += ch;
+    } else if (ch == '\\') {
+      escaped = in_word = true;
+    } else if (ch == '\'') {
+      quoted = in_word = true;
+    } else if (ch == ' ') {
+      if (in_word) words.push_back(word);
+      word.clear();
+      in_word = false;
+    } else {
+      word += ch;
+      in_word = true;
+    }
+  }
+  if (quoted || escaped) throw Error("unterminated quote in the recorded command: " + line);
+  if (in_word) words.push_back(word);
+  return words;
+}
+
 // Every option spelled out: the command that repeats this run exactly.
 std::string canonical_command(const TrainArgs& a) {
   std::ostringstream c;
   c << "patchseg train";
-  for (const std::string& cache : a.caches) c << " --cache " << cache;
-  c << " --out " << a.out << " --recipe " << a.recipe
+  for (const std::string& cache : a.caches) c << " --cache " << shell_word(cache);
+  c << " --out " << shell_word(a.out) << " --recipe " << a.recipe
     << " --width " << a.width << " --epochs " << a.epochs << " --samples-per-class "
     << a.samples_per_class << " --lr-start " << a.lr_start << " --lr-end " << a.lr_end
     << " --schedule " << a.schedule << " --batch " << a.batch << " --batch-norm "
     << (a.batch_norm ? "true" : "false") << " --dropout " << a.dropout << " --validation-fraction "
     << a.validation_fraction << " --validation-samples " << a.validation_samples << " --seed "
-    << a.seed;
+    << a.seed << " --mirror " << a.mirror;
   return c.str();
 }
 
@@ -159,6 +205,9 @@ void run_train(TrainArgs& a) {
     throw InputError(checkpoint.string(),
                      "a run is already here: pass --resume to continue it or choose another --out");
   }
+  if (a.caches.empty()) {
+    throw InputError((run / "run.json").string(), "records no cache to resume from: pass --cache");
+  }
   std::vector<CacheEntry> train_entries;
   for (const std::string& cache : a.caches) {
     std::cerr << "patchseg train: reading " << cache << "/train\n";
@@ -198,6 +247,7 @@ void run_train(TrainArgs& a) {
   t.samples_per_class = a.samples_per_class;
   t.schedule = {nn::parse_schedule_kind(a.schedule), a.lr_start, a.lr_end};
   t.seed = a.seed;
+  t.mirror_probability = a.mirror;
   t.inputs = inputs_description(train);
   t.checkpoint_path = checkpoint.string();
   t.log_path = log.string();
@@ -236,7 +286,7 @@ void run_train(TrainArgs& a) {
       {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
       {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
       {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
-      {"seed", a.seed}, {"validation_fraction", a.validation_fraction},
+      {"seed", a.seed}, {"mirror", a.mirror}, {"validation_fraction", a.validation_fraction},
       {"validation_samples", a.validation_samples}, {"train_meshes", train_names},
       {"validation_meshes", validation_names}, {"train_samples", train.size()},
       {"inputs", nlohmann::json::parse(t.inputs)}};
@@ -258,6 +308,37 @@ void run_train(TrainArgs& a) {
             << " at epoch " << best.epoch + 1 << "; model " << model_path.string() << "\n";
 }
 
+// --resume: the options not given on the command line are the run's own,
+// from the command its run.json records, so `train --out RUN --resume`
+// continues RUN as it was started.
+void take_recorded_options(CLI::App& command, const std::string& out) {
+  const fs::path path = fs::path(out) / "run.json";
+  std::ifstream in(path);
+  if (!in) return;  // the trainer then names what is missing
+  std::vector<std::string> words;
+  try {
+    words = shell_words(nlohmann::json::parse(in).at("command").get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), std::string("malformed: ") + e.what());
+  } catch (const Error& e) {
+    throw InputError(path.string(), e.what());
+  }
+  std::map<std::string, std::vector<std::string>> recorded;
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {
+    if (words[i].rfind("--", 0) == 0) recorded[words[i]].push_back(words[++i]);
+  }
+  for (const auto& [name, values] : recorded) {
+    CLI::Option* option = command.get_option_no_throw(name);
+    if (option == nullptr || option->count() > 0) continue;
+    option->add_result(values);
+    try {
+      option->run_callback();
+    } catch (const CLI::Error& e) {
+      throw InputError(path.string(), "recorded " + name + ": " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app) {
@@ -265,8 +346,8 @@ void add_train_command(CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   cmd->add_option("--cache", a->caches,
                   "Preprocess cache (patchseg preprocess --out); repeated, the caches' training meshes are pooled "
-                  "(same preprocess options; a mesh name in several caches goes to one side of the validation split)")
-      ->required()
+                  "(same preprocess options; a mesh name in several caches goes to one side of the validation split); "
+          "with --resume, the run's own if not given")
       ->allow_extra_args(false);
   cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
   cmd->add_option("--recipe", a->recipe,
@@ -295,12 +376,23 @@ void add_train_command(CLI::App& app) {
                   "Validation samples scored each epoch (fixed subset), 0 = all")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Initialization and sampling seed")->capture_default_str();
+  cmd->add_option("--mirror", a->mirror,
+                  "Share of the training samples mirrored across the flow direction each epoch "
+                  "(left and right limbs are mirror images)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--device", a->device, "OpenCL device: index or name substring");
   cmd->add_option("--progress-every", a->progress_every, "Batches between progress lines")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_flag("--resume", a->resume, "Continue the run in --out from its checkpoint");
-  cmd->callback([a] { run_train(*a); });
+  cmd->add_flag("--resume", a->resume,
+                "Continue the run in --out from its checkpoint, with the options it was started with "
+                "(those given here must agree with them)");
+  cmd->callback([cmd, a] {
+    if (a->resume) take_recorded_options(*cmd, a->out);
+    if (a->caches.empty() && !a->resume) throw CLI::RequiredError("--cache");
+    run_train(*a);
+  });
 }
 
 }  // namespace patchseg::tools

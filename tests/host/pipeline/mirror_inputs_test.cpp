@@ -11,22 +11,6 @@ using namespace patchseg;
 
 namespace {
 
-// Reflects every grid across the flow axis (+x): rows r and R - 1 - r swap.
-void mirror_grid_rows(GridMaps& grids) {
-  const std::size_t row = static_cast<std::size_t>(grids.resolution) * 3;
-  const std::size_t grid = row * static_cast<std::size_t>(grids.resolution);
-  for (std::size_t g = 0; g < static_cast<std::size_t>(grids.num_grids); ++g) {
-    for (int top = 0, bottom = grids.resolution - 1; top < bottom; ++top, --bottom) {
-      const std::size_t a = g * grid + static_cast<std::size_t>(top) * row;
-      const std::size_t b = g * grid + static_cast<std::size_t>(bottom) * row;
-      std::swap_ranges(grids.cell_vertices.begin() + a, grids.cell_vertices.begin() + a + row,
-                       grids.cell_vertices.begin() + b);
-      std::swap_ranges(grids.cell_weights.begin() + a, grids.cell_weights.begin() + a + row,
-                       grids.cell_weights.begin() + b);
-    }
-  }
-}
-
 std::vector<float> raster(const MeshInputs& inputs, const GridMaps& grids) {
   const auto& d = inputs.descriptors.values;  // row-major, as the rasterizer reads it
   return reference_raster(grids, std::span<const float>(d.data(), static_cast<std::size_t>(d.size())),
@@ -67,10 +51,11 @@ TEST_CASE("the inputs of a mirrored mesh are the mirrored inputs", "[pipeline]")
     const MeshInputs reflected = compute_mesh_inputs(mirrored, options);
     // Descriptors are intrinsic (and orientation-aware): the same per vertex.
     REQUIRE((original.descriptors.values - reflected.descriptors.values).cwiseAbs().maxCoeff() < 1e-5f);
-    GridMaps flipped = original.grids;
-    mirror_grid_rows(flipped);
     const int n = original.grids.num_grids;
-    const int mirror_matches = matching_grids(raster(reflected, reflected.grids), raster(original, flipped), n);
+    std::vector<float> flipped = raster(original, original.grids);
+    mirror_raster_rows(flipped, static_cast<int>(original.descriptors.values.cols()), original.grids.resolution,
+                       std::vector<std::int32_t>(n, 1));
+    const int mirror_matches = matching_grids(raster(reflected, reflected.grids), flipped, n);
     const int plain_matches = matching_grids(raster(reflected, reflected.grids), raster(original, original.grids), n);
     INFO((reference == FlowAngleReference::kWedgeCentre ? "wedge centre" : "first edge")
          << ": " << mirror_matches << " of " << n << " grids mirror, " << plain_matches << " equal unmirrored");
