@@ -49,6 +49,8 @@ def main():
         "flow_angles": p.get("flow_angles", "first-edge"),
         "width": run["model"].split("width ")[1].split()[0],
         "caches": len(caches),
+        # Share of the training samples mirrored (train --mirror); runs before the option: none.
+        "mirror": run.get("mirror", 0),
         "best_epoch": best["epoch"] + 1,  # best.json counts from 0, the training log from 1
         "epochs": run["epochs"],
         "validation": scores(os.path.join(a.work, "validation.out")),

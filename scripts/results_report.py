@@ -77,13 +77,13 @@ def ablation_section(records_dir):
              "(`evaluate --held-out RUN`), on which options are chosen, and on the test split. Area-weighted %, "
              "best on the validation meshes first. Each row is a record in `docs/ablations/` "
              "(`scripts/record_ablation.sh LABEL RUN`), kept with the machine and date it was measured on.",
-             "", "| run | features | normalization | m | flow angles | width | caches pooled | best epoch | "
-             "validation % | test % | test mean IoU % |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "", "| run | features | normalization | m | flow angles | width | caches pooled | mirrored | "
+             "best epoch | validation % | test % | test mean IoU % |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in records:
         val, test = r["validation"], r["test"]
         lines.append(f"| {r['label']} | {r['features']} | {r['normalization']} | {r['m']:g} | "
-                     f"{r['flow_angles']} | {r['width']} | {r['caches']} | {r['best_epoch']} of "
+                     f"{r['flow_angles']} | {r['width']} | {r['caches']} | {r.get('mirror', 0):g} | {r['best_epoch']} of "
                      f"{r['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
                      f"{pct(test['area_accuracy'])} | {pct(test['mean_iou'])} |")
     lines += ["", "The commands:", ""]
