@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
@@ -75,11 +76,12 @@ std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector
                            int chunk, TestTimeMirror mirror) {
   const int classes = model.options().classes;
   std::vector<float> probabilities(ids.size() * classes);
-  GridMirror mirrors(model.context());
+  std::optional<GridMirror> mirrors;  // its program is built only when used
+  if (mirror == TestTimeMirror::kAverage) mirrors.emplace(model.context());
   for_each_chunk(model, source, ids, chunk, [&](std::size_t first, Tensor& inputs, const std::vector<int>&) {
     std::vector<float> p = softmax_rows(model.forward(inputs).download(), classes);
-    if (mirror == TestTimeMirror::kAverage) {
-      mirrors.mirror_all(inputs);
+    if (mirrors) {
+      mirrors->mirror_all(inputs);
       const std::vector<float> q = softmax_rows(model.forward(inputs).download(), classes);
       for (std::size_t k = 0; k < p.size(); ++k) p[k] = 0.5f * (p[k] + q[k]);
     }

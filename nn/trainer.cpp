@@ -51,8 +51,7 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
       sgd_(model.context(), SgdOptions{static_cast<float>(options_.schedule.start),
                                        options_.momentum, options_.weight_decay}),
       loss_(model.context()),
-      rng_(options_.seed),
-      mirror_(model.context()) {
+      rng_(options_.seed) {
   if (options_.epochs <= 0) throw Error("trainer: epochs must be positive");
   if (options_.batch_size <= 0) throw Error("trainer: batch_size must be positive");
   if (options_.samples_per_class < 0) throw Error("trainer: samples_per_class must be >= 0");
@@ -60,6 +59,7 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
   if (!(options_.mirror_probability >= 0.0 && options_.mirror_probability <= 1.0)) {
     throw Error("trainer: mirror_probability must be in [0, 1], got " + std::to_string(options_.mirror_probability));
   }
+  if (options_.mirror_probability > 0.0) mirror_.emplace(model.context());
   options_.schedule.rate(0, options_.epochs);  // validates the schedule
   if (!options_.on_progress) {
     options_.on_progress = [](const TrainingProgress& p) {
@@ -231,9 +231,11 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
                 ids.begin() + static_cast<std::ptrdiff_t>(last));
     train.batch(model_->context(), part, inputs_, labels_);
-    part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
-                        mirrors.begin() + static_cast<std::ptrdiff_t>(last));
-    mirror_.mirror(inputs_, part_mirrors);
+    if (mirror_) {
+      part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
+                          mirrors.begin() + static_cast<std::ptrdiff_t>(last));
+      mirror_->mirror(inputs_, part_mirrors);
+    }
     const Tensor& logits = model_->forward(inputs_);
     const float loss = loss_.forward(logits, labels_);
     const std::vector<int> best = argmax_rows(logits.download(), classes);

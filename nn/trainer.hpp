@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -141,7 +142,7 @@ class Trainer {
   SoftmaxCrossEntropy loss_;
   std::mt19937_64 rng_;
   TrainingState state_;
-  GridMirror mirror_;
+  std::optional<GridMirror> mirror_;  // made only when mirror_probability > 0
   Tensor inputs_;
   std::vector<int> labels_;
   std::vector<std::size_t> validation_ids_;  // the fixed subset, drawn on first use

@@ -7,9 +7,9 @@
 //   run.json        the options and the meshes of each split
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
 #include <iterator>
 #include <iostream>
 #include <limits>
@@ -347,7 +347,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--cache", a->caches,
                   "Preprocess cache (patchseg preprocess --out); repeated, the caches' training meshes are pooled "
                   "(same preprocess options; a mesh name in several caches goes to one side of the validation split); "
-          "with --resume, the run's own if not given")
+                  "with --resume, the run's own if not given")
       ->allow_extra_args(false);
   cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
   cmd->add_option("--recipe", a->recipe,
