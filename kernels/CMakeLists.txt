@@ -5,6 +5,7 @@ set(PATCHSEG_KERNEL_FILES
   raster/raster_grid.cl
   nn/im2col.cl
   nn/winograd.cl
+  nn/direct_conv.cl
   nn/conv_layout.cl
   nn/bias.cl
   nn/relu.cl

@@ -176,8 +176,13 @@ def main():
         out.append(f"| {r['width']} | {r['mode']} | {ours:.1f} | {theirs} | {ratio} |")
     if ours_setup:
         conv = ours_setup[0]["conv_algorithm"]
-        # Every VGG16 layer on 32 x 32 grids has an even size, so auto means Winograd throughout.
-        conv_note = " (Winograd F(2x2, 3x3) on every layer)" if conv in ("auto", "winograd") else ""
+        # Every VGG16 layer on 32 x 32 grids has an even size: Winograd applies wherever chosen.
+        conv_notes = {
+            "winograd": " (Winograd F(2x2, 3x3) on every layer)",
+            "auto": " (on a CPU device the direct forward for layers of up to 64 x 128 channels, "
+                    "Winograd F(2x2, 3x3) for the others and for every backward pass; on a GPU Winograd)",
+        }
+        conv_note = conv_notes.get(conv, "")
         out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{conv}`{conv_note}, GEMM backend "
                 f"`{ours_setup[0]['gemm_backend']}` (docs/METHOD.md, \"Convolution\" and \"GEMM backend\")."]
     if setup:

@@ -55,7 +55,8 @@ void set_args(::cl::Kernel& kernel, const Args&... args) {
 }  // namespace
 
 constexpr NamedValue<ConvAlgorithm> kAlgorithmNames[] = {
-    {ConvAlgorithm::kAuto, "auto"}, {ConvAlgorithm::kIm2col, "im2col"}, {ConvAlgorithm::kWinograd, "winograd"}};
+    {ConvAlgorithm::kAuto, "auto"}, {ConvAlgorithm::kIm2col, "im2col"}, {ConvAlgorithm::kWinograd, "winograd"},
+    {ConvAlgorithm::kDirect, "direct"}};
 
 ConvAlgorithm parse_conv_algorithm(const std::string& name) {
   return value_named(kAlgorithmNames, name, "convolution algorithm");
@@ -93,6 +94,9 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   wino_input_grad_ = context.kernel("nn/winograd.cl", "winograd_input_gradient");
   wino_output_ = context.kernel("nn/winograd.cl", "winograd_output_transform");
   wino_output_grad_ = context.kernel("nn/winograd.cl", "winograd_output_gradient");
+  direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
+  direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
+  direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
   scale_ = Tensor(context, b_shape);
   offset_ = Tensor(context, b_shape);
   weight_slice_ = tile_slice(out_channels, in_channels);
@@ -126,18 +130,47 @@ void Conv3x3::convolve(const Tensor& input, bool relu) {
   const ConvAlgorithm algorithm = conv_algorithm();
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
+  // Measured on an AVX-512 CPU (docs/METHOD.md, "Convolution"): the direct
+  // kernel wins up to 64 -> 128 channels; beyond, Winograd's GEMMs are large
+  // enough to run near peak and their 2.25 times fewer multiply-adds win.
+  constexpr int kDirectMaxChannelProduct = 64 * 128;
+  const bool direct = algorithm == ConvAlgorithm::kDirect ||
+                      (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
+                       in_channels_ * out_channels_ <= kDirectMaxChannelProduct);
+  lowered_ready_ = !direct;
+  if (direct) {
+    convolve_direct(input, relu_flag);
+    return;
+  }
+  lower(input);
   if (!winograd_) {
     const int columns = s.n * s.h * s.w;
     const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
-    reserve(lowered_, *context_, rows * columns);
-    reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
-    set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
-    context_->enqueue_3d(im2col_, s.h, s.c, s.n);
     gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
          weight_.value.buffer(), rows, lowered_, columns, 0.0f, product_, columns);
     set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
              out_channels_, s.h * s.w, s.n, output_.handle());
     context_->enqueue_2d(to_nkp_affine_, out_channels_, s.n);
+    return;
+  }
+  const int columns = s.n * (s.h / 2) * (s.w / 2);
+  const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
+  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f,
+               winograd_weight_, in_channels_, lowered_, columns, 0.0f, product_, columns,
+               batch_of_slices(weight_slice_, v_slice, m_slice));
+  set_args(wino_output_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
+           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
+  context_->enqueue_3d(wino_output_, s.h / 2, out_channels_, s.n);
+}
+
+void Conv3x3::lower(const Tensor& input) {
+  const Shape& s = input.shape();
+  if (!winograd_) {
+    const int columns = s.n * s.h * s.w;
+    reserve(lowered_, *context_, static_cast<std::size_t>(in_channels_) * 9 * columns);
+    reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
+    set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
+    context_->enqueue_3d(im2col_, s.h, s.c, s.n);
     return;
   }
   const int columns = s.n * (s.h / 2) * (s.w / 2);
@@ -149,12 +182,34 @@ void Conv3x3::convolve(const Tensor& input, bool relu) {
   context_->enqueue_2d(wino_weight_, in_channels_, out_channels_);
   set_args(wino_input_, input.handle(), s.c, s.h, s.w, columns, v_slice, lowered_.handle());
   context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
-  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f,
-               winograd_weight_, in_channels_, lowered_, columns, 0.0f, product_, columns,
-               batch_of_slices(weight_slice_, v_slice, m_slice));
-  set_args(wino_output_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
-           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
-  context_->enqueue_3d(wino_output_, s.h / 2, out_channels_, s.n);
+}
+
+void Conv3x3::convolve_direct(const Tensor& input, int relu_flag) {
+  constexpr int kChannelBlock = 16, kPixels = 8;  // direct_conv.cl's float16 and DIRECT_PIXELS
+  // Work-groups of a few pixel groups: PoCL's own choice vectorizes across
+  // work-items and runs the kernel's vector code 1.5-2 times slower.
+  constexpr std::size_t kGroupsPerWorkGroup = 4;
+  const Shape& s = input.shape();
+  const std::size_t padded_count = static_cast<std::size_t>(s.n) * s.c * (s.h + 2) * (s.w + 2);
+  if (padded_count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw Error("conv3x3: a padded input of " + std::to_string(padded_count) +
+                " floats exceeds the direct kernel's int indexing; use a smaller batch");
+  const int padded_out = (out_channels_ + kChannelBlock - 1) / kChannelBlock * kChannelBlock;
+  reserve(padded_input_, *context_, padded_count);
+  reserve(direct_weight_, *context_, static_cast<std::size_t>(in_channels_) * 9 * padded_out);
+  set_args(direct_pad_, input.handle(), s.h, s.w, padded_input_.handle());
+  context_->enqueue_2d(direct_pad_, s.h + 2, static_cast<std::size_t>(s.n) * s.c);
+  set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_out,
+           direct_weight_.handle());
+  context_->enqueue_2d(direct_weight_layout_, padded_out, in_channels_);
+  const int pixels = s.n * s.h * s.w;
+  const std::size_t groups = (static_cast<std::size_t>(pixels) + kPixels - 1) / kPixels;
+  set_args(direct_forward_, padded_input_.handle(), direct_weight_.handle(), scale_.handle(),
+           offset_.handle(), relu_flag, in_channels_, out_channels_, padded_out, s.h, s.w, pixels,
+           output_.handle());
+  context_->enqueue_2d(direct_forward_,
+                       (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
+                       padded_out / kChannelBlock, kGroupsPerWorkGroup, 1);
 }
 
 const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
@@ -188,6 +243,7 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), output_shape(s), "conv3x3 backward");
   if (input_gradient_) input_grad_.ensure(*context_, s);
+  if (s.n * s.h * s.w != 0 && !lowered_ready_) lower(*input_);
   if (s.n * s.h * s.w == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);

@@ -16,6 +16,12 @@
 // with the bias: 2.25 times fewer multiply-adds and a lowered input of 4 C N H W
 // values instead of 9. Backward runs the transposes of the same steps.
 //
+// Direct (kernels/nn/direct_conv.cl), forward only: no lowering and no GEMM,
+// 16 output channels at 8 pixels per work-item in vector registers; the CPU
+// devices' default for layers of up to 64 x 128 channels, where it beats both
+// GEMM forms. Backward then runs Winograd's (even H and W) or im2col's steps,
+// lowering the saved input first.
+//
 // For inference, forward_eval_bn_relu() folds a following batch norm and ReLU
 // into the kernel that writes the output.
 
@@ -28,12 +34,13 @@
 namespace patchseg::nn {
 
 enum class ConvAlgorithm {
-  kAuto,      // Winograd where H and W are even, im2col elsewhere (the default)
+  kAuto,      // the default: direct forward on CPU devices up to 64 x 128 channels, else as kWinograd
   kIm2col,    // im2col everywhere
   kWinograd,  // Winograd where H and W are even (it needs them even), im2col elsewhere
+  kDirect,    // direct forward everywhere, backward as kWinograd
 };
 
-// "auto", "im2col" or "winograd"; throws patchseg::Error on another name.
+// "auto", "im2col", "winograd" or "direct"; throws patchseg::Error on another name.
 ConvAlgorithm parse_conv_algorithm(const std::string& name);
 const char* conv_algorithm_name(ConvAlgorithm algorithm);  // the inverse
 // The process-wide choice: set_conv_algorithm, else the PATCHSEG_CONV
@@ -71,9 +78,13 @@ class Conv3x3 final : public Layer {
   // scale_, offset_ = the affine map after the convolution: the bias alone
   // (bn nullptr) or the bias and an evaluation-mode batch norm.
   void set_affine(BatchNorm2d* bn);
-  // The forward pass: lowers the input and multiplies (into product_), then
-  // writes output_ = f(scale_ * conv + offset_), f the ReLU if `relu`.
+  // The forward pass: output_ = f(scale_ * conv + offset_), f the ReLU if
+  // `relu`, directly or by lowering the input and multiplying (into product_).
   void convolve(const Tensor& input, bool relu);
+  void convolve_direct(const Tensor& input, int relu_flag);
+  // The GEMM operands of the algorithm in winograd_: lowered_ from `input`
+  // (and the transformed weights for Winograd), product_ large enough.
+  void lower(const Tensor& input);
   void backward_im2col(const Tensor& output_grad, const Shape& s);
   void backward_winograd(const Tensor& output_grad, const Shape& s);
   void sum_bias_gradient(int offset, int columns);
@@ -81,7 +92,8 @@ class Conv3x3 final : public Layer {
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
-  bool winograd_ = false;  // the algorithm of the last forward
+  bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
+  bool lowered_ready_ = false;  // whether lowered_ holds the last forward's input
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
@@ -91,11 +103,14 @@ class Conv3x3 final : public Layer {
   // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4); then dY' or dM in backward.
   cl::Buffer<float> product_;
   cl::Buffer<float> winograd_weight_, winograd_weight_grad_;  // 16 x K x C
+  cl::Buffer<float> padded_input_;  // the direct kernel's N x C x (H+2) x (W+2)
+  cl::Buffer<float> direct_weight_;  // C x 9 x K rounded up to 16
   int weight_slice_ = 0;  // elements between their slices
   Tensor scale_, offset_;  // K
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
   ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
       wino_output_, wino_output_grad_;
+  ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_;
 };
 
 }  // namespace patchseg::nn

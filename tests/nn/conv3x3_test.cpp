@@ -9,7 +9,8 @@ using namespace patchseg::nn::testing;
 
 TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
@@ -84,8 +85,10 @@ TEST_CASE("conv3x3 algorithms are chosen by name", "[nn][conv]") {
   CHECK(parse_conv_algorithm("auto") == ConvAlgorithm::kAuto);
   CHECK(parse_conv_algorithm("im2col") == ConvAlgorithm::kIm2col);
   CHECK(parse_conv_algorithm("winograd") == ConvAlgorithm::kWinograd);
-  CHECK_THROWS_WITH(parse_conv_algorithm("fft"), Catch::Contains("expected auto, im2col or winograd"));
-  for (const ConvAlgorithm a : {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd})
+  CHECK(parse_conv_algorithm("direct") == ConvAlgorithm::kDirect);
+  CHECK_THROWS_WITH(parse_conv_algorithm("fft"), Catch::Contains("expected auto, im2col, winograd or direct"));
+  for (const ConvAlgorithm a :
+       {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect})
     CHECK(parse_conv_algorithm(conv_algorithm_name(a)) == a);
   const ConvAlgorithm before = conv_algorithm();
   {
@@ -103,7 +106,8 @@ TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
 }
 
 TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "[nn][conv]") {
-  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO(conv_algorithm_name(algorithm));
   const Shape in{3, 5, 6, 8};
@@ -124,7 +128,8 @@ TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "
 TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]") {
   // W = 1 everywhere, x = 1, bias 0: y = C x (the 3 x 3 window's pixels inside the
   // image): 9 C inside, 6 C along an edge, 4 C at a corner; exact in float.
-  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO(conv_algorithm_name(algorithm));
   const int c = 3, h = 6, w = 4;
@@ -145,7 +150,8 @@ TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]"
 TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation",
           "[nn][conv][bn]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));

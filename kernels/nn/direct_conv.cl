@@ -1,0 +1,130 @@
+// Direct 3 x 3 convolution, padding 1, stride 1, for CPU devices: no lowered
+// input and no GEMM. A work-item computes 16 output channels (one float16, a
+// 512-bit register) at 8 consecutive pixels of the flattened N x H x W index
+// space, so each weight vector it loads feeds 8 independent multiply-adds and
+// each input value it loads is broadcast to 16 channels: enough independent
+// accumulators to keep the FMA units busy while the inputs stream from cache.
+// Pixels are counted over the whole batch, so images of 2 x 2 fill the vector
+// as well as 32 x 32 ones.
+//
+// Layouts:
+//   xp  N x C x (H+2) x (W+2)   the input with a zero border (no bounds tests
+//                                in the inner loop)
+//   wt  C x 9 x Kp              weights, output channel fastest, Kp = K rounded
+//                                up to 16 (zeros beyond K)
+
+#define DIRECT_PIXELS 8
+
+// xp[n][c][i][j] = x[n][c][i-1][j-1] inside the image, 0 on the border.
+__kernel void direct_conv_pad_input(__global const float* x, const int height, const int width,
+                                    __global float* xp) {
+  const int i = get_global_id(0);  // padded row, 0 .. H+1
+  const int plane = get_global_id(1);  // n * C + c
+  const int padded_width = width + 2;
+  __global float* dst = xp + ((size_t)plane * (height + 2) + i) * padded_width;
+  if (i == 0 || i == height + 1) {
+    for (int j = 0; j < padded_width; ++j) dst[j] = 0.0f;
+    return;
+  }
+  __global const float* src = x + ((size_t)plane * height + (i - 1)) * width;
+  dst[0] = 0.0f;
+  for (int j = 0; j < width; ++j) dst[j + 1] = src[j];
+  dst[width + 1] = 0.0f;
+}
+
+// wt[(c*9 + t)*Kp + k] = w[k][c][t], 0 for k >= K.
+__kernel void direct_conv_weights(__global const float* w, const int out_channels,
+                                  const int in_channels, const int padded_out,
+                                  __global float* wt) {
+  const int k = get_global_id(0);  // 0 .. Kp-1
+  const int c = get_global_id(1);
+  for (int t = 0; t < 9; ++t) {
+    wt[((size_t)c * 9 + t) * padded_out + k] =
+        k < out_channels ? w[((size_t)k * in_channels + c) * 9 + t] : 0.0f;
+  }
+}
+
+// The 8 multiply-adds of one weight vector w with the 8 pixel values in v.
+#define DIRECT_FMA8(v)                                       \
+  a0 = fma((float16)((v).s0), w, a0);                        \
+  a1 = fma((float16)((v).s1), w, a1);                        \
+  a2 = fma((float16)((v).s2), w, a2);                        \
+  a3 = fma((float16)((v).s3), w, a3);                        \
+  a4 = fma((float16)((v).s4), w, a4);                        \
+  a5 = fma((float16)((v).s5), w, a5);                        \
+  a6 = fma((float16)((v).s6), w, a6);                        \
+  a7 = fma((float16)((v).s7), w, a7);
+
+// y[n][k][p] = f(scale[k] * conv(x)[n][k][p] + offset[k]), f the ReLU when
+// `relu` is non-zero. Work-item (pixel group of 8, block of 16 channels).
+__kernel void direct_conv_forward(__global const float* xp, __global const float* wt,
+                                  __global const float* scale, __global const float* offset,
+                                  const int relu, const int in_channels, const int out_channels,
+                                  const int padded_out, const int height, const int width,
+                                  const int pixels,  // N*H*W
+                                  __global float* y) {
+  const int group = get_global_id(0);
+  const int block = get_global_id(1);
+  if (group * DIRECT_PIXELS >= pixels) return;  // the launch is rounded up to whole work-groups
+  const int plane = height * width;
+  const int padded_width = width + 2;
+  const int padded_plane = (height + 2) * padded_width;
+  float16 a0 = 0.0f, a1 = 0.0f, a2 = 0.0f, a3 = 0.0f, a4 = 0.0f, a5 = 0.0f, a6 = 0.0f, a7 = 0.0f;
+  __global const float* wc = wt + block * 16;
+  if (width % DIRECT_PIXELS == 0) {
+    // The 8 pixels are consecutive in one row: one 8-wide load per tap.
+    const int p = group * DIRECT_PIXELS;
+    const int n = p / plane, r = p - n * plane;
+    const int i = r / width, j = r - i * width;
+    __global const float* xc = xp + (size_t)n * in_channels * padded_plane + i * padded_width + j;
+    for (int c = 0; c < in_channels; ++c, xc += padded_plane, wc += 9 * padded_out) {
+      for (int di = 0; di < 3; ++di) {
+        __global const float* row = xc + di * padded_width;
+        __global const float* wr = wc + di * 3 * padded_out;
+        float16 w = vload16(0, wr);
+        float8 v = vload8(0, row);
+        DIRECT_FMA8(v)
+        w = vload16(0, wr + padded_out);
+        v = vload8(0, row + 1);
+        DIRECT_FMA8(v)
+        w = vload16(0, wr + 2 * padded_out);
+        v = vload8(0, row + 2);
+        DIRECT_FMA8(v)
+      }
+    }
+  } else {
+    // Rows narrower than 8: each pixel's own offset (pixels past the end
+    // repeat the last one and are not stored).
+    int base[DIRECT_PIXELS];
+    for (int q = 0; q < DIRECT_PIXELS; ++q) {
+      const int p = min(group * DIRECT_PIXELS + q, pixels - 1);
+      const int n = p / plane, r = p - n * plane;
+      const int i = r / width, j = r - i * width;
+      base[q] = n * in_channels * padded_plane + i * padded_width + j;
+    }
+    for (int c = 0; c < in_channels; ++c, wc += 9 * padded_out) {
+      const int channel = c * padded_plane;
+      for (int t = 0; t < 9; ++t) {
+        const float16 w = vload16(0, wc + t * padded_out);
+        const int shift = channel + (t / 3) * padded_width + t % 3;
+        const float8 v = (float8)(xp[base[0] + shift], xp[base[1] + shift], xp[base[2] + shift],
+                                  xp[base[3] + shift], xp[base[4] + shift], xp[base[5] + shift],
+                                  xp[base[6] + shift], xp[base[7] + shift]);
+        DIRECT_FMA8(v)
+      }
+    }
+  }
+  const float16 acc[DIRECT_PIXELS] = {a0, a1, a2, a3, a4, a5, a6, a7};
+  const int k0 = block * 16;
+  for (int q = 0; q < DIRECT_PIXELS; ++q) {
+    const int p = group * DIRECT_PIXELS + q;
+    if (p >= pixels) break;
+    const int n = p / plane, r = p - n * plane;
+    __global float* dst = y + (size_t)n * out_channels * plane + r;
+    const float* a = (const float*)&acc[q];
+    for (int l = 0; l < 16 && k0 + l < out_channels; ++l) {
+      const float v = scale[k0 + l] * a[l] + offset[k0 + l];
+      dst[(size_t)(k0 + l) * plane] = relu ? fmax(v, 0.0f) : v;
+    }
+  }
+}
