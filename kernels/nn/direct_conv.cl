@@ -1,5 +1,5 @@
 // Direct 3 x 3 convolution, padding 1, stride 1, for CPU devices: no lowered
-// input and no GEMM. A work-item computes 16 output channels (one float16, a
+// input and no GEMM; the forward pass and the input gradient. A work-item computes 16 output channels (one float16, a
 // 512-bit register) at 8 consecutive pixels of the flattened N x H x W index
 // space, so each weight vector it loads feeds 8 independent multiply-adds and
 // each input value it loads is broadcast to 16 channels: enough independent
@@ -12,6 +12,8 @@
 //                                in the inner loop)
 //   wt  C x 9 x Kp              weights, output channel fastest, Kp = K rounded
 //                                up to 16 (zeros beyond K)
+// (C the input and K the output channels of the convolution run: for the
+// input gradient, K and C of the layer swapped.)
 
 #define DIRECT_PIXELS 8
 
@@ -32,15 +34,25 @@ __kernel void direct_conv_pad_input(__global const float* x, const int height, c
   dst[width + 1] = 0.0f;
 }
 
-// wt[(c*9 + t)*Kp + k] = w[k][c][t], 0 for k >= K.
+// The weights in the layout above, for the convolution (`adjoint` 0) or for
+// its adjoint (non-zero), which maps dY to dx and is itself a 3 x 3
+// convolution of dY with K input and C output channels and the taps mirrored:
+//   forward  wt[(c*9 + t)*Kp + k] = w[k][c][t]      (0 for k >= K), Kp = `padded`
+//   adjoint  wt[(k*9 + t)*Cp + c] = w[k][c][8 - t]  (0 for c >= C), Cp = `padded`
+// Work-item (lane = output channel of the convolution run, row = its input channel).
 __kernel void direct_conv_weights(__global const float* w, const int out_channels,
-                                  const int in_channels, const int padded_out,
+                                  const int in_channels, const int padded, const int adjoint,
                                   __global float* wt) {
-  const int k = get_global_id(0);  // 0 .. Kp-1
-  const int c = get_global_id(1);
+  const int lane = get_global_id(0);
+  const int row = get_global_id(1);
+  const int lanes = adjoint ? in_channels : out_channels;
   for (int t = 0; t < 9; ++t) {
-    wt[((size_t)c * 9 + t) * padded_out + k] =
-        k < out_channels ? w[((size_t)k * in_channels + c) * 9 + t] : 0.0f;
+    float v = 0.0f;
+    if (lane < lanes) {
+      v = adjoint ? w[((size_t)row * in_channels + lane) * 9 + 8 - t]
+                  : w[((size_t)lane * in_channels + row) * 9 + t];
+    }
+    wt[((size_t)row * 9 + t) * padded + lane] = v;
   }
 }
 

@@ -97,6 +97,8 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
   direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
   direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
+  unit_scale_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 1.0f));
+  zero_offset_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 0.0f));
   scale_ = Tensor(context, b_shape);
   offset_ = Tensor(context, b_shape);
   weight_slice_ = tile_slice(out_channels, in_channels);
@@ -131,15 +133,15 @@ void Conv3x3::convolve(const Tensor& input, bool relu) {
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
   // Measured on an AVX-512 CPU (docs/METHOD.md, "Convolution"): the direct
-  // kernel wins up to 64 -> 128 channels; beyond, Winograd's GEMMs are large
+  // kernel wins up to 64 x 64 channels; beyond, Winograd's GEMMs are large
   // enough to run near peak and their 2.25 times fewer multiply-adds win.
-  constexpr int kDirectMaxChannelProduct = 64 * 128;
+  constexpr int kDirectMaxChannelProduct = 64 * 64;
   const bool direct = algorithm == ConvAlgorithm::kDirect ||
                       (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
                        in_channels_ * out_channels_ <= kDirectMaxChannelProduct);
-  lowered_ready_ = !direct;
+  direct_ = direct;
   if (direct) {
-    convolve_direct(input, relu_flag);
+    run_direct(input, false, scale_, offset_, relu_flag, output_);
     return;
   }
   lower(input);
@@ -184,32 +186,33 @@ void Conv3x3::lower(const Tensor& input) {
   context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
 }
 
-void Conv3x3::convolve_direct(const Tensor& input, int relu_flag) {
+void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
+                         int relu_flag, Tensor& output) {
   constexpr int kChannelBlock = 16, kPixels = 8;  // direct_conv.cl's float16 and DIRECT_PIXELS
   // Work-groups of a few pixel groups: PoCL's own choice vectorizes across
   // work-items and runs the kernel's vector code 1.5-2 times slower.
   constexpr std::size_t kGroupsPerWorkGroup = 4;
   const Shape& s = input.shape();
-  const std::size_t padded_count = static_cast<std::size_t>(s.n) * s.c * (s.h + 2) * (s.w + 2);
+  const int from = adjoint ? out_channels_ : in_channels_, to = adjoint ? in_channels_ : out_channels_;
+  const std::size_t padded_count = static_cast<std::size_t>(s.n) * from * (s.h + 2) * (s.w + 2);
   if (padded_count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw Error("conv3x3: a padded input of " + std::to_string(padded_count) +
                 " floats exceeds the direct kernel's int indexing; use a smaller batch");
-  const int padded_out = (out_channels_ + kChannelBlock - 1) / kChannelBlock * kChannelBlock;
-  reserve(padded_input_, *context_, padded_count);
-  reserve(direct_weight_, *context_, static_cast<std::size_t>(in_channels_) * 9 * padded_out);
-  set_args(direct_pad_, input.handle(), s.h, s.w, padded_input_.handle());
-  context_->enqueue_2d(direct_pad_, s.h + 2, static_cast<std::size_t>(s.n) * s.c);
-  set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_out,
-           direct_weight_.handle());
-  context_->enqueue_2d(direct_weight_layout_, padded_out, in_channels_);
+  const int padded_to = (to + kChannelBlock - 1) / kChannelBlock * kChannelBlock;
+  reserve(padded_, *context_, padded_count);
+  reserve(direct_weight_, *context_, static_cast<std::size_t>(from) * 9 * padded_to);
+  set_args(direct_pad_, input.handle(), s.h, s.w, padded_.handle());
+  context_->enqueue_2d(direct_pad_, s.h + 2, static_cast<std::size_t>(s.n) * from);
+  set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_to,
+           adjoint ? 1 : 0, direct_weight_.handle());
+  context_->enqueue_2d(direct_weight_layout_, padded_to, from);
   const int pixels = s.n * s.h * s.w;
   const std::size_t groups = (static_cast<std::size_t>(pixels) + kPixels - 1) / kPixels;
-  set_args(direct_forward_, padded_input_.handle(), direct_weight_.handle(), scale_.handle(),
-           offset_.handle(), relu_flag, in_channels_, out_channels_, padded_out, s.h, s.w, pixels,
-           output_.handle());
+  set_args(direct_forward_, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(),
+           relu_flag, from, to, padded_to, s.h, s.w, pixels, output.handle());
   context_->enqueue_2d(direct_forward_,
                        (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
-                       padded_out / kChannelBlock, kGroupsPerWorkGroup, 1);
+                       padded_to / kChannelBlock, kGroupsPerWorkGroup, 1);
 }
 
 const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
@@ -243,7 +246,7 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), output_shape(s), "conv3x3 backward");
   if (input_gradient_) input_grad_.ensure(*context_, s);
-  if (s.n * s.h * s.w != 0 && !lowered_ready_) lower(*input_);
+  if (s.n * s.h * s.w != 0 && direct_) lower(*input_);  // for the weight gradient
   if (s.n * s.h * s.w == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);
@@ -274,6 +277,10 @@ void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
   gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, product_, columns,
        lowered_, columns, 0.0f, weight_.grad.buffer(), rows);
   if (!input_gradient_) return;
+  if (direct_) {
+    run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
+    return;
+  }
   // dcol (C*9 x NHW) = W^T * dY', written over col
   gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f,
        weight_.value.buffer(), rows, product_, columns, 0.0f, lowered_, columns);
@@ -297,6 +304,10 @@ void Conv3x3::backward_winograd(const Tensor& output_grad, const Shape& s) {
            weight_slice_, weight_.grad.handle());
   context_->enqueue_2d(wino_weight_grad_, in_channels_, out_channels_);
   if (!input_gradient_) return;
+  if (direct_) {
+    run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
+    return;
+  }
   // dV[xi] (C x NT) = U[xi]^T dM[xi], over V; then B dV B^T per tile, gathered per pixel
   gemm_batched(Transpose::kYes, Transpose::kNo, in_channels_, columns, out_channels_, 1.0f,
                winograd_weight_, in_channels_, product_, columns, 0.0f, lowered_, columns,

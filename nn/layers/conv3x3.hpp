@@ -16,11 +16,12 @@
 // with the bias: 2.25 times fewer multiply-adds and a lowered input of 4 C N H W
 // values instead of 9. Backward runs the transposes of the same steps.
 //
-// Direct (kernels/nn/direct_conv.cl), forward only: no lowering and no GEMM,
-// 16 output channels at 8 pixels per work-item in vector registers; the CPU
-// devices' default for layers of up to 64 x 128 channels, where it beats both
-// GEMM forms. Backward then runs Winograd's (even H and W) or im2col's steps,
-// lowering the saved input first.
+// Direct (kernels/nn/direct_conv.cl): no lowering and no GEMM, 16 output
+// channels at 8 pixels per work-item in vector registers; the CPU devices'
+// default for layers of up to 64 x 64 channels, where it beats both GEMM
+// forms. Its backward computes dx with the same kernel (the adjoint is a
+// convolution of dY with mirrored taps) and dW, db by Winograd's (even H and
+// W) or im2col's steps, lowering the saved input first.
 //
 // For inference, forward_eval_bn_relu() folds a following batch norm and ReLU
 // into the kernel that writes the output.
@@ -34,10 +35,10 @@
 namespace patchseg::nn {
 
 enum class ConvAlgorithm {
-  kAuto,      // the default: direct forward on CPU devices up to 64 x 128 channels, else as kWinograd
+  kAuto,      // the default: kDirect on CPU devices up to 64 x 64 channels, else kWinograd
   kIm2col,    // im2col everywhere
   kWinograd,  // Winograd where H and W are even (it needs them even), im2col elsewhere
-  kDirect,    // direct forward everywhere, backward as kWinograd
+  kDirect,    // direct forward and input gradient everywhere, dW and db as kWinograd
 };
 
 // "auto", "im2col", "winograd" or "direct"; throws patchseg::Error on another name.
@@ -81,7 +82,10 @@ class Conv3x3 final : public Layer {
   // The forward pass: output_ = f(scale_ * conv + offset_), f the ReLU if
   // `relu`, directly or by lowering the input and multiplying (into product_).
   void convolve(const Tensor& input, bool relu);
-  void convolve_direct(const Tensor& input, int relu_flag);
+  // The direct kernel on `input` (N x C x H x W, or dY for `adjoint`, the
+  // input gradient): output = f(scale * conv + offset) per output channel.
+  void run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
+                  int relu_flag, Tensor& output);
   // The GEMM operands of the algorithm in winograd_: lowered_ from `input`
   // (and the transformed weights for Winograd), product_ large enough.
   void lower(const Tensor& input);
@@ -93,7 +97,7 @@ class Conv3x3 final : public Layer {
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
   bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
-  bool lowered_ready_ = false;  // whether lowered_ holds the last forward's input
+  bool direct_ = false;  // whether the last forward was direct (its backward lowers the input then)
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
@@ -103,8 +107,10 @@ class Conv3x3 final : public Layer {
   // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4); then dY' or dM in backward.
   cl::Buffer<float> product_;
   cl::Buffer<float> winograd_weight_, winograd_weight_grad_;  // 16 x K x C
-  cl::Buffer<float> padded_input_;  // the direct kernel's N x C x (H+2) x (W+2)
-  cl::Buffer<float> direct_weight_;  // C x 9 x K rounded up to 16
+  // The direct kernel's zero-bordered input (x, or dY for the input gradient)
+  // and weights (kernels/nn/direct_conv.cl).
+  cl::Buffer<float> padded_, direct_weight_;
+  Tensor unit_scale_, zero_offset_;  // C ones and zeros: the input gradient's affine map
   int weight_slice_ = 0;  // elements between their slices
   Tensor scale_, offset_;  // K
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
