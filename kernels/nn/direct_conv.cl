@@ -140,3 +140,90 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
     }
   }
 }
+
+// The weight and bias gradients of a direct layer, in two passes with a fixed
+// summation order. dY is first laid out pixel-major, dyt[p][k] (p over N*H*W,
+// k padded to Kp with zeros), so that the 16 channels of a pixel are one
+// vector load.
+__kernel void direct_conv_grad_layout(__global const float* dy, const int channels, const int plane,
+                                      const int padded, __global float* dyt) {
+  const int p = get_global_id(0);  // n * plane + r
+  const int n = p / plane, r = p - n * plane;
+  __global const float* src = dy + (size_t)n * channels * plane + r;
+  __global float* dst = dyt + (size_t)p * padded;
+  for (int k = 0; k < padded; ++k) dst[k] = k < channels ? src[(size_t)k * plane] : 0.0f;
+}
+
+// Per chunk of `images` consecutive images, input channel c and block of 16
+// output channels, the 9 tap sums over the chunk's pixels:
+//   partial[chunk][c][t][k] = sum_{n in chunk, p} dY[n][k][p] xp[n][c][p + tap t],
+// and for c = 0 the bias sums partial_bias[chunk][k] = sum_{n in chunk, p} dY[n][k][p].
+// Work-item (c, chunk * blocks + block).
+__kernel void direct_conv_weight_partials(__global const float* xp, __global const float* dyt,
+                                          const int in_channels, const int padded,
+                                          const int height, const int width, const int batch,
+                                          const int images, __global float* partial,
+                                          __global float* partial_bias) {
+  const int c = get_global_id(0);
+  const int blocks = padded / 16;
+  const int chunk = get_global_id(1) / blocks, block = get_global_id(1) - chunk * blocks;
+  const int first = chunk * images, last = min(first + images, batch);
+  const int padded_width = width + 2;
+  const int padded_plane = (height + 2) * padded_width;
+  float16 g0 = 0.0f, g1 = 0.0f, g2 = 0.0f, g3 = 0.0f, g4 = 0.0f, g5 = 0.0f, g6 = 0.0f, g7 = 0.0f,
+          g8 = 0.0f, gb = 0.0f;
+  __global const float* d = dyt + (size_t)first * height * width * padded + block * 16;
+  for (int n = first; n < last; ++n) {
+    for (int i = 0; i < height; ++i) {
+      __global const float* r0 = xp + ((size_t)n * in_channels + c) * padded_plane + i * padded_width;
+      __global const float* r1 = r0 + padded_width;
+      __global const float* r2 = r1 + padded_width;
+      for (int j = 0; j < width; ++j, d += padded) {
+        const float16 v = vload16(0, d);
+        g0 = fma((float16)(r0[j]), v, g0);
+        g1 = fma((float16)(r0[j + 1]), v, g1);
+        g2 = fma((float16)(r0[j + 2]), v, g2);
+        g3 = fma((float16)(r1[j]), v, g3);
+        g4 = fma((float16)(r1[j + 1]), v, g4);
+        g5 = fma((float16)(r1[j + 2]), v, g5);
+        g6 = fma((float16)(r2[j]), v, g6);
+        g7 = fma((float16)(r2[j + 1]), v, g7);
+        g8 = fma((float16)(r2[j + 2]), v, g8);
+        gb += v;
+      }
+    }
+  }
+  __global float* dst = partial + ((size_t)chunk * in_channels + c) * 9 * padded + block * 16;
+  vstore16(g0, 0, dst);
+  vstore16(g1, 0, dst + padded);
+  vstore16(g2, 0, dst + 2 * padded);
+  vstore16(g3, 0, dst + 3 * padded);
+  vstore16(g4, 0, dst + 4 * padded);
+  vstore16(g5, 0, dst + 5 * padded);
+  vstore16(g6, 0, dst + 6 * padded);
+  vstore16(g7, 0, dst + 7 * padded);
+  vstore16(g8, 0, dst + 8 * padded);
+  if (c == 0) vstore16(gb, 0, partial_bias + (size_t)chunk * padded + block * 16);
+}
+
+// dW[k][c][t] = sum_chunk partial[chunk][c][t][k] and db[k] = sum_chunk
+// partial_bias[chunk][k], chunks in order. Work-item (k, c).
+__kernel void direct_conv_weight_gradient(__global const float* partial,
+                                          __global const float* partial_bias,
+                                          const int out_channels, const int in_channels,
+                                          const int padded, const int chunks,
+                                          __global float* weight_grad, __global float* bias_grad) {
+  const int k = get_global_id(0);
+  const int c = get_global_id(1);
+  if (k >= out_channels) return;
+  for (int t = 0; t < 9; ++t) {
+    float sum = 0.0f;
+    for (int n = 0; n < chunks; ++n) sum += partial[(((size_t)n * in_channels + c) * 9 + t) * padded + k];
+    weight_grad[((size_t)k * in_channels + c) * 9 + t] = sum;
+  }
+  if (c == 0) {
+    float sum = 0.0f;
+    for (int n = 0; n < chunks; ++n) sum += partial_bias[(size_t)n * padded + k];
+    bias_grad[k] = sum;
+  }
+}

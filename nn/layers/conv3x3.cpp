@@ -1,5 +1,6 @@
 #include "nn/layers/conv3x3.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "host/cl/cl_check.hpp"
@@ -97,6 +98,9 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
   direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
   direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
+  direct_grad_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_grad_layout");
+  direct_weight_partials_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_partials");
+  direct_weight_grad_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_gradient");
   unit_scale_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 1.0f));
   zero_offset_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 0.0f));
   scale_ = Tensor(context, b_shape);
@@ -186,9 +190,13 @@ void Conv3x3::lower(const Tensor& input) {
   context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
 }
 
+int Conv3x3::padded_channels(int channels) {
+  return (channels + kDirectBlock - 1) / kDirectBlock * kDirectBlock;
+}
+
 void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
                          int relu_flag, Tensor& output) {
-  constexpr int kChannelBlock = 16, kPixels = 8;  // direct_conv.cl's float16 and DIRECT_PIXELS
+  constexpr int kPixels = 8;  // direct_conv.cl's DIRECT_PIXELS
   // Work-groups of a few pixel groups: PoCL's own choice vectorizes across
   // work-items and runs the kernel's vector code 1.5-2 times slower.
   constexpr std::size_t kGroupsPerWorkGroup = 4;
@@ -198,7 +206,7 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
   if (padded_count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw Error("conv3x3: a padded input of " + std::to_string(padded_count) +
                 " floats exceeds the direct kernel's int indexing; use a smaller batch");
-  const int padded_to = (to + kChannelBlock - 1) / kChannelBlock * kChannelBlock;
+  const int padded_to = padded_channels(to);
   reserve(padded_, *context_, padded_count);
   reserve(direct_weight_, *context_, static_cast<std::size_t>(from) * 9 * padded_to);
   set_args(direct_pad_, input.handle(), s.h, s.w, padded_.handle());
@@ -212,7 +220,7 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
            relu_flag, from, to, padded_to, s.h, s.w, pixels, output.handle());
   context_->enqueue_2d(direct_forward_,
                        (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
-                       padded_to / kChannelBlock, kGroupsPerWorkGroup, 1);
+                       padded_to / kDirectBlock, kGroupsPerWorkGroup, 1);
 }
 
 const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
@@ -246,10 +254,11 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), output_shape(s), "conv3x3 backward");
   if (input_gradient_) input_grad_.ensure(*context_, s);
-  if (s.n * s.h * s.w != 0 && direct_) lower(*input_);  // for the weight gradient
   if (s.n * s.h * s.w == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);
+  } else if (direct_) {
+    backward_direct(output_grad, s);
   } else if (winograd_) {
     backward_winograd(output_grad, s);
   } else {
@@ -277,15 +286,37 @@ void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
   gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, product_, columns,
        lowered_, columns, 0.0f, weight_.grad.buffer(), rows);
   if (!input_gradient_) return;
-  if (direct_) {
-    run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
-    return;
-  }
   // dcol (C*9 x NHW) = W^T * dY', written over col
   gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f,
        weight_.value.buffer(), rows, product_, columns, 0.0f, lowered_, columns);
   set_args(col2im_, lowered_.handle(), s.c, s.h, s.w, columns, input_grad_.handle());
   context_->enqueue_3d(col2im_, s.h, s.c, s.n);
+}
+
+void Conv3x3::backward_direct(const Tensor& output_grad, const Shape& s) {
+  const int padded_out = padded_channels(out_channels_), blocks = padded_out / kDirectBlock;
+  const int plane = s.h * s.w;
+  const std::size_t pixels = static_cast<std::size_t>(s.n) * plane;
+  reserve(output_grad_by_pixel_, *context_, pixels * padded_out);
+  // Chunks of whole images of at least 1024 pixels each: enough work per
+  // work-item on small images, few partial sums to reduce.
+  constexpr int kChunkPixels = 1024;
+  const int images = std::max(1, (kChunkPixels + plane - 1) / plane);
+  const int chunks = (s.n + images - 1) / images;
+  reserve(weight_partials_, *context_, static_cast<std::size_t>(chunks) * in_channels_ * 9 * padded_out);
+  reserve(bias_partials_, *context_, static_cast<std::size_t>(chunks) * padded_out);
+  set_args(direct_grad_layout_, output_grad.handle(), out_channels_, plane, padded_out,
+           output_grad_by_pixel_.handle());
+  context_->enqueue_1d(direct_grad_layout_, pixels);
+  // padded_ still holds the forward's zero-bordered input.
+  set_args(direct_weight_partials_, padded_.handle(), output_grad_by_pixel_.handle(), in_channels_,
+           padded_out, s.h, s.w, s.n, images, weight_partials_.handle(), bias_partials_.handle());
+  context_->enqueue_2d(direct_weight_partials_, in_channels_, static_cast<std::size_t>(chunks) * blocks, 1, 1);
+  set_args(direct_weight_grad_, weight_partials_.handle(), bias_partials_.handle(), out_channels_,
+           in_channels_, padded_out, chunks, weight_.grad.handle(), bias_.grad.handle());
+  context_->enqueue_2d(direct_weight_grad_, out_channels_, in_channels_);
+  // Last: the adjoint overwrites padded_ with the zero-bordered dY.
+  if (input_gradient_) run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
 }
 
 void Conv3x3::backward_winograd(const Tensor& output_grad, const Shape& s) {
@@ -304,10 +335,6 @@ void Conv3x3::backward_winograd(const Tensor& output_grad, const Shape& s) {
            weight_slice_, weight_.grad.handle());
   context_->enqueue_2d(wino_weight_grad_, in_channels_, out_channels_);
   if (!input_gradient_) return;
-  if (direct_) {
-    run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
-    return;
-  }
   // dV[xi] (C x NT) = U[xi]^T dM[xi], over V; then B dV B^T per tile, gathered per pixel
   gemm_batched(Transpose::kYes, Transpose::kNo, in_channels_, columns, out_channels_, 1.0f,
                winograd_weight_, in_channels_, product_, columns, 0.0f, lowered_, columns,

@@ -20,8 +20,8 @@
 // channels at 8 pixels per work-item in vector registers; the CPU devices'
 // default for layers of up to 64 x 64 channels, where it beats both GEMM
 // forms. Its backward computes dx with the same kernel (the adjoint is a
-// convolution of dY with mirrored taps) and dW, db by Winograd's (even H and
-// W) or im2col's steps, lowering the saved input first.
+// convolution of dY with mirrored taps) and dW, db as tap sums of dY against
+// the zero-bordered input per chunk of images, the chunks added in order.
 //
 // For inference, forward_eval_bn_relu() folds a following batch norm and ReLU
 // into the kernel that writes the output.
@@ -38,7 +38,7 @@ enum class ConvAlgorithm {
   kAuto,      // the default: kDirect on CPU devices up to 64 x 64 channels, else kWinograd
   kIm2col,    // im2col everywhere
   kWinograd,  // Winograd where H and W are even (it needs them even), im2col elsewhere
-  kDirect,    // direct forward and input gradient everywhere, dW and db as kWinograd
+  kDirect,    // direct everywhere
 };
 
 // "auto", "im2col", "winograd" or "direct"; throws patchseg::Error on another name.
@@ -91,13 +91,17 @@ class Conv3x3 final : public Layer {
   void lower(const Tensor& input);
   void backward_im2col(const Tensor& output_grad, const Shape& s);
   void backward_winograd(const Tensor& output_grad, const Shape& s);
+  // dW and db by the direct kernels (no lowering), then dx by the adjoint.
+  void backward_direct(const Tensor& output_grad, const Shape& s);
+  static constexpr int kDirectBlock = 16;  // output channels a work-item holds (a float16)
+  static int padded_channels(int channels);  // rounded up to kDirectBlock
   void sum_bias_gradient(int offset, int columns);
 
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
   bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
-  bool direct_ = false;  // whether the last forward was direct (its backward lowers the input then)
+  bool direct_ = false;  // whether the last forward was direct (its backward is then too)
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
@@ -111,12 +115,16 @@ class Conv3x3 final : public Layer {
   // and weights (kernels/nn/direct_conv.cl).
   cl::Buffer<float> padded_, direct_weight_;
   Tensor unit_scale_, zero_offset_;  // C ones and zeros: the input gradient's affine map
+  // Backward of a direct layer: dY pixel-major (N*H*W x Kp) and the per-image
+  // sums of the weight (N x C x 9 x Kp) and bias (N x Kp) gradients.
+  cl::Buffer<float> output_grad_by_pixel_, weight_partials_, bias_partials_;
   int weight_slice_ = 0;  // elements between their slices
   Tensor scale_, offset_;  // K
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
   ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
       wino_output_, wino_output_grad_;
-  ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_;
+  ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_, direct_grad_layout_,
+      direct_weight_partials_, direct_weight_grad_;
 };
 
 }  // namespace patchseg::nn
