@@ -3,7 +3,8 @@
 //   y[n][k][i][j] = b[k] + sum_c sum_dy sum_dx W[k][c][dy][dx] x[n][c][i+dy-1][j+dx-1]
 // x N x C x H x W -> y N x K x H x W; W K x C x 3 x 3, b K.
 //
-// Two algorithms, each turning the whole mini-batch into GEMMs (nn/gemm.hpp):
+// Three algorithms over the whole mini-batch, two of them turning it into
+// GEMMs (nn/gemm.hpp):
 //
 // im2col: col (C*9) x (N*H*W) (kernels/nn/im2col.cl), one GEMM W (K x C*9) *
 // col, and a layout kernel that adds the bias while reordering K x N x HW to
