@@ -12,6 +12,15 @@ DeviceContext::DeviceContext(const DeviceInfo& info)
       context_(PATCHSEG_CL_CHECK(::cl::Context(device_))),
       queue_(PATCHSEG_CL_CHECK(::cl::CommandQueue(context_, device_))) {}
 
+DeviceContext::~DeviceContext() {
+  if (queue_() == nullptr) return;  // moved from
+  try {
+    queue_.finish();
+  } catch (...) {
+    // A failed queue has nothing left to wait for, and a destructor has no one to tell.
+  }
+}
+
 DeviceContext DeviceContext::from_spec(const std::string& spec) {
   return DeviceContext(select_device(resolve_device_spec(spec)));
 }

@@ -19,6 +19,12 @@ class DeviceContext {
   // The device a specification names (see device_selection.hpp); an empty
   // spec falls back to PATCHSEG_DEVICE, then to the first GPU, then CPU.
   static DeviceContext from_spec(const std::string& spec);
+  DeviceContext(DeviceContext&&) = default;
+  DeviceContext& operator=(DeviceContext&&) = default;
+  // Waits for the queue: an error thrown while the driver still compiles or
+  // runs enqueued kernels on its own threads must not let the process exit
+  // (and tear down the compiler) under them.
+  ~DeviceContext();
 
   const DeviceInfo& info() const { return info_; }
   const ::cl::Device& device() const { return device_; }
