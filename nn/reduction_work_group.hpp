@@ -1,7 +1,6 @@
 #pragma once
-// Work-group size of the channel reductions (kernels/nn/bias.cl row_sums,
-// kernels/nn/batch_norm.cl): 64, or the largest power of two the device
-// allows if smaller. Fixed per device, so the summation order, and therefore
+// Work-group size of the channel reductions (kernels/nn/bias.cl row_sums):
+// 64, or the largest power of two the device allows if smaller. Fixed per device, so the summation order, and therefore
 // every result, is reproducible run to run.
 
 #include <cstddef>

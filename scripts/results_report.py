@@ -158,22 +158,30 @@ def main():
                f"5000-vertex simplification (`{command(w, 'scale')}`). Memory grows with the vertex count "
                "(the mesh, its validation and the simplification), not with the square of it.")
     measured = datetime.date.fromtimestamp(os.path.getmtime(os.path.join(w, "throughput.out")))
-    out += ["", f"Training and inference throughput, batch 64 of 31 x 32 x 32, same network, measured "
-            f"{measured.isoformat()} (`{command(w, 'throughput')}`):", "",
-            "| width | mode | OpenCL samples/s | PyTorch samples/s | OpenCL / PyTorch |",
-            "| --- | --- | --- | --- | --- |"]
     rows = [json.loads(l) for l in read(w, "throughput.out").splitlines() if l.startswith("{")]
-    torch_rows = {(r["mode"], r["width"]): r for r in rows if r.get("path") == "torch" and "mode" in r}
+    # The medians over the rounds (the lines without a "round"), and the
+    # median of the rounds' ratios.
+    summary = sorted((r for r in rows if "rounds" in r and "mode" in r and r.get("bench") == "vgg16"),
+                     key=lambda r: (r["width"], r["mode"] != "train"))
+    torch_rows = {(r["mode"], r["width"]): r for r in summary if r.get("path") == "torch"}
+    ratios = {(r["mode"], r["width"]): r for r in rows if r.get("bench") == "vgg16_ratio"}
     setup = [r for r in rows if r.get("kind") == "setup" and r.get("path") == "torch"]
     ours_setup = [r for r in rows if r.get("kind") == "setup" and "conv_algorithm" in r]
-    for r in rows:
+    rounds = ours_setup[0]["rounds"] if ours_setup else 1
+    out += ["", f"Training and inference throughput, batch 64 of 31 x 32 x 32, same network, measured "
+            f"{measured.isoformat()} (`{command(w, 'throughput')}`): {rounds} rounds, each timing OpenCL "
+            "and then PyTorch at every width; samples/s are the medians over the rounds, the ratio the "
+            "median of the rounds' ratios (a drift of the machine's speed slows both sides of a round).", "",
+            "| width | mode | OpenCL samples/s | PyTorch samples/s | OpenCL / PyTorch |",
+            "| --- | --- | --- | --- | --- |"]
+    for r in summary:
         if r.get("path") != "opencl":
             continue
         t = torch_rows.get((r["mode"], r["width"]))
-        ours = r["samples_per_s"]
+        ratio = ratios.get((r["mode"], r["width"]))
         theirs = f"{t['samples_per_s']:.1f}" if t else "not run"
-        ratio = f"{ours / t['samples_per_s']:.2f}" if t else "-"
-        out.append(f"| {r['width']} | {r['mode']} | {ours:.1f} | {theirs} | {ratio} |")
+        ratio_text = f"{ratio['opencl_over_torch']:.2f}" if ratio else "-"
+        out.append(f"| {r['width']} | {r['mode']} | {r['samples_per_s']:.1f} | {theirs} | {ratio_text} |")
     if ours_setup:
         conv = ours_setup[0]["conv_algorithm"]
         # Every VGG16 layer on 32 x 32 grids has an even size: Winograd applies wherever chosen.

@@ -4,7 +4,7 @@ target_link_libraries(bench_vgg_gemm PRIVATE PatchSeg::nn PkgConfig::PATCHSEG_OP
 target_include_directories(bench_vgg_gemm PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(bench_vgg_gemm)
 add_executable(bench_vgg16 bench_vgg16.cpp)
-target_link_libraries(bench_vgg16 PRIVATE PatchSeg::nn CLI11::CLI11)
+target_link_libraries(bench_vgg16 PRIVATE PatchSeg::nn CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_vgg16 PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_vgg16 PRIVATE PATCHSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 patchseg_warnings(bench_vgg16)

@@ -2,9 +2,15 @@
 // device where there is no GPU) at several widths, batch 64 on 31 x 32 x 32
 // grids, beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py,
 // the peer, run in the same invocation when --peer-python names a Python
-// with torch). One JSON line per measurement on stdout:
-//   {"bench": "vgg16", "path": "opencl", "mode": "train", "width": 1, ...,
-//    "median_s": ..., "samples_per_s": ..., "gflops": ...}
+// with torch). The measurements go in rounds: each round times every width on
+// OpenCL and then, right after, on the peer, so a machine whose speed drifts
+// slows both sides of a comparison alike. One JSON line per measurement and
+// round on stdout, then per (path, mode, width) the median over the rounds:
+//   {"bench": "vgg16", "path": "opencl", "mode": "train", "width": 1,
+//    "rounds": 3, "median_s": ..., "samples_per_s": ..., "gflops": ...}
+// and with the peer the median over the rounds of each round's ratio:
+//   {"bench": "vgg16_ratio", "mode": "train", "width": 1, "rounds": 3,
+//    "opencl_over_torch": ...}
 // Training is one SGD step (forward, cross-entropy, backward, update);
 // inference is one evaluation-mode forward pass with the logits read back.
 // The first line ("kind": "setup") names the device, the convolution algorithm
@@ -13,12 +19,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
+#include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "host/cl/device_context.hpp"
@@ -102,18 +113,57 @@ void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Te
   }
 }
 
+// Median seconds of one step, per (path, mode, width), one entry per round.
+using RoundMedians = std::map<std::tuple<std::string, std::string, double>, std::vector<double>>;
+
+// Runs the peer on one width, copying its output to stdout, and records the
+// median seconds it reports. Returns false when the peer failed.
+bool run_peer(const std::string& command, RoundMedians& medians) {
+  std::cout.flush();
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return false;
+  std::string line;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe.get()) != nullptr) {
+    line += buffer;
+    if (line.back() != '\n') continue;
+    std::cout << line << std::flush;
+    const nlohmann::json row = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (row.is_object() && row.contains("mode") && row.contains("median_s")) {
+      medians[{"torch", row["mode"].get<std::string>(), row["width"].get<double>()}].push_back(
+          row["median_s"].get<double>());
+    }
+    line.clear();
+  }
+  return pclose(pipe.release()) == 0;
+}
+
+void print_line(const std::string& path, const std::string& mode, double width, int batch, const std::string& extra,
+                const std::vector<double>& seconds, double flops) {
+  const double m = median(seconds);
+  std::cout << "{\"bench\": \"vgg16\", \"path\": \"" << path << "\", \"mode\": \"" << mode
+            << "\", \"width\": " << width << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
+            << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
+            << ", \"samples_per_s\": " << batch / m;
+  if (flops > 0) std::cout << ", \"gflops\": " << flops / m * 1e-9;
+  std::cout << "}" << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"VGG16 training and inference speed"};
   std::vector<double> widths = {1.0, 0.5, 0.25};
-  int batch = 64, warmup = 1, iterations = 3;
+  int batch = 64, warmup = 1, iterations = 3, rounds = 3;
   bool batch_norm = true, profile = false;
   std::string device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
   app.add_option("--widths", widths, "width multipliers")->expected(1, 16);
   app.add_option("--batch", batch, "mini-batch size");
   app.add_option("--warmup", warmup, "untimed steps per measurement");
   app.add_option("--iterations", iterations, "timed steps per measurement");
+  app.add_option("--rounds", rounds, "rounds of measurements, OpenCL and the peer in turn")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution");
   app.add_flag("--profile", profile, "also time every layer's forward and backward pass");
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
@@ -126,59 +176,75 @@ int main(int argc, char** argv) {
     std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
               << json_escape(context.info().name) << "\", \"batch\": " << batch
               << ", \"input\": [31, 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
-              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations
+              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds
               << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
               << gemm_backend_name(resolved_gemm_backend(context)) << "\", \"openblas_kernels\": \""
               << json_escape(select_openblas_kernels()) << "\"}" << std::endl;
-    for (const double width : widths) {
-      Vgg16Options o;
-      o.width = width;
-      o.batch_norm = batch_norm;
-      Vgg16 model(context, o);
-      SoftmaxCrossEntropy xent(context);
-      Sgd sgd(context);
-      const Shape in = model.input_shape(batch);
-      std::vector<float> host(in.count());
-      for (std::size_t i = 0; i < host.size(); ++i) host[i] = static_cast<float>((i * 7919) % 2001) / 1000.0f - 1.0f;
-      const Tensor x(context, in, host);
-      std::vector<int> labels(batch);
-      for (int i = 0; i < batch; ++i) labels[i] = i % o.classes;
-      const std::vector<Parameter*> params = model.parameters();
-      if (profile) profile_layers(context, model, x, xent, labels, iterations);
+    RoundMedians medians;
+    std::map<double, double> flops;  // of one training step, per width
+    bool peer_ok = true;
+    for (int round = 1; round <= rounds; ++round) {
+      const std::string round_field = ", \"round\": " + std::to_string(round);
+      for (const double width : widths) {
+        Vgg16Options o;
+        o.width = width;
+        o.batch_norm = batch_norm;
+        Vgg16 model(context, o);
+        SoftmaxCrossEntropy xent(context);
+        Sgd sgd(context);
+        const Shape in = model.input_shape(batch);
+        std::vector<float> host(in.count());
+        for (std::size_t i = 0; i < host.size(); ++i) host[i] = static_cast<float>((i * 7919) % 2001) / 1000.0f - 1.0f;
+        const Tensor x(context, in, host);
+        std::vector<int> labels(batch);
+        for (int i = 0; i < batch; ++i) labels[i] = i % o.classes;
+        const std::vector<Parameter*> params = model.parameters();
+        if (profile && round == 1) profile_layers(context, model, x, xent, labels, iterations);
 
-      model.set_mode(Mode::kTrain);
-      const auto train = time_steps(context, warmup, iterations, [&] {
-        xent.forward(model.forward(x), labels);
-        model.backward(xent.backward());
-        sgd.step(params);
-      });
-      const double fwd = forward_flops(model, batch);
-      model.set_mode(Mode::kEval);
-      const auto infer = time_steps(context, warmup, iterations, [&] { model.forward(x).download(); });
-      for (const auto& [mode, seconds, flops] :
-           {std::tuple{"train", train, 3.0 * fwd}, std::tuple{"inference", infer, fwd}}) {
-        const double m = median(seconds);
-        std::cout << "{\"bench\": \"vgg16\", \"path\": \"opencl\", \"mode\": \"" << mode
-                  << "\", \"width\": " << width << ", \"batch\": " << batch
-                  << ", \"parameters\": " << model.parameter_count() << ", \"median_s\": " << m
-                  << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
-                  << ", \"samples_per_s\": " << batch / m << ", \"gflops\": " << flops / m * 1e-9
-                  << "}" << std::endl;
+        model.set_mode(Mode::kTrain);
+        const auto train = time_steps(context, warmup, iterations, [&] {
+          xent.forward(model.forward(x), labels);
+          model.backward(xent.backward());
+          sgd.step(params);
+        });
+        const double fwd = forward_flops(model, batch);
+        flops[width] = fwd;
+        model.set_mode(Mode::kEval);
+        const auto infer = time_steps(context, warmup, iterations, [&] { model.forward(x).download(); });
+        const std::string extra = round_field + ", \"parameters\": " + std::to_string(model.parameter_count());
+        print_line("opencl", "train", width, batch, extra, train, 3.0 * fwd);
+        print_line("opencl", "inference", width, batch, extra, infer, fwd);
+        medians[{"opencl", "train", width}].push_back(median(train));
+        medians[{"opencl", "inference", width}].push_back(median(infer));
+
+        if (!peer_python.empty() && peer_ok) {
+          std::ostringstream command;
+          command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --warmup " << warmup
+                  << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm") << " --widths "
+                  << width << " --round " << round;
+          peer_ok = run_peer(command.str(), medians);
+          if (!peer_ok) std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
+        }
       }
     }
-    if (!peer_python.empty()) {
-      std::ostringstream command;
-      command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch
-              << " --warmup " << warmup << " --iterations " << iterations
-              << (batch_norm ? "" : " --no-batch-norm") << " --widths";
-      for (const double w : widths) command << " " << w;
-      std::cout.flush();
-      if (std::system(command.str().c_str()) != 0) {
-        std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
-      }
-    } else {
+    if (peer_python.empty()) {
       std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"skipped\": "
                    "\"no --peer-python given\"}" << std::endl;
+    }
+    const std::string rounds_field = ", \"rounds\": " + std::to_string(rounds);
+    for (const auto& [key, seconds] : medians) {
+      const auto& [path, mode, width] = key;
+      const double step_flops = path != "opencl" ? 0.0 : mode == "train" ? 3.0 * flops[width] : flops[width];
+      print_line(path, mode, width, batch, rounds_field, seconds, step_flops);
+    }
+    for (const auto& [key, ours] : medians) {
+      const auto& [path, mode, width] = key;
+      const auto peer = medians.find({"torch", mode, width});
+      if (path != "opencl" || peer == medians.end() || peer->second.size() != ours.size()) continue;
+      std::vector<double> ratios;  // OpenCL samples/s over the peer's, round by round
+      for (std::size_t r = 0; r < ours.size(); ++r) ratios.push_back(peer->second[r] / ours[r]);
+      std::cout << "{\"bench\": \"vgg16_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width
+                << rounds_field << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_vgg16: " << e.what() << "\n";

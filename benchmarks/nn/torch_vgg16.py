@@ -67,6 +67,7 @@ def main():
     parser.add_argument("--no-batch-norm", action="store_true")
     parser.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     parser.add_argument("--threads", type=int, default=0, help="CPU threads (0: torch default)")
+    parser.add_argument("--round", type=int, default=1, help="the caller's round, copied into every line")
     args = parser.parse_args()
     if args.threads > 0:
         torch.set_num_threads(args.threads)
@@ -100,7 +101,7 @@ def main():
         for mode, seconds in (("train", train), ("inference", infer)):
             m = statistics.median(seconds)
             print(json.dumps({"bench": "vgg16", "path": "torch", "mode": mode, "width": width,
-                              "batch": args.batch, "parameters": params, "median_s": m,
+                              "batch": args.batch, "round": args.round, "parameters": params, "median_s": m,
                               "min_s": min(seconds), "samples_per_s": args.batch / m}), flush=True)
 
 

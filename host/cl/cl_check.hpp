@@ -56,3 +56,14 @@ decltype(auto) checked_call(F&& f, const char* call) {
 
 #define PATCHSEG_CL_CHECK(call) \
   ::patchseg::cl::detail::checked_call([&]() -> decltype(auto) { return (call); }, #call)
+
+namespace patchseg::cl {
+
+// Sets a kernel's arguments 0, 1, ... to `args` in order, each checked.
+template <typename... Args>
+void set_args(::cl::Kernel& kernel, const Args&... args) {
+  cl_uint index = 0;
+  (PATCHSEG_CL_CHECK(kernel.setArg(index++, args)), ...);
+}
+
+}  // namespace patchseg::cl

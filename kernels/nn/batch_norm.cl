@@ -1,122 +1,174 @@
 // Batch normalization over N x C x H x W, per channel c across n, h, w
-// (M = N*H*W values per channel). Channel reductions use one work-group of
-// REDUCE_WG items per channel with a fixed summation order (strided partial
-// sums, then a tree in local memory): no atomics, bit-reproducible.
-#ifndef REDUCE_WG
-#define REDUCE_WG 64  // a power of two
-#endif
+// (M = N*H*W values per channel), optionally with the ReLU that follows it
+// applied in the same pass (relu = 1: y = max(bn(x), 0), and the backward
+// kernels take dy of that output, passing it where y > 0).
+//
+// Planes are indexed p = n * C + c (the memory order). Per-channel sums take
+// two steps in a fixed order, so results are bit-reproducible without
+// atomics: one work-item per plane reduces its plane into a partial, then one
+// work-item per channel adds the N partials of its channel in sample order.
+// Plane loops run four values at a time (vload4 needs no alignment) and
+// finish the last plane % 4 one by one.
 
-// Sums `expr` (of the flat index i_) over a channel's M entries into
-// partial[0]: item l adds the planes of samples l, l + REDUCE_WG, ... in
-// order, then a fixed tree in local memory.
-#define CHANNEL_REDUCE(partial, expr)                                  \
-  {                                                                    \
-    float acc_ = 0.0f;                                                 \
-    for (int n_ = l; n_ < batch; n_ += REDUCE_WG) {                    \
-      const size_t first_ = ((size_t)n_ * channels + c) * plane;       \
-      for (size_t i_ = first_; i_ < first_ + plane; ++i_) acc_ += (expr); \
-    }                                                                  \
-    partial[l] = acc_;                                                 \
-    barrier(CLK_LOCAL_MEM_FENCE);                                      \
-    for (int s_ = REDUCE_WG / 2; s_ > 0; s_ >>= 1) {                   \
-      if (l < s_) partial[l] += partial[l + s_];                       \
-      barrier(CLK_LOCAL_MEM_FENCE);                                    \
-    }                                                                  \
+// The mean and the summed squared deviation of one plane (two passes over the
+// plane, which is in cache for the second).
+__kernel void batch_norm_plane_moments(__global const float* x, const int planes, const int plane,
+                                       __global float* partial_mean, __global float* partial_m2) {
+  const int p = get_global_id(0);
+  if (p >= planes) return;
+  __global const float* v = x + (size_t)p * plane;
+  float4 sum4 = 0.0f;
+  int i = 0;
+  for (; i + 4 <= plane; i += 4) sum4 += vload4(0, v + i);
+  float sum = (sum4.x + sum4.y) + (sum4.z + sum4.w);
+  for (; i < plane; ++i) sum += v[i];
+  const float mu = sum / (float)plane;
+  float4 sq4 = 0.0f;
+  i = 0;
+  for (; i + 4 <= plane; i += 4) {
+    const float4 d = vload4(0, v + i) - mu;
+    sq4 = fma(d, d, sq4);
   }
-
-// Training statistics: mean[c] and the biased variance var[c] (two passes:
-// mean first, then the mean squared deviation).
-__kernel __attribute__((reqd_work_group_size(REDUCE_WG, 1, 1)))
-void batch_norm_stats(__global const float* x, const int batch, const int channels,
-                      const int plane, __global float* mean, __global float* var) {
-  __local float partial[REDUCE_WG];
-  const int l = get_local_id(0);
-  const int c = get_group_id(0);
-  const int count = batch * plane;
-  CHANNEL_REDUCE(partial, x[i_]);
-  const float mu = partial[0] / (float)count;
-  barrier(CLK_LOCAL_MEM_FENCE);
-  CHANNEL_REDUCE(partial, (x[i_] - mu) * (x[i_] - mu));
-  if (l == 0) {
-    mean[c] = mu;
-    var[c] = partial[0] / (float)count;
-  }
+  float sq = (sq4.x + sq4.y) + (sq4.z + sq4.w);
+  for (; i < plane; ++i) sq = fma(v[i] - mu, v[i] - mu, sq);
+  partial_mean[p] = mu;
+  partial_m2[p] = sq;
 }
 
-// y = gamma * (x - mean) * inv_std + beta with inv_std = 1 / sqrt(var + eps).
-// One work-item per (channel, sample) plane.
-__kernel void batch_norm_forward(__global const float* x, __global const float* mean,
-                                 __global const float* var, __global const float* gamma,
-                                 __global const float* beta, const float eps, const int batch,
-                                 const int channels, const int plane, __global float* y) {
-  const int c = get_global_id(0);
-  const int n = get_global_id(1);
-  if (c >= channels || n >= batch) return;
-  const float inv_std = 1.0f / sqrt(var[c] + eps);
-  const float mu = mean[c], g = gamma[c], b = beta[c];
-  const size_t first = ((size_t)n * channels + c) * plane;
-  for (size_t i = first; i < first + plane; ++i) y[i] = g * ((x[i] - mu) * inv_std) + b;
-}
-
-// running = (1 - momentum) * running + momentum * batch statistic; the
-// running variance takes the unbiased batch variance var * M / (M - 1).
-__kernel void batch_norm_update_running(__global const float* mean, __global const float* var,
-                                        const int channels, const int count, const float momentum,
-                                        __global float* running_mean, __global float* running_var) {
+// Training statistics of channel c from its planes' moments (all planes hold
+// `plane` values): mean = mean of the plane means, M2 = sum of the plane M2 +
+// plane * sum (plane mean - mean)^2 (Chan et al.), var = M2 / M the biased
+// variance. Then the running statistics: running = (1 - momentum) running +
+// momentum batch, the running variance from the unbiased var * M / (M - 1).
+__kernel void batch_norm_merge_moments(__global const float* partial_mean,
+                                       __global const float* partial_m2, const int batch,
+                                       const int channels, const int plane, const float momentum,
+                                       __global float* mean, __global float* var,
+                                       __global float* running_mean, __global float* running_var) {
   const int c = get_global_id(0);
   if (c >= channels) return;
-  const float unbiased = count > 1 ? var[c] * (float)count / (float)(count - 1) : var[c];
-  running_mean[c] = (1.0f - momentum) * running_mean[c] + momentum * mean[c];
+  float sum = 0.0f;
+  for (int n = 0; n < batch; ++n) sum += partial_mean[n * channels + c];
+  const float mu = sum / (float)batch;
+  float within = 0.0f, between = 0.0f;
+  for (int n = 0; n < batch; ++n) {
+    const float d = partial_mean[n * channels + c] - mu;
+    within += partial_m2[n * channels + c];
+    between = fma(d, d, between);
+  }
+  const int count = batch * plane;
+  const float biased = (within + (float)plane * between) / (float)count;
+  mean[c] = mu;
+  var[c] = biased;
+  const float unbiased = count > 1 ? biased * (float)count / (float)(count - 1) : biased;
+  running_mean[c] = (1.0f - momentum) * running_mean[c] + momentum * mu;
   running_var[c] = (1.0f - momentum) * running_var[c] + momentum * unbiased;
 }
 
-// Parameter gradients: beta_grad[c] = sum dy, gamma_grad[c] = sum dy * xhat.
-__kernel __attribute__((reqd_work_group_size(REDUCE_WG, 1, 1)))
-void batch_norm_param_grads(__global const float* x, __global const float* dy,
-                            __global const float* mean, __global const float* var,
-                            const float eps, const int batch, const int channels, const int plane,
-                            __global float* gamma_grad, __global float* beta_grad) {
-  __local float partial[REDUCE_WG];
-  const int l = get_local_id(0);
-  const int c = get_group_id(0);
-  const int count = batch * plane;
-  const float mu = mean[c];
-  const float inv_std = 1.0f / sqrt(var[c] + eps);
-  CHANNEL_REDUCE(partial, dy[i_]);
-  const float sum_dy = partial[0];
-  barrier(CLK_LOCAL_MEM_FENCE);
-  CHANNEL_REDUCE(partial, dy[i_] * ((x[i_] - mu) * inv_std));
-  if (l == 0) {
-    beta_grad[c] = sum_dy;
-    gamma_grad[c] = partial[0];
+// y = gamma * (x - mean) * inv_std + beta with inv_std = 1 / sqrt(var + eps),
+// then max(y, 0) if relu. One work-item per plane.
+__kernel void batch_norm_forward(__global const float* x, __global const float* mean,
+                                 __global const float* var, __global const float* gamma,
+                                 __global const float* beta, const float eps, const int channels,
+                                 const int planes, const int plane, const int relu,
+                                 __global float* y) {
+  const int p = get_global_id(0);
+  if (p >= planes) return;
+  const int c = p % channels;
+  const float scale = gamma[c] / sqrt(var[c] + eps);
+  const float mu = mean[c], b = beta[c];
+  const float floor_value = relu ? 0.0f : -INFINITY;
+  const size_t first = (size_t)p * plane;
+  __global const float* in = x + first;
+  __global float* out = y + first;
+  int i = 0;
+  for (; i + 4 <= plane; i += 4) vstore4(fmax(fma(vload4(0, in + i) - mu, scale, b), floor_value), 0, out + i);
+  for (; i < plane; ++i) out[i] = fmax(fma(in[i] - mu, scale, b), floor_value);
+}
+
+// The gradient reaching the batch norm: dy, or with relu dy where the output
+// y is positive.
+#define MASKED_GRAD4(i) (relu ? select((float4)0.0f, vload4(0, dy + (i)), vload4(0, y + (i)) > 0.0f) : vload4(0, dy + (i)))
+#define MASKED_GRAD(i) (relu ? (y[i] > 0.0f ? dy[i] : 0.0f) : dy[i])
+
+// Per plane: the sums of the gradient g and of g * (x - mean).
+__kernel void batch_norm_plane_grads(__global const float* x, __global const float* y,
+                                     __global const float* dy, __global const float* mean,
+                                     const int channels, const int planes, const int plane,
+                                     const int relu, __global float* partial_g,
+                                     __global float* partial_g_centered) {
+  const int p = get_global_id(0);
+  if (p >= planes) return;
+  const float mu = mean[p % channels];
+  const size_t first = (size_t)p * plane;
+  float4 g4 = 0.0f, gc4 = 0.0f;
+  int i = 0;
+  for (; i + 4 <= plane; i += 4) {
+    const float4 g = MASKED_GRAD4(first + i);
+    g4 += g;
+    gc4 = fma(g, vload4(0, x + first + i) - mu, gc4);
   }
+  float g_sum = (g4.x + g4.y) + (g4.z + g4.w);
+  float gc_sum = (gc4.x + gc4.y) + (gc4.z + gc4.w);
+  for (; i < plane; ++i) {
+    const float g = MASKED_GRAD(first + i);
+    g_sum += g;
+    gc_sum = fma(g, x[first + i] - mu, gc_sum);
+  }
+  partial_g[p] = g_sum;
+  partial_g_centered[p] = gc_sum;
+}
+
+// Parameter gradients of channel c from its planes' sums, in sample order:
+// beta_grad = sum g, gamma_grad = sum g * xhat = inv_std * sum g * (x - mean).
+__kernel void batch_norm_merge_grads(__global const float* partial_g,
+                                     __global const float* partial_g_centered,
+                                     __global const float* var, const float eps, const int batch,
+                                     const int channels, __global float* gamma_grad,
+                                     __global float* beta_grad) {
+  const int c = get_global_id(0);
+  if (c >= channels) return;
+  float g = 0.0f, gc = 0.0f;
+  for (int n = 0; n < batch; ++n) {
+    g += partial_g[n * channels + c];
+    gc += partial_g_centered[n * channels + c];
+  }
+  beta_grad[c] = g;
+  gamma_grad[c] = gc / sqrt(var[c] + eps);
 }
 
 // Input gradient. Training mode (batch statistics):
-//   dx = gamma * inv_std * (dy - (beta_grad + xhat * gamma_grad) / M)
-// Evaluation mode (fixed statistics): dx = gamma * inv_std * dy.
-// One work-item per (channel, sample) plane.
-__kernel void batch_norm_backward_input(__global const float* x, __global const float* dy,
-                                        __global const float* mean, __global const float* var,
-                                        __global const float* gamma,
+//   dx = gamma * inv_std * (g - (beta_grad + xhat * gamma_grad) / M)
+// Evaluation mode (fixed statistics): dx = gamma * inv_std * g.
+// One work-item per plane.
+__kernel void batch_norm_backward_input(__global const float* x, __global const float* y,
+                                        __global const float* dy, __global const float* mean,
+                                        __global const float* var, __global const float* gamma,
                                         __global const float* gamma_grad,
                                         __global const float* beta_grad, const float eps,
-                                        const int batch, const int channels, const int plane,
-                                        const int training, __global float* dx) {
-  const int c = get_global_id(0);
-  const int n = get_global_id(1);
-  if (c >= channels || n >= batch) return;
+                                        const int batch, const int channels, const int planes,
+                                        const int plane, const int relu, const int training,
+                                        __global float* dx) {
+  const int p = get_global_id(0);
+  if (p >= planes) return;
+  const int c = p % channels;
   const float inv_std = 1.0f / sqrt(var[c] + eps);
   const float scale = gamma[c] * inv_std;
-  const size_t first = ((size_t)n * channels + c) * plane;
-  if (training) {
-    const float count = (float)(batch * plane);
-    const float mu = mean[c], gb = beta_grad[c], gg = gamma_grad[c];
-    for (size_t i = first; i < first + plane; ++i) {
-      const float xhat = (x[i] - mu) * inv_std;
-      dx[i] = scale * (dy[i] - (gb + xhat * gg) / count);
-    }
-  } else {
-    for (size_t i = first; i < first + plane; ++i) dx[i] = scale * dy[i];
+  const size_t first = (size_t)p * plane;
+  // dx = scale * g - (shift + (x - mean) * slope): zero shift and slope in
+  // evaluation mode.
+  const float count = (float)batch * (float)plane;
+  const float shift = training ? scale * beta_grad[c] / count : 0.0f;
+  const float slope = training ? scale * inv_std * gamma_grad[c] / count : 0.0f;
+  const float mu = mean[c];
+  int i = 0;
+  for (; i + 4 <= plane; i += 4) {
+    const float4 g = MASKED_GRAD4(first + i);
+    const float4 centered = vload4(0, x + first + i) - mu;
+    vstore4(fma(g, scale, -fma(centered, slope, shift)), 0, dx + first + i);
+  }
+  for (; i < plane; ++i) {
+    const float g = MASKED_GRAD(first + i);
+    dx[first + i] = fma(g, scale, -fma(x[first + i] - mu, slope, shift));
   }
 }

@@ -7,7 +7,12 @@
 // running variance from the unbiased batch variance); evaluation mode uses the
 // running statistics. Backward follows the mode of the last forward: in
 // training mode the gradient flows through the batch statistics. Reductions
-// are fixed-order work-group trees (bit-reproducible on a device).
+// go plane by plane, then channel by channel, in a fixed order
+// (bit-reproducible on a device).
+//
+// With `relu` the layer is max(bn(x), 0), the ReLU that follows a batch norm
+// in VGG, in the same passes over memory: its output and the gradient it
+// takes are those of the ReLU.
 
 #include "nn/layers/layer.hpp"
 
@@ -21,9 +26,10 @@ struct BatchNormOptions {
 class BatchNorm2d final : public Layer {
  public:
   // gamma 1, beta 0, running mean 0, running variance 1.
-  BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options = {});
+  BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options = {},
+              bool relu = false);
 
-  std::string name() const override { return "batch_norm2d"; }
+  std::string name() const override { return relu_ ? "batch_norm2d_relu" : "batch_norm2d"; }
   Shape output_shape(const Shape& input) const override;
   const Tensor& forward(const Tensor& input, Mode mode) override;
   const Tensor& backward(const Tensor& output_grad) override;
@@ -31,6 +37,7 @@ class BatchNorm2d final : public Layer {
 
   int channels() const { return channels_; }
   const BatchNormOptions& options() const { return options_; }
+  bool relu() const { return relu_; }
   Parameter& gamma() { return gamma_; }  // C x 1 x 1 x 1
   Parameter& beta() { return beta_; }    // C x 1 x 1 x 1
   Tensor& running_mean() { return running_mean_; }
@@ -43,12 +50,14 @@ class BatchNorm2d final : public Layer {
   cl::DeviceContext* context_;
   int channels_;
   BatchNormOptions options_;
+  bool relu_;
   Parameter gamma_, beta_;
   Tensor running_mean_, running_var_, batch_mean_, batch_var_;
   const Tensor* input_ = nullptr;
   Mode mode_ = Mode::kTrain;
   Tensor output_, input_grad_;
-  ::cl::Kernel stats_, forward_, update_running_, param_grads_, backward_input_;
+  Tensor partial_a_, partial_b_;  // one value per (sample, channel) plane
+  ::cl::Kernel plane_moments_, merge_moments_, forward_, plane_grads_, merge_grads_, backward_input_;
 };
 
 }  // namespace patchseg::nn

@@ -14,6 +14,8 @@
 namespace patchseg::nn {
 namespace {
 
+using cl::set_args;
+
 constexpr int kTileSlots = 16;  // the 4 x 4 Winograd tile
 // The slot whose row of dM sums to the bias gradient: with A^T = [1 1 1 0;
 // 0 1 -1 -1], A^T e_1 = (1, 1), so the sum of a 2 x 2 output tile of dY is
@@ -45,12 +47,6 @@ void reserve(cl::Buffer<float>& buffer, cl::DeviceContext& context, std::size_t 
 GemmBatch batch_of_slices(int a, int b, int c) {
   return GemmBatch{kTileSlots, static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                    static_cast<std::size_t>(c)};
-}
-
-template <typename... Args>
-void set_args(::cl::Kernel& kernel, const Args&... args) {
-  cl_uint index = 0;
-  (PATCHSEG_CL_CHECK(kernel.setArg(index++, args)), ...);
 }
 
 }  // namespace

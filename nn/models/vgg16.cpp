@@ -83,9 +83,11 @@ Vgg16::Vgg16(cl::DeviceContext& context, Vgg16Options options)
       if (c == 0) conv->set_input_gradient(false);
       add("conv" + suffix, std::move(conv));
       if (options_.batch_norm) {
-        add("bn" + suffix, std::make_unique<BatchNorm2d>(context, channels[c], options_.batch_norm_options));
+        add("bn" + suffix,
+            std::make_unique<BatchNorm2d>(context, channels[c], options_.batch_norm_options, /*relu=*/true));
+      } else {
+        add("relu" + suffix, std::make_unique<Relu>(context));
       }
-      add("relu" + suffix, std::make_unique<Relu>(context));
       in = channels[c];
     }
     if (b < options_.pools) add("pool" + std::to_string(b + 1), std::make_unique<MaxPool2x2>(context));
@@ -128,16 +130,16 @@ const Tensor& Vgg16::forward(const Tensor& input) {
   for (std::size_t i = 0; i < named_layers_.size(); ++i) {
     auto* conv = dynamic_cast<Conv3x3*>(named_layers_[i].layer);
     if (mode_ == Mode::kEval && conv != nullptr) {
-      // Inference runs conv, [bn], relu as one pass; each of the three
-      // reports its output.
-      BatchNorm2d* bn = options_.batch_norm ? dynamic_cast<BatchNorm2d*>(named_layers_.at(i + 1).layer) : nullptr;
-      const std::size_t relu = i + (options_.batch_norm ? 2 : 1);
-      if ((options_.batch_norm && bn == nullptr) || dynamic_cast<Relu*>(named_layers_.at(relu).layer) == nullptr) {
-        throw Error("vgg16: " + named_layers_[i].name + " is not followed by its batch norm and ReLU");
+      // Inference runs conv and the batch norm + ReLU (or the ReLU) after it
+      // as one pass; both layers report its output.
+      Layer* next = named_layers_.at(i + 1).layer;
+      auto* bn = dynamic_cast<BatchNorm2d*>(next);
+      if (bn != nullptr ? !bn->relu() : dynamic_cast<Relu*>(next) == nullptr) {
+        throw Error("vgg16: " + named_layers_[i].name + " is not followed by a ReLU");
       }
       x = &conv->forward_eval_bn_relu(*x, bn);
-      for (std::size_t j = i; j <= relu; ++j) outputs_[j] = x;
-      i = relu;
+      outputs_[i] = outputs_[i + 1] = x;
+      ++i;
       continue;
     }
     x = &named_layers_[i].layer->forward(*x, mode_);

@@ -18,7 +18,8 @@
 // loss or by predict()). Weights are He-normal from the seed (one derived seed
 // per layer), biases 0; results are deterministic on a device.
 //
-// Layers are named as in VGG: conv<b>_<i>, bn<b>_<i>, relu<b>_<i>, pool<b>,
+// Layers are named as in VGG: conv<b>_<i>, bn<b>_<i> (the batch norm and the
+// ReLU after it in one layer) or, without batch norm, relu<b>_<i>, pool<b>,
 // fc6, relu6, drop6, fc7, relu7, drop7, fc8. Parameters are
 // "<layer>.weight", "<layer>.bias", "<layer>.gamma", "<layer>.beta"; the
 // batch-norm running statistics are "<layer>.running_mean" / ".running_var".

@@ -1,6 +1,7 @@
 #include "nn/layers/batch_norm2d.hpp"
 
 #include "nn/layers/reference/batch_norm2d_reference.hpp"
+#include "nn/layers/reference/relu_reference.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg::nn;
@@ -8,11 +9,14 @@ using namespace patchseg::nn::testing;
 
 namespace {
 
-void check_batch_norm(const OpCase& s, Mode mode, std::uint64_t seed) {
+// With `relu` the layer is max(bn(x), 0): the reference is the batch norm's,
+// then the ReLU's; the gradient reaching the batch norm is masked where the
+// device output is 0, so a value within rounding of the kink cannot flip.
+void check_batch_norm(const OpCase& s, Mode mode, bool relu, std::uint64_t seed) {
   const OpDescription& op = batch_norm2d_description();
   const bool training = mode == Mode::kTrain;
-  const std::string label = op.name + (training ? " train " : " eval ") + s.str();
-  BatchNorm2d bn(device(), s.c);
+  const std::string label = op.name + (relu ? " + relu" : "") + (training ? " train " : " eval ") + s.str();
+  BatchNorm2d bn(device(), s.c, {}, relu);
   const BatchNormOptions& o = bn.options();
   const Shape in{s.n, s.c, s.h, s.w};
   // Inputs with a channel offset so means are not 0.
@@ -31,15 +35,16 @@ void check_batch_norm(const OpCase& s, Mode mode, std::uint64_t seed) {
                                                     to_double(gamma), to_double(beta),
                                                     to_double(rmean), to_double(rvar), training,
                                                     o.eps, o.momentum);
-  check_close(label + " forward", y.download(), want.output, op.forward);
+  const std::vector<float> y_host = y.download();
+  check_close(label + " forward", y_host, relu ? reference::relu_forward(want.output) : want.output, op.forward);
   check_close(label + " running mean", bn.running_mean().download(), want.running_mean, op.forward);
   check_close(label + " running var", bn.running_var().download(), want.running_var, op.forward);
   const auto dy = random_values(in.count(), -1, 1, seed + 5);
   const Tensor dy_dev = make_tensor(in, dy);
   const Tensor& dx = bn.backward(dy_dev);
+  const std::vector<double> dy_bn = relu ? reference::relu_backward(to_double(y_host), to_double(dy)) : to_double(dy);
   const auto g = reference::batch_norm2d_backward(to_double(x), s.n, s.c, s.h, s.w,
-                                                  to_double(gamma), want, training, o.eps,
-                                                  to_double(dy));
+                                                  to_double(gamma), want, training, o.eps, dy_bn);
   check_close(label + " input grad", dx.download(), g.input, op.backward);
   check_close(label + " gamma grad", bn.gamma().grad.download(), g.gamma, op.backward);
   check_close(label + " beta grad", bn.beta().grad.download(), g.beta, op.backward);
@@ -48,10 +53,11 @@ void check_batch_norm(const OpCase& s, Mode mode, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE("batch_norm2d matches the reference in training and evaluation", "[nn][bn]") {
+  const bool relu = GENERATE(false, true);
   std::uint64_t seed = 600;
   for (const OpCase& s : batch_norm2d_description().cases) {
-    check_batch_norm(s, Mode::kTrain, seed += 10);
-    check_batch_norm(s, Mode::kEval, seed += 10);
+    check_batch_norm(s, Mode::kTrain, relu, seed += 10);
+    check_batch_norm(s, Mode::kEval, relu, seed += 10);
   }
 }
 

@@ -325,7 +325,10 @@ void take_recorded_options(CLI::App& command, const std::string& out) {
   }
   std::map<std::string, std::vector<std::string>> recorded;
   for (std::size_t i = 0; i + 1 < words.size(); ++i) {
-    if (words[i].rfind("--", 0) == 0) recorded[words[i]].push_back(words[++i]);
+    if (words[i].rfind("--", 0) == 0) {
+      recorded[words[i]].push_back(words[i + 1]);
+      ++i;  // the value
+    }
   }
   for (const auto& [name, values] : recorded) {
     CLI::Option* option = command.get_option_no_throw(name);

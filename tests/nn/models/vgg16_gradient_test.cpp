@@ -48,6 +48,7 @@ struct RefLayer {
   int out = 0;                   // output channels / features
   std::vector<double> w, b;      // weight/bias or gamma/beta
   double eps = 0.0;
+  bool relu = false;             // a batch norm with its ReLU
   std::vector<float> mask;       // dropout
   std::vector<double> gw, gb;    // gradients of the last backward
   Parameter* device_w = nullptr;
@@ -77,6 +78,7 @@ std::vector<RefLayer> reference_of(Vgg16& model, Shape in) {
       r.w = download_double(bn->gamma().value);
       r.b = download_double(bn->beta().value);
       r.eps = bn->options().eps;
+      r.relu = bn->relu();
       r.device_w = &bn->gamma();
       r.device_b = &bn->beta();
     } else if (dynamic_cast<Relu*>(named.layer)) {
@@ -115,6 +117,10 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
   std::vector<reference::BatchNormForward<double>> bn(layers.size());
   std::vector<std::vector<int>> argmax(layers.size());
   std::vector<double> x = input;
+  auto relu = [&mix](const std::vector<double>& v) {
+    for (const double e : v) mix(e > 0);
+    return reference::relu_forward(v);
+  };
   for (std::size_t i = 0; i < layers.size(); ++i) {
     RefLayer& l = layers[i];
     const Shape s = l.in;
@@ -125,13 +131,10 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
         const std::vector<double> zeros(s.c, 0.0), ones(s.c, 1.0);
         bn[i] = reference::batch_norm2d_forward(x, s.n, s.c, s.h, s.w, l.w, l.b, zeros, ones, true,
                                                 l.eps, 0.1);
-        x = bn[i].output;
+        x = l.relu ? relu(bn[i].output) : bn[i].output;
         break;
       }
-      case Kind::kRelu:
-        for (const double v : x) mix(v > 0);
-        x = reference::relu_forward(x);
-        break;
+      case Kind::kRelu: x = relu(x); break;
       case Kind::kPool: {
         auto r = reference::max_pool2x2_forward(x, s.n, s.c, s.h, s.w);
         for (const int a : r.argmax) mix(static_cast<std::uint64_t>(a));
@@ -163,6 +166,7 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
         break;
       }
       case Kind::kBatchNorm: {
+        if (l.relu) dy = reference::relu_backward(bn[i].output, dy);
         auto g = reference::batch_norm2d_backward(xi, s.n, s.c, s.h, s.w, l.w, bn[i], true, l.eps, dy);
         l.gw = g.gamma;
         l.gb = g.beta;

@@ -38,8 +38,7 @@ std::vector<ExpectedLayer> expected_layers(const Vgg16Options& o, int batch) {
     for (int i = 1; i <= convs[b]; ++i) {
       const std::string s = std::to_string(b + 1) + "_" + std::to_string(i);
       e.push_back({"conv" + s, {batch, c, side, side}});
-      if (o.batch_norm) e.push_back({"bn" + s, {batch, c, side, side}});
-      e.push_back({"relu" + s, {batch, c, side, side}});
+      e.push_back({(o.batch_norm ? "bn" : "relu") + s, {batch, c, side, side}});
     }
     if (b < o.pools) {
       side /= 2;
