@@ -1,11 +1,13 @@
 // Direct 3 x 3 convolution, padding 1, stride 1, for CPU devices: no lowered
-// input and no GEMM; the forward pass and the input gradient. A work-item computes 16 output channels (one float16, a
-// 512-bit register) at 8 consecutive pixels of the flattened N x H x W index
-// space, so each weight vector it loads feeds 8 independent multiply-adds and
-// each input value it loads is broadcast to 16 channels: enough independent
-// accumulators to keep the FMA units busy while the inputs stream from cache.
-// Pixels are counted over the whole batch, so images of 2 x 2 fill the vector
-// as well as 32 x 32 ones.
+// input and no GEMM; the forward pass and the input gradient, by one of two
+// kernels. direct_conv_forward_rows (rows of a multiple of 16, or of 8 in
+// pairs) puts 16 consecutive pixels in the lanes of a float16 (a 512-bit
+// register) and holds 16 output channels: each input vector it loads feeds 16
+// independent multiply-adds, and each output is a whole vector of a row.
+// direct_conv_forward (any size) puts 16 output channels in the lanes and
+// holds 8 pixels of the flattened N x H x W index space, so images of 2 x 2
+// fill the vector as well as 32 x 32 ones: each weight vector it loads feeds 8
+// multiply-adds, each input value is broadcast to the 16 channels.
 //
 // Layouts:
 //   xp  N x C x (H+2) x (W+2)   the input with a zero border (no bounds tests
@@ -83,47 +85,24 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
   const int padded_plane = (height + 2) * padded_width;
   float16 a0 = 0.0f, a1 = 0.0f, a2 = 0.0f, a3 = 0.0f, a4 = 0.0f, a5 = 0.0f, a6 = 0.0f, a7 = 0.0f;
   __global const float* wc = wt + block * 16;
-  if (width % DIRECT_PIXELS == 0) {
-    // The 8 pixels are consecutive in one row: one 8-wide load per tap.
-    const int p = group * DIRECT_PIXELS;
+  // Each pixel's own offset (pixels past the end repeat the last one and
+  // are not stored).
+  int base[DIRECT_PIXELS];
+  for (int q = 0; q < DIRECT_PIXELS; ++q) {
+    const int p = min(group * DIRECT_PIXELS + q, pixels - 1);
     const int n = p / plane, r = p - n * plane;
     const int i = r / width, j = r - i * width;
-    __global const float* xc = xp + (size_t)n * in_channels * padded_plane + i * padded_width + j;
-    for (int c = 0; c < in_channels; ++c, xc += padded_plane, wc += 9 * padded_out) {
-      for (int di = 0; di < 3; ++di) {
-        __global const float* row = xc + di * padded_width;
-        __global const float* wr = wc + di * 3 * padded_out;
-        float16 w = vload16(0, wr);
-        float8 v = vload8(0, row);
-        DIRECT_FMA8(v)
-        w = vload16(0, wr + padded_out);
-        v = vload8(0, row + 1);
-        DIRECT_FMA8(v)
-        w = vload16(0, wr + 2 * padded_out);
-        v = vload8(0, row + 2);
-        DIRECT_FMA8(v)
-      }
-    }
-  } else {
-    // Rows narrower than 8: each pixel's own offset (pixels past the end
-    // repeat the last one and are not stored).
-    int base[DIRECT_PIXELS];
-    for (int q = 0; q < DIRECT_PIXELS; ++q) {
-      const int p = min(group * DIRECT_PIXELS + q, pixels - 1);
-      const int n = p / plane, r = p - n * plane;
-      const int i = r / width, j = r - i * width;
-      base[q] = n * in_channels * padded_plane + i * padded_width + j;
-    }
-    for (int c = 0; c < in_channels; ++c, wc += 9 * padded_out) {
-      const int channel = c * padded_plane;
-      for (int t = 0; t < 9; ++t) {
-        const float16 w = vload16(0, wc + t * padded_out);
-        const int shift = channel + (t / 3) * padded_width + t % 3;
-        const float8 v = (float8)(xp[base[0] + shift], xp[base[1] + shift], xp[base[2] + shift],
-                                  xp[base[3] + shift], xp[base[4] + shift], xp[base[5] + shift],
-                                  xp[base[6] + shift], xp[base[7] + shift]);
-        DIRECT_FMA8(v)
-      }
+    base[q] = n * in_channels * padded_plane + i * padded_width + j;
+  }
+  for (int c = 0; c < in_channels; ++c, wc += 9 * padded_out) {
+    const int channel = c * padded_plane;
+    for (int t = 0; t < 9; ++t) {
+      const float16 w = vload16(0, wc + t * padded_out);
+      const int shift = channel + (t / 3) * padded_width + t % 3;
+      const float8 v = (float8)(xp[base[0] + shift], xp[base[1] + shift], xp[base[2] + shift],
+                                xp[base[3] + shift], xp[base[4] + shift], xp[base[5] + shift],
+                                xp[base[6] + shift], xp[base[7] + shift]);
+      DIRECT_FMA8(v)
     }
   }
   const float16 acc[DIRECT_PIXELS] = {a0, a1, a2, a3, a4, a5, a6, a7};
@@ -139,6 +118,76 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
       dst[(size_t)(k0 + l) * plane] = relu ? fmax(v, 0.0f) : v;
     }
   }
+}
+
+// The 16 multiply-adds of the pixel vector v with the weights of 16 output
+// channels, scalars broadcast to the lanes: wv(l) the weight of channel l.
+#define ROWS_FMA16(v, wv)                                        \
+  a0 = fma(v, (float16)(wv(0)), a0);                             \
+  a1 = fma(v, (float16)(wv(1)), a1);                             \
+  a2 = fma(v, (float16)(wv(2)), a2);                             \
+  a3 = fma(v, (float16)(wv(3)), a3);                             \
+  a4 = fma(v, (float16)(wv(4)), a4);                             \
+  a5 = fma(v, (float16)(wv(5)), a5);                             \
+  a6 = fma(v, (float16)(wv(6)), a6);                             \
+  a7 = fma(v, (float16)(wv(7)), a7);                             \
+  a8 = fma(v, (float16)(wv(8)), a8);                             \
+  a9 = fma(v, (float16)(wv(9)), a9);                             \
+  a10 = fma(v, (float16)(wv(10)), a10);                          \
+  a11 = fma(v, (float16)(wv(11)), a11);                          \
+  a12 = fma(v, (float16)(wv(12)), a12);                          \
+  a13 = fma(v, (float16)(wv(13)), a13);                          \
+  a14 = fma(v, (float16)(wv(14)), a14);                          \
+  a15 = fma(v, (float16)(wv(15)), a15);
+
+// The same convolution as direct_conv_forward with pixels in the vector
+// lanes: a work-item holds 16 consecutive pixels (a row segment of 16, or two
+// rows of 8) of 16 output channels, one float16 per channel. Each tap loads
+// the 16 input pixels as one vector and broadcasts each channel's weight into
+// its multiply-add; the weights are read through a volatile pointer, which
+// keeps the compiler from merging the 16 adjacent scalars into a vector load
+// that it would then have to shuffle apart. The outputs are whole vectors of
+// a channel row. For width % 16 == 0, or width 8 with an even height.
+__kernel void direct_conv_forward_rows(__global const float* xp, __global const float* wt,
+                                       __global const float* scale, __global const float* offset,
+                                       const int relu, const int in_channels, const int out_channels,
+                                       const int padded_out, const int height, const int width,
+                                       const int pixels,  // N*H*W
+                                       __global float* y) {
+  const int first = get_global_id(0) * 16;
+  const int block = get_global_id(1);
+  if (first >= pixels) return;  // the launch is rounded up to whole work-groups
+  const int plane = height * width;
+  const int padded_width = width + 2;
+  const int padded_plane = (height + 2) * padded_width;
+  const int n = first / plane, r = first - n * plane;
+  const int i = r / width, j = r - i * width;
+  __global const float* xc = xp + (size_t)n * in_channels * padded_plane + i * padded_width + j;
+  __global const volatile float* wc = wt + block * 16;
+  float16 a0 = 0.0f, a1 = 0.0f, a2 = 0.0f, a3 = 0.0f, a4 = 0.0f, a5 = 0.0f, a6 = 0.0f, a7 = 0.0f;
+  float16 a8 = 0.0f, a9 = 0.0f, a10 = 0.0f, a11 = 0.0f, a12 = 0.0f, a13 = 0.0f, a14 = 0.0f, a15 = 0.0f;
+  const bool two_rows = width < 16;
+  for (int c = 0; c < in_channels; ++c, xc += padded_plane, wc += 9 * padded_out) {
+    for (int t = 0; t < 9; ++t) {
+      __global const float* src = xc + (t / 3) * padded_width + t % 3;
+      const float16 v = two_rows ? (float16)(vload8(0, src), vload8(0, src + padded_width)) : vload16(0, src);
+      __global const volatile float* wk = wc + t * padded_out;
+#define WEIGHT(l) wk[l]
+      ROWS_FMA16(v, WEIGHT)
+#undef WEIGHT
+    }
+  }
+  const int k0 = block * 16;
+  __global float* dst = y + ((size_t)n * out_channels + k0) * plane + r;
+#define ROWS_STORE(l)                                                            \
+  if (k0 + (l) < out_channels) {                                                 \
+    float16 o = fma(a##l, (float16)(scale[k0 + (l)]), (float16)(offset[k0 + (l)])); \
+    vstore16(relu ? fmax(o, 0.0f) : o, 0, dst + (size_t)(l) * plane);              \
+  }
+  ROWS_STORE(0) ROWS_STORE(1) ROWS_STORE(2) ROWS_STORE(3) ROWS_STORE(4) ROWS_STORE(5) ROWS_STORE(6)
+  ROWS_STORE(7) ROWS_STORE(8) ROWS_STORE(9) ROWS_STORE(10) ROWS_STORE(11) ROWS_STORE(12)
+  ROWS_STORE(13) ROWS_STORE(14) ROWS_STORE(15)
+#undef ROWS_STORE
 }
 
 // The weight and bias gradients of a direct layer, in two passes with a fixed
@@ -175,9 +224,10 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
   __global const float* d = dyt + (size_t)first * height * width * padded + block * 16;
   for (int n = first; n < last; ++n) {
     for (int i = 0; i < height; ++i) {
-      __global const float* r0 = xp + ((size_t)n * in_channels + c) * padded_plane + i * padded_width;
-      __global const float* r1 = r0 + padded_width;
-      __global const float* r2 = r1 + padded_width;
+      // Volatile: each scalar is broadcast from memory (see direct_conv_forward_rows).
+      __global const volatile float* r0 = xp + ((size_t)n * in_channels + c) * padded_plane + i * padded_width;
+      __global const volatile float* r1 = r0 + padded_width;
+      __global const volatile float* r2 = r1 + padded_width;
       for (int j = 0; j < width; ++j, d += padded) {
         const float16 v = vload16(0, d);
         g0 = fma((float16)(r0[j]), v, g0);

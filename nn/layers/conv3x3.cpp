@@ -94,6 +94,7 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
   direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
   direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
+  direct_forward_rows_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward_rows");
   direct_grad_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_grad_layout");
   direct_weight_partials_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_partials");
   direct_weight_grad_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_gradient");
@@ -211,10 +212,13 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
            adjoint ? 1 : 0, direct_weight_.handle());
   context_->enqueue_2d(direct_weight_layout_, padded_to, from);
   const int pixels = s.n * s.h * s.w;
-  const std::size_t groups = (static_cast<std::size_t>(pixels) + kPixels - 1) / kPixels;
-  set_args(direct_forward_, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(),
+  const bool rows = s.w % 16 == 0 || (s.w == 8 && s.h % 2 == 0);
+  ::cl::Kernel& kernel = rows ? direct_forward_rows_ : direct_forward_;
+  const std::size_t group_pixels = rows ? 16 : kPixels;
+  const std::size_t groups = (static_cast<std::size_t>(pixels) + group_pixels - 1) / group_pixels;
+  set_args(kernel, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(),
            relu_flag, from, to, padded_to, s.h, s.w, pixels, output.handle());
-  context_->enqueue_2d(direct_forward_,
+  context_->enqueue_2d(kernel,
                        (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
                        padded_to / kDirectBlock, kGroupsPerWorkGroup, 1);
 }

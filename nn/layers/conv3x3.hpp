@@ -124,7 +124,7 @@ class Conv3x3 final : public Layer {
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
   ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
       wino_output_, wino_output_grad_;
-  ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_, direct_grad_layout_,
+  ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_, direct_forward_rows_, direct_grad_layout_,
       direct_weight_partials_, direct_weight_grad_;
 };
 
