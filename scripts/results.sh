@@ -7,13 +7,16 @@
 # that produced it, the machine and the date.
 #
 #   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
-#                      [--keep-throughput | --render-only]
+#                      [--keep-throughput | --throughput-only | --render-only]
 #
 # PY is a Python with torch (e.g. a venv with `pip install torch`); without
 # it the PyTorch rows say so. Work files go to build/results/.
 # --keep-throughput reports the throughput measured by an earlier run (its
 # files in build/results/, dated in the report) instead of measuring again:
 # for runs on a machine busy with other work, where timings would mislead.
+# --throughput-only measures the throughput again and keeps every other figure
+# of the last run (each dated in the report): after a change to the kernels
+# alone.
 # --render-only writes the report again from the files of the last run (after a
 # new record in docs/ablations/, which scripts/record_ablation.sh writes: the
 # ablation table renders every record there, with the date and machine of each).
@@ -24,6 +27,7 @@ model="$root/models/default.psm"
 torch_python="${PATCHSEG_TORCH_PYTHON:-}"
 skip_preprocess=0
 keep_throughput=0
+throughput_only=0
 render_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,6 +36,7 @@ while [ $# -gt 0 ]; do
     --torch-python) torch_python="$2"; shift 2 ;;
     --skip-preprocess) skip_preprocess=1; shift ;;
     --keep-throughput) keep_throughput=1; shift ;;
+    --throughput-only) throughput_only=1; shift ;;
     --render-only) render_only=1; shift ;;
     *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -46,15 +51,17 @@ report() {
   mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
   echo "results: wrote docs/RESULTS.md" >&2
 }
-if [ "$render_only" -eq 1 ]; then
+if [ "$render_only" -eq 1 ] || [ "$throughput_only" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier run in $work to render" >&2; exit 2; }
+fi
+if [ "$render_only" -eq 1 ]; then
   report
   exit 0
 fi
 if [ "$keep_throughput" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier throughput in $work to keep" >&2; exit 2; }
   find "$work" -mindepth 1 -maxdepth 1 ! -name 'throughput.*' -exec rm -rf {} +
-else
+elif [ "$throughput_only" -eq 0 ]; then
   rm -rf "$work"
 fi
 mkdir -p "$work" "$POCL_CACHE_DIR"
@@ -68,29 +75,31 @@ run() {
   "$@" > "$work/$name.out"
 }
 
-run evaluate_test "$patchseg" evaluate --dataset "$data" --model "$model" --json
-for levels in 1 2; do
-  run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"
-  run "evaluate_subdivided_$levels" "$patchseg" evaluate --dataset "$work/subdivided_$levels" --model "$model" --json
-done
-# Remeshed: subdivided once, then simplified back to the input's vertex count (new connectivity).
-run remeshed "$patchseg" subdivide --dataset "$data" --levels 1 --remesh 1 --out "$work/remeshed"
-run evaluate_remeshed "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" --json
-# End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
-mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
-run end_to_end "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$mesh" "$model" "$work/e2e"
-if [ "$skip_preprocess" -eq 0 ]; then
-  "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" preprocess "$data" "$work/e2e" 50 >> "$work/end_to_end.out"
-  printf '%s\n' "$root/benchmarks/pipeline/bench_end_to_end.sh $patchseg preprocess $data $work/e2e 50" \
-    > "$work/end_to_end_preprocess.cmd"
+if [ "$throughput_only" -eq 0 ]; then
+  run evaluate_test "$patchseg" evaluate --dataset "$data" --model "$model" --json
+  for levels in 1 2; do
+    run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"
+    run "evaluate_subdivided_$levels" "$patchseg" evaluate --dataset "$work/subdivided_$levels" --model "$model" --json
+  done
+  # Remeshed: subdivided once, then simplified back to the input's vertex count (new connectivity).
+  run remeshed "$patchseg" subdivide --dataset "$data" --levels 1 --remesh 1 --out "$work/remeshed"
+  run evaluate_remeshed "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" --json
+  # End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
+  mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
+  run end_to_end "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$mesh" "$model" "$work/e2e"
+  if [ "$skip_preprocess" -eq 0 ]; then
+    "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" preprocess "$data" "$work/e2e" 50 >> "$work/end_to_end.out"
+    printf '%s\n' "$root/benchmarks/pipeline/bench_end_to_end.sh $patchseg preprocess $data $work/e2e 50" \
+      > "$work/end_to_end_preprocess.cmd"
+  fi
+  # Scale: a generated figure of ~63k vertices after two subdivisions (~1M vertices).
+  mkdir -p "$work/scale/test"
+  run scale_mannequin "$patchseg" mannequin -o "$work/scale/test/figure.obj" --labels "$work/scale/test/figure.txt" \
+    --seed 2 --cell-size 0.0125
+  run scale_subdivide "$patchseg" subdivide --dataset "$work/scale" --levels 2 --out "$work/scale_2"
+  run scale "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$work/scale_2/test/figure.obj" \
+    "$model" "$work/scale_e2e"
 fi
-# Scale: a generated figure of ~63k vertices after two subdivisions (~1M vertices).
-mkdir -p "$work/scale/test"
-run scale_mannequin "$patchseg" mannequin -o "$work/scale/test/figure.obj" --labels "$work/scale/test/figure.txt" \
-  --seed 2 --cell-size 0.0125
-run scale_subdivide "$patchseg" subdivide --dataset "$work/scale" --levels 2 --out "$work/scale_2"
-run scale "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$work/scale_2/test/figure.obj" \
-  "$model" "$work/scale_e2e"
 peer=()
 [ -n "$torch_python" ] && peer=(--peer-python "$torch_python")
 if [ "$keep_throughput" -eq 0 ]; then

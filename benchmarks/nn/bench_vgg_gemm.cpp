@@ -229,11 +229,12 @@ int main(int argc, char** argv) {
               << ", \"width\": " << options.width << ", \"batch\": 64, \"reps\": " << options.reps
               << ", \"warmup\": " << options.warmup << "}" << std::endl;
     const int peak_threads = openblas_get_num_threads();
-    const std::optional<double> peak = patchseg::bench::cpu_fma_peak_gflops(peak_threads);
+    const std::optional<patchseg::bench::FmaPeak> peak = patchseg::bench::cpu_fma_peak(peak_threads);
     std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"cpu_peak\", \"threads\": " << peak_threads
-              << ", \"fma_peak_gflops\": " << (peak ? std::to_string(*peak) : "null") << "}" << std::endl;
+              << ", \"fma_isa\": " << (peak ? "\"" + peak->isa + "\"" : "null")
+              << ", \"fma_peak_gflops\": " << (peak ? std::to_string(peak->gflops) : "null") << "}" << std::endl;
     // The fraction of the peak a GEMM reached, or null without a peak.
-    const auto of_peak = [&](double gflops) { return peak ? std::to_string(gflops / *peak) : "null"; };
+    const auto of_peak = [&](double gflops) { return peak ? std::to_string(gflops / peak->gflops) : "null"; };
     if (!tuning) {
       std::cerr << "bench_vgg_gemm: no CLBlast tuning for \"" << info.name
                 << "\": tuned equals untuned\n";
