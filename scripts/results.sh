@@ -103,7 +103,7 @@ fi
 peer=()
 [ -n "$torch_python" ] && peer=(--peer-python "$torch_python")
 if [ "$keep_throughput" -eq 0 ]; then
-  run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 "${peer[@]}"
+  run throughput "$build/benchmarks/nn/bench_vgg16" --widths 0.25 0.5 1 --iterations 5 --rounds 5 "${peer[@]}"
 fi
 
 report
