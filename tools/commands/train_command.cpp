@@ -44,7 +44,7 @@ struct Recipe {
 
 // cpu: a quarter-width network for a few epochs, about an hour on two cores;
 // paper: full width, 200 epochs of 5000 samples per label, 1e-3 -> 1e-9.
-const Recipe kCpuRecipe{0.25, 40, 2000, 1e-2, 1e-5};
+const Recipe kCpuRecipe{0.25, 40, 4000, 1e-2, 1e-5};
 const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
 
 struct TrainArgs {
@@ -354,7 +354,7 @@ void add_train_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
   cmd->add_option("--recipe", a->recipe,
-                  "Defaults: cpu (width 0.25, 40 epochs, 2000 samples/label, lr 1e-2 -> 1e-5) or "
+                  "Defaults: cpu (width 0.25, 40 epochs, 4000 samples/label, lr 1e-2 -> 1e-5) or "
                   "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();
