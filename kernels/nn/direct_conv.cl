@@ -228,7 +228,25 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
       __global const volatile float* r0 = xp + ((size_t)n * in_channels + c) * padded_plane + i * padded_width;
       __global const volatile float* r1 = r0 + padded_width;
       __global const volatile float* r2 = r1 + padded_width;
-      for (int j = 0; j < width; ++j, d += padded) {
+      // Two pixels a step: the four input values of each row serve both.
+      int j = 0;
+      for (; j + 2 <= width; j += 2, d += 2 * padded) {
+        const float16 v = vload16(0, d), u = vload16(0, d + padded);
+        float16 x0 = r0[j], x1 = r0[j + 1], x2 = r0[j + 2], x3 = r0[j + 3];
+        g0 = fma(x1, u, fma(x0, v, g0));
+        g1 = fma(x2, u, fma(x1, v, g1));
+        g2 = fma(x3, u, fma(x2, v, g2));
+        x0 = r1[j], x1 = r1[j + 1], x2 = r1[j + 2], x3 = r1[j + 3];
+        g3 = fma(x1, u, fma(x0, v, g3));
+        g4 = fma(x2, u, fma(x1, v, g4));
+        g5 = fma(x3, u, fma(x2, v, g5));
+        x0 = r2[j], x1 = r2[j + 1], x2 = r2[j + 2], x3 = r2[j + 3];
+        g6 = fma(x1, u, fma(x0, v, g6));
+        g7 = fma(x2, u, fma(x1, v, g7));
+        g8 = fma(x3, u, fma(x2, v, g8));
+        gb += v + u;
+      }
+      for (; j < width; ++j, d += padded) {
         const float16 v = vload16(0, d);
         g0 = fma((float16)(r0[j]), v, g0);
         g1 = fma((float16)(r0[j + 1]), v, g1);
