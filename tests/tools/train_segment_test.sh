@@ -19,7 +19,9 @@ expect_exit() {  # CODE PATTERN ARGS...
   shift 2
   output="$("$patchseg" "$@" 2>&1)" || status=$?
   [ "$status" -eq "$code" ] || fail "exit $status, expected $code: patchseg $* -> $output"
-  printf '%s' "$output" | grep -Eq -- "$pattern" || fail "no /$pattern/ in: $output"
+  # A here-string, not a pipe: grep -q stops reading at the first match, and
+  # under pipefail the writer's broken pipe would fail the check.
+  grep -Eq -- "$pattern" <<<"$output" || fail "no /$pattern/ in: $output"
 }
 
 for seed in 1 2 3; do
@@ -71,8 +73,8 @@ expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model" --max-vertices 200
 # --held-out scores the run's validation meshes only.
 expect_exit 0 "mean \(1 meshes\)" evaluate --dataset "$work/data" --model "$model" --held-out "$work/seed7"
-"$patchseg" evaluate --dataset "$work/data" --model "$model" --held-out "$work/seed7" 2> /dev/null |
-  grep -q "^pose3 " || fail "evaluate --held-out did not score pose3"
+held_out="$("$patchseg" evaluate --dataset "$work/data" --model "$model" --held-out "$work/seed7" 2> /dev/null)"
+grep -q "^pose3 " <<<"$held_out" || fail "evaluate --held-out did not score pose3"
 expect_exit 3 "full/run.json: the run held out no validation mesh" evaluate --dataset "$work/data" \
   --model "$model" --held-out "$work/full"
 
