@@ -42,7 +42,7 @@ struct Recipe {
   double lr_start, lr_end;
 };
 
-// cpu: a quarter-width network for a few epochs, about an hour on two cores;
+// cpu: a quarter-width network for a few epochs, about 40 minutes on two cores;
 // paper: full width, 200 epochs of 5000 samples per label, 1e-3 -> 1e-9.
 const Recipe kCpuRecipe{0.25, 40, 4000, 1e-2, 1e-5};
 const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
