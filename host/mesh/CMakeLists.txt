@@ -4,7 +4,7 @@ target_sources(patchseg_host PRIVATE
   mesh_primitives.cpp
   loop_subdivision.cpp
   mesh_reader.cpp
-  text_mesh_parsers.cpp
+  mesh_parsers.cpp
   mesh_validation.cpp
   mesh_stats.cpp
   mesh_writer.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Reads OBJ, OFF, PLY and STL files through OpenMesh's parsers into a polygon
+// Reads OBJ, OFF, PLY and STL files (STL through OpenMesh) into a polygon
 // soup, keeping every face as written so that validation sees the file itself.
 
 #include <string>

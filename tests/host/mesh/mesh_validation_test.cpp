@@ -35,7 +35,8 @@ const MeshIssue* find_issue(const ValidatedMesh& mesh, MeshProblem problem) {
 }  // namespace
 
 TEST_CASE("the four formats read the same tetrahedron", "[mesh][reader]") {
-  for (const char* name : {"tetrahedron.obj", "tetrahedron.off", "tetrahedron.ply", "tetrahedron.stl"}) {
+  for (const char* name : {"tetrahedron.obj", "tetrahedron.off", "tetrahedron.ply", "tetrahedron.stl",
+                           "tetrahedron_binary_little_endian.ply", "tetrahedron_binary_big_endian.ply"}) {
     INFO(name);
     const ValidatedMesh mesh = load_mesh(mesh_file(name));
     CHECK(mesh.input.num_vertices() == 4);
@@ -55,7 +56,10 @@ TEST_CASE("fatal problems name the file and the problem", "[mesh][validation]") 
   require_fatal("huge_counts.off", "declares");
   require_fatal("truncated.off", "declares");
   require_fatal("truncated_faces.off", "ends after 2 of 4 faces");
-  require_fatal("broken_header.ply", "cannot parse");
+  require_fatal("broken_header.ply", "lacks a scalar x, y or z property");
+  require_fatal("second_format_line.ply", "line 3: a second format line");
+  require_fatal("truncated_binary.ply", "the file ends in face 2 of the 4");
+  require_fatal("fractional_index.ply", "face 1: '1.5' is not a value of the property's integer type");
   require_fatal("text_after_end_header.ply", "text after end_header");
   require_fatal("unknown_format.xyz", "unknown mesh format");
   require_fatal("coincident_points.obj", "every face has zero area");
