@@ -408,10 +408,10 @@ PolygonSoup parse_ply(std::istream& in, const std::string& path, std::uintmax_t 
   PolygonSoup soup;
   PlyBodyReader body(in, path, header.format);
   for (const PlyElement& element : header.elements) {
+    // Nothing is reserved by the declared counts: a count the body does not
+    // hold would claim memory up front, many times the file's size for rows
+    // of a few bytes.
     const bool is_vertex = &element == vertices, is_face = &element == faces;
-    // The header check bounds both counts by the file's size.
-    if (is_vertex) soup.points.reserve(element.count);
-    if (is_face) soup.polygons.reserve(element.count);
     for (std::uintmax_t row = 0; row < element.count; ++row) {
       body.locate(element, row);
       Eigen::Vector3d point = Eigen::Vector3d::Zero();
