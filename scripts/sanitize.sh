@@ -9,8 +9,10 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PATCHSEG_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+# -g1: line tables only, all the sanitizers' stack traces use; full -g made
+# the objects 2.7-3.7 times larger and their compile 1.2-1.4 times slower.
 PATCHSEG_BUILD_DIR="$build" "$root/scripts/build.sh" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATCHSEG_SANITIZE=ON \
-  -DPATCHSEG_BUILD_BENCHMARKS=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DPATCHSEG_BUILD_BENCHMARKS=OFF
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/patchseg/pocl}"
 mkdir -p "$POCL_CACHE_DIR"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
