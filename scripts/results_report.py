@@ -174,7 +174,8 @@ def main():
     setup = [r for r in rows if r.get("kind") == "setup" and r.get("path") == "torch"]
     ours_setup = [r for r in rows if r.get("kind") == "setup" and "conv_algorithm" in r]
     rounds = ours_setup[0]["rounds"] if ours_setup else 1
-    out += ["", f"Training and inference throughput, batch 64 of 31 x 32 x 32, same network, measured "
+    batch, grid = (ours_setup[0]["batch"], " x ".join(map(str, ours_setup[0]["input"]))) if ours_setup else ("?", "?")
+    out += ["", f"Training and inference throughput, batch {batch} of {grid} grids, same network, measured "
             f"{measured_on(w, 'throughput.out')} (`{command(w, 'throughput')}`): {rounds} rounds, each timing OpenCL "
             "and then PyTorch at every width; samples/s are the medians over the rounds, the ratio the "
             "median of the rounds' ratios (a drift of the machine's speed slows both sides of a round).", "",

@@ -1,8 +1,8 @@
 // VGG16 training and inference speed on the OpenCL device (the PoCL CPU
-// device where there is no GPU) at several widths, batch 64 on 31 x 32 x 32
-// grids, beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py,
-// the peer, run in the same invocation when --peer-python names a Python
-// with torch). The measurements go in rounds: each round times every width on
+// device where there is no GPU) at several widths, batch 64 on C x 32 x 32
+// grids (C = 50 by default, the SWCA descriptors the bundled model reads),
+// beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py, the peer,
+// run in the same invocation when --peer-python names a Python with torch). The measurements go in rounds: each round times every width on
 // OpenCL and then, right after, on the peer, so a machine whose speed drifts
 // slows both sides of a comparison alike. One JSON line per measurement and
 // round on stdout, then per (path, mode, width) the median over the rounds:
@@ -154,11 +154,14 @@ void print_line(const std::string& path, const std::string& mode, double width, 
 int main(int argc, char** argv) {
   CLI::App app{"VGG16 training and inference speed"};
   std::vector<double> widths = {1.0, 0.5, 0.25};
-  int batch = 64, warmup = 1, iterations = 3, rounds = 3;
+  int batch = 64, channels = 50, warmup = 1, iterations = 3, rounds = 3;
   bool batch_norm = true, profile = false;
   std::string device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
   app.add_option("--widths", widths, "width multipliers")->expected(1, 16);
   app.add_option("--batch", batch, "mini-batch size");
+  app.add_option("--channels", channels, "input channels (50: the SWCA descriptors of models/default.psm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--warmup", warmup, "untimed steps per measurement");
   app.add_option("--iterations", iterations, "timed steps per measurement");
   app.add_option("--rounds", rounds, "rounds of measurements, OpenCL and the peer in turn")
@@ -175,7 +178,7 @@ int main(int argc, char** argv) {
     patchseg::cl::DeviceContext context = patchseg::cl::DeviceContext::from_spec(device_spec);
     std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
               << json_escape(context.info().name) << "\", \"batch\": " << batch
-              << ", \"input\": [31, 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
+              << ", \"input\": [" << channels << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
               << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds
               << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
               << gemm_backend_name(resolved_gemm_backend(context)) << "\", \"openblas_kernels\": \""
@@ -187,6 +190,7 @@ int main(int argc, char** argv) {
       const std::string round_field = ", \"round\": " + std::to_string(round);
       for (const double width : widths) {
         Vgg16Options o;
+        o.input_channels = channels;
         o.width = width;
         o.batch_norm = batch_norm;
         Vgg16 model(context, o);
@@ -219,8 +223,8 @@ int main(int argc, char** argv) {
 
         if (!peer_python.empty() && peer_ok) {
           std::ostringstream command;
-          command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --warmup " << warmup
-                  << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm") << " --widths "
+          command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --channels " << channels
+                  << " --warmup " << warmup << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm") << " --widths "
                   << width << " --round " << round;
           peer_ok = run_peer(command.str(), medians);
           if (!peer_ok) std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;

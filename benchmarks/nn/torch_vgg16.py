@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """PyTorch peer of bench_vgg16: the same VGG16 (configuration D, optional
 batch norm, 512*width head with ReLU and dropout 0.5, He-normal init) on
-N x 31 x 32 x 32 inputs, 8 classes, SGD with momentum 0.9 and weight decay
+N x C x 32 x 32 inputs, 8 classes, SGD with momentum 0.9 and weight decay
 5e-4. Prints one JSON line per (mode, width) with the median seconds of a
 training step (forward, cross-entropy, backward, update) and of an
 evaluation-mode forward pass, like bench_vgg16."""
@@ -21,7 +21,7 @@ def scaled(base, width):
     return max(8, round(base * width))
 
 
-def vgg16(width, batch_norm, in_channels=31, size=32, classes=8, dropout=0.5):
+def vgg16(width, batch_norm, in_channels, size=32, classes=8, dropout=0.5):
     layers = []
     c = in_channels
     for convs, base in BLOCKS:
@@ -62,6 +62,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--widths", type=float, nargs="+", default=[1.0, 0.5, 0.25])
     parser.add_argument("--batch", type=int, default=64)
+    parser.add_argument("--channels", type=int, default=50, help="input channels, as bench_vgg16's")
     parser.add_argument("--warmup", type=int, default=1)
     parser.add_argument("--iterations", type=int, default=3)
     parser.add_argument("--no-batch-norm", action="store_true")
@@ -76,10 +77,10 @@ def main():
     torch.manual_seed(1)
     print(json.dumps({"bench": "vgg16", "kind": "setup", "path": "torch", "torch": torch.__version__,
                       "device": args.device, "threads": torch.get_num_threads(),
-                      "batch": args.batch, "batch_norm": not args.no_batch_norm}), flush=True)
+                      "batch": args.batch, "channels": args.channels, "batch_norm": not args.no_batch_norm}), flush=True)
     for width in args.widths:
-        model = vgg16(width, not args.no_batch_norm).to(device)
-        x = torch.rand(args.batch, 31, 32, 32, device=device) * 2 - 1
+        model = vgg16(width, not args.no_batch_norm, args.channels).to(device)
+        x = torch.rand(args.batch, args.channels, 32, 32, device=device) * 2 - 1
         labels = torch.arange(args.batch, device=device) % 8
         opt = torch.optim.SGD(model.parameters(), lr=1e-3, momentum=0.9, weight_decay=5e-4)
         loss_fn = nn.CrossEntropyLoss()
