@@ -7,19 +7,13 @@
 #include <sstream>
 
 #include "host/core/error.hpp"
+#include "host/core/trim.hpp"
 
 namespace patchseg::cl {
 namespace {
 
 bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
-}
-
-std::string trim(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return "";
-  const auto end = s.find_last_not_of(" \t\r\n");
-  return s.substr(begin, end - begin + 1);
 }
 
 // Removes the terminal colour sequences (ESC [ ... m) the tuners print.

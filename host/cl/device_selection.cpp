@@ -6,6 +6,7 @@
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
+#include "host/core/trim.hpp"
 
 namespace patchseg::cl {
 namespace {
@@ -14,13 +15,6 @@ std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
-}
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
 }
 
 std::string type_name(cl_device_type type) {

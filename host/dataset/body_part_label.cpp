@@ -11,7 +11,7 @@ std::string body_part_name(int label) {
       "head", "hand", "lower arm", "upper arm", "torso", "upper leg", "lower leg", "foot"};
   if (!is_body_part_label(label))
     throw Error("body part label " + std::to_string(label) + " outside 1..8");
-  return kNames[static_cast<std::size_t>(label - kFirstBodyPart)];
+  return kNames[body_part_slot(label)];
 }
 
 std::array<std::uint8_t, 3> body_part_color(int label) {
@@ -28,7 +28,7 @@ std::array<std::uint8_t, 3> body_part_color(int label) {
       {120, 72, 160},   // foot: purple
   }};
   if (!is_body_part_label(label)) return {160, 160, 160};
-  return kColors[static_cast<std::size_t>(label - kFirstBodyPart)];
+  return kColors[body_part_slot(label)];
 }
 
 }  // namespace patchseg

@@ -3,6 +3,7 @@
 // stored as written in the label files, 1..8, everywhere in the host library.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -22,5 +23,8 @@ std::array<std::uint8_t, 3> body_part_color(int label);
 inline bool is_body_part_label(int label) {
   return label >= kFirstBodyPart && label < kFirstBodyPart + kNumBodyParts;
 }
+
+// The 0-based index of a body-part label, for per-part arrays.
+inline std::size_t body_part_slot(int label) { return static_cast<std::size_t>(label - kFirstBodyPart); }
 
 }  // namespace patchseg

@@ -6,16 +6,10 @@
 #include <sstream>
 
 #include "host/core/error.hpp"
+#include "host/core/trim.hpp"
 
 namespace patchseg {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
 
 // Reads the non-blank lines of `path` with their 1-based line numbers; blank
 // lines followed by a non-blank one are an error.

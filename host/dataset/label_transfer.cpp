@@ -15,8 +15,6 @@ constexpr int kUnlabelled = 0;
 
 using ClassWeights = std::array<double, kNumBodyParts>;
 
-std::size_t slot(int label) { return static_cast<std::size_t>(label - kFirstBodyPart); }
-
 // The labels with the largest weight, as a bit mask over slots; weights equal
 // to the maximum exactly count as tied (inputs are sums of the same kind of
 // terms, and a rule for near ties would itself be arbitrary).
@@ -105,7 +103,8 @@ FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshT
     }
     int label = majority_of_three(l[0], l[1], l[2]);
     if (label == kUnlabelled) {
-      const unsigned candidates = (1u << slot(l[0])) | (1u << slot(l[1])) | (1u << slot(l[2]));
+      const unsigned candidates =
+          (1u << body_part_slot(l[0])) | (1u << body_part_slot(l[1])) | (1u << body_part_slot(l[2]));
       unsigned mask = candidates;
       if (!edge_scores.empty()) {
         ClassWeights sum{};
@@ -117,7 +116,7 @@ FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshT
       }
       if (__builtin_popcount(mask) > 1) {
         ClassWeights length{};
-        for (int k = 0; k < 3; ++k) length[slot(l[k])] = edge_length(mesh, topology, e[k]);
+        for (int k = 0; k < 3; ++k) length[body_part_slot(l[k])] = edge_length(mesh, topology, e[k]);
         mask = best_mask(length, mask);
       }
       label = smallest_label(mask);
@@ -155,8 +154,8 @@ VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh,
     const double len = edge_length(mesh, topology, e);
     for (int end = 0; end < 2; ++end) {
       const auto v = static_cast<std::size_t>(topology.edges(e, end));
-      length[v][slot(label)] += len;
-      present[v] |= 1u << slot(label);
+      length[v][body_part_slot(label)] += len;
+      present[v] |= 1u << body_part_slot(label);
       if (!edge_scores.empty())
         for (int c = 0; c < kNumBodyParts; ++c)
           score[v][static_cast<std::size_t>(c)] +=
@@ -192,9 +191,9 @@ VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh,
       const auto v = static_cast<std::size_t>(mesh.faces(f, k));
       if (k > 0 && mesh.faces(f, k) == mesh.faces(f, 0)) continue;
       if (k > 1 && mesh.faces(f, k) == mesh.faces(f, 1)) continue;
-      area_sum[v][slot(label)] += area[static_cast<std::size_t>(f)];
-      count[v][slot(label)] += 1.0;
-      present[v] |= 1u << slot(label);
+      area_sum[v][body_part_slot(label)] += area[static_cast<std::size_t>(f)];
+      count[v][body_part_slot(label)] += 1.0;
+      present[v] |= 1u << body_part_slot(label);
     }
   }
   VertexData<int> labels(static_cast<std::size_t>(nv), kUnlabelled);

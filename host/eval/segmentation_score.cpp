@@ -11,8 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::size_t slot(int label) { return static_cast<std::size_t>(label - kFirstBodyPart); }
-
 void check_labels(const std::vector<int>& labels, const std::string& what) {
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (!is_body_part_label(labels[i]))
@@ -58,8 +56,8 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
   double correct_area = 0.0;
   long long correct_faces = 0;
   for (std::size_t f = 0; f < nf; ++f) {
-    const std::size_t t = slot(truth[f]);
-    const std::size_t p = slot(predicted[f]);
+    const std::size_t t = body_part_slot(truth[f]);
+    const std::size_t p = body_part_slot(predicted[f]);
     score.confusion.area[t][p] += area[f] / total;
     ++score.confusion.faces[t][p];
     if (t == p) {

@@ -17,6 +17,7 @@
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
+#include "tests/support/temp_path.hpp"
 
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
@@ -24,10 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_path(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "patchseg_checkpoint_test";
-  fs::create_directories(dir);
-  return dir / name;
+fs::path checkpoint_temp_path(const std::string& name) {
+  return patchseg::testing::temp_path("patchseg_checkpoint_test", name);
 }
 
 std::string read_bytes(const fs::path& p) {
@@ -77,7 +76,7 @@ fs::path write_sample(const std::string& name, const Vgg16Options& options) {
   Vgg16 model(device(), options);
   Sgd sgd(device());
   train_one_step(model, sgd);
-  const fs::path p = temp_path(name);
+  const fs::path p = checkpoint_temp_path(name);
   save_checkpoint(p.string(), model, &sgd, sample_state());
   return p;
 }
@@ -105,7 +104,7 @@ TEST_CASE("checkpoint round trip restores model, momentum and training state bit
   Vgg16 a(device(), tiny_vgg16());
   Sgd sgd_a(device());
   train_one_step(a, sgd_a);
-  const fs::path p = temp_path("round_trip.ckpt");
+  const fs::path p = checkpoint_temp_path("round_trip.ckpt");
   const TrainingState state = sample_state();
   save_checkpoint(p.string(), a, &sgd_a, state);
 
@@ -176,36 +175,36 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
   const fs::path good = write_sample("good.ckpt", tiny_vgg16());
   const std::string bytes = read_bytes(good);
 
-  SECTION("missing file") { check_load_fails(temp_path("missing.ckpt"), "cannot open"); }
+  SECTION("missing file") { check_load_fails(checkpoint_temp_path("missing.ckpt"), "cannot open"); }
   SECTION("a flipped payload byte") {
     std::string b = bytes;
     b[b.size() - 5] ^= 0x10;
-    const fs::path p = temp_path("flipped.ckpt");
+    const fs::path p = checkpoint_temp_path("flipped.ckpt");
     write_bytes(p, b);
     check_load_fails(p, "checksum mismatch");
   }
   SECTION("a flipped header byte") {
     std::string b = bytes;
     b[60] ^= 0x01;
-    const fs::path p = temp_path("flipped_header.ckpt");
+    const fs::path p = checkpoint_temp_path("flipped_header.ckpt");
     write_bytes(p, b);
     check_load_fails(p, "checksum mismatch");
   }
   SECTION("truncated in the payload, the header and the preamble, and empty") {
     for (const std::size_t size : {bytes.size() - 1, bytes.size() / 2, std::size_t{100},
                                    std::size_t{39}, std::size_t{4}, std::size_t{0}}) {
-      const fs::path p = temp_path("truncated_" + std::to_string(size) + ".ckpt");
+      const fs::path p = checkpoint_temp_path("truncated_" + std::to_string(size) + ".ckpt");
       write_bytes(p, bytes.substr(0, size));
       check_load_fails(p, "truncated checkpoint");
     }
   }
   SECTION("trailing bytes") {
-    const fs::path p = temp_path("trailing.ckpt");
+    const fs::path p = checkpoint_temp_path("trailing.ckpt");
     write_bytes(p, bytes + "xyz");
     check_load_fails(p, "3 unexpected trailing bytes");
   }
   SECTION("not a checkpoint") {
-    const fs::path p = temp_path("foreign.ckpt");
+    const fs::path p = checkpoint_temp_path("foreign.ckpt");
     write_bytes(p, "# OBJ file\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     check_load_fails(p, "not a PatchSeg checkpoint");
   }
@@ -223,7 +222,7 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     std::memcpy(b.data() + 16, &new_header_bytes, 8);
     const std::uint64_t hash = fnv1a64(b.data() + 40, b.size() - 40);
     std::memcpy(b.data() + 32, &hash, 8);
-    const fs::path p = temp_path("negative_shape.ckpt");
+    const fs::path p = checkpoint_temp_path("negative_shape.ckpt");
     write_bytes(p, b);
     check_load_fails(p, "negative dimension");
   }
@@ -231,7 +230,7 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     std::string b = bytes;
     const std::uint32_t v = kCheckpointVersion + 1;
     std::memcpy(b.data() + 8, &v, 4);
-    const fs::path p = temp_path("future.ckpt");
+    const fs::path p = checkpoint_temp_path("future.ckpt");
     write_bytes(p, b);
     check_load_fails(p, "format version 2 is not supported");
   }

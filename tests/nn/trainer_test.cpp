@@ -11,6 +11,7 @@
 #include "nn/trainer.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
+#include "tests/support/temp_path.hpp"
 
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
@@ -18,10 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_path(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "patchseg_trainer_test";
-  fs::create_directories(dir);
-  return dir / name;
+fs::path trainer_temp_path(const std::string& name) {
+  return patchseg::testing::temp_path("patchseg_trainer_test", name);
 }
 
 TrainerOptions quiet(TrainerOptions o) {
@@ -99,7 +98,7 @@ TEST_CASE("a tiny vgg16 learns a separable pattern data set", "[nn][trainer]") {
   o.batch_size = 16;
   o.samples_per_class = 24;
   o.schedule = {ScheduleKind::kExponential, 0.02, 0.005};
-  o.log_path = temp_path("learn.csv").string();
+  o.log_path = trainer_temp_path("learn.csv").string();
   int reports = 0;
   o.on_progress = [&](const TrainingProgress& p) {
     ++reports;
@@ -154,7 +153,7 @@ TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run",
   t1.fit(train);
 
   // Two epochs, then a fresh process state resumes for the third.
-  const fs::path ckpt = temp_path("resume.ckpt");
+  const fs::path ckpt = trainer_temp_path("resume.ckpt");
   fs::remove(ckpt);
   TrainerOptions first = o;
   first.checkpoint_path = ckpt.string();
@@ -212,7 +211,7 @@ TEST_CASE("resume rejects a checkpoint of other training options", "[nn][trainer
   o.epochs = 2;
   o.batch_size = 8;
   o.samples_per_class = 1;
-  o.checkpoint_path = temp_path("options.ckpt").string();
+  o.checkpoint_path = trainer_temp_path("options.ckpt").string();
   {
     Vgg16 model(device(), tiny_vgg16(4));
     Trainer t(model, quiet(o));

@@ -101,7 +101,7 @@ void run_segment(const SegmentArgs& a) {
   if (!a.no_png) write_pictures(mesh.input, s.face_labels, a.image_size, replace_extension(a.out, ".png"));
 
   std::array<int, kNumBodyParts> counts{};
-  for (const int l : s.face_labels) ++counts[static_cast<std::size_t>(l - kFirstBodyPart)];
+  for (const int l : s.face_labels) ++counts[body_part_slot(l)];
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "segmented " << a.mesh << ": " << mesh.input.num_vertices() << " vertices, "
             << mesh.input.num_faces() << " faces in " << std::fixed << std::setprecision(1) << seconds
@@ -113,7 +113,7 @@ void run_segment(const SegmentArgs& a) {
   for (const std::string& path : models) std::cout << " " << path;
   std::cout << ")\nfaces per part:";
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
-    std::cout << " " << body_part_name(l) << " " << counts[static_cast<std::size_t>(l - kFirstBodyPart)] << ";";
+    std::cout << " " << body_part_name(l) << " " << counts[body_part_slot(l)] << ";";
   std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + replace_extension(a.out, ".png"))
             << " and the label files " << replace_extension(a.out, ".{vertex,face,confidence}.txt") << "\n";
 }
