@@ -25,8 +25,9 @@ build="${2:-$root/build-fuzz}"
 jobs="${PATCHSEG_JOBS:-$(nproc)}"
 targets=(${PATCHSEG_FUZZ_TARGETS:-obj off ply stl labels dataset cache checkpoint})
 
-# -g1 (line tables only) as in scripts/sanitize.sh: enough for the stack traces.
-CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -g1 (line tables only) as in scripts/sanitize.sh: enough for the stack
+# traces; a unity build as in scripts/build.sh.
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
   -DPATCHSEG_FUZZ=ON -DPATCHSEG_BUILD_TOOLS=OFF -DPATCHSEG_BUILD_TESTS=OFF -DPATCHSEG_BUILD_BENCHMARKS=OFF
 cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
