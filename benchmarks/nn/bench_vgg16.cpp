@@ -2,9 +2,10 @@
 // device where there is no GPU) at several widths, batch 64 on C x 32 x 32
 // grids (C = 50 by default, the SWCA descriptors the bundled model reads),
 // beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py, the peer,
-// run in the same invocation when --peer-python names a Python with torch). The measurements go in rounds: each round times every width on
-// OpenCL and then, right after, on the peer, so a machine whose speed drifts
-// slows both sides of a comparison alike. One JSON line per measurement and
+// run in the same invocation when --peer-python names a Python with torch).
+// The measurements go in rounds: each round times every width on OpenCL and
+// then, right after, on the peer, so a machine whose speed drifts slows both
+// sides of a comparison alike. One JSON line per measurement and
 // round on stdout, then per (path, mode, width) the median over the rounds:
 //   {"bench": "vgg16", "path": "opencl", "mode": "train", "width": 1,
 //    "rounds": 3, "median_s": ..., "samples_per_s": ..., "gflops": ...}
@@ -224,8 +225,8 @@ int main(int argc, char** argv) {
         if (!peer_python.empty() && peer_ok) {
           std::ostringstream command;
           command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --channels " << channels
-                  << " --warmup " << warmup << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm") << " --widths "
-                  << width << " --round " << round;
+                  << " --warmup " << warmup << " --iterations " << iterations
+                  << (batch_norm ? "" : " --no-batch-norm") << " --widths " << width << " --round " << round;
           peer_ok = run_peer(command.str(), medians);
           if (!peer_ok) std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
         }

@@ -6,6 +6,7 @@
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
+#include "tests/support/temp_path.hpp"
 
 using namespace patchseg;
 
@@ -43,8 +44,8 @@ CacheEntry make_entry(const MeshInputOptions& options) {
   return entry;
 }
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("patchseg_test_" + name)).string();
+std::string cache_temp_path(const std::string& name) {
+  return patchseg::testing::temp_path("patchseg_preprocess_cache_test", name).string();
 }
 
 std::string read_bytes(const std::string& path) {
@@ -71,7 +72,7 @@ TEST_CASE("mesh inputs have one grid per vertex and the 31 channels", "[pipeline
 
 TEST_CASE("a cache entry round-trips bit for bit", "[pipeline]") {
   const CacheEntry entry = make_entry(small_options());
-  const std::string path = temp_path("roundtrip.psc");
+  const std::string path = cache_temp_path("roundtrip.psc");
   write_cache_entry(path, entry);
   const CacheEntry back = read_cache_entry(path);
   CHECK(back.name == entry.name);
@@ -91,7 +92,7 @@ TEST_CASE("a cache entry without vertices or grids round-trips", "[pipeline]") {
   entry.name = "empty";
   entry.fingerprint = preprocess_fingerprint(small_options());
   entry.grids.resolution = 32;
-  const std::string path = temp_path("empty.psc");
+  const std::string path = cache_temp_path("empty.psc");
   write_cache_entry(path, entry);
   const CacheEntry back = read_cache_entry(path);
   CHECK(back.num_vertices == 0);
@@ -103,7 +104,7 @@ TEST_CASE("a cache entry without vertices or grids round-trips", "[pipeline]") {
 }
 
 TEST_CASE("damaged cache entries fail with the file and the problem", "[pipeline]") {
-  const std::string path = temp_path("damaged.psc");
+  const std::string path = cache_temp_path("damaged.psc");
   write_cache_entry(path, make_entry(small_options()));
   const std::string good = read_bytes(path);
   const auto expect_error = [&](const std::string& bytes, const std::string& fragment) {
