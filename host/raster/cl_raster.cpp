@@ -126,7 +126,7 @@ void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer
   PATCHSEG_CL_CHECK(kernel_.setArg(5, out.handle()));
   PATCHSEG_CL_CHECK(kernel_.setArg(6, static_cast<cl_ulong>(out_offset)));
   PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
-      kernel_, ::cl::NullRange, ::cl::NDRange(cells, channels_, count), ::cl::NullRange));
+      kernel_, ::cl::NullRange, ::cl::NDRange(cells, count), ::cl::NullRange));
   ++last_chunks_;
 }
 

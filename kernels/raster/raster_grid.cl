@@ -8,8 +8,11 @@
 // (host/raster/reference_raster.cpp), so the output is bit-equal to it.
 // Without fp64 (or with -DRASTER_FLOAT) the same expression runs in float.
 //
-// One work-item per output element: global size (cells_per_grid, channels,
-// grids in this chunk); the chunk's output starts at element out_offset.
+// One work-item per cell: global size (cells_per_grid, grids in this chunk);
+// it reads the cell's corners and weights once and writes the cell of every
+// channel (a work-item per output element read them once per channel and
+// spent most of its time on it). Neighbouring work-items write neighbouring
+// cells of each channel plane. The chunk's output starts at element out_offset.
 #pragma OPENCL FP_CONTRACT OFF
 
 #if defined(cl_khr_fp64) && !defined(RASTER_FLOAT)
@@ -27,18 +30,23 @@ __kernel void raster_grid(__global const float* descriptors,   // #V x C, row-ma
                           __global float* out,                 // ... x C x R*R
                           const ulong out_offset) {            // first element written
   const int cell = get_global_id(0);
-  const int c = get_global_id(1);
-  const int g = get_global_id(2);
+  const int g = get_global_id(1);
   const size_t corner = ((size_t)g * cells_per_grid + cell) * 3;
   const int v0 = cell_vertices[corner];
-  float value = 0.0f;
-  if (v0 >= 0) {
-    accum_t sum = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int v = cell_vertices[corner + k];
-      sum += (accum_t)cell_weights[corner + k] * (accum_t)descriptors[(size_t)v * channels + c];
-    }
-    value = (float)sum;
+  __global float* dst = out + out_offset + (size_t)g * channels * cells_per_grid + cell;
+  if (v0 < 0) {
+    for (int c = 0; c < channels; ++c) dst[(size_t)c * cells_per_grid] = 0.0f;
+    return;
   }
-  out[out_offset + ((size_t)g * channels + c) * cells_per_grid + cell] = value;
+  __global const float* d0 = descriptors + (size_t)v0 * channels;
+  __global const float* d1 = descriptors + (size_t)cell_vertices[corner + 1] * channels;
+  __global const float* d2 = descriptors + (size_t)cell_vertices[corner + 2] * channels;
+  const accum_t w0 = cell_weights[corner], w1 = cell_weights[corner + 1], w2 = cell_weights[corner + 2];
+  for (int c = 0; c < channels; ++c) {
+    accum_t sum = 0;
+    sum += w0 * (accum_t)d0[c];
+    sum += w1 * (accum_t)d1[c];
+    sum += w2 * (accum_t)d2[c];
+    dst[(size_t)c * cells_per_grid] = (float)sum;
+  }
 }
