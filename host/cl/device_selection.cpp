@@ -47,6 +47,7 @@ DeviceInfo describe_device(const ::cl::Device& device) {
   info.local_mem_bytes = PATCHSEG_CL_CHECK(device.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>());
   info.max_alloc_bytes = PATCHSEG_CL_CHECK(device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>());
   info.max_work_group_size = PATCHSEG_CL_CHECK(device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
+  info.native_float_width = PATCHSEG_CL_CHECK(device.getInfo<CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT>());
   const ::cl::Platform platform(PATCHSEG_CL_CHECK(device.getInfo<CL_DEVICE_PLATFORM>()));
   info.platform_name = trim(PATCHSEG_CL_CHECK(platform.getInfo<CL_PLATFORM_NAME>()));
   return info;

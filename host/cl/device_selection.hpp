@@ -32,6 +32,7 @@ struct DeviceInfo {
   std::uint64_t local_mem_bytes = 0;
   std::uint64_t max_alloc_bytes = 0;    // CL_DEVICE_MAX_MEM_ALLOC_SIZE
   std::size_t max_work_group_size = 0;
+  std::uint32_t native_float_width = 0;  // CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT (8 on AVX2, 16 on AVX-512)
   ::cl::Device device;
 };
 

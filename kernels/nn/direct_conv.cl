@@ -18,6 +18,10 @@
 // input gradient, K and C of the layer swapped.)
 
 #define DIRECT_PIXELS 8
+// Output channels a work-item of direct_conv_forward_rows holds (at most 16).
+#ifndef ROW_CHANNELS
+#define ROW_CHANNELS 16
+#endif
 
 // xp[n][c][i][j] = x[n][c][i-1][j-1] inside the image, 0 on the border.
 __kernel void direct_conv_pad_input(__global const float* x, const int height, const int width,
@@ -120,29 +124,35 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
   }
 }
 
-// The 16 multiply-adds of the pixel vector v with the weights of 16 output
-// channels, scalars broadcast to the lanes: wv(l) the weight of channel l.
-#define ROWS_FMA16(v, wv)                                        \
-  a0 = fma(v, (float16)(wv(0)), a0);                             \
-  a1 = fma(v, (float16)(wv(1)), a1);                             \
-  a2 = fma(v, (float16)(wv(2)), a2);                             \
-  a3 = fma(v, (float16)(wv(3)), a3);                             \
-  a4 = fma(v, (float16)(wv(4)), a4);                             \
-  a5 = fma(v, (float16)(wv(5)), a5);                             \
-  a6 = fma(v, (float16)(wv(6)), a6);                             \
-  a7 = fma(v, (float16)(wv(7)), a7);                             \
-  a8 = fma(v, (float16)(wv(8)), a8);                             \
-  a9 = fma(v, (float16)(wv(9)), a9);                             \
-  a10 = fma(v, (float16)(wv(10)), a10);                          \
-  a11 = fma(v, (float16)(wv(11)), a11);                          \
-  a12 = fma(v, (float16)(wv(12)), a12);                          \
-  a13 = fma(v, (float16)(wv(13)), a13);                          \
-  a14 = fma(v, (float16)(wv(14)), a14);                          \
-  a15 = fma(v, (float16)(wv(15)), a15);
+// The multiply-adds of the pixel vector v with the weights of the first
+// ROW_CHANNELS of 16 output channels, scalars broadcast to the lanes: wv(l)
+// the weight of channel l. The conditions are constants: the channels beyond
+// ROW_CHANNELS and their accumulators compile away.
+#define ROWS_FMA16(v, wv)                                               \
+  if (0 < ROW_CHANNELS) a0 = fma(v, (float16)(wv(0)), a0);              \
+  if (1 < ROW_CHANNELS) a1 = fma(v, (float16)(wv(1)), a1);              \
+  if (2 < ROW_CHANNELS) a2 = fma(v, (float16)(wv(2)), a2);              \
+  if (3 < ROW_CHANNELS) a3 = fma(v, (float16)(wv(3)), a3);              \
+  if (4 < ROW_CHANNELS) a4 = fma(v, (float16)(wv(4)), a4);              \
+  if (5 < ROW_CHANNELS) a5 = fma(v, (float16)(wv(5)), a5);              \
+  if (6 < ROW_CHANNELS) a6 = fma(v, (float16)(wv(6)), a6);              \
+  if (7 < ROW_CHANNELS) a7 = fma(v, (float16)(wv(7)), a7);              \
+  if (8 < ROW_CHANNELS) a8 = fma(v, (float16)(wv(8)), a8);              \
+  if (9 < ROW_CHANNELS) a9 = fma(v, (float16)(wv(9)), a9);              \
+  if (10 < ROW_CHANNELS) a10 = fma(v, (float16)(wv(10)), a10);          \
+  if (11 < ROW_CHANNELS) a11 = fma(v, (float16)(wv(11)), a11);          \
+  if (12 < ROW_CHANNELS) a12 = fma(v, (float16)(wv(12)), a12);          \
+  if (13 < ROW_CHANNELS) a13 = fma(v, (float16)(wv(13)), a13);          \
+  if (14 < ROW_CHANNELS) a14 = fma(v, (float16)(wv(14)), a14);          \
+  if (15 < ROW_CHANNELS) a15 = fma(v, (float16)(wv(15)), a15);
 
 // The same convolution as direct_conv_forward with pixels in the vector
 // lanes: a work-item holds 16 consecutive pixels (a row segment of 16, or two
-// rows of 8) of 16 output channels, one float16 per channel. Each tap loads
+// rows of 8) of ROW_CHANNELS output channels, one float16 per channel: 16
+// where the device has 512-bit registers (AVX-512: the accumulators take half
+// of its 32), 6 where a float16 takes two (AVX2: 12 of its 16 registers, the
+// pixel vector and a broadcast weight the other 3; the host sets it from the
+// native float vector width). Each tap loads
 // the 16 input pixels as one vector and broadcasts each channel's weight into
 // its multiply-add; the weights are read through a volatile pointer, which
 // keeps the compiler from merging the 16 adjacent scalars into a vector load
@@ -163,7 +173,7 @@ __kernel void direct_conv_forward_rows(__global const float* xp, __global const 
   const int n = first / plane, r = first - n * plane;
   const int i = r / width, j = r - i * width;
   __global const float* xc = xp + (size_t)n * in_channels * padded_plane + i * padded_width + j;
-  __global const volatile float* wc = wt + block * 16;
+  __global const volatile float* wc = wt + block * ROW_CHANNELS;
   float16 a0 = 0.0f, a1 = 0.0f, a2 = 0.0f, a3 = 0.0f, a4 = 0.0f, a5 = 0.0f, a6 = 0.0f, a7 = 0.0f;
   float16 a8 = 0.0f, a9 = 0.0f, a10 = 0.0f, a11 = 0.0f, a12 = 0.0f, a13 = 0.0f, a14 = 0.0f, a15 = 0.0f;
   const bool two_rows = width < 16;
@@ -177,10 +187,10 @@ __kernel void direct_conv_forward_rows(__global const float* xp, __global const 
 #undef WEIGHT
     }
   }
-  const int k0 = block * 16;
+  const int k0 = block * ROW_CHANNELS;
   __global float* dst = y + ((size_t)n * out_channels + k0) * plane + r;
 #define ROWS_STORE(l)                                                            \
-  if (k0 + (l) < out_channels) {                                                 \
+  if ((l) < ROW_CHANNELS && k0 + (l) < out_channels) {                            \
     float16 o = fma(a##l, (float16)(scale[k0 + (l)]), (float16)(offset[k0 + (l)])); \
     vstore16(relu ? fmax(o, 0.0f) : o, 0, dst + (size_t)(l) * plane);              \
   }
@@ -203,8 +213,26 @@ __kernel void direct_conv_grad_layout(__global const float* dy, const int channe
   for (int k = 0; k < padded; ++k) dst[k] = k < channels ? src[(size_t)k * plane] : 0.0f;
 }
 
-// Per chunk of `images` consecutive images, input channel c and block of 16
-// output channels, the 9 tap sums over the chunk's pixels:
+// Lanes (output channels) of the weight-gradient accumulators: 16, or 8 where
+// the device's vectors hold 8 floats (AVX2: ten float16 accumulators would
+// take 20 of its 16 registers).
+#ifndef GRAD_LANES
+#define GRAD_LANES 16
+#endif
+#if GRAD_LANES == 16
+typedef float16 grad_vector;
+#define GRAD_LOAD vload16
+#define GRAD_STORE vstore16
+#elif GRAD_LANES == 8
+typedef float8 grad_vector;
+#define GRAD_LOAD vload8
+#define GRAD_STORE vstore8
+#else
+#error "GRAD_LANES must be 16 or 8"
+#endif
+
+// Per chunk of `images` consecutive images, input channel c and block of
+// GRAD_LANES output channels, the 9 tap sums over the chunk's pixels:
 //   partial[chunk][c][t][k] = sum_{n in chunk, p} dY[n][k][p] xp[n][c][p + tap t],
 // and for c = 0 the bias sums partial_bias[chunk][k] = sum_{n in chunk, p} dY[n][k][p].
 // Work-item (c, chunk * blocks + block).
@@ -214,14 +242,14 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
                                           const int images, __global float* partial,
                                           __global float* partial_bias) {
   const int c = get_global_id(0);
-  const int blocks = padded / 16;
+  const int blocks = padded / GRAD_LANES;
   const int chunk = get_global_id(1) / blocks, block = get_global_id(1) - chunk * blocks;
   const int first = chunk * images, last = min(first + images, batch);
   const int padded_width = width + 2;
   const int padded_plane = (height + 2) * padded_width;
-  float16 g0 = 0.0f, g1 = 0.0f, g2 = 0.0f, g3 = 0.0f, g4 = 0.0f, g5 = 0.0f, g6 = 0.0f, g7 = 0.0f,
+  grad_vector g0 = 0.0f, g1 = 0.0f, g2 = 0.0f, g3 = 0.0f, g4 = 0.0f, g5 = 0.0f, g6 = 0.0f, g7 = 0.0f,
           g8 = 0.0f, gb = 0.0f;
-  __global const float* d = dyt + (size_t)first * height * width * padded + block * 16;
+  __global const float* d = dyt + (size_t)first * height * width * padded + block * GRAD_LANES;
   for (int n = first; n < last; ++n) {
     for (int i = 0; i < height; ++i) {
       // Volatile: each scalar is broadcast from memory (see direct_conv_forward_rows).
@@ -231,8 +259,8 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
       // Two pixels a step: the four input values of each row serve both.
       int j = 0;
       for (; j + 2 <= width; j += 2, d += 2 * padded) {
-        const float16 v = vload16(0, d), u = vload16(0, d + padded);
-        float16 x0 = r0[j], x1 = r0[j + 1], x2 = r0[j + 2], x3 = r0[j + 3];
+        const grad_vector v = GRAD_LOAD(0, d), u = GRAD_LOAD(0, d + padded);
+        grad_vector x0 = r0[j], x1 = r0[j + 1], x2 = r0[j + 2], x3 = r0[j + 3];
         g0 = fma(x1, u, fma(x0, v, g0));
         g1 = fma(x2, u, fma(x1, v, g1));
         g2 = fma(x3, u, fma(x2, v, g2));
@@ -247,31 +275,31 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
         gb += v + u;
       }
       for (; j < width; ++j, d += padded) {
-        const float16 v = vload16(0, d);
-        g0 = fma((float16)(r0[j]), v, g0);
-        g1 = fma((float16)(r0[j + 1]), v, g1);
-        g2 = fma((float16)(r0[j + 2]), v, g2);
-        g3 = fma((float16)(r1[j]), v, g3);
-        g4 = fma((float16)(r1[j + 1]), v, g4);
-        g5 = fma((float16)(r1[j + 2]), v, g5);
-        g6 = fma((float16)(r2[j]), v, g6);
-        g7 = fma((float16)(r2[j + 1]), v, g7);
-        g8 = fma((float16)(r2[j + 2]), v, g8);
+        const grad_vector v = GRAD_LOAD(0, d);
+        g0 = fma((grad_vector)(r0[j]), v, g0);
+        g1 = fma((grad_vector)(r0[j + 1]), v, g1);
+        g2 = fma((grad_vector)(r0[j + 2]), v, g2);
+        g3 = fma((grad_vector)(r1[j]), v, g3);
+        g4 = fma((grad_vector)(r1[j + 1]), v, g4);
+        g5 = fma((grad_vector)(r1[j + 2]), v, g5);
+        g6 = fma((grad_vector)(r2[j]), v, g6);
+        g7 = fma((grad_vector)(r2[j + 1]), v, g7);
+        g8 = fma((grad_vector)(r2[j + 2]), v, g8);
         gb += v;
       }
     }
   }
-  __global float* dst = partial + ((size_t)chunk * in_channels + c) * 9 * padded + block * 16;
-  vstore16(g0, 0, dst);
-  vstore16(g1, 0, dst + padded);
-  vstore16(g2, 0, dst + 2 * padded);
-  vstore16(g3, 0, dst + 3 * padded);
-  vstore16(g4, 0, dst + 4 * padded);
-  vstore16(g5, 0, dst + 5 * padded);
-  vstore16(g6, 0, dst + 6 * padded);
-  vstore16(g7, 0, dst + 7 * padded);
-  vstore16(g8, 0, dst + 8 * padded);
-  if (c == 0) vstore16(gb, 0, partial_bias + (size_t)chunk * padded + block * 16);
+  __global float* dst = partial + ((size_t)chunk * in_channels + c) * 9 * padded + block * GRAD_LANES;
+  GRAD_STORE(g0, 0, dst);
+  GRAD_STORE(g1, 0, dst + padded);
+  GRAD_STORE(g2, 0, dst + 2 * padded);
+  GRAD_STORE(g3, 0, dst + 3 * padded);
+  GRAD_STORE(g4, 0, dst + 4 * padded);
+  GRAD_STORE(g5, 0, dst + 5 * padded);
+  GRAD_STORE(g6, 0, dst + 6 * padded);
+  GRAD_STORE(g7, 0, dst + 7 * padded);
+  GRAD_STORE(g8, 0, dst + 8 * padded);
+  if (c == 0) GRAD_STORE(gb, 0, partial_bias + (size_t)chunk * padded + block * GRAD_LANES);
 }
 
 // dW[k][c][t] = sum_chunk partial[chunk][c][t][k] and db[k] = sum_chunk

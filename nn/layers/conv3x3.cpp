@@ -14,6 +14,30 @@
 namespace patchseg::nn {
 namespace {
 
+// The direct kernels' register blocking for the device (docs/METHOD.md,
+// "Convolution"). With 512-bit vectors (AVX-512, 32 registers) the rows
+// kernel's 16 float16 accumulators take half of them, and the weight
+// gradient's 10 accumulators are float16 too. Where a float16 takes two of
+// the 16 registers (AVX2), 6 rows accumulators (12 registers) leave room for
+// the two halves of the pixel vector and a broadcast weight (8 and 16 spill
+// and ran 1.5-2 times slower), and the weight gradient's accumulators hold 8
+// channels.
+DirectKernelShape direct_kernel_shape(const cl::DeviceInfo& device) {
+  if (device.native_float_width >= 16) return {16, 16};
+  return {6, 8};
+}
+
+// Where `auto` runs the direct kernel on a CPU device, measured layer by layer
+// (docs/METHOD.md, "Convolution"): up to 64 x 64 channels, beyond which
+// Winograd's GEMMs run near peak and their 2.25 times fewer multiply-adds win;
+// with 8-float registers only while the image is small, since Winograd's GEMMs
+// grow with it while the direct kernel's speed does not.
+bool direct_wins(const cl::DeviceInfo& device, int in_channels, int out_channels, int height, int width) {
+  const long long channel_product = static_cast<long long>(in_channels) * out_channels;
+  if (channel_product > 64 * 64) return false;
+  return device.native_float_width >= 16 || channel_product * height * width < 1024 * 1024;
+}
+
 using cl::set_args;
 
 constexpr int kTileSlots = 16;  // the 4 x 4 Winograd tile
@@ -94,9 +118,8 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
   direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
   direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
-  direct_forward_rows_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward_rows");
+  set_direct_kernel_shape(direct_kernel_shape(context.info()));
   direct_grad_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_grad_layout");
-  direct_weight_partials_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_partials");
   direct_weight_grad_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_gradient");
   unit_scale_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 1.0f));
   zero_offset_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 0.0f));
@@ -133,13 +156,9 @@ void Conv3x3::convolve(const Tensor& input, bool relu) {
   const ConvAlgorithm algorithm = conv_algorithm();
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
-  // Measured on an AVX-512 CPU (docs/METHOD.md, "Convolution"): the direct
-  // kernel wins up to 64 x 64 channels; beyond, Winograd's GEMMs are large
-  // enough to run near peak and their 2.25 times fewer multiply-adds win.
-  constexpr int kDirectMaxChannelProduct = 64 * 64;
   const bool direct = algorithm == ConvAlgorithm::kDirect ||
                       (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
-                       in_channels_ * out_channels_ <= kDirectMaxChannelProduct);
+                       direct_wins(context_->info(), in_channels_, out_channels_, s.h, s.w));
   direct_ = direct;
   if (direct) {
     run_direct(input, false, scale_, offset_, relu_flag, output_);
@@ -187,6 +206,20 @@ void Conv3x3::lower(const Tensor& input) {
   context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
 }
 
+void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
+  if (shape.row_channels < 1 || shape.row_channels > kDirectBlock)
+    throw Error("conv3x3: a direct rows work-item holds 1 to 16 output channels, not " +
+                std::to_string(shape.row_channels));
+  if (shape.gradient_lanes != 8 && shape.gradient_lanes != 16)
+    throw Error("conv3x3: the direct weight gradient runs on 8 or 16 lanes, not " +
+                std::to_string(shape.gradient_lanes));
+  direct_shape_ = shape;
+  const std::string options = "-DROW_CHANNELS=" + std::to_string(shape.row_channels) +
+                              " -DGRAD_LANES=" + std::to_string(shape.gradient_lanes);
+  direct_forward_rows_ = context_->kernel("nn/direct_conv.cl", "direct_conv_forward_rows", options);
+  direct_weight_partials_ = context_->kernel("nn/direct_conv.cl", "direct_conv_weight_partials", options);
+}
+
 int Conv3x3::padded_channels(int channels) {
   return (channels + kDirectBlock - 1) / kDirectBlock * kDirectBlock;
 }
@@ -205,7 +238,9 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
                 " floats exceeds the direct kernel's int indexing; use a smaller batch");
   const int padded_to = padded_channels(to);
   reserve(padded_, *context_, padded_count);
-  reserve(direct_weight_, *context_, static_cast<std::size_t>(from) * 9 * padded_to);
+  // A last rows block that does not divide padded_to reads (and
+  // discards) weights past the end: kDirectBlock floats of slack.
+  reserve(direct_weight_, *context_, static_cast<std::size_t>(from) * 9 * padded_to + kDirectBlock);
   set_args(direct_pad_, input.handle(), s.h, s.w, padded_.handle());
   context_->enqueue_2d(direct_pad_, s.h + 2, static_cast<std::size_t>(s.n) * from);
   set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_to,
@@ -215,12 +250,13 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
   const bool rows = s.w % 16 == 0 || (s.w == 8 && s.h % 2 == 0);
   ::cl::Kernel& kernel = rows ? direct_forward_rows_ : direct_forward_;
   const std::size_t group_pixels = rows ? 16 : kPixels;
+  const int channel_block = rows ? direct_shape_.row_channels : kDirectBlock;
   const std::size_t groups = (static_cast<std::size_t>(pixels) + group_pixels - 1) / group_pixels;
   set_args(kernel, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(),
            relu_flag, from, to, padded_to, s.h, s.w, pixels, output.handle());
   context_->enqueue_2d(kernel,
                        (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
-                       padded_to / kDirectBlock, kGroupsPerWorkGroup, 1);
+                       (padded_to + channel_block - 1) / channel_block, kGroupsPerWorkGroup, 1);
 }
 
 const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
@@ -294,7 +330,7 @@ void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
 }
 
 void Conv3x3::backward_direct(const Tensor& output_grad, const Shape& s) {
-  const int padded_out = padded_channels(out_channels_), blocks = padded_out / kDirectBlock;
+  const int padded_out = padded_channels(out_channels_), blocks = padded_out / direct_shape_.gradient_lanes;
   const int plane = s.h * s.w;
   const std::size_t pixels = static_cast<std::size_t>(s.n) * plane;
   reserve(output_grad_by_pixel_, *context_, pixels * padded_out);

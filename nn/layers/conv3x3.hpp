@@ -50,6 +50,12 @@ const char* conv_algorithm_name(ConvAlgorithm algorithm);  // the inverse
 ConvAlgorithm conv_algorithm();
 void set_conv_algorithm(ConvAlgorithm algorithm);
 
+// Register blocking of the direct kernels (kernels/nn/direct_conv.cl).
+struct DirectKernelShape {
+  int row_channels = 16;    // output channels a work-item of the rows kernel holds, 1 to 16
+  int gradient_lanes = 16;  // output channels per weight-gradient vector, 8 or 16
+};
+
 class Conv3x3 final : public Layer {
  public:
   // Weights He-normal from `seed` (fan-in C*9), bias 0.
@@ -72,6 +78,10 @@ class Conv3x3 final : public Layer {
   // gradient saves the largest GEMM and col2im of the backward pass;
   // backward() then returns an empty tensor.
   void set_input_gradient(bool enabled) { input_gradient_ = enabled; }
+  // The direct kernels' register blocking (throws patchseg::Error outside
+  // the ranges of DirectKernelShape). The constructor sets it from the
+  // device's native float vector width; other values are for tests.
+  void set_direct_kernel_shape(const DirectKernelShape& shape);
   int out_channels() const { return out_channels_; }
   Parameter& weight() { return weight_; }  // K x C x 3 x 3
   Parameter& bias() { return bias_; }      // K x 1 x 1 x 1
@@ -103,6 +113,7 @@ class Conv3x3 final : public Layer {
   bool input_gradient_ = true;
   bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
   bool direct_ = false;  // whether the last forward was direct (its backward is then too)
+  DirectKernelShape direct_shape_;
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;

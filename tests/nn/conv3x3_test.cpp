@@ -7,18 +7,19 @@
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
 
-TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
-  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm =
-      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
-  const ScopedGemmBackend scoped(backend);
-  const ScopedConvAlgorithm scoped_algorithm(algorithm);
-  INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
+namespace {
+
+// Forward, input, weight and bias gradients of every case of the op's
+// description against the double reference, with the process-wide
+// algorithm and GEMM backend as they are, and the direct kernels' shape
+// `shape` where given (the device's otherwise).
+void check_cases_against_reference(const DirectKernelShape* shape) {
   const OpDescription& op = conv3x3_description();
   std::uint64_t seed = 100;
   for (const OpCase& s : op.cases) {
     const std::string label = op.name + " " + s.str();
     Conv3x3 conv(device(), s.c, s.k, ++seed);
+    if (shape != nullptr) conv.set_direct_kernel_shape(*shape);
     const Shape in{s.n, s.c, s.h, s.w};
     const auto x = random_values(in.count(), op.input_min, op.input_max, ++seed);
     const auto w = random_values(conv.weight().value.size(), op.input_min, op.input_max, ++seed);
@@ -41,6 +42,37 @@ TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
     check_close(label + " weight grad", conv.weight().grad.download(), g.weight, op.backward);
     check_close(label + " bias grad", conv.bias().grad.download(), g.bias, op.backward);
   }
+}
+
+}  // namespace
+
+TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
+  const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
+  const ScopedGemmBackend scoped(backend);
+  const ScopedConvAlgorithm scoped_algorithm(algorithm);
+  INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
+  check_cases_against_reference(nullptr);
+}
+
+// The device picks the direct kernels' shape (16 channels a rows work-item
+// and 16 gradient lanes with 512-bit vectors, 6 and 8 with 256-bit ones);
+// each, and a rows block that divides no padded channel count, must give the
+// reference's results on any device.
+TEST_CASE("conv3x3 direct kernels give the reference in every register blocking", "[nn][conv]") {
+  const DirectKernelShape shape = GENERATE(DirectKernelShape{16, 16}, DirectKernelShape{6, 8},
+                                           DirectKernelShape{5, 16}, DirectKernelShape{16, 8});
+  const ScopedConvAlgorithm scoped_algorithm(ConvAlgorithm::kDirect);
+  INFO("rows channels " << shape.row_channels << ", gradient lanes " << shape.gradient_lanes);
+  check_cases_against_reference(&shape);
+}
+
+TEST_CASE("conv3x3 rejects a direct kernel shape it has no kernel for", "[nn][conv]") {
+  Conv3x3 conv(device(), 2, 3);
+  CHECK_THROWS_WITH(conv.set_direct_kernel_shape({0, 16}), Catch::Contains("1 to 16 output channels"));
+  CHECK_THROWS_WITH(conv.set_direct_kernel_shape({17, 16}), Catch::Contains("1 to 16 output channels"));
+  CHECK_THROWS_WITH(conv.set_direct_kernel_shape({16, 4}), Catch::Contains("8 or 16 lanes"));
 }
 
 TEST_CASE("conv3x3 reference backward matches finite differences", "[nn][conv][gradient]") {

@@ -50,7 +50,8 @@ void run_devices(const DevicesOptions& options) {
               << "    global memory:   " << mebibytes(d.global_mem_bytes) << "\n"
               << "    local memory:    " << mebibytes(d.local_mem_bytes) << "\n"
               << "    max allocation:  " << mebibytes(d.max_alloc_bytes) << "\n"
-              << "    max work-group:  " << d.max_work_group_size << "\n";
+              << "    max work-group:  " << d.max_work_group_size << "\n"
+              << "    float vector:    " << d.native_float_width << " lanes (native)\n";
     if (options.no_smoke) continue;
     cl::SmokeResult result;
     try {
