@@ -194,8 +194,9 @@ def main():
         # Every VGG16 layer on 32 x 32 grids has an even size: Winograd applies wherever chosen.
         conv_notes = {
             "winograd": " (Winograd F(2x2, 3x3) on every layer)",
-            "auto": " (on a CPU device the direct kernel for layers of up to 64 x 64 channels and "
-                    "Winograd F(2x2, 3x3) for the others; on a GPU Winograd on every layer)",
+            "auto": " (on a CPU device the direct kernel for layers of up to 64 x 64 channels, on one "
+                    "with 8-float vectors only while channels x pixels stay below 2^20, and Winograd "
+                    "F(2x2, 3x3) for the others; on a GPU Winograd on every layer)",
         }
         conv_note = conv_notes.get(conv, "")
         out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{conv}`{conv_note}, GEMM backend "
