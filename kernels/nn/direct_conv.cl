@@ -2,8 +2,9 @@
 // input and no GEMM; the forward pass and the input gradient, by one of two
 // kernels. direct_conv_forward_rows (rows of a multiple of 16, or of 8 in
 // pairs) puts 16 consecutive pixels in the lanes of a float16 (a 512-bit
-// register) and holds 16 output channels: each input vector it loads feeds 16
-// independent multiply-adds, and each output is a whole vector of a row.
+// register) and holds up to 16 output channels (ROW_CHANNELS): each input
+// vector it loads feeds that many independent multiply-adds, and each output
+// is a whole vector of a row.
 // direct_conv_forward (any size) puts 16 output channels in the lanes and
 // holds 8 pixels of the flattened N x H x W index space, so images of 2 x 2
 // fill the vector as well as 32 x 32 ones: each weight vector it loads feeds 8

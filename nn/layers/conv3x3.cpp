@@ -22,8 +22,10 @@ namespace {
 // the two halves of the pixel vector and a broadcast weight (8 and 16 spill
 // and ran 1.5-2 times slower), and the weight gradient's accumulators hold 8
 // channels.
+bool has_16_float_vectors(const cl::DeviceInfo& device) { return device.native_float_width >= 16; }
+
 DirectKernelShape direct_kernel_shape(const cl::DeviceInfo& device) {
-  if (device.native_float_width >= 16) return {16, 16};
+  if (has_16_float_vectors(device)) return {16, 16};
   return {6, 8};
 }
 
@@ -35,7 +37,7 @@ DirectKernelShape direct_kernel_shape(const cl::DeviceInfo& device) {
 bool direct_wins(const cl::DeviceInfo& device, int in_channels, int out_channels, int height, int width) {
   const long long channel_product = static_cast<long long>(in_channels) * out_channels;
   if (channel_product > 64 * 64) return false;
-  return device.native_float_width >= 16 || channel_product * height * width < 1024 * 1024;
+  return has_16_float_vectors(device) || channel_product * height * width < 1024 * 1024;
 }
 
 using cl::set_args;
@@ -115,12 +117,7 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   wino_input_grad_ = context.kernel("nn/winograd.cl", "winograd_input_gradient");
   wino_output_ = context.kernel("nn/winograd.cl", "winograd_output_transform");
   wino_output_grad_ = context.kernel("nn/winograd.cl", "winograd_output_gradient");
-  direct_pad_ = context.kernel("nn/direct_conv.cl", "direct_conv_pad_input");
-  direct_weight_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_weights");
-  direct_forward_ = context.kernel("nn/direct_conv.cl", "direct_conv_forward");
   set_direct_kernel_shape(direct_kernel_shape(context.info()));
-  direct_grad_layout_ = context.kernel("nn/direct_conv.cl", "direct_conv_grad_layout");
-  direct_weight_grad_ = context.kernel("nn/direct_conv.cl", "direct_conv_weight_gradient");
   unit_scale_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 1.0f));
   zero_offset_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 0.0f));
   scale_ = Tensor(context, b_shape);
@@ -214,10 +211,20 @@ void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
     throw Error("conv3x3: the direct weight gradient runs on 8 or 16 lanes, not " +
                 std::to_string(shape.gradient_lanes));
   direct_shape_ = shape;
+  // Every kernel from the one program built with these options, so the file
+  // is compiled once per shape.
   const std::string options = "-DROW_CHANNELS=" + std::to_string(shape.row_channels) +
                               " -DGRAD_LANES=" + std::to_string(shape.gradient_lanes);
-  direct_forward_rows_ = context_->kernel("nn/direct_conv.cl", "direct_conv_forward_rows", options);
-  direct_weight_partials_ = context_->kernel("nn/direct_conv.cl", "direct_conv_weight_partials", options);
+  const auto direct_kernel = [&](const char* name) {
+    return context_->kernel("nn/direct_conv.cl", name, options);
+  };
+  direct_pad_ = direct_kernel("direct_conv_pad_input");
+  direct_weight_layout_ = direct_kernel("direct_conv_weights");
+  direct_forward_ = direct_kernel("direct_conv_forward");
+  direct_forward_rows_ = direct_kernel("direct_conv_forward_rows");
+  direct_grad_layout_ = direct_kernel("direct_conv_grad_layout");
+  direct_weight_partials_ = direct_kernel("direct_conv_weight_partials");
+  direct_weight_grad_ = direct_kernel("direct_conv_weight_gradient");
 }
 
 int Conv3x3::padded_channels(int channels) {
