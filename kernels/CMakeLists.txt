@@ -5,6 +5,7 @@ set(PATCHSEG_KERNEL_FILES
   raster/raster_grid.cl
   nn/im2col.cl
   nn/winograd.cl
+  nn/winograd4.cl
   nn/direct_conv.cl
   nn/conv_layout.cl
   nn/bias.cl

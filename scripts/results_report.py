@@ -193,10 +193,13 @@ def main():
         conv = ours_setup[0]["conv_algorithm"]
         # Every VGG16 layer on 32 x 32 grids has an even size: Winograd applies wherever chosen.
         conv_notes = {
-            "winograd": " (Winograd F(2x2, 3x3) on every layer)",
+            "winograd": " (Winograd on every layer, F(4x4, 3x3) in inference where the image size "
+                        "is a multiple of 4, else F(2x2, 3x3))",
+            "winograd2x2": " (Winograd F(2x2, 3x3) on every layer)",
             "auto": " (on a CPU device the direct kernel for layers of up to 64 x 64 channels, on one "
                     "with 8-float vectors only while channels x pixels stay below 2^20, and Winograd "
-                    "F(2x2, 3x3) for the others; on a GPU Winograd on every layer)",
+                    "F(2x2, 3x3) for the others, in inference F(4x4, 3x3) on images of at least 8 x 8 "
+                    "where channels in x out reach 2048; on a GPU Winograd on every layer)",
         }
         conv_note = conv_notes.get(conv, "")
         out += ["", f"OpenCL on {ours_setup[0]['device']}: convolutions `{conv}`{conv_note}, GEMM backend "

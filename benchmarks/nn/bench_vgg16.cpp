@@ -35,6 +35,7 @@
 
 #include "host/cl/device_context.hpp"
 #include "nn/gemm.hpp"
+#include "nn/layers/batch_norm2d.hpp"
 #include "nn/layers/conv3x3.hpp"
 #include "nn/layers/linear.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
@@ -82,7 +83,8 @@ std::vector<double> time_steps(patchseg::cl::DeviceContext& context, int warmup,
 }
 
 // Median seconds of each layer's forward and backward pass in training mode,
-// the device drained around every call: where a training step's time goes.
+// and of each convolution's fused inference pass, the device drained around
+// every call: where a training step's and an inference pass's time goes.
 void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Tensor& x,
                     SoftmaxCrossEntropy& xent, const std::vector<int>& labels, int iterations) {
   const auto& layers = model.layers();
@@ -106,11 +108,27 @@ void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Te
       backward_s[i].push_back(timed([&] { g = &layers[i].layer->backward(*g); }));
     }
   }
+  // Inference fuses each convolution with the batch norm and ReLU after it
+  // (Vgg16::forward): those passes alone, on the inputs an evaluation-mode
+  // forward gave them.
+  model.set_mode(Mode::kEval);
+  model.forward(x);
+  std::vector<std::vector<double>> inference_s(layers.size());
+  for (int it = 0; it < iterations; ++it) {
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      auto* conv = dynamic_cast<Conv3x3*>(layers[i].layer);
+      if (conv == nullptr) continue;
+      const Tensor& in = i == 0 ? x : *model.layer_output(i - 1);
+      auto* bn = dynamic_cast<BatchNorm2d*>(layers.at(i + 1).layer);
+      inference_s[i].push_back(timed([&] { conv->forward_eval_bn_relu(in, bn); }));
+    }
+  }
   for (std::size_t i = 0; i < layers.size(); ++i) {
     std::cout << "{\"bench\": \"vgg16_layer\", \"width\": " << model.options().width
               << ", \"layer\": \"" << layers[i].name << "\", \"forward_ms\": "
-              << 1e3 * median(forward_s[i]) << ", \"backward_ms\": " << 1e3 * median(backward_s[i])
-              << "}" << std::endl;
+              << 1e3 * median(forward_s[i]) << ", \"backward_ms\": " << 1e3 * median(backward_s[i]);
+    if (!inference_s[i].empty()) std::cout << ", \"inference_ms\": " << 1e3 * median(inference_s[i]);
+    std::cout << "}" << std::endl;
   }
 }
 
@@ -169,7 +187,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution");
-  app.add_flag("--profile", profile, "also time every layer's forward and backward pass");
+  app.add_flag("--profile", profile,
+               "also time every layer's forward and backward pass, and each convolution's inference pass");
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   app.add_option("--peer-python", peer_python, "a Python with torch: runs the PyTorch peer too");
   app.add_option("--peer-script", peer_script, "the PyTorch peer script");

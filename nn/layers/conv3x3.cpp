@@ -42,7 +42,8 @@ bool direct_wins(const cl::DeviceInfo& device, int in_channels, int out_channels
 
 using cl::set_args;
 
-constexpr int kTileSlots = 16;  // the 4 x 4 Winograd tile
+constexpr int kTileSlots = 16;      // the 4 x 4 tile of Winograd F(2x2, 3x3)
+constexpr int kTileSlots4x4 = 36;  // the 6 x 6 tile of F(4x4, 3x3)
 // The slot whose row of dM sums to the bias gradient: with A^T = [1 1 1 0;
 // 0 1 -1 -1], A^T e_1 = (1, 1), so the sum of a 2 x 2 output tile of dY is
 // (A dY A^T)[1][1], slot 4 * 1 + 1.
@@ -60,6 +61,16 @@ int tile_slice(std::size_t rows, std::size_t columns) {
   return static_cast<int>(slice);
 }
 
+// Where inference runs Winograd F(4x4, 3x3) instead of F(2x2), measured
+// layer by layer (docs/METHOD.md, "Convolution"): its GEMMs are 1.8 times
+// smaller, but its input transform costs more per input value, so it wins
+// only where the channel product is large enough to pay for it, and not on
+// 4 x 4 images, where a single tile holds most of its 36 slots in padding.
+bool winograd4x4_wins(int in_channels, int out_channels, int height, int width) {
+  return height % 4 == 0 && width % 4 == 0 && height >= 8 && width >= 8 &&
+         static_cast<long long>(in_channels) * out_channels >= 2048;
+}
+
 ProcessChoice<ConvAlgorithm>& algorithm_choice() {
   static ProcessChoice<ConvAlgorithm> choice("PATCHSEG_CONV", ConvAlgorithm::kAuto, parse_conv_algorithm);
   return choice;
@@ -70,8 +81,8 @@ void reserve(cl::Buffer<float>& buffer, cl::DeviceContext& context, std::size_t 
   if (buffer.size() < size) buffer = cl::Buffer<float>(context, size);
 }
 
-GemmBatch batch_of_slices(int a, int b, int c) {
-  return GemmBatch{kTileSlots, static_cast<std::size_t>(a), static_cast<std::size_t>(b),
+GemmBatch batch_of_slices(int a, int b, int c, int slices = kTileSlots) {
+  return GemmBatch{static_cast<std::size_t>(slices), static_cast<std::size_t>(a), static_cast<std::size_t>(b),
                    static_cast<std::size_t>(c)};
 }
 
@@ -79,7 +90,7 @@ GemmBatch batch_of_slices(int a, int b, int c) {
 
 constexpr NamedValue<ConvAlgorithm> kAlgorithmNames[] = {
     {ConvAlgorithm::kAuto, "auto"}, {ConvAlgorithm::kIm2col, "im2col"}, {ConvAlgorithm::kWinograd, "winograd"},
-    {ConvAlgorithm::kDirect, "direct"}};
+    {ConvAlgorithm::kWinograd2x2, "winograd2x2"}, {ConvAlgorithm::kDirect, "direct"}};
 
 ConvAlgorithm parse_conv_algorithm(const std::string& name) {
   return value_named(kAlgorithmNames, name, "convolution algorithm");
@@ -117,6 +128,9 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
   wino_input_grad_ = context.kernel("nn/winograd.cl", "winograd_input_gradient");
   wino_output_ = context.kernel("nn/winograd.cl", "winograd_output_transform");
   wino_output_grad_ = context.kernel("nn/winograd.cl", "winograd_output_gradient");
+  wino4_weight_ = context.kernel("nn/winograd4.cl", "winograd4_weight_transform");
+  wino4_input_ = context.kernel("nn/winograd4.cl", "winograd4_input_transform");
+  wino4_output_ = context.kernel("nn/winograd4.cl", "winograd4_output_transform");
   set_direct_kernel_shape(direct_kernel_shape(context.info()));
   unit_scale_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 1.0f));
   zero_offset_ = Tensor(context, Shape{in_channels, 1, 1, 1}, std::vector<float>(in_channels, 0.0f));
@@ -148,7 +162,7 @@ void Conv3x3::set_affine(BatchNorm2d* bn) {
   context_->enqueue_1d(eval_affine_, out_channels_);
 }
 
-void Conv3x3::convolve(const Tensor& input, bool relu) {
+void Conv3x3::convolve(const Tensor& input, bool relu, bool inference) {
   const Shape& s = input.shape();
   const ConvAlgorithm algorithm = conv_algorithm();
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
@@ -161,46 +175,51 @@ void Conv3x3::convolve(const Tensor& input, bool relu) {
     run_direct(input, false, scale_, offset_, relu_flag, output_);
     return;
   }
-  lower(input);
-  if (!winograd_) {
-    const int columns = s.n * s.h * s.w;
-    const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
-    gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
-         weight_.value.buffer(), rows, lowered_, columns, 0.0f, product_, columns);
-    set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
-             out_channels_, s.h * s.w, s.n, output_.handle());
-    context_->enqueue_2d(to_nkp_affine_, out_channels_, s.n);
+  if (winograd_) {
+    const bool tiles4x4 = inference && (algorithm == ConvAlgorithm::kWinograd
+                                            ? s.h % 4 == 0 && s.w % 4 == 0
+                                            : algorithm == ConvAlgorithm::kAuto &&
+                                                  winograd4x4_wins(in_channels_, out_channels_, s.h, s.w));
+    winograd_forward(input, tiles4x4 ? 4 : 2, relu_flag);
     return;
   }
-  const int columns = s.n * (s.h / 2) * (s.w / 2);
-  const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
-  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f,
-               winograd_weight_, in_channels_, lowered_, columns, 0.0f, product_, columns,
-               batch_of_slices(weight_slice_, v_slice, m_slice));
-  set_args(wino_output_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
-           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
-  context_->enqueue_3d(wino_output_, s.h / 2, out_channels_, s.n);
+  const int columns = s.n * s.h * s.w;
+  const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
+  reserve(lowered_, *context_, rows * columns);
+  reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
+  set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
+  context_->enqueue_3d(im2col_, s.h, s.c, s.n);
+  gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
+       weight_.value.buffer(), rows, lowered_, columns, 0.0f, product_, columns);
+  set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
+           out_channels_, s.h * s.w, s.n, output_.handle());
+  context_->enqueue_2d(to_nkp_affine_, out_channels_, s.n);
 }
 
-void Conv3x3::lower(const Tensor& input) {
+void Conv3x3::winograd_forward(const Tensor& input, int tile, int relu_flag) {
   const Shape& s = input.shape();
-  if (!winograd_) {
-    const int columns = s.n * s.h * s.w;
-    reserve(lowered_, *context_, static_cast<std::size_t>(in_channels_) * 9 * columns);
-    reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
-    set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
-    context_->enqueue_3d(im2col_, s.h, s.c, s.n);
-    return;
-  }
-  const int columns = s.n * (s.h / 2) * (s.w / 2);
+  const bool large = tile == 4;
+  const int slots = large ? kTileSlots4x4 : kTileSlots;
+  ::cl::Kernel& weight_transform = large ? wino4_weight_ : wino_weight_;
+  ::cl::Kernel& input_transform = large ? wino4_input_ : wino_input_;
+  ::cl::Kernel& output_transform = large ? wino4_output_ : wino_output_;
+  cl::Buffer<float>& weights = large ? winograd4x4_weight_ : winograd_weight_;
+  const int columns = s.n * (s.h / tile) * (s.w / tile);
   const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
-  reserve(lowered_, *context_, static_cast<std::size_t>(kTileSlots) * v_slice);
-  reserve(product_, *context_, static_cast<std::size_t>(kTileSlots) * m_slice);
-  set_args(wino_weight_, weight_.value.handle(), out_channels_, in_channels_, weight_slice_,
-           winograd_weight_.handle());
-  context_->enqueue_2d(wino_weight_, in_channels_, out_channels_);
-  set_args(wino_input_, input.handle(), s.c, s.h, s.w, columns, v_slice, lowered_.handle());
-  context_->enqueue_3d(wino_input_, s.h / 2, s.c, s.n);
+  reserve(lowered_, *context_, static_cast<std::size_t>(slots) * v_slice);
+  reserve(product_, *context_, static_cast<std::size_t>(slots) * m_slice);
+  reserve(weights, *context_, static_cast<std::size_t>(slots) * weight_slice_);
+  set_args(weight_transform, weight_.value.handle(), out_channels_, in_channels_, weight_slice_,
+           weights.handle());
+  context_->enqueue_2d(weight_transform, in_channels_, out_channels_);
+  set_args(input_transform, input.handle(), s.c, s.h, s.w, columns, v_slice, lowered_.handle());
+  context_->enqueue_3d(input_transform, s.h / tile, s.c, s.n);
+  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f, weights,
+               in_channels_, lowered_, columns, 0.0f, product_, columns,
+               batch_of_slices(weight_slice_, v_slice, m_slice, slots));
+  set_args(output_transform, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
+           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
+  context_->enqueue_3d(output_transform, s.h / tile, out_channels_, s.n);
 }
 
 void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
@@ -273,7 +292,7 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
   output_.ensure(*context_, out_shape);
   if (s.n * s.h * s.w == 0) return output_;
   set_affine(nullptr);
-  convolve(input, false);
+  convolve(input, false, false);
   return output_;
 }
 
@@ -288,7 +307,7 @@ const Tensor& Conv3x3::forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn
   output_.ensure(*context_, out_shape);
   if (s.n * s.h * s.w == 0) return output_;
   set_affine(bn);
-  convolve(input, true);
+  convolve(input, true, true);
   return output_;
 }
 

@@ -16,6 +16,10 @@
 // C x (N*H*W/4) multiply them, and the output transform writes N x K x H x W
 // with the bias: 2.25 times fewer multiply-adds and a lowered input of 4 C N H W
 // values instead of 9. Backward runs the transposes of the same steps.
+// Inference (forward_eval_bn_relu, which no backward follows) can run
+// F(4x4, 3x3) where H and W are multiples of 4 (kernels/nn/winograd4.cl):
+// 6 x 6 input tiles, 36 GEMMs K x C by C x (N*H*W/16), 4 times fewer
+// multiply-adds than im2col and a lowered input of 2.25 C N H W values.
 //
 // Direct (kernels/nn/direct_conv.cl): no lowering and no GEMM, 16 output
 // channels at 8 pixels per work-item in vector registers; the CPU devices'
@@ -36,13 +40,18 @@
 namespace patchseg::nn {
 
 enum class ConvAlgorithm {
-  kAuto,      // the default: kDirect on CPU devices up to 64 x 64 channels, else kWinograd
-  kIm2col,    // im2col everywhere
-  kWinograd,  // Winograd where H and W are even (it needs them even), im2col elsewhere
-  kDirect,    // direct everywhere
+  // The default: kDirect on CPU devices up to 64 x 64 channels, else
+  // Winograd, in inference F(4x4) only on the layers where it beats F(2x2).
+  kAuto,
+  kIm2col,  // im2col everywhere
+  // Winograd where H and W are even (it needs them even), im2col elsewhere;
+  // in inference F(4x4) wherever H and W are multiples of 4.
+  kWinograd,
+  kWinograd2x2,  // kWinograd with F(2x2) in inference too
+  kDirect,  // direct everywhere
 };
 
-// "auto", "im2col", "winograd" or "direct"; throws patchseg::Error on another name.
+// "auto", "im2col", "winograd", "winograd2x2" or "direct"; throws patchseg::Error on another name.
 ConvAlgorithm parse_conv_algorithm(const std::string& name);
 const char* conv_algorithm_name(ConvAlgorithm algorithm);  // the inverse
 // The process-wide choice: set_conv_algorithm, else the PATCHSEG_CONV
@@ -91,15 +100,18 @@ class Conv3x3 final : public Layer {
   // (bn nullptr) or the bias and an evaluation-mode batch norm.
   void set_affine(BatchNorm2d* bn);
   // The forward pass: output_ = f(scale_ * conv + offset_), f the ReLU if
-  // `relu`, directly or by lowering the input and multiplying (into product_).
-  void convolve(const Tensor& input, bool relu);
+  // `relu`, directly or by lowering the input into lowered_ and multiplying
+  // (into product_); `inference` where no backward follows (which allows
+  // Winograd F(4x4)).
+  void convolve(const Tensor& input, bool relu, bool inference);
+  // Winograd with output tiles of `tile` x `tile` (2 or 4) of `input` into
+  // output_: the weights transformed, lowered_ the input tiles, product_ their
+  // products.
+  void winograd_forward(const Tensor& input, int tile, int relu_flag);
   // The direct kernel on `input` (N x C x H x W, or dY for `adjoint`, the
   // input gradient): output = f(scale * conv + offset) per output channel.
   void run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
                   int relu_flag, Tensor& output);
-  // The GEMM operands of the algorithm in winograd_: lowered_ from `input`
-  // (and the transformed weights for Winograd), product_ large enough.
-  void lower(const Tensor& input);
   void backward_im2col(const Tensor& output_grad, const Shape& s);
   void backward_winograd(const Tensor& output_grad, const Shape& s);
   // dW and db by the direct kernels (no lowering), then dx by the adjoint.
@@ -123,6 +135,7 @@ class Conv3x3 final : public Layer {
   // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4); then dY' or dM in backward.
   cl::Buffer<float> product_;
   cl::Buffer<float> winograd_weight_, winograd_weight_grad_;  // 16 x K x C
+  cl::Buffer<float> winograd4x4_weight_;                      // 36 x K x C, allocated at first use
   // The direct kernel's zero-bordered input (x, or dY for the input gradient)
   // and weights (kernels/nn/direct_conv.cl).
   cl::Buffer<float> padded_, direct_weight_;
@@ -135,6 +148,7 @@ class Conv3x3 final : public Layer {
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
   ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
       wino_output_, wino_output_grad_;
+  ::cl::Kernel wino4_weight_, wino4_input_, wino4_output_;
   ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_, direct_forward_rows_, direct_grad_layout_,
       direct_weight_partials_, direct_weight_grad_;
 };

@@ -24,13 +24,15 @@ const OpDescription& conv3x3_description() {
   static const OpDescription d = [] {
     OpDescription op;
     op.name = "conv3x3";
-    // Odd sizes run im2col under every algorithm, even ones Winograd where chosen;
-    // the direct kernels: pixels in lanes for rows of 16 ({2, 4, 3, 16, 20}, with a
-    // partial second block of 16 channels) and pairs of rows of 8 ({2, 31, 8, 8,
-    // 16}), channels in lanes for the others (a row of 8 with an odd height too).
+    // Odd sizes run im2col under every algorithm, even ones Winograd where chosen
+    // (in inference F(4x4) for multiples of 4: {2, 31, 8, 8, 16}, one tile an image
+    // in {2, 5, 4, 4, 3}, 3 x 2 tiles in {1, 3, 12, 8, 6}); the direct kernels:
+    // pixels in lanes for rows of 16 ({2, 4, 3, 16, 20}, with a partial second
+    // block of 16 channels) and pairs of rows of 8 ({2, 31, 8, 8, 16}), channels
+    // in lanes for the others (a row of 8 with an odd height too).
     op.cases = {{1, 1, 1, 1, 1}, {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5},
                 {2, 31, 8, 8, 16}, {1, 1, 2, 2, 1}, {2, 3, 4, 6, 5}, {3, 6, 10, 4, 7},
-                {2, 4, 3, 16, 20}, {1, 3, 3, 8, 5}};
+                {2, 4, 3, 16, 20}, {1, 3, 3, 8, 5}, {2, 5, 4, 4, 3}, {1, 3, 12, 8, 6}};
     op.gradient_cases = {{2, 3, 4, 5, 2}, {1, 2, 3, 3, 3}};
     op.benchmark_case = {64, 64, 32, 32, 64};
     op.flops = [](const OpCase& s) { return 2.0 * s.n * s.k * s.h * s.w * s.c * 9.0; };

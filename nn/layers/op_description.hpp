@@ -25,6 +25,10 @@ inline constexpr Tolerance kExact{0.0, 0.0};
 // Device float vs double reference, sums of at most a few thousand O(1) terms
 // (GEMMs, reductions, normalisation).
 inline constexpr Tolerance kDeviceFloat{2e-5, 2e-4};
+// Winograd F(4x4, 3x3) in float (inference): its transform constants (up to 8
+// and 1/24) make the rounding about 20 times F(2x2)'s (a float emulation, 30
+// tiles of 31 channels of uniform [-1, 1] values: at most 8e-5 against 5e-6).
+inline constexpr Tolerance kWinograd4x4{3e-4, 2e-4};
 // Central finite differences in double on the reference vs its analytic
 // backward (step kFiniteDifferenceStep).
 inline constexpr Tolerance kFiniteDifference{1e-6, 1e-5};

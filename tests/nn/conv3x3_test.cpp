@@ -117,10 +117,13 @@ TEST_CASE("conv3x3 algorithms are chosen by name", "[nn][conv]") {
   CHECK(parse_conv_algorithm("auto") == ConvAlgorithm::kAuto);
   CHECK(parse_conv_algorithm("im2col") == ConvAlgorithm::kIm2col);
   CHECK(parse_conv_algorithm("winograd") == ConvAlgorithm::kWinograd);
+  CHECK(parse_conv_algorithm("winograd2x2") == ConvAlgorithm::kWinograd2x2);
   CHECK(parse_conv_algorithm("direct") == ConvAlgorithm::kDirect);
-  CHECK_THROWS_WITH(parse_conv_algorithm("fft"), Catch::Contains("expected auto, im2col, winograd or direct"));
+  CHECK_THROWS_WITH(parse_conv_algorithm("fft"),
+                    Catch::Contains("expected auto, im2col, winograd, winograd2x2 or direct"));
   for (const ConvAlgorithm a :
-       {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect})
+       {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kWinograd2x2,
+        ConvAlgorithm::kDirect})
     CHECK(parse_conv_algorithm(conv_algorithm_name(a)) == a);
   const ConvAlgorithm before = conv_algorithm();
   {
@@ -182,8 +185,8 @@ TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]"
 TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation",
           "[nn][conv][bn]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm =
-      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd,
+                                           ConvAlgorithm::kWinograd2x2, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
@@ -219,7 +222,8 @@ TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in eval
                    .output;
       }
       for (double& v : want) v = std::max(v, 0.0);
-      check_close(label, y.download(), want, op.forward);
+      const bool winograd4x4 = algorithm == ConvAlgorithm::kWinograd && s.h % 4 == 0 && s.w % 4 == 0;
+      check_close(label, y.download(), want, winograd4x4 ? tolerances::kWinograd4x4 : op.forward);
       CHECK_THROWS_WITH(conv.backward(y), Catch::Contains("before forward"));
     }
   }
