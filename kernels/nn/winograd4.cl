@@ -115,10 +115,12 @@ __kernel void winograd4_input_transform(__global const float* input,  // N x C x
   for (int tx = 0; tx < tiles_w; ++tx) {
     const bool right = tx + 1 < tiles_w;
     for (int col = 2; col < 6; ++col) {
-      const int x = 4 * tx - 1 + col;  // image columns 4tx+1 .. 4tx+4
       const bool inside = col < 5 || right;
+      // Image columns 4tx+1 .. 4tx+4; column 0 stands in for one past the
+      // image, so even a load the compiler hoists stays inside.
+      const int x = inside ? 4 * tx - 1 + col : 0;
       float d[6];
-      for (int r = 0; r < 6; ++r) d[r] = inside ? rows[r][inside ? x : 0] : 0.0f;
+      for (int r = 0; r < 6; ++r) d[r] = inside ? rows[r][x] : 0.0f;
       if (!top) d[0] = 0.0f;
       if (!bottom) d[5] = 0.0f;
       winograd4_bt(d, t[col]);

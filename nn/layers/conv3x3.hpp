@@ -130,9 +130,10 @@ class Conv3x3 final : public Layer {
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
   // The lowered input: im2col's (C*9) x (N*H*W) or Winograd's 16 x C x (N*H*W/4)
-  // tiles; their gradients in backward.
+  // tiles (36 x C x (N*H*W/16) for F(4x4)); their gradients in backward.
   cl::Buffer<float> lowered_;
-  // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4); then dY' or dM in backward.
+  // The GEMM output: K x (N*H*W) or 16 x K x (N*H*W/4) (36 x K x (N*H*W/16) for
+  // F(4x4)); then dY' or dM in backward.
   cl::Buffer<float> product_;
   cl::Buffer<float> winograd_weight_, winograd_weight_grad_;  // 16 x K x C
   cl::Buffer<float> winograd4x4_weight_;                      // 36 x K x C, allocated at first use
