@@ -8,7 +8,9 @@ import hashlib
 import json
 import os
 import platform
+import re
 import subprocess
+import sys
 
 PARTS = ["head", "hand", "lower arm", "upper arm", "torso", "upper leg", "lower leg", "foot"]
 
@@ -42,15 +44,23 @@ def machine():
     return f"{cpu}, {os.cpu_count()} cores, {mem_gb:.0f} GiB, {platform.system()} {platform.release()}"
 
 
-def accuracy_section(work, name, title):
+def test_split_ceiling(work, name):
+    """The test split's area-weighted vertex-label ceiling that `patchseg dataset --ceiling` printed."""
+    found = re.search(r"vertex-label ceiling .*\btest ([0-9.]+)%", read(work, name + ".out"))
+    if not found:
+        sys.exit(f"results_report.py: no test-split ceiling in {os.path.join(work, name + '.out')}")
+    return found.group(1)
+
+
+def accuracy_section(work, name, title, ceiling_name):
     e = json.loads(read(work, name + ".out"))
     m = e["mean"]
     area = m["confusion_area"]
-    lines = [f"### {title}", "", f"`{command(work, name)}`", "",
-             "| meshes | area-weighted % (Eq. 5) | face % | vertex % | mean IoU % |",
-             "| --- | --- | --- | --- | --- |",
+    lines = [f"### {title}", "", f"`{command(work, name)}`; ceiling: `{command(work, ceiling_name)}`", "",
+             "| meshes | area-weighted % (Eq. 5) | face % | vertex % | mean IoU % | ceiling % (area-weighted) |",
+             "| --- | --- | --- | --- | --- | --- |",
              f"| {m['meshes']} | {pct(m['area_accuracy'])} | {pct(m['face_accuracy'])} | "
-             f"{pct(m['vertex_accuracy'])} | {pct(m['mean_iou'])} |", "",
+             f"{pct(m['vertex_accuracy'])} | {pct(m['mean_iou'])} | {test_split_ceiling(work, ceiling_name)} |", "",
              "| part | IoU % | recall % (area) |", "| --- | --- | --- |"]
     for c, part in enumerate(PARTS):
         row = sum(area[c])
@@ -127,7 +137,10 @@ def main():
     out += [f"Every evaluation below classifies with `--smoothing {first['smoothing']}` and "
             f"`--max-vertices {first['max_vertices']}` (the defaults; docs/METHOD.md, \"Probability "
             f"smoothing\" and \"Large meshes\") and votes face labels with the `{first['tie_break']}` tie-break.", ""]
-    lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)")
+    out += ["The ceiling is the area-weighted accuracy of perfect vertex labels (the ground truth) "
+            "voted back to faces, the most any per-vertex method can score on those triangles "
+            "(docs/METHOD.md, \"Ceiling of per-vertex labels\").", ""]
+    lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)", "ceiling_test")
     out += lines
     out += ["## Resolution", "",
             "The same model on the test meshes after Loop subdivision; every new triangle keeps its "
@@ -135,12 +148,13 @@ def main():
     for levels in (1, 2):
         lines, _ = accuracy_section(w, f"evaluate_subdivided_{levels}",
                                     f"{levels} subdivision{'s' if levels > 1 else ''} "
-                                    f"(`{command(w, f'subdivide_{levels}')}`)")
+                                    f"(`{command(w, f'subdivide_{levels}')}`)", f"ceiling_subdivided_{levels}")
         out += lines
     lines, _ = accuracy_section(w, "evaluate_remeshed",
                                 f"Remeshed (`{command(w, 'remeshed')}`): subdivided once, then simplified back "
                                 "to 752 vertices by quadric edge collapses, so the same surface with other, less "
-                                "regular triangles; each face labelled by the nearest subdivided face")
+                                "regular triangles; each face labelled by the nearest subdivided face",
+                                "ceiling_remeshed")
     out += lines
     out += ["Above 5000 vertices (`--max-vertices`), `segment` and `evaluate --model` classify a quadric "
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
