@@ -52,7 +52,9 @@ def test_split_ceiling(work, name):
     return found.group(1)
 
 
-def accuracy_section(work, name, title, ceiling_name):
+def accuracy_section(work, name, title):
+    """name is an `evaluate_<set>` step; results.sh runs `ceiling_<set>` beside it."""
+    ceiling_name = name.replace("evaluate_", "ceiling_", 1)
     e = json.loads(read(work, name + ".out"))
     m = e["mean"]
     area = m["confusion_area"]
@@ -140,7 +142,7 @@ def main():
     out += ["The ceiling is the area-weighted accuracy of perfect vertex labels (the ground truth) "
             "voted back to faces, the most any per-vertex method can score on those triangles "
             "(docs/METHOD.md, \"Ceiling of per-vertex labels\").", ""]
-    lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)", "ceiling_test")
+    lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)")
     out += lines
     out += ["## Resolution", "",
             "The same model on the test meshes after Loop subdivision; every new triangle keeps its "
@@ -148,13 +150,12 @@ def main():
     for levels in (1, 2):
         lines, _ = accuracy_section(w, f"evaluate_subdivided_{levels}",
                                     f"{levels} subdivision{'s' if levels > 1 else ''} "
-                                    f"(`{command(w, f'subdivide_{levels}')}`)", f"ceiling_subdivided_{levels}")
+                                    f"(`{command(w, f'subdivide_{levels}')}`)")
         out += lines
     lines, _ = accuracy_section(w, "evaluate_remeshed",
                                 f"Remeshed (`{command(w, 'remeshed')}`): subdivided once, then simplified back "
                                 "to 752 vertices by quadric edge collapses, so the same surface with other, less "
-                                "regular triangles; each face labelled by the nearest subdivided face",
-                                "ceiling_remeshed")
+                                "regular triangles; each face labelled by the nearest subdivided face")
     out += lines
     out += ["Above 5000 vertices (`--max-vertices`), `segment` and `evaluate --model` classify a quadric "
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
