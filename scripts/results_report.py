@@ -8,9 +8,7 @@ import hashlib
 import json
 import os
 import platform
-import re
 import subprocess
-import sys
 
 PARTS = ["head", "hand", "lower arm", "upper arm", "torso", "upper leg", "lower leg", "foot"]
 
@@ -45,11 +43,8 @@ def machine():
 
 
 def test_split_ceiling(work, name):
-    """The test split's area-weighted vertex-label ceiling that `patchseg dataset --ceiling` printed."""
-    found = re.search(r"vertex-label ceiling .*\btest ([0-9.]+)%", read(work, name + ".out"))
-    if not found:
-        sys.exit(f"results_report.py: no test-split ceiling in {os.path.join(work, name + '.out')}")
-    return found.group(1)
+    """The test split's area-weighted vertex-label ceiling, from `patchseg dataset --ceiling --json`."""
+    return pct(json.loads(read(work, name + ".out"))["vertex_label_ceiling"]["area_accuracy_test"])
 
 
 def accuracy_section(work, name, title):
