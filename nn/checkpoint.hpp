@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "host/core/fnv1a.hpp"
+#include "host/pipeline/mesh_inputs.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
 #include "nn/optim/sgd.hpp"
@@ -79,6 +80,15 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
 void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
                      const TrainingState& training);
 TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
+
+// What a trained model reads: the preprocess options and channel names of
+// its training data (TrainingState::inputs). Throws InputError(path, ...)
+// when the checkpoint carries none or the record is malformed.
+struct ModelInputs {
+  MeshInputOptions options;
+  std::vector<std::string> channel_names;
+};
+ModelInputs model_inputs(const Checkpoint& checkpoint, const std::string& path);
 
 // The differences between two configurations that change the architecture
 // ("width 0.25 in the checkpoint, 0.125 in the model"), empty when they match.

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "host/core/error.hpp"
 #include "host/eval/probability_smoothing.hpp"
@@ -21,24 +21,11 @@ std::string default_model_path() {
 
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
   const Checkpoint checkpoint = read_checkpoint(path);
-  if (checkpoint.training.inputs.empty()) {
-    throw InputError(path, "the model carries no preprocess options (train it with patchseg train)");
-  }
+  ModelInputs inputs = model_inputs(checkpoint, path);
   Member member;
   member.path = path;
-  try {
-    const nlohmann::json inputs = nlohmann::json::parse(checkpoint.training.inputs);
-    member.input_options = mesh_input_options_from_fingerprint(inputs.at("preprocess").dump());
-    member.channel_names = inputs.at("channels").get<std::vector<std::string>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("malformed inputs record: ") + e.what());
-  } catch (const Error& e) {
-    throw InputError(path, e.what());
-  }
-  if (static_cast<int>(member.channel_names.size()) != checkpoint.model.input_channels ||
-      member.input_options.grids.grid.resolution != checkpoint.model.input_size) {
-    throw InputError(path, "its inputs record disagrees with the model's input shape");
-  }
+  member.input_options = inputs.options;
+  member.channel_names = std::move(inputs.channel_names);
   member.input_fingerprint = preprocess_fingerprint(member.input_options);
   member.model = std::make_unique<Vgg16>(context, checkpoint.model);
   restore_checkpoint(checkpoint, path, *member.model, nullptr);

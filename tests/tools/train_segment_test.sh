@@ -5,8 +5,8 @@
 # uninterrupted one, that segment writes every output and gives the same
 # labels in one chunk or many, that an ensemble of models runs, that
 # evaluate --model scores the test pose and --held-out a run's validation mesh,
-# that the bundled model matches its record and runs by default, and that
-# bad inputs fail with exit 3 and no output file.
+# that the bundled model matches its record and runs by default, that a run
+# fine-tunes a model on a cache made like it, and that bad inputs fail with exit 3 and no output file.
 set -euo pipefail
 unset PATCHSEG_MODEL
 patchseg="$1"
@@ -78,6 +78,24 @@ grep -q "^pose3 " <<<"$held_out" || fail "evaluate --held-out did not score pose
 expect_exit 3 "full/run.json: the run held out no validation mesh" evaluate --dataset "$work/data" \
   --model "$model" --held-out "$work/full"
 
+# Fine-tuning: preprocess --like remakes the model's cache byte for byte, and
+# train --init starts from its weights (the first epoch's loss already below
+# the last of the run that made it, where a fresh start repeats that run's
+# first epoch), recorded so a resume continues it bit-identically.
+"$patchseg" preprocess --dataset "$work/data" --out "$work/cache_like" --like "$model" > /dev/null 2>&1
+for entry in "$work"/cache/*/*.psc; do
+  cmp "$entry" "$work/cache_like/${entry#"$work/cache/"}" || fail "preprocess --like differs in $entry"
+done
+expect_exit 2 "--m excludes --like" preprocess --dataset "$work/data" --out "$work/none" --like "$model" --m 40
+"$patchseg" "${train[@]}" --out "$work/tuned" --epochs 2 --init "$model" > /dev/null 2>&1
+awk -F, 'NR == FNR { last = $4; next } FNR == 2 && !($4 < last) { print "fine-tuning started at loss " $4 ", its model ended at " last; exit 1 }' \
+  "$work/full/log.csv" "$work/tuned/log.csv" || fail "train --init did not start from the model"
+"$patchseg" "${train[@]}" --out "$work/tuned_split" --epochs 1 --init "$model" > /dev/null 2>&1
+"$patchseg" train --out "$work/tuned_split" --epochs 2 --resume > /dev/null 2>&1
+cmp "$work/tuned/checkpoint.psm" "$work/tuned_split/checkpoint.psm" || fail "a resumed fine-tuning run differs"
+expect_exit 3 "full/model.psm: the model has width 0.125, --width 0.25 was given" train --cache "$work/cache" \
+  --out "$work/none" --epochs 1 --init "$model" --width 0.25
+
 # The bundled model is the one its record describes, and segments without --model.
 models="$(dirname "$0")/../../models"
 recorded="$(grep -o '"sha256": "[0-9a-f]*"' "$models/default.json" | cut -d'"' -f4)"
@@ -100,6 +118,8 @@ expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
 "$patchseg" preprocess --dataset "$work/data" --out "$work/cache_m40" --m 40 > /dev/null 2>&1
 expect_exit 3 "cache_m40: made with other preprocess options" "${train[@]}" --cache "$work/cache_m40" \
   --out "$work/none" --epochs 1
+expect_exit 3 "cache_m40: made with other preprocess options than .*full/model.psm was trained on" \
+  train --cache "$work/cache_m40" --out "$work/none" --epochs 1 --init "$model"
 cp -r "$work/cache" "$work/cache_copy"
 "$patchseg" "${train[@]}" --cache "$work/cache_copy" --out "$work/pooled" --epochs 1 > "$work/pooled.log" 2>&1
 grep -q "6 training meshes" "$work/pooled.log" || fail "pooled caches: $(cat "$work/pooled.log")"

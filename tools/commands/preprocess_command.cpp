@@ -1,6 +1,7 @@
 // patchseg preprocess --dataset DIR --out CACHE: descriptors and grid maps of
 // every mesh, one cache entry per mesh; entries already made with the same
-// options are kept, so an interrupted run resumes where it stopped.
+// options are kept, so an interrupted run resumes where it stopped. With
+// --like MODEL the options are those MODEL was trained on.
 
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
+#include "nn/checkpoint.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
 
@@ -20,6 +22,7 @@ namespace {
 struct PreprocessArgs {
   std::string dataset;
   std::string out;
+  std::string like;  // a model whose recorded preprocess options replace the ones below
   std::string split = "all";
   std::string weights = "auto";
   std::string normalization = "minmax";
@@ -39,9 +42,13 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 }
 
 void run_preprocess(PreprocessArgs& args) {
-  args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
-  args.options.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
-  args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
+  if (!args.like.empty()) {
+    args.options = nn::model_inputs(nn::read_checkpoint(args.like), args.like).options;
+  } else {
+    args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
+    args.options.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
+    args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
+  }
   FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
   const DatasetIndex index = index_dataset(args.dataset);
   std::vector<DatasetEntry> entries;
@@ -114,6 +121,14 @@ void add_preprocess_command(CLI::App& app) {
                   "before this option)")
       ->check(CLI::IsMember({to_string(FlowAngleReference::kWedgeCentre), to_string(FlowAngleReference::kFirstEdge)}))
       ->capture_default_str();
+  CLI::Option* like = cmd->add_option(
+      "--like", args->like,
+      "A trained model (models/default.psm, RUN/model.psm) whose preprocess options to use instead of the "
+      "options above: a cache to train or fine-tune (train --init) a model like it on");
+  for (const char* name : {"--features", "--normalization", "--clip", "--curvature-smoothing", "--m",
+                           "--resolution", "--weights", "--flow-angles"}) {
+    like->excludes(cmd->get_option(name));
+  }
   cmd->callback([args] { run_preprocess(*args); });
 }
 

@@ -1,6 +1,7 @@
 // patchseg train --cache CACHE [--cache CACHE2 ...] --out RUN: trains the
 // VGG16 classifier on the preprocessed training meshes (grids rasterized on the device per batch),
-// validating on a held-out part of them. RUN receives
+// validating on a held-out part of them; with --init MODEL it starts from a
+// trained model's weights (fine-tuning) instead of a random initialization. RUN receives
 //   checkpoint.psm  the latest epoch (atomic; --resume continues from it)
 //   model.psm       the epoch with the best validation accuracy (the model to use)
 //   log.csv         one line per epoch;  curves.png  loss and accuracy curves
@@ -22,6 +23,7 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/pipeline/preprocess_cache.hpp"
 #include "host/render/curve_plot.hpp"
 #include "host/render/png_writer.hpp"
 #include "nn/cache_sample_source.hpp"
@@ -49,7 +51,7 @@ const Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
 
 struct TrainArgs {
   std::vector<std::string> caches;  // their training splits are pooled
-  std::string out, recipe = "cpu", device, schedule = "exponential";
+  std::string out, init, recipe = "cpu", device, schedule = "exponential";
   double width = 0, lr_start = 0, lr_end = 0, validation_fraction = 0.1, mirror = 0;
   int epochs = 0, samples_per_class = -1, batch = 64;
   std::size_t validation_samples = 4000, progress_every = 50;
@@ -150,7 +152,9 @@ std::string canonical_command(const TrainArgs& a) {
   std::ostringstream c;
   c << "patchseg train";
   for (const std::string& cache : a.caches) c << " --cache " << shell_word(cache);
-  c << " --out " << shell_word(a.out) << " --recipe " << a.recipe
+  c << " --out " << shell_word(a.out);
+  if (!a.init.empty()) c << " --init " << shell_word(a.init);
+  c << " --recipe " << a.recipe
     << " --width " << a.width << " --epochs " << a.epochs << " --samples-per-class "
     << a.samples_per_class << " --lr-start " << a.lr_start << " --lr-end " << a.lr_end
     << " --schedule " << a.schedule << " --batch " << a.batch << " --batch-norm "
@@ -193,7 +197,25 @@ Best read_best(const fs::path& path) {
   return b;
 }
 
+// --init MODEL: the checkpoint to start from. Its architecture is the run's
+// (a --width given must agree), and run_train checks that the caches hold
+// the inputs it was trained on.
+nn::Checkpoint read_initial_model(TrainArgs& a) {
+  nn::Checkpoint initial = nn::read_checkpoint(a.init);
+  if (a.width != 0 && a.width != initial.model.width) {
+    std::ostringstream message;
+    message << "the model has width " << initial.model.width << ", --width " << a.width << " was given";
+    throw InputError(a.init, message.str());
+  }
+  a.width = initial.model.width;
+  a.batch_norm = initial.model.batch_norm;
+  return initial;
+}
+
 void run_train(TrainArgs& a) {
+  // Resuming, the weights come from the run's checkpoint instead.
+  std::optional<nn::Checkpoint> initial;
+  if (!a.init.empty() && !a.resume) initial = read_initial_model(a);
   apply_recipe(a);
   const fs::path run(a.out);
   const fs::path checkpoint = run / "checkpoint.psm", model_path = run / "model.psm";
@@ -218,6 +240,11 @@ void run_train(TrainArgs& a) {
     }
     std::move(entries.begin(), entries.end(), std::back_inserter(train_entries));
   }
+  if (initial && preprocess_fingerprint(nn::model_inputs(*initial, a.init).options) !=
+                     train_entries.front().fingerprint) {
+    throw InputError(a.caches.front(), "made with other preprocess options than " + a.init +
+                                           " was trained on (make the cache with preprocess --like " + a.init + ")");
+  }
   // By name: copies of a mesh in several caches (say, remeshed) all land on one side.
   std::vector<CacheEntry> validation_entries;
   nn::split_validation(train_entries, a.validation_fraction, validation_entries);
@@ -232,7 +259,7 @@ void run_train(TrainArgs& a) {
     validation = std::make_unique<nn::CacheSampleSource>(context, std::move(validation_entries));
   }
 
-  nn::Vgg16Options model_options;
+  nn::Vgg16Options model_options = initial ? initial->model : nn::Vgg16Options{};
   model_options.input_channels = train.sample_shape().c;
   model_options.input_size = train.sample_shape().h;
   model_options.width = a.width;
@@ -240,6 +267,7 @@ void run_train(TrainArgs& a) {
   model_options.dropout = a.dropout;
   model_options.seed = a.seed;
   nn::Vgg16 model(context, model_options);
+  if (initial) nn::restore_checkpoint(*initial, a.init, model, nullptr);
 
   nn::TrainerOptions t;
   t.epochs = a.epochs;
@@ -282,6 +310,7 @@ void run_train(TrainArgs& a) {
   const nlohmann::json description = {
       {"command", canonical_command(a)},
       {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)},
+      {"init", a.init.empty() ? nlohmann::json() : nlohmann::json(a.init)},
       {"recipe", a.recipe}, {"device", context.info().name},
       {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
       {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
@@ -353,6 +382,10 @@ void add_train_command(CLI::App& app) {
                   "with --resume, the run's own if not given")
       ->allow_extra_args(false);
   cmd->add_option("--out", a->out, "Run folder: checkpoint.psm, model.psm, log.csv, curves.png")->required();
+  cmd->add_option("--init", a->init,
+                  "Start from this trained model's weights (fine-tuning; its width, and caches made with its "
+                  "preprocess options: preprocess --like MODEL) instead of a random initialization; the "
+                  "optimizer, learning-rate curve and epochs start afresh");
   cmd->add_option("--recipe", a->recipe,
                   "Defaults: cpu (width 0.25, 40 epochs, 4000 samples/label, lr 1e-2 -> 1e-5) or "
                   "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
