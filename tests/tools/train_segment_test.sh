@@ -6,7 +6,8 @@
 # labels in one chunk or many, that an ensemble of models runs, that
 # evaluate --model scores the test pose and --held-out a run's validation mesh,
 # that the bundled model matches its record and runs by default, that a run
-# fine-tunes a model on a cache made like it, and that bad inputs fail with exit 3 and no output file.
+# fine-tunes a model on a cache made like it, and that bad inputs fail with
+# exit 3 and no output file.
 set -euo pipefail
 unset PATCHSEG_MODEL
 patchseg="$1"
@@ -88,7 +89,8 @@ for entry in "$work"/cache/*/*.psc; do
 done
 expect_exit 2 "--m excludes --like" preprocess --dataset "$work/data" --out "$work/none" --like "$model" --m 40
 "$patchseg" "${train[@]}" --out "$work/tuned" --epochs 2 --init "$model" > /dev/null 2>&1
-awk -F, 'NR == FNR { last = $4; next } FNR == 2 && !($4 < last) { print "fine-tuning started at loss " $4 ", its model ended at " last; exit 1 }' \
+awk -F, 'NR == FNR { last = $4; next }
+  FNR == 2 && !($4 < last) { print "fine-tuning started at loss " $4 ", its model ended at " last; exit 1 }' \
   "$work/full/log.csv" "$work/tuned/log.csv" || fail "train --init did not start from the model"
 "$patchseg" "${train[@]}" --out "$work/tuned_split" --epochs 1 --init "$model" > /dev/null 2>&1
 "$patchseg" train --out "$work/tuned_split" --epochs 2 --resume > /dev/null 2>&1
