@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "host/core/error.hpp"
 #include "host/core/progress_meter.hpp"
@@ -125,9 +127,11 @@ void add_preprocess_command(CLI::App& app) {
       "--like", args->like,
       "A trained model (models/default.psm, RUN/model.psm) whose preprocess options to use instead of the "
       "options above: a cache to train or fine-tune (train --init) a model like it on");
-  for (const char* name : {"--features", "--normalization", "--clip", "--curvature-smoothing", "--m",
-                           "--resolution", "--weights", "--flow-angles"}) {
-    like->excludes(cmd->get_option(name));
+  // Every option but those saying which data and where shapes the cache, so each is refused beside --like;
+  // an option added later is refused too until it is named here.
+  const std::set<std::string> allowed_beside_like = {"--dataset", "--out", "--split", "--like", "--help"};
+  for (CLI::Option* option : cmd->get_options()) {
+    if (allowed_beside_like.count(option->get_name()) == 0) like->excludes(option);
   }
   cmd->callback([args] { run_preprocess(*args); });
 }
