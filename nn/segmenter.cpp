@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "host/core/error.hpp"
+#include "host/eval/class_prior_adaptation.hpp"
 #include "host/eval/probability_smoothing.hpp"
 #include "host/mesh/mesh_simplification.hpp"
 #include "host/pipeline/preprocess_cache.hpp"
@@ -113,6 +114,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
     result.classified_vertices = simplified.mesh.num_vertices();
     std::vector<float> coarse = vertex_probabilities(simplified.mesh, options, result.chunks);
+    adapt_class_prior(coarse, classes, options.prior_exponent);
     smooth_vertex_probabilities(simplified.mesh, coarse, classes, options.smoothing_iterations);
     result.probabilities.resize(static_cast<std::size_t>(n) * classes);
     for (int v = 0; v < n; ++v) {
@@ -122,6 +124,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   } else {
     result.classified_vertices = n;
     result.probabilities = vertex_probabilities(mesh, options, result.chunks);
+    adapt_class_prior(result.probabilities, classes, options.prior_exponent);
     smooth_vertex_probabilities(mesh, result.probabilities, classes, options.smoothing_iterations);
   }
   result.vertex_labels = VertexData<int>(n);

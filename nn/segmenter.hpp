@@ -38,6 +38,14 @@ struct SegmentOptions {
   // the paper's plain per-vertex argmax. 2 was best on the validation split
   // (docs/METHOD.md, "Probability smoothing").
   int smoothing_iterations = 2;
+  // Exponent of the class-prior adaptation applied to the vertex
+  // probabilities before the smoothing (host/eval/class_prior_adaptation.hpp):
+  // the network was trained on class-balanced samples, and each mesh's own
+  // part proportions, estimated from its probabilities, reweight them; 0
+  // keeps the network's. Off by default: it gains on the validation split and
+  // loses on meshes of a source training never saw (docs/METHOD.md,
+  // "Class-prior adaptation").
+  double prior_exponent = 0.0;
   // Each grid alone, or averaged with its mirror image (nn/predict.hpp).
   TestTimeMirror mirror = TestTimeMirror::kOff;
   FaceVoteOptions vote{};

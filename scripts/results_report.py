@@ -131,9 +131,10 @@ def main():
            "How it was trained: `models/default.json` (command, epochs, validation accuracy).", "",
            "## Accuracy on human_seg (18 test meshes)", ""]
     first = json.loads(read(w, "evaluate_test.out"))
-    out += [f"Every evaluation below classifies with `--smoothing {first['smoothing']}` and "
-            f"`--max-vertices {first['max_vertices']}` (the defaults; docs/METHOD.md, \"Probability "
-            f"smoothing\" and \"Large meshes\") and votes face labels with the `{first['tie_break']}` tie-break.", ""]
+    out += [f"Every evaluation below classifies with `--prior-exponent {first['prior_exponent']:g}`, "
+            f"`--smoothing {first['smoothing']}` and `--max-vertices {first['max_vertices']}` (the defaults; "
+            f"docs/METHOD.md, \"Class-prior adaptation\", \"Probability smoothing\" and \"Large meshes\") "
+            f"and votes face labels with the `{first['tie_break']}` tie-break.", ""]
     out += ["The ceiling is the area-weighted accuracy of perfect vertex labels (the ground truth) "
             "voted back to faces, the most any per-vertex method can score on those triangles "
             "(docs/METHOD.md, \"Ceiling of per-vertex labels\").", ""]

@@ -57,6 +57,12 @@ cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation
 grep -q "classified on a simplification to 200 vertices" "$work/coarse.log" || fail "no simplification: $(cat "$work/coarse.log")"
 [ "$(wc -l < "$work/coarse.vertex.txt")" -eq "$(wc -l < "$work/one.vertex.txt")" ] || fail "simplified labels miss vertices"
 expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$model"
+# The class-prior adaptation is off by default and recorded when on; a negative exponent is refused.
+expect_exit 0 '"prior_exponent": 0\.0' evaluate --dataset "$work/data" --model "$model" --json
+expect_exit 0 '"prior_exponent": 0\.5' evaluate --dataset "$work/data" --model "$model" --prior-exponent 0.5 --json
+expect_exit 2 "prior-exponent" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/never.ply" \
+  --prior-exponent -1
+[ ! -e "$work/never.ply" ] || fail "a refused --prior-exponent wrote output"
 # An ensemble averages probabilities: a model with itself gives its own labels
 # and confidences; with a model trained from another seed it runs both.
 # seed7 also holds out a validation mesh: pose3, whose name hashes below 0.6 (docs/METHOD.md,

@@ -23,6 +23,14 @@ inline void add_classification_options(CLI::App& command, nn::SegmentOptions& op
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   command
+      .add_option("--prior-exponent", options.prior_exponent,
+                  "Reweight the vertex probabilities by the mesh's part proportions (their mean over its "
+                  "vertices) raised to this power before smoothing: the network was trained on as many samples "
+                  "of every part, a body is a third torso (0: the network's probabilities as they are, 1: the "
+                  "full Bayes correction)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  command
       .add_option_function<std::string>(
           "--mirror", [&options](const std::string& name) { options.mirror = nn::parse_test_time_mirror(name); },
           "Classify each vertex's grid alone (off) or average it with its mirror image across the flow "
