@@ -104,6 +104,14 @@ std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, con
   return sum;
 }
 
+std::vector<float> Segmenter::refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
+                                                    int& chunks) {
+  std::vector<float> probabilities = vertex_probabilities(mesh, options, chunks);
+  adapt_class_prior(probabilities, classes(), options.prior_exponent);
+  smooth_vertex_probabilities(mesh, probabilities, classes(), options.smoothing_iterations);
+  return probabilities;
+}
+
 Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces,
                                 const SegmentOptions& options) {
   const int n = mesh.num_vertices();
@@ -113,9 +121,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   if (options.max_vertices > 0 && n > options.max_vertices) {
     const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
     result.classified_vertices = simplified.mesh.num_vertices();
-    std::vector<float> coarse = vertex_probabilities(simplified.mesh, options, result.chunks);
-    adapt_class_prior(coarse, classes, options.prior_exponent);
-    smooth_vertex_probabilities(simplified.mesh, coarse, classes, options.smoothing_iterations);
+    const std::vector<float> coarse = refined_probabilities(simplified.mesh, options, result.chunks);
     result.probabilities.resize(static_cast<std::size_t>(n) * classes);
     for (int v = 0; v < n; ++v) {
       std::copy_n(coarse.begin() + static_cast<std::ptrdiff_t>(simplified.representative[v]) * classes, classes,
@@ -123,9 +129,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     }
   } else {
     result.classified_vertices = n;
-    result.probabilities = vertex_probabilities(mesh, options, result.chunks);
-    adapt_class_prior(result.probabilities, classes, options.prior_exponent);
-    smooth_vertex_probabilities(mesh, result.probabilities, classes, options.smoothing_iterations);
+    result.probabilities = refined_probabilities(mesh, options, result.chunks);
   }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);

@@ -97,6 +97,9 @@ class Segmenter {
   // #V x classes probabilities of every vertex of `mesh`, in vertex chunks,
   // the mean over the models.
   std::vector<float> vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
+  // The same after the class-prior adaptation and the smoothing over `mesh`:
+  // what the labels are taken from.
+  std::vector<float> refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
 
   cl::DeviceContext* context_;
   std::vector<Member> members_;
