@@ -40,6 +40,9 @@ train=(train --cache "$work/cache" --width 0.125 --samples-per-class 64 --schedu
 "$patchseg" "${train[@]}" --out "$work/split" --epochs 4 --resume > /dev/null 2>&1
 cmp "$work/full/checkpoint.psm" "$work/split/checkpoint.psm" || fail "resumed run differs from the uninterrupted one"
 for f in model.psm log.csv curves.png run.json best.json; do [ -s "$work/full/$f" ] || fail "no $f"; done
+# Without validation meshes model.psm is the latest epoch (0-based 3 of 4), scored by nothing.
+grep -q '"epoch": 3' "$work/full/best.json" || fail "model.psm is not the last epoch: $(cat "$work/full/best.json")"
+! grep -q validation_accuracy "$work/full/best.json" || fail "an unvalidated run recorded a validation accuracy"
 # Learning: the last epoch's loss is below the first's, accuracy well above chance (1/8).
 awk -F, 'NR == 2 { first = $4 } END { if (!($4 < first && $5 > 0.3)) { print "no learning: " first " -> " $4 ", accuracy " $5; exit 1 } }' \
   "$work/full/log.csv" || fail "the network did not learn"
@@ -47,6 +50,9 @@ awk -F, 'NR == 2 { first = $4 } END { if (!($4 < first && $5 > 0.3)) { print "no
 model="$work/full/model.psm"
 "$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/one.ply" > /dev/null 2>&1
 for f in one.ply one.png one.vertex.txt one.face.txt one.confidence.txt; do [ -s "$work/$f" ] || fail "no $f"; done
+"$patchseg" segment "$work/data/test/pose9.obj" --model "$work/full/checkpoint.psm" -o "$work/latest.ply" \
+  --no-png > /dev/null 2>&1
+cmp "$work/one.confidence.txt" "$work/latest.confidence.txt" || fail "model.psm of an unvalidated run is not its latest epoch"
 "$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/many.ply" --max-grid-memory 1 \
   --no-png > "$work/many.log" 2>&1
 grep -Eq '\([0-9]+ chunks' "$work/many.log" || fail "one MiB of grids did not split the mesh into chunks"

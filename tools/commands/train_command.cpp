@@ -3,7 +3,8 @@
 // validating on a held-out part of them; with --init MODEL it starts from a
 // trained model's weights (fine-tuning) instead of a random initialization. RUN receives
 //   checkpoint.psm  the latest epoch (atomic; --resume continues from it)
-//   model.psm       the epoch with the best validation accuracy (the model to use)
+//   model.psm       the epoch with the best validation accuracy, the latest without
+//                   validation meshes (the model to use)
 //   log.csv         one line per epoch;  curves.png  loss and accuracy curves
 //   run.json        the options and the meshes of each split
 
@@ -190,7 +191,7 @@ Best read_best(const fs::path& path) {
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     b.epoch = j.at("epoch").get<int>();
-    b.accuracy = j.at("validation_accuracy").get<double>();
+    if (j.contains("validation_accuracy")) b.accuracy = j.at("validation_accuracy").get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string(), std::string("malformed: ") + e.what());
   }
@@ -285,13 +286,15 @@ void run_train(TrainArgs& a) {
   std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
   t.on_epoch = [&](const nn::EpochRecord& r) {
     write_curves(log.string(), (run / "curves.png").string());
-    const double score = r.validated ? r.validation_accuracy : r.accuracy;
-    if (score > best.accuracy) {
-      best = {r.epoch, score};
+    // Without validation meshes model.psm follows the latest epoch, the end of the
+    // schedule: training accuracy (under dropout, over weights that move during the
+    // epoch) would pick an epoch by noise.
+    if (!r.validated || r.validation_accuracy > best.accuracy) {
+      best = {r.epoch, r.validated ? r.validation_accuracy : -1.0};
       // Weights and state, without the optimizer's velocities (resuming reads checkpoint.psm).
       nn::save_checkpoint(model_path.string(), trainer->model(), nullptr, trainer->state());
-      const nlohmann::json best_json = {
-          {"epoch", r.epoch}, {"validation_accuracy", score}, {"validated", r.validated}};
+      nlohmann::json best_json = {{"epoch", r.epoch}, {"validated", r.validated}};
+      if (r.validated) best_json["validation_accuracy"] = r.validation_accuracy;
       write_file_atomically(best_path.string(), [&](std::ostream& o) { o << best_json.dump(2) << "\n"; });
     }
     std::cerr << "epoch " << r.epoch + 1 << "/" << a.epochs << ": loss " << r.loss << " acc "
