@@ -128,7 +128,7 @@ def main():
            f"Accuracy, resolution and end-to-end figures measured {measured_on(w, 'evaluate_test.out')}, "
            "throughput on the date its section gives.", "",
            f"Model: `{os.path.relpath(a.model, ROOT)}`, {size_mb:.1f} MiB, sha256 `{sha}`. "
-           "How it was trained: `models/default.json` (command, epochs, validation accuracy).", "",
+           "How it was trained: `models/default.json` (the commands, the meshes held out, the training log).", "",
            "## Accuracy on human_seg (18 test meshes)", ""]
     first = json.loads(read(w, "evaluate_test.out"))
     out += [f"Every evaluation below classifies with `--prior-exponent {first['prior_exponent']:g}`, "

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Installs a training run's best model as the bundled default:
+"""Installs a training run's model (RUN/model.psm) as the bundled default:
 models/default.psm and models/default.json (its checksum, the commands that
 made it, its training log and the terms of its data).
 
@@ -51,6 +51,8 @@ def main():
         # Always explicit: the default changed, and inputs made before the option have no entry (first-edge).
         + f" --flow-angles {inputs.get('flow_angles', 'first-edge')}")
     train, validation = run["train_meshes"], run["validation_meshes"]
+    held_out = (f"{len(set(train))} training and {len(set(validation))} validation meshes" if validation else
+                f"all {len(set(train))} training meshes, none held out")
     record = {
         "file": "default.psm",
         "bytes": size,
@@ -61,14 +63,15 @@ def main():
         "preprocess_command": preprocess,
         "train_command": run["command"],
         "device": run["device"],
-        "data": f"human_seg training split: {len(set(train))} training and {len(set(validation))} validation "
-                f"meshes" + (f" ({len(train)} and {len(validation)} entries over {len(run['cache'])} caches)"
-                             if isinstance(run["cache"], list) else "") + " (the test split was not read)",
+        "data": f"human_seg training split: {held_out}"
+                + (f" ({len(train)} and {len(validation)} entries over {len(run['cache'])} caches)"
+                   if isinstance(run["cache"], list) else "") + " (the test split was not read)",
         "terms": "Trained on meshes from FAUST (non-commercial research only), SCAPE, the MIT "
                  "animation data and Adobe Fuse; use the weights under the most restrictive of "
                  "their terms.",
-        "best_epoch": best["epoch"] + 1,
-        "best_validation_accuracy": best["validation_accuracy"],
+        "epoch": best["epoch"] + 1,
+        "selected_by": "best validation accuracy" if best["validated"] else "latest epoch (no validation meshes)",
+        "validation_accuracy": best.get("validation_accuracy") if best["validated"] else None,
         "epochs_trained": len(log),
         "epochs_planned": run["epochs"],
         "validation_meshes": run["validation_meshes"],
@@ -81,8 +84,10 @@ def main():
         json.dump(record, f, indent=1)
         f.write("\n")
     os.replace(os.path.join(ROOT, "models", "default.json.tmp"), os.path.join(ROOT, "models", "default.json"))
-    print(f"models/default.psm: {size} bytes, sha256 {sha}, epoch {record['best_epoch']} of "
-          f"{record['epochs_trained']}, validation accuracy {record['best_validation_accuracy']:.4f}")
+    scored = (f"validation accuracy {record['validation_accuracy']:.4f}" if best["validated"] else
+              "no validation meshes")
+    print(f"models/default.psm: {size} bytes, sha256 {sha}, epoch {record['epoch']} of "
+          f"{record['epochs_trained']}, {scored}")
 
 
 if __name__ == "__main__":
