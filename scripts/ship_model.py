@@ -71,7 +71,7 @@ def main():
                  "their terms.",
         "epoch": best["epoch"] + 1,
         "selected_by": "best validation accuracy" if best["validated"] else "latest epoch (no validation meshes)",
-        "validation_accuracy": best.get("validation_accuracy") if best["validated"] else None,
+        "validation_accuracy": best["validation_accuracy"] if best["validated"] else None,
         "epochs_trained": len(log),
         "epochs_planned": run["epochs"],
         "validation_meshes": run["validation_meshes"],

@@ -37,7 +37,9 @@ train=(train --cache "$work/cache" --width 0.125 --samples-per-class 64 --schedu
        --lr-start 0.02 --dropout 0 --validation-fraction 0 --progress-every 1000)
 "$patchseg" "${train[@]}" --out "$work/full" --epochs 4 > /dev/null 2>&1
 "$patchseg" "${train[@]}" --out "$work/split" --epochs 2 > /dev/null 2>&1
-"$patchseg" "${train[@]}" --out "$work/split" --epochs 4 --resume > /dev/null 2>&1
+"$patchseg" "${train[@]}" --out "$work/split" --epochs 4 --resume > "$work/split.out" 2>/dev/null
+grep -q "no validation meshes, so the model is the latest epoch" "$work/split.out" ||
+  fail "an unvalidated run reported a best validation accuracy: $(cat "$work/split.out")"
 cmp "$work/full/checkpoint.psm" "$work/split/checkpoint.psm" || fail "resumed run differs from the uninterrupted one"
 for f in model.psm log.csv curves.png run.json best.json; do [ -s "$work/full/$f" ] || fail "no $f"; done
 # Without validation meshes model.psm is the latest epoch (0-based 3 of 4), scored by nothing.

@@ -336,8 +336,12 @@ void run_train(TrainArgs& a) {
     if (new_folder && !fs::exists(checkpoint)) fs::remove_all(run, ignored);
     throw;
   }
-  std::cout << "trained " << a.epochs << " epochs; best validation accuracy " << best.accuracy
-            << " at epoch " << best.epoch + 1 << "; model " << model_path.string() << "\n";
+  std::cout << "trained " << a.epochs << " epochs; ";
+  if (validation_names.empty())
+    std::cout << "no validation meshes, so the model is the latest epoch";
+  else
+    std::cout << "best validation accuracy " << best.accuracy << " at epoch " << best.epoch + 1;
+  std::cout << "; model " << model_path.string() << "\n";
 }
 
 // --resume: the options not given on the command line are the run's own,
