@@ -133,14 +133,23 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);
-  VertexData<double> confidence(n);
   const std::vector<int> best = argmax_rows(result.probabilities, classes);
   for (int v = 0; v < n; ++v) {
     result.vertex_labels[v] = best[v] + 1;
     result.vertex_confidence[v] = result.probabilities[static_cast<std::size_t>(v) * classes + best[v]];
-    confidence[v] = result.vertex_confidence[v];
   }
-  result.face_labels = vote_face_labels(vote_faces, result.vertex_labels, options.vote, confidence);
+  if (options.face_vote == FaceVote::kMajority) {
+    const VertexData<double> confidence(
+        std::vector<double>(result.vertex_confidence.begin(), result.vertex_confidence.end()));
+    result.face_labels = vote_face_labels(vote_faces, result.vertex_labels, options.vote, confidence);
+    return result;
+  }
+  std::vector<float> face_probabilities = mean_corner_probabilities(vote_faces, result.probabilities, classes);
+  smooth_face_probabilities(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities, classes,
+                            options.face_smoothing_iterations);
+  const std::vector<int> face_best = argmax_rows(face_probabilities, classes);
+  result.face_labels = FaceData<int>(face_best.size());
+  for (std::size_t f = 0; f < face_best.size(); ++f) result.face_labels[f] = face_best[f] + 1;
   return result;
 }
 

@@ -4,7 +4,7 @@
 // model's checkpoint,
 // the grids of a chunk of vertices at a time (so memory stays bounded on
 // large meshes), each chunk rasterized on the device and classified; the
-// face labels come from the vote of their vertices (paper Sec. 4.2).
+// face labels come from a vote of their vertices (host/eval/face_vote.hpp).
 
 #include <cstddef>
 #include <functional>
@@ -48,6 +48,12 @@ struct SegmentOptions {
   double prior_exponent = 0.0;
   // Each grid alone, or averaged with its mirror image (nn/predict.hpp).
   TestTimeMirror mirror = TestTimeMirror::kOff;
+  // How the faces get their labels: by the mean probability of their corners
+  // (smoothed over face_smoothing_iterations), or by the paper's majority of
+  // the corners' labels (with vote's tie-break). The probability vote with 4
+  // iterations was best on the validation split (docs/METHOD.md, "Face labels").
+  FaceVote face_vote = FaceVote::kProbability;
+  int face_smoothing_iterations = 4;
   FaceVoteOptions vote{};
   // Called after each chunk with (grids classified, grids in all): one grid per
   // vertex for each distinct set of model inputs.
@@ -59,7 +65,7 @@ struct Segmentation {
   std::vector<float> probabilities;    // #V x classes, row-major
   VertexData<int> vertex_labels;       // #V body parts 1..8
   VertexData<float> vertex_confidence; // #V probability of the chosen label
-  FaceData<int> face_labels;           // #F body parts 1..8, by the vote
+  FaceData<int> face_labels;           // #F body parts 1..8, by face_vote
   int chunks = 0;                      // vertex chunks used (summed over the models' input sets)
   int classified_vertices = 0;         // vertices of the mesh classified (after any simplification)
 };

@@ -15,9 +15,13 @@ from results_report import command, machine
 SCORES = ("area_accuracy", "face_accuracy", "vertex_accuracy", "mean_iou", "meshes")
 
 
-def scores(path):
+def evaluation(path):
     with open(path) as f:
-        mean = json.load(f)["mean"]
+        return json.load(f)
+
+
+def scores(path):
+    mean = evaluation(path)["mean"]
     return {k: mean[k] for k in SCORES}
 
 
@@ -53,6 +57,7 @@ def main():
         "mirror": run.get("mirror", 0),
         "best_epoch": best["epoch"] + 1,  # best.json counts from 0, the training log from 1
         "epochs": run["epochs"],
+        "face_vote": evaluation(os.path.join(a.work, "test.out"))["face_vote"],
         "validation": scores(os.path.join(a.work, "validation.out")),
         "test": scores(os.path.join(a.work, "test.out")),
         # None for runs made before run.json recorded the command line.

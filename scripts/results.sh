@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Measures everything docs/RESULTS.md reports and writes it: accuracy of the
-# bundled model on human_seg's test split (as given, after one and two
-# Loop subdivisions and remeshed), the end-to-end segment time and memory of a ~12k-vertex
-# and of a ~1M-vertex mesh, preprocessing of the whole dataset, and training/inference throughput
+# bundled model on human_seg's test split (as given, also with the paper's
+# majority vote, after one and two Loop subdivisions and remeshed), the
+# end-to-end segment time and memory of a ~12k-vertex and of a ~1M-vertex
+# mesh, preprocessing of the whole dataset, and training/inference throughput
 # of the OpenCL path beside PyTorch. Every figure is printed with the command
 # that produced it, the machine and the date.
 #
@@ -78,6 +79,7 @@ run() {
 if [ "$throughput_only" -eq 0 ]; then
   # Each evaluation beside the ceiling of its tessellation: the vertex ground truth voted back to faces.
   run evaluate_test "$patchseg" evaluate --dataset "$data" --model "$model" --json
+  run evaluate_test_majority "$patchseg" evaluate --dataset "$data" --model "$model" --face-vote majority --json
   run ceiling_test "$patchseg" dataset "$data" --ceiling --json
   for levels in 1 2; do
     run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"

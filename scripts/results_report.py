@@ -83,15 +83,18 @@ def ablation_section(records_dir):
              "best on the validation subset) scored on the whole meshes the run held out for validation "
              "(`evaluate --held-out RUN`), on which options are chosen, and on the test split. Area-weighted %, "
              "best on the validation meshes first. Each row is a record in `docs/ablations/` "
-             "(`scripts/record_ablation.sh LABEL RUN`), kept with the machine and date it was measured on.",
+             "(`scripts/record_ablation.sh LABEL RUN`), kept with the machine and date it was measured on, and "
+             "with the face vote it was scored with (records older than the option were scored with the "
+             "majority vote, then the only one; docs/METHOD.md, \"Face labels\").",
              "", "| run | features | normalization | m | flow angles | width | caches pooled | mirrored | "
-             "best epoch | validation % | test % | test mean IoU % |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "best epoch | face vote | validation % | test % | test mean IoU % |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in records:
         val, test = r["validation"], r["test"]
         lines.append(f"| {r['label']} | {r['features']} | {r['normalization']} | {r['m']:g} | "
                      f"{r['flow_angles']} | {r['width']} | {r['caches']} | {r.get('mirror', 0):g} | {r['best_epoch']} of "
-                     f"{r['epochs']} | {pct(val['area_accuracy'])} ({val['meshes']} meshes) | "
+                     f"{r['epochs']} | {r.get('face_vote', 'majority')} | {pct(val['area_accuracy'])} "
+                     f"({val['meshes']} meshes) | "
                      f"{pct(test['area_accuracy'])} | {pct(test['mean_iou'])} |")
     lines += ["", "The commands:", ""]
     for r in records:
@@ -132,14 +135,19 @@ def main():
            "## Accuracy on human_seg (18 test meshes)", ""]
     first = json.loads(read(w, "evaluate_test.out"))
     out += [f"Every evaluation below classifies with `--prior-exponent {first['prior_exponent']:g}`, "
-            f"`--smoothing {first['smoothing']}` and `--max-vertices {first['max_vertices']}` (the defaults; "
-            f"docs/METHOD.md, \"Class-prior adaptation\", \"Probability smoothing\" and \"Large meshes\") "
-            f"and votes face labels with the `{first['tie_break']}` tie-break.", ""]
+            f"`--smoothing {first['smoothing']}` and `--max-vertices {first['max_vertices']}` and labels faces "
+            f"with `--face-vote {first['face_vote']} --face-smoothing {first['face_smoothing']}` (the defaults; "
+            f"docs/METHOD.md, \"Class-prior adaptation\", \"Probability smoothing\", \"Face labels\" and "
+            f"\"Large meshes\").", ""]
     out += ["The ceiling is the area-weighted accuracy of perfect vertex labels (the ground truth) "
-            "voted back to faces, the most any per-vertex method can score on those triangles "
-            "(docs/METHOD.md, \"Ceiling of per-vertex labels\").", ""]
-    lines, base = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)")
+            "voted back to faces by the paper's majority rule, the most any method that votes hard vertex "
+            "labels can score on those triangles (docs/METHOD.md, \"Ceiling of per-vertex labels\").", ""]
+    lines, _ = accuracy_section(w, "evaluate_test", "As given (752 vertices per mesh)")
     out += lines
+    majority = json.loads(read(w, "evaluate_test_majority.out"))["mean"]
+    out += [f"With the paper's majority vote of the vertex labels instead (`{command(w, 'evaluate_test_majority')}`): "
+            f"{pct(majority['area_accuracy'])}% area-weighted, {pct(majority['face_accuracy'])}% of the faces, "
+            f"mean IoU {pct(majority['mean_iou'])}%.", ""]
     out += ["## Resolution", "",
             "The same model on the test meshes after Loop subdivision; every new triangle keeps its "
             "parent's label (`patchseg subdivide`), so the ground truth is exact.", ""]

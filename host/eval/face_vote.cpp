@@ -15,15 +15,43 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-void check_sizes(const Triangles& faces, const VertexData<int>& vertex_labels) {
+// `what` says what there is one of per vertex, e.g. "vertex labels".
+void check_face_indices(const Triangles& faces, std::size_t num_vertices, const std::string& what) {
   for (int f = 0; f < faces.rows(); ++f)
     for (int k = 0; k < 3; ++k)
-      if (faces(f, k) < 0 || static_cast<std::size_t>(faces(f, k)) >= vertex_labels.size())
+      if (faces(f, k) < 0 || static_cast<std::size_t>(faces(f, k)) >= num_vertices)
         throw Error("face " + std::to_string(f) + " names vertex " + std::to_string(faces(f, k)) +
-                    " but there are " + std::to_string(vertex_labels.size()) + " vertex labels");
+                    " but there are " + std::to_string(num_vertices) + " " + what);
 }
 
 }  // namespace
+
+constexpr NamedValue<FaceVote> kFaceVoteNames[] = {{FaceVote::kProbability, "probability"},
+                                                    {FaceVote::kMajority, "majority"}};
+
+std::string to_string(FaceVote vote) { return name_of(kFaceVoteNames, vote); }
+
+FaceVote parse_face_vote(const std::string& name) { return value_named(kFaceVoteNames, name, "face vote"); }
+
+std::vector<float> mean_corner_probabilities(const Triangles& faces, const std::vector<float>& vertex_probabilities,
+                                             int classes) {
+  if (classes < 1 || vertex_probabilities.size() % static_cast<std::size_t>(classes) != 0)
+    throw Error(std::to_string(vertex_probabilities.size()) + " vertex probabilities are no whole rows of " +
+                std::to_string(classes) + " classes");
+  check_face_indices(faces, vertex_probabilities.size() / static_cast<std::size_t>(classes),
+                     "rows of vertex probabilities");
+  const int nf = static_cast<int>(faces.rows());
+  std::vector<float> out(static_cast<std::size_t>(nf) * classes);
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nf; ++f) {
+    float* row = out.data() + static_cast<std::size_t>(f) * classes;
+    for (int k = 0; k < 3; ++k) {
+      const float* corner = vertex_probabilities.data() + static_cast<std::size_t>(faces(f, k)) * classes;
+      for (int c = 0; c < classes; ++c) row[c] += corner[c] / 3.0f;
+    }
+  }
+  return out;
+}
 
 constexpr NamedValue<VoteTieBreak> kTieBreakNames[] = {{VoteTieBreak::kRandom, "random"},
                                                        {VoteTieBreak::kMostConfident, "confident"}};
@@ -37,7 +65,7 @@ VoteTieBreak parse_vote_tie_break(const std::string& name) {
 FaceData<int> vote_face_labels(const Triangles& faces, const VertexData<int>& vertex_labels,
                                const FaceVoteOptions& options,
                                const VertexData<double>& confidence) {
-  check_sizes(faces, vertex_labels);
+  check_face_indices(faces, vertex_labels.size(), "vertex labels");
   if (options.tie_break == VoteTieBreak::kMostConfident &&
       confidence.size() != vertex_labels.size())
     throw Error("the most-confident tie-break needs one confidence per vertex: " +
@@ -79,7 +107,7 @@ FaceData<int> vote_face_labels(const Triangles& faces, const VertexData<int>& ve
 }
 
 int count_three_way_ties(const Triangles& faces, const VertexData<int>& vertex_labels) {
-  check_sizes(faces, vertex_labels);
+  check_face_indices(faces, vertex_labels.size(), "vertex labels");
   int ties = 0;
   for (int f = 0; f < faces.rows(); ++f) {
     const int a = vertex_labels[static_cast<std::size_t>(faces(f, 0))];

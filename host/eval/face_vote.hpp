@@ -1,14 +1,36 @@
 #pragma once
-// Per-vertex predictions become per-face labels by the vote of the paper's
-// evaluation (Sec. 4.2): the label held by two or three of a face's vertices
-// wins; where all three differ, one vertex's label is picked at random.
+// Per-vertex predictions become per-face labels. The paper's evaluation
+// (Sec. 4.2) votes by majority: the label held by two or three of a face's
+// vertices wins; where all three differ, one vertex's label is picked at
+// random. With the vertices' probabilities at hand a face can instead take
+// the part of the largest mean probability over its corners, so that one
+// sure corner outweighs two that hesitate (docs/METHOD.md, "Face labels").
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "host/mesh/triangle_mesh.hpp"
 
 namespace patchseg {
+
+enum class FaceVote {
+  // The part of the largest mean probability over the face's corners
+  // (mean_corner_probabilities), smoothed over the faces around it first.
+  kProbability,
+  // The paper's majority of the corners' labels (vote_face_labels).
+  kMajority,
+};
+
+std::string to_string(FaceVote vote);               // "probability", "majority"
+FaceVote parse_face_vote(const std::string& name);  // throws patchseg::Error
+
+// faces                 #F by 3 vertex indices
+// vertex_probabilities  #V x classes, row-major
+// Returns #F x classes, row-major: per face the mean of its three corners'
+// rows. Throws patchseg::Error on mismatched sizes.
+std::vector<float> mean_corner_probabilities(const Triangles& faces, const std::vector<float>& vertex_probabilities,
+                                             int classes);
 
 enum class VoteTieBreak {
   // The paper's rule: a random corner. The pick of face f depends only on

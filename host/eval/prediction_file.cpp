@@ -24,6 +24,8 @@ std::optional<PredictionFile> find_prediction_file(const std::string& dir,
     if (fs::is_regular_file(path, ec)) {
       file.path = path.string();
       file.kind = kind;
+      const fs::path faces = base / (name + ".face.txt");
+      if (kind == LabelKind::kVertex && fs::is_regular_file(faces, ec)) file.face_path = faces.string();
       return file;
     }
   }
@@ -54,14 +56,34 @@ std::vector<double> read_confidence_file(const std::string& path) {
   return values;
 }
 
+namespace {
+
+std::string counts_of(const LabeledMesh& truth) {
+  return truth.entry.mesh_path + " has " + std::to_string(truth.mesh.input.num_vertices()) + " vertices and " +
+         std::to_string(truth.num_file_faces) + " faces";
+}
+
+// One label per face of the file (`path` read into `labels`), as labels of
+// the triangles the faces were split into.
+FaceData<int> triangle_labels(const std::vector<int>& labels, const std::string& path, const LabeledMesh& truth) {
+  if (labels.size() != static_cast<std::size_t>(truth.num_file_faces))
+    throw InputError(path, std::to_string(labels.size()) + " predicted labels (per face), but " + counts_of(truth));
+  FaceData<int> faces(static_cast<std::size_t>(truth.mesh.input.num_faces()));
+  for (std::size_t t = 0; t < faces.size(); ++t)
+    faces[t] = labels[static_cast<std::size_t>(truth.mesh.input_face_polygon[t])];
+  return faces;
+}
+
+}  // namespace
+
 MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMesh& truth,
                                     LabelKind kind) {
+  const bool read_face_file = kind == LabelKind::kAuto && !file.face_path.empty();
   if (kind == LabelKind::kAuto) kind = file.kind;
   const std::vector<int> labels = read_label_file(file.path);
   const std::size_t nv = static_cast<std::size_t>(truth.mesh.input.num_vertices());
   const std::size_t nfaces = static_cast<std::size_t>(truth.num_file_faces);
-  const std::string counts = truth.entry.mesh_path + " has " + std::to_string(nv) +
-                             " vertices and " + std::to_string(nfaces) + " faces";
+  const std::string counts = counts_of(truth);
   const std::string got = std::to_string(labels.size()) + " predicted labels";
   if (kind == LabelKind::kAuto) {
     const bool vertices = labels.size() == nv;
@@ -85,14 +107,11 @@ MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMes
       prediction.vertex_confidence = VertexData<double>(std::move(confidence));
     }
   } else if (kind == LabelKind::kFace) {
-    if (labels.size() != nfaces) throw InputError(file.path, got + " (per face), but " + counts);
-    FaceData<int> faces(static_cast<std::size_t>(truth.mesh.input.num_faces()));
-    for (std::size_t t = 0; t < faces.size(); ++t)
-      faces[t] = labels[static_cast<std::size_t>(truth.mesh.input_face_polygon[t])];
-    prediction.face_labels = std::move(faces);
+    prediction.face_labels = triangle_labels(labels, file.path, truth);
   } else {
     throw Error("predictions are per vertex or per face, not per " + to_string(kind));
   }
+  if (read_face_file) prediction.face_labels = triangle_labels(read_label_file(file.face_path), file.face_path, truth);
   return prediction;
 }
 

@@ -9,7 +9,10 @@
 //   <name>.confidence.txt  optional, one number per vertex: the confidence of
 //                          each vertex's predicted label (most-confident tie-break)
 //
-// The first of .vertex.txt, .face.txt, .txt that exists is read.
+// The first of .vertex.txt, .face.txt, .txt that exists is read; a
+// .face.txt beside a .vertex.txt (as `patchseg segment` writes them) is read
+// too, unless a kind is asked for: its labels are then scored as they are,
+// and the vertex labels give the vertex accuracy.
 
 #include <optional>
 #include <string>
@@ -24,13 +27,14 @@ struct PredictionFile {
   std::string path;
   LabelKind kind = LabelKind::kAuto;  // kVertex, kFace, or kAuto for <name>.txt
   std::string confidence_path;        // empty when there is none
+  std::string face_path;              // the .face.txt beside a .vertex.txt, or empty
 };
 
 // The prediction file of entry `name` in `dir`, or nullopt when there is none.
 std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name);
 
 // Reads `file` as a prediction for `truth`'s mesh. `kind` overrides file.kind
-// unless it is kAuto. Throws InputError naming the file when a line is not a
+// (and leaves file.face_path unread) unless it is kAuto. Throws InputError naming the file when a line is not a
 // label 1..8, or the line count is not the vertex (or face) count, or for kAuto
 // matches both.
 MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMesh& truth,

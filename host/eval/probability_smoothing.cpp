@@ -7,36 +7,89 @@
 #include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg {
+namespace {
 
-void smooth_vertex_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
-                                 int iterations) {
-  const int n = mesh.num_vertices();
+void check_arguments(const char* what, int count, const std::vector<float>& probabilities, int classes,
+                     int iterations) {
   if (iterations < 0) throw Error("smoothing iterations must be >= 0, not " + std::to_string(iterations));
-  if (classes < 1 || probabilities.size() != static_cast<std::size_t>(n) * classes)
-    throw Error("smoothing: " + std::to_string(probabilities.size()) + " probabilities for " + std::to_string(n) +
-                " vertices of " + std::to_string(classes) + " classes");
-  if (iterations == 0) return;
-  const MeshTopology topology = build_topology(mesh);
+  if (classes < 1 || probabilities.size() != static_cast<std::size_t>(count) * classes)
+    throw Error("smoothing: " + std::to_string(probabilities.size()) + " probabilities for " +
+                std::to_string(count) + " " + what + " of " + std::to_string(classes) + " classes");
+}
+
+// The iteration both smoothings share. `weights` runs parallel to
+// neighbours.values; an element without neighbours keeps its own.
+void smooth_over_neighbours(const AdjacencyList& neighbours, const std::vector<float>& weights,
+                            std::vector<float>& probabilities, int classes, int iterations) {
+  const int n = static_cast<int>(neighbours.offsets.size()) - 1;
   std::vector<float> next(probabilities.size());
   for (int it = 0; it < iterations; ++it) {
-    for (int v = 0; v < n; ++v) {
-      float* out = next.data() + static_cast<std::size_t>(v) * classes;
-      const float* own = probabilities.data() + static_cast<std::size_t>(v) * classes;
-      const int degree = topology.vertex_neighbors.row_size(v);
-      if (degree == 0) {  // an isolated vertex keeps its own
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      float* out = next.data() + static_cast<std::size_t>(i) * classes;
+      const float* own = probabilities.data() + static_cast<std::size_t>(i) * classes;
+      std::fill(out, out + classes, 0.0f);
+      float total_weight = 0.0f;
+      for (int k = neighbours.offsets[i]; k < neighbours.offsets[i + 1]; ++k) {
+        const float w = weights[static_cast<std::size_t>(k)];
+        const float* theirs = probabilities.data() + static_cast<std::size_t>(neighbours.values[k]) * classes;
+        for (int c = 0; c < classes; ++c) out[c] += w * theirs[c];
+        total_weight += w;
+      }
+      if (total_weight <= 0.0f) {
         std::copy(own, own + classes, out);
         continue;
       }
-      std::fill(out, out + classes, 0.0f);
-      for (const int* u = topology.vertex_neighbors.row_begin(v); u != topology.vertex_neighbors.row_end(v); ++u) {
-        const float* theirs = probabilities.data() + static_cast<std::size_t>(*u) * classes;
-        for (int c = 0; c < classes; ++c) out[c] += theirs[c];
-      }
-      const float neighbour_weight = 0.5f / static_cast<float>(degree);
+      const float neighbour_weight = 0.5f / total_weight;
       for (int c = 0; c < classes; ++c) out[c] = 0.5f * own[c] + neighbour_weight * out[c];
     }
     probabilities.swap(next);
   }
+}
+
+}  // namespace
+
+void smooth_vertex_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
+                                 int iterations) {
+  check_arguments("vertices", mesh.num_vertices(), probabilities, classes, iterations);
+  if (iterations == 0) return;
+  const MeshTopology topology = build_topology(mesh);
+  const std::vector<float> unit(topology.vertex_neighbors.values.size(), 1.0f);
+  smooth_over_neighbours(topology.vertex_neighbors, unit, probabilities, classes, iterations);
+}
+
+void smooth_face_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
+                               int iterations) {
+  const int nf = mesh.num_faces();
+  check_arguments("faces", nf, probabilities, classes, iterations);
+  if (iterations == 0) return;
+  const MeshTopology topology = build_topology(mesh);
+  // Calls visit(g, length) for every other face g around each of f's edges.
+  const auto for_each_neighbour = [&](int f, auto&& visit) {
+    for (int k = 0; k < 3; ++k) {
+      const int e = topology.face_edges(f, k);
+      const double length = (mesh.vertex(topology.edges(e, 0)) - mesh.vertex(topology.edges(e, 1))).norm();
+      for (const int* g = topology.edge_faces.row_begin(e); g != topology.edge_faces.row_end(e); ++g)
+        if (*g != f) visit(*g, static_cast<float>(length));
+    }
+  };
+  AdjacencyList neighbours;
+  neighbours.offsets.assign(static_cast<std::size_t>(nf) + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    int count = 0;
+    for_each_neighbour(f, [&](int, float) { ++count; });
+    neighbours.offsets[static_cast<std::size_t>(f) + 1] = neighbours.offsets[static_cast<std::size_t>(f)] + count;
+  }
+  neighbours.values.resize(static_cast<std::size_t>(neighbours.offsets.back()));
+  std::vector<float> weights(neighbours.values.size());
+  for (int f = 0; f < nf; ++f) {
+    auto slot = static_cast<std::size_t>(neighbours.offsets[static_cast<std::size_t>(f)]);
+    for_each_neighbour(f, [&](int g, float length) {
+      neighbours.values[slot] = g;
+      weights[slot++] = length;
+    });
+  }
+  smooth_over_neighbours(neighbours, weights, probabilities, classes, iterations);
 }
 
 }  // namespace patchseg

@@ -1,10 +1,16 @@
 #pragma once
-// Smoothing of per-vertex class probabilities over the mesh before the
-// labels are taken: each iteration replaces a vertex's probabilities by the
-// average of its own and the mean of its edge neighbours', so that an
-// isolated vertex the classifier got wrong is outvoted by its neighbourhood
-// while a boundary between parts, where whole sides agree, moves little.
-// The rows stay probability distributions.
+// Smoothing of class probabilities over a mesh before the labels are taken:
+// each iteration replaces an element's probabilities by the average of its
+// own and the (weighted) mean of its neighbours', so that an isolated element
+// the classifier got wrong is outvoted by its neighbourhood while a boundary
+// between parts, where whole sides agree, moves little. The rows stay
+// probability distributions.
+//
+// Per vertex the neighbours are the edge neighbours, all weighing the same.
+// Per face (the face labels, host/eval/face_vote.hpp) they are the faces
+// across its edges, each weighted by the length of the edge they share: a
+// face's label then follows the neighbours it has most boundary with, so a
+// sliver touching a part at a corner of an edge counts for little.
 
 #include <vector>
 
@@ -17,5 +23,12 @@ namespace patchseg {
 // Throws patchseg::Error when the sizes disagree or iterations < 0.
 void smooth_vertex_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
                                  int iterations);
+
+// mesh           the vertices and the faces whose probabilities these are
+// probabilities  #F x classes, row-major; smoothed in place
+// Faces share an edge when they have its two vertices (more than two faces
+// on a non-manifold edge are all neighbours). Throws patchseg::Error as above.
+void smooth_face_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
+                               int iterations);
 
 }  // namespace patchseg

@@ -77,28 +77,28 @@ MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& predi
   const std::string& name = truth.entry.name;
   const bool per_vertex = !prediction.vertex_labels.empty();
   const bool per_face = !prediction.face_labels.empty();
-  if (per_vertex == per_face)
-    throw Error(name + ": a prediction needs either vertex labels or face labels");
-  MeshScore score;
+  if (!per_vertex && !per_face) throw Error(name + ": a prediction needs vertex labels, face labels or both");
   if (per_vertex) {
     const VertexData<int>& labels = prediction.vertex_labels;
     if (labels.size() != static_cast<std::size_t>(mesh.num_vertices()))
       throw Error(name + ": " + std::to_string(labels.size()) + " predicted vertex labels for " +
                   std::to_string(mesh.num_vertices()) + " vertices");
     check_labels(labels.values(), name + ": predicted vertex");
-    const FaceData<int> faces =
-        vote_face_labels(mesh.faces, labels, options, prediction.vertex_confidence);
-    score = score_face_labels(mesh, truth.face_labels, faces);
+  }
+  if (per_face && prediction.face_labels.size() != static_cast<std::size_t>(mesh.num_faces()))
+    throw Error(name + ": " + std::to_string(prediction.face_labels.size()) + " predicted face labels for " +
+                std::to_string(mesh.num_faces()) + " triangles");
+  MeshScore score = score_face_labels(
+      mesh, truth.face_labels,
+      per_face ? prediction.face_labels
+               : vote_face_labels(mesh.faces, prediction.vertex_labels, options, prediction.vertex_confidence));
+  if (per_vertex) {
+    const VertexData<int>& labels = prediction.vertex_labels;
     long long correct = 0;
     for (std::size_t v = 0; v < labels.size(); ++v)
       if (labels[v] == truth.vertex_labels[v]) ++correct;
     score.vertex_accuracy = static_cast<double>(correct) / static_cast<double>(labels.size());
     score.vote_ties = count_three_way_ties(mesh.faces, labels);
-  } else {
-    if (prediction.face_labels.size() != static_cast<std::size_t>(mesh.num_faces()))
-      throw Error(name + ": " + std::to_string(prediction.face_labels.size()) +
-                  " predicted face labels for " + std::to_string(mesh.num_faces()) + " triangles");
-    score = score_face_labels(mesh, truth.face_labels, prediction.face_labels);
   }
   score.name = name;
   return score;

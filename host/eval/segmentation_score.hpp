@@ -37,7 +37,8 @@ struct ConfusionMatrix {
 };
 
 // A prediction for one mesh, in memory: per vertex (with optional confidences
-// for the most-confident tie-break) or per input triangle.
+// for the most-confident tie-break), per input triangle, or both (a
+// segmentation's own face labels beside its vertex labels).
 struct MeshPrediction {
   VertexData<int> vertex_labels;         // #V labels 1..8, or empty
   VertexData<double> vertex_confidence;  // #V, or empty
@@ -77,8 +78,9 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
                             const FaceData<int>& predicted);
 
 // Scores `prediction` against the ground truth of `truth` on its input
-// triangles. Vertex predictions are turned into face labels by
-// vote_face_labels(options); face predictions are scored as they are. Throws
+// triangles. Face labels are scored as they are; a prediction with vertex
+// labels alone is turned into face labels by vote_face_labels(options). Vertex
+// labels, where given, also give the vertex accuracy. Throws
 // patchseg::Error naming the mesh when the prediction has the wrong size.
 MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& prediction,
                            const FaceVoteOptions& options = {});

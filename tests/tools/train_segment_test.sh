@@ -3,7 +3,8 @@
 # mannequins (three poses to train on, one to test): preprocess, train a tiny
 # network, check that it learns, that a resumed run ends bit-identical to an
 # uninterrupted one, that segment writes every output and gives the same
-# labels in one chunk or many, that an ensemble of models runs, that
+# labels in one chunk or many, that evaluate scores the face labels segment
+# writes, that an ensemble of models runs, that
 # evaluate --model scores the test pose and --held-out a run's validation mesh,
 # that the bundled model matches its record and runs by default, that a run
 # fine-tunes a model on a cache made like it, and that bad inputs fail with
@@ -59,6 +60,21 @@ cmp "$work/one.confidence.txt" "$work/latest.confidence.txt" || fail "model.psm 
   --no-png > "$work/many.log" 2>&1
 grep -Eq '\([0-9]+ chunks' "$work/many.log" || fail "one MiB of grids did not split the mesh into chunks"
 cmp "$work/one.vertex.txt" "$work/many.vertex.txt" || fail "chunked segmentation differs"
+cmp "$work/one.face.txt" "$work/many.face.txt" || fail "chunked segmentation differs in its face labels"
+# evaluate --model scores the face labels segment writes (the probability vote
+# by default): segment's files through --pred score the same, and with
+# --face-vote majority both are the paper's vote of the vertex labels.
+accuracy_line() { "$patchseg" evaluate --dataset "$work/data" "$@" 2> /dev/null | grep "accuracy (Eq. 5"; }
+mkdir -p "$work/pred" "$work/pred_majority"
+cp "$work/one.vertex.txt" "$work/pred/pose9.vertex.txt"
+cp "$work/one.face.txt" "$work/pred/pose9.face.txt"
+cp "$work/one.vertex.txt" "$work/pred_majority/pose9.vertex.txt"
+[ "$(accuracy_line --model "$model")" = "$(accuracy_line --pred "$work/pred")" ] ||
+  fail "evaluate --model and segment's label files through --pred score differently"
+[ "$(accuracy_line --model "$model" --face-vote majority)" = "$(accuracy_line --pred "$work/pred_majority")" ] ||
+  fail "--face-vote majority is not the vote of the vertex labels"
+expect_exit 0 '"face_vote": "probability"' evaluate --dataset "$work/data" --model "$model" --json
+expect_exit 0 '"face_smoothing": 0' evaluate --dataset "$work/data" --model "$model" --face-smoothing 0 --json
 # Simplified: classified on 200 vertices, every vertex labelled.
 "$patchseg" segment "$work/data/test/pose9.obj" --model "$model" -o "$work/coarse.ply" --max-vertices 200 \
   --no-png > "$work/coarse.log" 2>&1

@@ -86,17 +86,15 @@ PredictionSource files_in(const EvaluateArgs& args) {
   };
 }
 
-// Segments each mesh with the model; the vote and its tie-break are the
-// scorer's, as for vertex prediction files.
+// Segments each mesh with the model: its face labels are scored as
+// `segment` writes them, its vertex labels give the vertex accuracy.
 PredictionSource segmented_by(nn::Segmenter& segmenter, const nn::SegmentOptions& options) {
   return [&segmenter, options](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
     std::cerr << "evaluate: segmenting " << truth.entry.name << "\n";
     const nn::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces, options);
     MeshPrediction prediction;
     prediction.vertex_labels = s.vertex_labels;
-    prediction.vertex_confidence = VertexData<double>(s.vertex_confidence.size());
-    for (int v = 0; v < static_cast<int>(s.vertex_confidence.size()); ++v)
-      prediction.vertex_confidence[v] = s.vertex_confidence[v];
+    prediction.face_labels = s.face_labels;
     return prediction;
   };
 }
@@ -150,6 +148,10 @@ void print_json(const EvaluateArgs& args, const std::vector<MeshScore>& scores,
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.prior_exponent)},
       {"mirror",
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(nn::to_string(args.classification.mirror))},
+      {"face_vote",
+       args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(to_string(args.classification.face_vote))},
+      {"face_smoothing", args.models.empty() ? nlohmann::json(nullptr)
+                                             : nlohmann::json(args.classification.face_smoothing_iterations)},
       {"split", args.split},
       {"held_out", args.held_out.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.held_out)},
       {"tie_break", args.tie_break},
@@ -222,7 +224,9 @@ void run_evaluate(const EvaluateArgs& args) {
   if (!args.models.empty()) {
     context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
     segmenter = std::make_unique<nn::Segmenter>(*context, args.models);
-    predict = segmented_by(*segmenter, args.classification);
+    nn::SegmentOptions options = args.classification;
+    options.vote = vote;
+    predict = segmented_by(*segmenter, options);
   } else {
     predict = files_in(args);
   }
@@ -251,7 +255,7 @@ void run_evaluate(const EvaluateArgs& args) {
       ++skipped;
       continue;
     }
-    if (vote.tie_break == VoteTieBreak::kMostConfident && !prediction->vertex_labels.empty() &&
+    if (vote.tie_break == VoteTieBreak::kMostConfident && prediction->face_labels.empty() &&
         prediction->vertex_confidence.empty())
       throw InputError(args.pred + "/" + entry.name + ".confidence.txt",
                        "--tie-break confident needs a confidence file per mesh");
@@ -309,8 +313,9 @@ void add_evaluate_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "vertex", "face"}))
       ->capture_default_str();
   cmd->add_option("--tie-break", args->tie_break,
-                  "Faces whose three vertex labels differ: random (the paper) or confident "
-                  "(needs <name>.confidence.txt)")
+                  "Faces whose three vertex labels differ, where the majority vote gives the face labels "
+                  "(--pred vertex files, --face-vote majority): random (the paper) or confident (needs "
+                  "<name>.confidence.txt with --pred)")
       ->check(CLI::IsMember({"random", "confident"}))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the random tie-break")->capture_default_str();

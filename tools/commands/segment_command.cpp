@@ -131,7 +131,8 @@ void add_segment_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--device", a->device, "OpenCL device: index or name substring");
   cmd->add_option("--tie-break", a->tie_break,
-                  "Faces whose three vertex labels differ: random (the paper) or confident")
+                  "With --face-vote majority, faces whose three vertex labels differ: random (the paper) or "
+                  "confident")
       ->check(CLI::IsMember({"random", "confident"}))
       ->capture_default_str();
   cmd->add_option("--max-grid-memory", a->max_grid_mb,

@@ -32,6 +32,21 @@ inline void add_classification_options(CLI::App& command, nn::SegmentOptions& op
       ->capture_default_str();
   command
       .add_option_function<std::string>(
+          "--face-vote", [&options](const std::string& name) { options.face_vote = parse_face_vote(name); },
+          "How faces get their labels: the part of the largest mean probability over the three corners, "
+          "smoothed over the faces around (probability), or the paper's majority of the corners' labels "
+          "(majority, three-way ties by --tie-break)")
+      ->check(CLI::IsMember({"probability", "majority"}))
+      ->default_str(to_string(options.face_vote));
+  command
+      .add_option("--face-smoothing", options.face_smoothing_iterations,
+                  "Iterations of smoothing the face probabilities over the faces across each edge, weighted by "
+                  "its length, before taking the face labels (--face-vote probability; 0: each face by its "
+                  "corners alone)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  command
+      .add_option_function<std::string>(
           "--mirror", [&options](const std::string& name) { options.mirror = nn::parse_test_time_mirror(name); },
           "Classify each vertex's grid alone (off) or average it with its mirror image across the flow "
           "direction (average: left and right limbs are mirror images; twice the inference time)")

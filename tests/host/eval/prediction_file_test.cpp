@@ -126,3 +126,23 @@ TEST_CASE("confidence files go with vertex predictions", "[eval][prediction]") {
   dir.write("p.confidence.txt", "0.9\nhigh\n");
   CHECK_THROWS_AS(patchseg::read_prediction_file(*file, truth), patchseg::InputError);
 }
+
+TEST_CASE("a face file beside a vertex file gives the face labels", "[eval][prediction]") {
+  PredictionDir dir("both");
+  const auto truth = load("maron", "shrec__16");
+  dir.write("p.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
+  const auto vertices_only = patchseg::read_prediction_file(*patchseg::find_prediction_file(dir.path.string(), "p"),
+                                                            truth);
+  CHECK(vertices_only.face_labels.empty());
+  dir.write("p.face.txt", lines({7, 7, 7, 7, 7, 7, 7, 7}));
+  const auto file = patchseg::find_prediction_file(dir.path.string(), "p");
+  REQUIRE(file.has_value());
+  CHECK(file->kind == patchseg::LabelKind::kVertex);
+  const auto both = patchseg::read_prediction_file(*file, truth);
+  CHECK(both.vertex_labels.values() == std::vector<int>{6, 6, 6, 6, 6, 7});
+  CHECK(both.face_labels.values() == std::vector<int>(static_cast<std::size_t>(truth.mesh.input.num_faces()), 7));
+  // Asking for vertex predictions scores the vertices' vote alone.
+  CHECK(patchseg::read_prediction_file(*file, truth, patchseg::LabelKind::kVertex).face_labels.empty());
+  dir.write("p.face.txt", lines({7, 7}));
+  CHECK_THROWS_AS(patchseg::read_prediction_file(*file, truth), patchseg::InputError);
+}

@@ -72,4 +72,65 @@ TEST_CASE("smoothing: sizes and iterations are checked", "[eval][smoothing]") {
   std::vector<float> p(static_cast<std::size_t>(mesh.num_vertices()) * 2, 0.5f);
   CHECK_THROWS_AS(smooth_vertex_probabilities(mesh, p, 3, 1), Error);
   CHECK_THROWS_AS(smooth_vertex_probabilities(mesh, p, 2, -1), Error);
+  std::vector<float> q(static_cast<std::size_t>(mesh.num_faces()) * 2, 0.5f);
+  CHECK_THROWS_AS(smooth_face_probabilities(mesh, q, 3, 1), Error);
+  CHECK_THROWS_AS(smooth_face_probabilities(mesh, q, 2, -1), Error);
+}
+
+TEST_CASE("face smoothing weighs each neighbour by the edge it shares", "[eval][smoothing]") {
+  // A centre triangle (0, 1, 2) with edges of length 4, sqrt(17) and 1, and
+  // one triangle across each edge; three classes, each outer face sure of its
+  // own, the centre of none.
+  TriangleMesh mesh;
+  mesh.vertices.resize(6, 3);
+  mesh.vertices << 0, 0, 0, 4, 0, 0, 0, 1, 0, 2, -1, 0, 3, 2, 0, -1, 0.5, 0;
+  mesh.faces.resize(4, 3);
+  mesh.faces << 0, 1, 2, 1, 0, 3, 2, 1, 4, 0, 2, 5;
+  std::vector<float> p = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  smooth_face_probabilities(mesh, p, 3, 1);
+  const double total = 4.0 + std::sqrt(17.0) + 1.0;
+  CHECK(p[0] == Approx(0.5 * 4.0 / total));
+  CHECK(p[1] == Approx(0.5 * std::sqrt(17.0) / total));
+  CHECK(p[2] == Approx(0.5 * 1.0 / total));
+  // An outer face has the centre alone for a neighbour: half its own, half the centre's (zeros).
+  CHECK(p[3] == Approx(0.5));
+  CHECK(p[4] == Approx(0.0));
+  // Zero iterations leave the rows, a constant field stays constant.
+  std::vector<float> constant = {0.2f, 0.3f, 0.5f, 0.2f, 0.3f, 0.5f, 0.2f, 0.3f, 0.5f, 0.2f, 0.3f, 0.5f};
+  const std::vector<float> original = constant;
+  smooth_face_probabilities(mesh, constant, 3, 0);
+  CHECK(constant == original);
+  smooth_face_probabilities(mesh, constant, 3, 7);
+  for (std::size_t i = 0; i < constant.size(); ++i) CHECK(constant[i] == Approx(original[i]));
+}
+
+TEST_CASE("face smoothing: a lone wrong face is outvoted, faces around a non-manifold edge all meet",
+          "[eval][smoothing]") {
+  const TriangleMesh plane = make_plane_grid(9, 9, 1.0, 1.0);
+  std::vector<float> p(static_cast<std::size_t>(plane.num_faces()) * 2);
+  for (int f = 0; f < plane.num_faces(); ++f) {
+    p[2 * f] = 0.0f;
+    p[2 * f + 1] = 1.0f;
+  }
+  const int lone = plane.num_faces() / 2;
+  p[2 * lone] = 1.0f;
+  p[2 * lone + 1] = 0.0f;
+  smooth_face_probabilities(plane, p, 2, 2);
+  for (int f = 0; f < plane.num_faces(); ++f) {
+    INFO("face " << f);
+    CHECK(p[2 * f] + p[2 * f + 1] == Approx(1.0f));
+    CHECK(argmax2(p, f) == 1);
+  }
+  // Three triangles on the edge (0, 1): each has the other two as neighbours.
+  TriangleMesh fin;
+  fin.vertices.resize(5, 3);
+  fin.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1;
+  fin.faces.resize(3, 3);
+  fin.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  std::vector<float> q = {1, 0, 0, 1, 0, 1};
+  smooth_face_probabilities(fin, q, 2, 1);
+  CHECK(q[0] == Approx(0.5f));
+  CHECK(q[1] == Approx(0.5f));
+  CHECK(q[2] == Approx(0.25f));
+  CHECK(q[3] == Approx(0.75f));
 }

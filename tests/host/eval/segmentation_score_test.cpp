@@ -135,3 +135,24 @@ TEST_CASE("score_prediction votes vertex predictions and checks their size", "[e
   CHECK_THROWS_AS(patchseg::score_prediction(truth, prediction), patchseg::Error);
   CHECK_THROWS_AS(patchseg::score_prediction(truth, patchseg::MeshPrediction{}), patchseg::Error);
 }
+
+TEST_CASE("score_prediction scores given face labels as they are, vertex labels beside them", "[eval][score]") {
+  using Catch::Matchers::WithinAbs;
+  patchseg::LabeledMesh truth;
+  truth.entry.name = "three";
+  truth.mesh.input = three_triangles();
+  truth.face_labels = faces({1, 2, 2});
+  truth.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 2});
+  patchseg::MeshPrediction prediction;
+  // The vote of these vertex labels would give 1 2 2 (all right); the face
+  // labels given get the face of area 3 wrong, and they are what is scored.
+  prediction.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 5});
+  prediction.face_labels = faces({1, 2, 5});
+  const auto score = patchseg::score_prediction(truth, prediction);
+  CHECK_THAT(score.area_accuracy, WithinAbs(2.0 / 5.0, kTol));
+  CHECK_THAT(score.face_accuracy, WithinAbs(2.0 / 3.0, kTol));
+  REQUIRE(score.vertex_accuracy.has_value());
+  CHECK_THAT(*score.vertex_accuracy, WithinAbs(4.0 / 5.0, kTol));
+  prediction.face_labels = faces({1, 2});
+  CHECK_THROWS_AS(patchseg::score_prediction(truth, prediction), patchseg::Error);
+}
