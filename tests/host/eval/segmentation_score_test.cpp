@@ -23,6 +23,16 @@ patchseg::FaceData<int> faces(std::vector<int> labels) {
   return patchseg::FaceData<int>(std::move(labels));
 }
 
+// The three triangles labelled 1 2 2 (vertices 1 1 2 2 2).
+patchseg::LabeledMesh labelled_three_triangles() {
+  patchseg::LabeledMesh truth;
+  truth.entry.name = "three";
+  truth.mesh.input = three_triangles();
+  truth.face_labels = faces({1, 2, 2});
+  truth.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 2});
+  return truth;
+}
+
 constexpr double kTol = 1e-12;  // exact arithmetic up to rounding
 
 }  // namespace
@@ -119,11 +129,7 @@ TEST_CASE("ground truth scored as a prediction gives 100% on every fixture", "[e
 
 TEST_CASE("score_prediction votes vertex predictions and checks their size", "[eval][score]") {
   using Catch::Matchers::WithinAbs;
-  patchseg::LabeledMesh truth;
-  truth.entry.name = "three";
-  truth.mesh.input = three_triangles();
-  truth.face_labels = faces({1, 2, 2});
-  truth.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 2});
+  const patchseg::LabeledMesh truth = labelled_three_triangles();
   patchseg::MeshPrediction prediction;
   // Faces (0 1 2) -> 1 1 2 -> 1; (1 3 2) -> 1 2 2 -> 2; (2 3 4) -> 2 2 5 -> 2.
   prediction.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 5});
@@ -138,11 +144,7 @@ TEST_CASE("score_prediction votes vertex predictions and checks their size", "[e
 
 TEST_CASE("score_prediction scores given face labels as they are, vertex labels beside them", "[eval][score]") {
   using Catch::Matchers::WithinAbs;
-  patchseg::LabeledMesh truth;
-  truth.entry.name = "three";
-  truth.mesh.input = three_triangles();
-  truth.face_labels = faces({1, 2, 2});
-  truth.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 2});
+  const patchseg::LabeledMesh truth = labelled_three_triangles();
   patchseg::MeshPrediction prediction;
   // The vote of these vertex labels would give 1 2 2 (all right); the face
   // labels given get the face of area 3 wrong, and they are what is scored.
