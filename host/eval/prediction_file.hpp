@@ -34,9 +34,9 @@ struct PredictionFile {
 std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name);
 
 // Reads `file` as a prediction for `truth`'s mesh. `kind` overrides file.kind
-// (and leaves file.face_path unread) unless it is kAuto. Throws InputError naming the file when a line is not a
-// label 1..8, or the line count is not the vertex (or face) count, or for kAuto
-// matches both.
+// (and leaves file.face_path unread) unless it is kAuto. Throws InputError
+// naming the file when a line is not a label 1..8, or the line count is not
+// the vertex (or face) count, or for kAuto matches both.
 MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMesh& truth,
                                     LabelKind kind = LabelKind::kAuto);
 
