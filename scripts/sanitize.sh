@@ -18,4 +18,20 @@ mkdir -p "$POCL_CACHE_DIR"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/support/lsan_suppressions.txt:print_suppressions=0}"
-ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 1800 "$@"
+log="$build/Testing/sanitize.log"
+mkdir -p "$build/Testing"
+if ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}" --timeout 1800 "$@" 2>&1 |
+  tee "$log"; then
+  exit 0
+fi
+# LeakSanitizer's tracer can itself crash while it stops the threads at exit
+# (a runtime bug, google/sanitizers#1353): the test then passed and printed
+# "LeakSanitizer has encountered a fatal error" instead of a report. Only then
+# are the failed tests run once more, and they must all pass; a real report
+# fails again.
+if grep -q "LeakSanitizer has encountered a fatal error" "$log"; then
+  echo "sanitize: LeakSanitizer's tracer crashed; running the failed tests once more" >&2
+  ctest --test-dir "$build" --output-on-failure --timeout 1800 --rerun-failed
+else
+  exit 1
+fi
