@@ -63,12 +63,16 @@ std::string counts_of(const LabeledMesh& truth) {
          std::to_string(truth.num_file_faces) + " faces";
 }
 
-// One label per face of the file (`path` read into `labels`), as labels of
-// the triangles the faces were split into.
+// Labels of the triangles the file's faces were split into, from one label
+// per face of the file (`path` read into `labels`) or one per triangle (what
+// `patchseg segment` writes beside its triangulated PLY).
 FaceData<int> triangle_labels(const std::vector<int>& labels, const std::string& path, const LabeledMesh& truth) {
+  const auto triangles = static_cast<std::size_t>(truth.mesh.input.num_faces());
+  if (labels.size() == triangles) return FaceData<int>(labels);
   if (labels.size() != static_cast<std::size_t>(truth.num_file_faces))
-    throw InputError(path, std::to_string(labels.size()) + " predicted labels (per face), but " + counts_of(truth));
-  FaceData<int> faces(static_cast<std::size_t>(truth.mesh.input.num_faces()));
+    throw InputError(path, std::to_string(labels.size()) + " predicted labels (per face), but " + counts_of(truth) +
+                               " (" + std::to_string(triangles) + " triangles)");
+  FaceData<int> faces(triangles);
   for (std::size_t t = 0; t < faces.size(); ++t)
     faces[t] = labels[static_cast<std::size_t>(truth.mesh.input_face_polygon[t])];
   return faces;

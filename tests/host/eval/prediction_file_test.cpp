@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "host/core/error.hpp"
+#include "host/mesh/mesh_validation.hpp"
 
 namespace {
 
@@ -145,4 +146,32 @@ TEST_CASE("a face file beside a vertex file gives the face labels", "[eval][pred
   CHECK(patchseg::read_prediction_file(*file, truth, patchseg::LabelKind::kVertex).face_labels.empty());
   dir.write("p.face.txt", lines({7, 7}));
   CHECK_THROWS_AS(patchseg::read_prediction_file(*file, truth), patchseg::InputError);
+}
+
+TEST_CASE("face files of a polygon mesh: one label per polygon or per triangle", "[eval][prediction]") {
+  using Catch::Matchers::Contains;
+  PredictionDir dir("polygons");
+  patchseg::LabeledMesh truth;
+  truth.entry.name = "cube";
+  truth.entry.mesh_path = std::string(PATCHSEG_TEST_DATA) + "/mesh/cube_quads.obj";
+  truth.mesh = patchseg::load_mesh(truth.entry.mesh_path);  // 6 quads, 12 triangles
+  truth.num_file_faces = 6;
+  dir.write("quads.face.txt", lines({1, 2, 3, 4, 5, 6}));
+  const auto per_quad = patchseg::read_prediction_file(file_at(dir.path / "quads.face.txt", patchseg::LabelKind::kFace),
+                                                       truth);
+  REQUIRE(per_quad.face_labels.size() == 12);
+  for (int t = 0; t < 12; ++t) CHECK(per_quad.face_labels[t] == truth.mesh.input_face_polygon[t] + 1);
+  // What segment writes: one label per triangle of its triangulated output.
+  std::vector<int> per_triangle(12);
+  for (int t = 0; t < 12; ++t) per_triangle[t] = 1 + t % 8;
+  dir.write("triangles.face.txt", lines(per_triangle));
+  CHECK(patchseg::read_prediction_file(file_at(dir.path / "triangles.face.txt", patchseg::LabelKind::kFace), truth)
+            .face_labels.values() == per_triangle);
+  dir.write("seven.face.txt", lines({1, 1, 1, 1, 1, 1, 1}));
+  try {
+    patchseg::read_prediction_file(file_at(dir.path / "seven.face.txt", patchseg::LabelKind::kFace), truth);
+    FAIL("7 labels were accepted for 6 quads");
+  } catch (const patchseg::InputError& e) {
+    CHECK_THAT(e.what(), Contains("seven.face.txt") && Contains("7 predicted labels") && Contains("12 triangles"));
+  }
 }
