@@ -20,9 +20,9 @@ def evaluation(path):
         return json.load(f)
 
 
-def scores(path):
-    mean = evaluation(path)["mean"]
-    return {k: mean[k] for k in SCORES}
+def scores(evaluated):
+    """The summary figures of one `patchseg evaluate --json` output."""
+    return {k: evaluated["mean"][k] for k in SCORES}
 
 
 def main():
@@ -43,6 +43,8 @@ def main():
     if p.get("curvature_smoothing"):
         features += f", curvatures smoothed over {p['curvature_smoothing']:g}"
     caches = run["cache"] if isinstance(run["cache"], list) else [run["cache"]]
+    validation = evaluation(os.path.join(a.work, "validation.out"))
+    test = evaluation(os.path.join(a.work, "test.out"))
 
     record = {
         "label": a.label,
@@ -57,9 +59,9 @@ def main():
         "mirror": run.get("mirror", 0),
         "best_epoch": best["epoch"] + 1,  # best.json counts from 0, the training log from 1
         "epochs": run["epochs"],
-        "face_vote": evaluation(os.path.join(a.work, "test.out"))["face_vote"],
-        "validation": scores(os.path.join(a.work, "validation.out")),
-        "test": scores(os.path.join(a.work, "test.out")),
+        "face_vote": test["face_vote"],
+        "validation": scores(validation),
+        "test": scores(test),
         # None for runs made before run.json recorded the command line.
         "train_command": run.get("command"),
         "recipe": run["recipe"],
