@@ -1,13 +1,12 @@
 # The network library: tensors, layers with their reference oracles, VGG16,
 # optimizer, checkpoints and the trainer, on the OpenCL runtime of host/cl.
+# It knows nothing of meshes: the pipeline layer (pipeline/) feeds it samples.
 add_library(patchseg_nn STATIC)
 add_library(PatchSeg::nn ALIAS patchseg_nn)
 target_include_directories(patchseg_nn PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(patchseg_nn PUBLIC PatchSeg::host clblast
                       PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD} PkgConfig::PATCHSEG_OPENBLAS)
 patchseg_warnings(patchseg_nn)
-target_compile_definitions(patchseg_nn PRIVATE
-  PATCHSEG_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.psm")
 target_sources(patchseg_nn PRIVATE
   tensor.cpp
   gemm.cpp
@@ -24,14 +23,12 @@ target_sources(patchseg_nn PRIVATE
   grid_mirror.cpp
   optim/sgd.cpp
 )
-# VGG16, checkpoints, sample sources, inference and the trainer.
+# VGG16, checkpoints, the in-memory sample source, inference and the trainer.
 target_sources(patchseg_nn PRIVATE
   optim/learning_rate_schedule.cpp
   models/vgg16.cpp
   checkpoint.cpp
   memory_sample_source.cpp
-  cache_sample_source.cpp
-  segmenter.cpp
   predict.cpp
   trainer.cpp
 )

@@ -13,7 +13,6 @@
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/core/json_integer.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
 
 namespace patchseg::nn {
 
@@ -359,27 +358,6 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
     }
   }
   model.set_training_steps(checkpoint.model_training_steps);
-}
-
-ModelInputs model_inputs(const Checkpoint& checkpoint, const std::string& path) {
-  if (checkpoint.training.inputs.empty()) {
-    throw InputError(path, "the model carries no preprocess options (train it with patchseg train)");
-  }
-  ModelInputs inputs;
-  try {
-    const nlohmann::json record = nlohmann::json::parse(checkpoint.training.inputs);
-    inputs.options = mesh_input_options_from_fingerprint(record.at("preprocess").dump());
-    inputs.channel_names = record.at("channels").get<std::vector<std::string>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("malformed inputs record: ") + e.what());
-  } catch (const Error& e) {
-    throw InputError(path, e.what());
-  }
-  if (static_cast<int>(inputs.channel_names.size()) != checkpoint.model.input_channels ||
-      inputs.options.grids.grid.resolution != checkpoint.model.input_size) {
-    throw InputError(path, "its inputs record disagrees with the model's input shape");
-  }
-  return inputs;
 }
 
 void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,

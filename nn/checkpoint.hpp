@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "host/core/fnv1a.hpp"
-#include "host/pipeline/mesh_inputs.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
 #include "nn/optim/sgd.hpp"
@@ -41,9 +40,9 @@ struct TrainingState {
   double mirror_probability = 0.0;     // share of training samples mirrored (nn/grid_mirror.hpp)
   double last_loss = 0.0;              // mean training loss of the last epoch
   double last_accuracy = 0.0;          // training accuracy of the last epoch
-  // What the model reads: the preprocess options (preprocess_fingerprint)
-  // and channel names of its training data, as JSON; segmenting a mesh
-  // recomputes its inputs with these. Empty for models trained on other data.
+  // What the model reads, as JSON the network does not interpret (the
+  // pipeline layer writes and reads it: pipeline/model_inputs.hpp). Empty
+  // for models trained on other data.
   std::string inputs;
 };
 
@@ -80,15 +79,6 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
 void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
                      const TrainingState& training);
 TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
-
-// What a trained model reads: the preprocess options and channel names of
-// its training data (TrainingState::inputs). Throws InputError(path, ...)
-// when the checkpoint carries none or the record is malformed.
-struct ModelInputs {
-  MeshInputOptions options;
-  std::vector<std::string> channel_names;
-};
-ModelInputs model_inputs(const Checkpoint& checkpoint, const std::string& path);
 
 // The differences between two configurations that change the architecture
 // ("width 0.25 in the checkpoint, 0.125 in the model"), empty when they match.

@@ -16,7 +16,7 @@ add_executable(patchseg
   commands/segment_command.cpp
   commands/subdivide_command.cpp
 )
-target_link_libraries(patchseg PRIVATE PatchSeg::host PatchSeg::nn CLI11::CLI11
+target_link_libraries(patchseg PRIVATE PatchSeg::pipeline CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_include_directories(patchseg PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(patchseg)

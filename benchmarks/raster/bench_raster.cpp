@@ -26,11 +26,12 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "host/raster/reference_raster.hpp"
 
 using namespace patchseg;
+using namespace patchseg::pipeline;
 
 namespace {
 

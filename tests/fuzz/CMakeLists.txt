@@ -24,16 +24,17 @@ function(patchseg_add_fuzz_target name)
   add_test(NAME fuzz:${name} COMMAND ${target} ${replay_args} ${corpus} ${regressions})
 endfunction()
 
-foreach(name obj off ply stl labels dataset cache)
+foreach(name obj off ply stl labels dataset)
   patchseg_add_fuzz_target(${name} LIBS PatchSeg::host)
 endforeach()
+patchseg_add_fuzz_target(cache LIBS PatchSeg::pipeline)
 patchseg_add_fuzz_target(checkpoint LIBS PatchSeg::nn)
 
 # Regenerates the binary seeds (cache entries, checkpoint) with the library's
 # writers: fuzz_write_seeds tests/fuzz/corpus. Not a test.
 if(NOT PATCHSEG_FUZZ)
   add_executable(fuzz_write_seeds write_seeds.cpp)
-  target_link_libraries(fuzz_write_seeds PRIVATE PatchSeg::nn)
+  target_link_libraries(fuzz_write_seeds PRIVATE PatchSeg::pipeline)
   target_include_directories(fuzz_write_seeds PRIVATE ${PROJECT_SOURCE_DIR})
   patchseg_warnings(fuzz_write_seeds)
 endif()

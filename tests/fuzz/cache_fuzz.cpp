@@ -3,7 +3,7 @@
 // as given, and with the preamble's checksum recomputed so that the header
 // and payload checks are reached.
 
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
@@ -12,8 +12,8 @@ void read_entry(const std::uint8_t* data, std::size_t size) {
   using namespace patchseg;
   const std::string path = fuzz::write_input_file("entry.psc", data, size);
   fuzz::expect_clean([&] {
-    const CacheEntry entry = read_cache_entry(path);
-    mesh_input_options_from_fingerprint(entry.fingerprint);
+    const pipeline::CacheEntry entry = pipeline::read_cache_entry(path);
+    pipeline::mesh_input_options_from_fingerprint(entry.fingerprint);
   });
 }
 

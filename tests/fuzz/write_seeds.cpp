@@ -12,12 +12,13 @@
 #include <filesystem>
 #include <iostream>
 
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "nn/checkpoint.hpp"
 
 namespace {
 
 using namespace patchseg;
+using namespace patchseg::pipeline;
 
 CacheEntry tiny_cache_entry(bool empty_cells) {
   CacheEntry entry;

@@ -15,7 +15,6 @@
 
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
 #include "nn/checkpoint.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "tests/nn/nn_test_support.hpp"
@@ -261,55 +260,5 @@ TEST_CASE("a checkpoint of another architecture fails naming the mismatch", "[nn
     const std::vector<float> before = model.parameters()[0]->value.download();
     CHECK_THROWS_AS(load_checkpoint(p.string(), model, nullptr), patchseg::InputError);
     CHECK(model.parameters()[0]->value.download() == before);
-  }
-}
-
-TEST_CASE("a model's inputs record gives back its preprocess options, and a missing or malformed one fails",
-          "[nn][checkpoint]") {
-  patchseg::MeshInputOptions options;
-  options.grids.patch.area_divisor = 50;
-  options.grids.grid.resolution = 32;
-  options.descriptors.normalization.mode = patchseg::NormalizationMode::robust;
-  Checkpoint checkpoint;
-  checkpoint.model = tiny_vgg16();
-  const std::vector<std::string> channels(checkpoint.model.input_channels, "wks");
-  const auto record = [&](const std::vector<std::string>& names) {
-    return nlohmann::json{{"preprocess", nlohmann::json::parse(patchseg::preprocess_fingerprint(options))},
-                          {"channels", names}}
-        .dump();
-  };
-  const auto check_fails = [&](const std::string& message_part) {
-    INFO("expected: " << message_part);
-    try {
-      model_inputs(checkpoint, "m.psm");
-      FAIL("a bad inputs record was accepted");
-    } catch (const patchseg::InputError& e) {
-      INFO("message: " << e.what());
-      CHECK(e.path() == "m.psm");
-      CHECK(std::string(e.what()).find(message_part) != std::string::npos);
-    }
-  };
-
-  SECTION("round trip") {
-    checkpoint.training.inputs = record(channels);
-    const ModelInputs inputs = model_inputs(checkpoint, "m.psm");
-    CHECK(patchseg::preprocess_fingerprint(inputs.options) == patchseg::preprocess_fingerprint(options));
-    CHECK(inputs.channel_names == channels);
-  }
-  SECTION("none") { check_fails("carries no preprocess options"); }
-  SECTION("not JSON") {
-    checkpoint.training.inputs = "{\"preprocess\": ";
-    check_fails("malformed inputs record");
-  }
-  SECTION("a channel more than the model reads") {
-    std::vector<std::string> more = channels;
-    more.push_back("agd");
-    checkpoint.training.inputs = record(more);
-    check_fails("disagrees with the model's input shape");
-  }
-  SECTION("another grid resolution") {
-    options.grids.grid.resolution = 16;
-    checkpoint.training.inputs = record(channels);
-    check_fails("disagrees with the model's input shape");
   }
 }

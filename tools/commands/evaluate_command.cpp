@@ -24,7 +24,7 @@
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/eval/prediction_file.hpp"
 #include "host/eval/segmentation_score.hpp"
-#include "nn/segmenter.hpp"
+#include "pipeline/segmenter.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/segment_options.hpp"
 
@@ -42,7 +42,7 @@ struct EvaluateArgs {
   std::string labels = "auto";
   std::string pred_kind = "auto";
   std::string tie_break = "random";
-  nn::SegmentOptions classification;  // with --model
+  pipeline::SegmentOptions classification;  // with --model
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
   std::uint64_t seed = 0;
   bool allow_missing = false;
@@ -88,10 +88,10 @@ PredictionSource files_in(const EvaluateArgs& args) {
 
 // Segments each mesh with the model: its face labels are scored as
 // `segment` writes them, its vertex labels give the vertex accuracy.
-PredictionSource segmented_by(nn::Segmenter& segmenter, const nn::SegmentOptions& options) {
+PredictionSource segmented_by(pipeline::Segmenter& segmenter, const pipeline::SegmentOptions& options) {
   return [&segmenter, options](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
     std::cerr << "evaluate: segmenting " << truth.entry.name << "\n";
-    const nn::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces, options);
+    const pipeline::Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces, options);
     MeshPrediction prediction;
     prediction.vertex_labels = s.vertex_labels;
     prediction.face_labels = s.face_labels;
@@ -219,12 +219,12 @@ void run_evaluate(const EvaluateArgs& args) {
   vote.tie_break = parse_vote_tie_break(args.tie_break);
   vote.seed = args.seed;
   std::unique_ptr<cl::DeviceContext> context;
-  std::unique_ptr<nn::Segmenter> segmenter;
+  std::unique_ptr<pipeline::Segmenter> segmenter;
   PredictionSource predict;
   if (!args.models.empty()) {
     context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
-    segmenter = std::make_unique<nn::Segmenter>(*context, args.models);
-    nn::SegmentOptions options = args.classification;
+    segmenter = std::make_unique<pipeline::Segmenter>(*context, args.models);
+    pipeline::SegmentOptions options = args.classification;
     options.vote = vote;
     predict = segmented_by(*segmenter, options);
   } else {

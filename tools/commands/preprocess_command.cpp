@@ -13,8 +13,9 @@
 #include "host/dataset/dataset_check.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "nn/checkpoint.hpp"
+#include "pipeline/model_inputs.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
 
@@ -29,14 +30,14 @@ struct PreprocessArgs {
   std::string weights = "auto";
   std::string normalization = "minmax";
   std::string flow_angles = to_string(FlowAlignmentOptions{}.angle_reference);
-  MeshInputOptions options;
+  pipeline::MeshInputOptions options;
 };
 
 // True when `path` holds a valid entry made with `fingerprint`.
 bool is_current(const std::string& path, const std::string& fingerprint) {
   if (!std::filesystem::exists(path)) return false;
   try {
-    return read_cache_entry(path).fingerprint == fingerprint;
+    return pipeline::read_cache_entry(path).fingerprint == fingerprint;
   } catch (const InputError& e) {
     std::cerr << "\npatchseg: remaking " << e.what() << "\n";
     return false;
@@ -45,7 +46,7 @@ bool is_current(const std::string& path, const std::string& fingerprint) {
 
 void run_preprocess(PreprocessArgs& args) {
   if (!args.like.empty()) {
-    args.options = nn::model_inputs(nn::read_checkpoint(args.like), args.like).options;
+    args.options = pipeline::model_inputs(nn::read_checkpoint(args.like), args.like).options;
   } else {
     args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
     args.options.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
@@ -58,7 +59,7 @@ void run_preprocess(PreprocessArgs& args) {
     if (args.split == "all" || to_string(entry.split) == args.split) entries.push_back(entry);
   if (entries.empty()) throw InputError(args.dataset, "no labelled mesh in split '" + args.split + "'");
 
-  const std::string fingerprint = preprocess_fingerprint(args.options);
+  const std::string fingerprint = pipeline::preprocess_fingerprint(args.options);
   require_loadable(entries);
   ProgressMeter progress("preprocess", static_cast<int>(entries.size()), std::cerr);
   int made = 0, kept = 0;
@@ -72,8 +73,8 @@ void run_preprocess(PreprocessArgs& args) {
       continue;
     }
     const LabeledMesh labeled = load_labeled_mesh(entry);
-    const MeshInputs inputs = compute_mesh_inputs(labeled.mesh.working, args.options);
-    CacheEntry cache;
+    const pipeline::MeshInputs inputs = pipeline::compute_mesh_inputs(labeled.mesh.working, args.options);
+    pipeline::CacheEntry cache;
     cache.name = entry.name;
     cache.split = to_string(entry.split);
     cache.subset = entry.subset;
@@ -85,7 +86,7 @@ void run_preprocess(PreprocessArgs& args) {
                              inputs.descriptors.values.data() + inputs.descriptors.values.size());
     cache.grids = inputs.grids;
     cache.vertex_labels.assign(labeled.vertex_labels.begin(), labeled.vertex_labels.end());
-    write_cache_entry(path, cache);
+    pipeline::write_cache_entry(path, cache);
     ++made;
     progress.step(entry.name);
   }

@@ -19,7 +19,7 @@
 #include "host/mesh/mesh_writer.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
-#include "nn/segmenter.hpp"
+#include "pipeline/segmenter.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/segment_options.hpp"
 
@@ -30,7 +30,7 @@ struct SegmentArgs {
   std::string mesh, out, device, tie_break = "random";
   std::vector<std::string> models;
   std::size_t max_grid_mb = 1024;
-  nn::SegmentOptions classification;
+  pipeline::SegmentOptions classification;
   int image_size = 512;
   bool no_png = false;
 };
@@ -64,22 +64,22 @@ void run_segment(const SegmentArgs& a) {
   }
   const ValidatedMesh mesh = load_mesh(a.mesh);
   for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
-  const std::vector<std::string> models = a.models.empty() ? std::vector{nn::default_model_path()} : a.models;
+  const std::vector<std::string> models = a.models.empty() ? std::vector{pipeline::default_model_path()} : a.models;
   for (const std::string& path : models) {
     if (!std::filesystem::exists(path)) {
       throw InputError(path, "no such model (train one with patchseg train, or pass --model)");
     }
   }
   cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
-  nn::Segmenter segmenter(context, models);
+  pipeline::Segmenter segmenter(context, models);
 
-  nn::SegmentOptions options = a.classification;
+  pipeline::SegmentOptions options = a.classification;
   options.max_grid_bytes = a.max_grid_mb << 20;
   options.vote.tie_break = parse_vote_tie_break(a.tie_break);
   options.on_progress = [](int done, int total) {
     std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
-  const nn::Segmentation s = segmenter.segment(mesh.working, mesh.input.faces, options);
+  const pipeline::Segmentation s = segmenter.segment(mesh.working, mesh.input.faces, options);
 
   MeshAttributes attributes;
   attributes.vertex_labels = s.vertex_labels;

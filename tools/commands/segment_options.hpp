@@ -1,14 +1,14 @@
 #pragma once
 // The classification options shared by `segment` and `evaluate --model`
-// (nn::SegmentOptions).
+// (pipeline::SegmentOptions).
 
 #include <CLI/CLI.hpp>
 
-#include "nn/segmenter.hpp"
+#include "pipeline/segmenter.hpp"
 
 namespace patchseg::tools {
 
-inline void add_classification_options(CLI::App& command, nn::SegmentOptions& options) {
+inline void add_classification_options(CLI::App& command, pipeline::SegmentOptions& options) {
   command
       .add_option("--max-vertices", options.max_vertices,
                   "Classify larger meshes on a simplification to this many vertices, every vertex taking the "

@@ -24,11 +24,12 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "host/render/curve_plot.hpp"
 #include "host/render/png_writer.hpp"
-#include "nn/cache_sample_source.hpp"
+#include "pipeline/cache_sample_source.hpp"
 #include "nn/checkpoint.hpp"
+#include "pipeline/model_inputs.hpp"
 #include "nn/trainer.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -165,16 +166,14 @@ std::string canonical_command(const TrainArgs& a) {
   return c.str();
 }
 
-std::string inputs_description(const nn::CacheSampleSource& source) {
-  const CacheEntry& e = source.entries().front();
-  return nlohmann::json{{"preprocess", nlohmann::json::parse(e.fingerprint)},
-                        {"channels", e.channel_names}}
-      .dump();
+std::string inputs_description(const pipeline::CacheSampleSource& source) {
+  const pipeline::CacheEntry& e = source.entries().front();
+  return pipeline::describe_model_inputs(e.fingerprint, e.channel_names);
 }
 
-std::vector<std::string> names(const std::vector<CacheEntry>& entries) {
+std::vector<std::string> names(const std::vector<pipeline::CacheEntry>& entries) {
   std::vector<std::string> n;
-  for (const CacheEntry& e : entries) n.push_back(e.name);
+  for (const pipeline::CacheEntry& e : entries) n.push_back(e.name);
   return n;
 }
 
@@ -231,33 +230,33 @@ void run_train(TrainArgs& a) {
   if (a.caches.empty()) {
     throw InputError((run / "run.json").string(), "records no cache to resume from: pass --cache");
   }
-  std::vector<CacheEntry> train_entries;
+  std::vector<pipeline::CacheEntry> train_entries;
   for (const std::string& cache : a.caches) {
     std::cerr << "patchseg train: reading " << cache << "/train\n";
-    std::vector<CacheEntry> entries = nn::read_cache_split(cache, "train");
+    std::vector<pipeline::CacheEntry> entries = pipeline::read_cache_split(cache, "train");
     if (!train_entries.empty() && entries.front().fingerprint != train_entries.front().fingerprint) {
       throw InputError(cache, "made with other preprocess options than " + a.caches.front() +
                                   " (preprocess every cache with the same options)");
     }
     std::move(entries.begin(), entries.end(), std::back_inserter(train_entries));
   }
-  if (initial && preprocess_fingerprint(nn::model_inputs(*initial, a.init).options) !=
+  if (initial && pipeline::preprocess_fingerprint(pipeline::model_inputs(*initial, a.init).options) !=
                      train_entries.front().fingerprint) {
     throw InputError(a.caches.front(), "made with other preprocess options than " + a.init +
                                            " was trained on (make the cache with preprocess --like " + a.init + ")");
   }
   // By name: copies of a mesh in several caches (say, remeshed) all land on one side.
-  std::vector<CacheEntry> validation_entries;
-  nn::split_validation(train_entries, a.validation_fraction, validation_entries);
+  std::vector<pipeline::CacheEntry> validation_entries;
+  pipeline::split_validation(train_entries, a.validation_fraction, validation_entries);
   if (train_entries.empty()) throw InputError(a.caches.front(), "every training mesh fell into validation");
   const std::vector<std::string> train_names = names(train_entries);
   const std::vector<std::string> validation_names = names(validation_entries);
 
   cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
-  nn::CacheSampleSource train(context, std::move(train_entries));
-  std::unique_ptr<nn::CacheSampleSource> validation;
+  pipeline::CacheSampleSource train(context, std::move(train_entries));
+  std::unique_ptr<pipeline::CacheSampleSource> validation;
   if (!validation_entries.empty()) {
-    validation = std::make_unique<nn::CacheSampleSource>(context, std::move(validation_entries));
+    validation = std::make_unique<pipeline::CacheSampleSource>(context, std::move(validation_entries));
   }
 
   nn::Vgg16Options model_options = initial ? initial->model : nn::Vgg16Options{};

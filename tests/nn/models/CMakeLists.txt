@@ -13,6 +13,5 @@ patchseg_add_test(test_nn_training SOURCES
   ../checkpoint_test.cpp
   ../predict_test.cpp
   ../trainer_test.cpp
-  ../cache_sample_source_test.cpp
   LIBS PatchSeg::nn
 )

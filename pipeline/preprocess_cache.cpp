@@ -1,4 +1,4 @@
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -14,7 +14,7 @@
 #include "host/core/json_integer.hpp"
 #include "host/core/fnv1a.hpp"
 
-namespace patchseg {
+namespace patchseg::pipeline {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "the cache format is little-endian");
@@ -240,4 +240,4 @@ CacheEntry read_cache_entry(const std::string& path) {
   return entry;
 }
 
-}  // namespace patchseg
+}  // namespace patchseg::pipeline

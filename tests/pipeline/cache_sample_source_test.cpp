@@ -1,12 +1,13 @@
-#include "nn/cache_sample_source.hpp"
+#include "pipeline/cache_sample_source.hpp"
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/reference_raster.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg;
+using namespace patchseg::pipeline;
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
 

@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "host/mesh/mannequin.hpp"
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/reference_raster.hpp"
 
 using namespace patchseg;
+using namespace patchseg::pipeline;
 
 namespace {
 

@@ -14,18 +14,18 @@
 
 #include "host/eval/face_vote.hpp"
 #include "host/mesh/triangle_mesh.hpp"
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/predict.hpp"
 
-namespace patchseg::nn {
+namespace patchseg::pipeline {
 
 struct SegmentOptions {
   // Most bytes of grid maps held at once; vertices are processed in chunks
   // of at most this much (at R = 32 a vertex's grid maps take 24 KiB, so the
   // default 1 GiB is about 43,000 vertices per chunk).
   std::size_t max_grid_bytes = std::size_t{1} << 30;
-  int inference_chunk = kDefaultInferenceChunk;  // grids per forward pass
+  int inference_chunk = nn::kDefaultInferenceChunk;  // grids per forward pass
   // Meshes with more vertices are simplified to this many (quadric edge
   // collapses), classified there, and each vertex takes the probabilities of
   // the simplified vertex it collapsed into; 0 never simplifies. Patch radii
@@ -47,7 +47,7 @@ struct SegmentOptions {
   // "Class-prior adaptation").
   double prior_exponent = 0.0;
   // Each grid alone, or averaged with its mirror image (nn/predict.hpp).
-  TestTimeMirror mirror = TestTimeMirror::kOff;
+  nn::TestTimeMirror mirror = nn::TestTimeMirror::kOff;
   // How the faces get their labels: by the mean probability of their corners
   // (smoothed over face_smoothing_iterations), or by the paper's majority of
   // the corners' labels (with vote's tie-break). The probability vote with 4
@@ -96,7 +96,7 @@ class Segmenter {
     MeshInputOptions input_options;
     std::string input_fingerprint;  // preprocess_fingerprint(input_options)
     std::vector<std::string> channel_names;
-    std::unique_ptr<Vgg16> model;
+    std::unique_ptr<nn::Vgg16> model;
   };
   static Member read_member(cl::DeviceContext& context, const std::string& path);
 
@@ -111,4 +111,4 @@ class Segmenter {
   std::vector<Member> members_;
 };
 
-}  // namespace patchseg::nn
+}  // namespace patchseg::pipeline

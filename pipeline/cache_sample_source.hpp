@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "nn/sample_source.hpp"
 
-namespace patchseg::nn {
+namespace patchseg::pipeline {
 
-class CacheSampleSource final : public SampleSource {
+class CacheSampleSource final : public nn::SampleSource {
  public:
   // Takes the entries (all with the same channels and resolution; throws
   // patchseg::Error naming the first that differs). Sample ids run over the
@@ -25,9 +25,9 @@ class CacheSampleSource final : public SampleSource {
   CacheSampleSource(cl::DeviceContext& context, std::vector<CacheEntry> entries);
 
   std::size_t size() const override { return sample_mesh_.size(); }
-  Shape sample_shape() const override { return sample_shape_; }
+  nn::Shape sample_shape() const override { return sample_shape_; }
   int label(std::size_t id) const override;
-  void batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, Tensor& inputs,
+  void batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, nn::Tensor& inputs,
              std::vector<int>& labels) override;
 
   const std::vector<CacheEntry>& entries() const { return entries_; }
@@ -41,7 +41,7 @@ class CacheSampleSource final : public SampleSource {
   std::vector<std::size_t> first_sample_;  // per entry: its first sample id
   std::vector<std::size_t> first_row_;     // per entry: its first stacked descriptor row
   std::vector<std::uint32_t> sample_mesh_;  // per sample: its entry
-  Shape sample_shape_;
+  nn::Shape sample_shape_;
   ClRasterizer rasterizer_;
   GridMaps staging_;
 };
@@ -56,4 +56,4 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
 void split_validation(std::vector<CacheEntry>& entries, double fraction,
                       std::vector<CacheEntry>& validation);
 
-}  // namespace patchseg::nn
+}  // namespace patchseg::pipeline

@@ -1,9 +1,9 @@
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 
 #include "host/descriptors/average_geodesic_distance.hpp"
 #include "host/param/flow_field.hpp"
 
-namespace patchseg {
+namespace patchseg::pipeline {
 
 namespace {
 
@@ -49,4 +49,4 @@ MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions&
   return inputs;
 }
 
-}  // namespace patchseg
+}  // namespace patchseg::pipeline

@@ -5,10 +5,11 @@
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
+#include "pipeline/preprocess_cache.hpp"
 #include "tests/support/temp_path.hpp"
 
 using namespace patchseg;
+using namespace patchseg::pipeline;
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "nn/cache_sample_source.hpp"
+#include "pipeline/cache_sample_source.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -6,7 +6,7 @@
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
 
-namespace patchseg::nn {
+namespace patchseg::pipeline {
 
 CacheSampleSource::CacheSampleSource(cl::DeviceContext& context, std::vector<CacheEntry> entries)
     : context_(&context), entries_(std::move(entries)), rasterizer_(context) {
@@ -57,7 +57,7 @@ int CacheSampleSource::label(std::size_t id) const {
 }
 
 void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids,
-                              Tensor& inputs, std::vector<int>& labels) {
+                              nn::Tensor& inputs, std::vector<int>& labels) {
   if (&context != context_) throw Error("cache sample source: batch asked on another device");
   const std::size_t cells = staging_.cells_per_grid() * 3;
   staging_.num_grids = static_cast<int>(ids.size());
@@ -83,7 +83,7 @@ void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std:
     staging_.center_vertex[i] = vertex + shift;
     labels[i] = e.vertex_labels[vertex] - 1;
   }
-  const Shape shape{static_cast<int>(ids.size()), sample_shape_.c, sample_shape_.h, sample_shape_.w};
+  const nn::Shape shape{static_cast<int>(ids.size()), sample_shape_.c, sample_shape_.h, sample_shape_.w};
   inputs.ensure(context, shape);
   rasterizer_.rasterize_batch(staging_, inputs.buffer());
 }
@@ -115,4 +115,4 @@ void split_validation(std::vector<CacheEntry>& entries, double fraction,
   entries = std::move(kept);
 }
 
-}  // namespace patchseg::nn
+}  // namespace patchseg::pipeline

@@ -1,4 +1,4 @@
-#include "nn/segmenter.hpp"
+#include "pipeline/segmenter.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -8,11 +8,11 @@
 #include "host/eval/class_prior_adaptation.hpp"
 #include "host/eval/probability_smoothing.hpp"
 #include "host/mesh/mesh_simplification.hpp"
-#include "host/pipeline/preprocess_cache.hpp"
-#include "nn/cache_sample_source.hpp"
-#include "nn/checkpoint.hpp"
+#include "pipeline/preprocess_cache.hpp"
+#include "pipeline/cache_sample_source.hpp"
+#include "pipeline/model_inputs.hpp"
 
-namespace patchseg::nn {
+namespace patchseg::pipeline {
 
 std::string default_model_path() {
   const char* env = std::getenv("PATCHSEG_MODEL");
@@ -21,15 +21,15 @@ std::string default_model_path() {
 }
 
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
-  const Checkpoint checkpoint = read_checkpoint(path);
+  const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
   ModelInputs inputs = model_inputs(checkpoint, path);
   Member member;
   member.path = path;
   member.input_options = inputs.options;
   member.channel_names = std::move(inputs.channel_names);
   member.input_fingerprint = preprocess_fingerprint(member.input_options);
-  member.model = std::make_unique<Vgg16>(context, checkpoint.model);
-  restore_checkpoint(checkpoint, path, *member.model, nullptr);
+  member.model = std::make_unique<nn::Vgg16>(context, checkpoint.model);
+  nn::restore_checkpoint(checkpoint, path, *member.model, nullptr);
   return member;
 }
 
@@ -90,7 +90,7 @@ std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, con
       for (int i = 0; i < count; ++i) ids[i] = i;
       float* out = sum.data() + static_cast<std::ptrdiff_t>(first) * classes;
       for (Member* member : group) {
-        const std::vector<float> p = predict(*member->model, source, ids, options.inference_chunk, options.mirror);
+        const std::vector<float> p = nn::predict(*member->model, source, ids, options.inference_chunk, options.mirror);
         for (std::size_t k = 0; k < p.size(); ++k) out[k] += p[k];
       }
       ++chunks;
@@ -133,7 +133,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);
-  const std::vector<int> best = argmax_rows(result.probabilities, classes);
+  const std::vector<int> best = nn::argmax_rows(result.probabilities, classes);
   for (int v = 0; v < n; ++v) {
     result.vertex_labels[v] = best[v] + 1;
     result.vertex_confidence[v] = result.probabilities[static_cast<std::size_t>(v) * classes + best[v]];
@@ -147,10 +147,10 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   std::vector<float> face_probabilities = mean_corner_probabilities(vote_faces, result.probabilities, classes);
   smooth_face_probabilities(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities, classes,
                             options.face_smoothing_iterations);
-  const std::vector<int> face_best = argmax_rows(face_probabilities, classes);
+  const std::vector<int> face_best = nn::argmax_rows(face_probabilities, classes);
   result.face_labels = FaceData<int>(face_best.size());
   for (std::size_t f = 0; f < face_best.size(); ++f) result.face_labels[f] = face_best[f] + 1;
   return result;
 }
 
-}  // namespace patchseg::nn
+}  // namespace patchseg::pipeline

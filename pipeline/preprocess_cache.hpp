@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "host/pipeline/mesh_inputs.hpp"
+#include "pipeline/mesh_inputs.hpp"
 
-namespace patchseg {
+namespace patchseg::pipeline {
 
 inline constexpr std::uint32_t kCacheFormatVersion = 1;
 
@@ -61,4 +61,4 @@ CacheEntry read_cache_entry(const std::string& path);
 // InputError naming the folder when it does not exist.
 std::vector<std::string> list_cache_entries(const std::string& cache_dir, const std::string& split);
 
-}  // namespace patchseg
+}  // namespace patchseg::pipeline

@@ -6,7 +6,7 @@
 #include "host/descriptors/shape_descriptors.hpp"
 #include "host/raster/patch_grid_builder.hpp"
 
-namespace patchseg {
+namespace patchseg::pipeline {
 
 struct MeshInputOptions {
   ShapeDescriptorOptions descriptors;  // feature set "WCA" by default
@@ -45,4 +45,4 @@ class MeshInputBuilder {
   FlowField flow_;
 };
 
-}  // namespace patchseg
+}  // namespace patchseg::pipeline

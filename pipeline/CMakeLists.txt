@@ -1,0 +1,18 @@
+# The pipeline layer, above host/ and nn/: a mesh's inputs to the network,
+# the preprocess cache, the sample source that rasterizes cached grids,
+# segmentation of a mesh, and what a model reads.
+add_library(patchseg_pipeline STATIC)
+add_library(PatchSeg::pipeline ALIAS patchseg_pipeline)
+target_include_directories(patchseg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(patchseg_pipeline PUBLIC PatchSeg::host PatchSeg::nn
+                      PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD})
+patchseg_warnings(patchseg_pipeline)
+target_compile_definitions(patchseg_pipeline PRIVATE
+  PATCHSEG_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.psm")
+target_sources(patchseg_pipeline PRIVATE
+  mesh_inputs.cpp
+  preprocess_cache.cpp
+  model_inputs.cpp
+  cache_sample_source.cpp
+  segmenter.cpp
+)

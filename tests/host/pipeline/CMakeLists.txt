@@ -1,1 +1,0 @@
-patchseg_add_test(test_host_pipeline SOURCES preprocess_cache_test.cpp mirror_inputs_test.cpp)
