@@ -12,7 +12,6 @@ target_sources(patchseg_nn PRIVATE
   gemm.cpp
   openblas_kernels.cpp
   init.cpp
-  layers/op_description.cpp
   layers/conv3x3.cpp
   layers/relu.cpp
   layers/max_pool2x2.cpp

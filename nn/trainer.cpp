@@ -18,6 +18,10 @@ namespace patchseg::nn {
 
 namespace {
 
+// The columns of the CSV log, in the order write_log writes them.
+constexpr const char* kLogHeader =
+    "epoch,learning_rate,samples,loss,accuracy,seconds,validation_loss,validation_accuracy";
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
@@ -301,9 +305,7 @@ void Trainer::write_log(const EpochRecord& r) {
   const bool fresh = r.epoch == 0;
   std::ofstream out(options_.log_path, fresh ? std::ios::trunc : std::ios::app);
   if (!out) throw InputError(options_.log_path, "cannot open the training log");
-  if (fresh) {
-    out << "epoch,learning_rate,samples,loss,accuracy,seconds,validation_loss,validation_accuracy\n";
-  }
+  if (fresh) out << kLogHeader << "\n";
   char line[256];
   if (r.validated) {
     std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,%.9g,%.9g\n", r.epoch,
@@ -315,6 +317,55 @@ void Trainer::write_log(const EpochRecord& r) {
   }
   out << line;
   if (!out) throw InputError(options_.log_path, "writing the training log failed");
+}
+
+std::vector<EpochRecord> read_training_log(const std::string& path) {
+  std::vector<EpochRecord> records;
+  std::ifstream in(path);
+  if (!in) return records;
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> row;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) row.push_back(cell);
+    if (!line.empty() && line.back() == ',') row.emplace_back();
+    return row;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = cells(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(path, "the training log has no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t epoch = column("epoch"), rate = column("learning_rate"), samples = column("samples"),
+                    loss = column("loss"), accuracy = column("accuracy"), seconds = column("seconds"),
+                    validation_loss = column("validation_loss"), validation_accuracy = column("validation_accuracy");
+  for (int line_number = 2; std::getline(in, line); ++line_number) {
+    const std::vector<std::string> row = cells(line);
+    if (row.size() != header.size()) {
+      throw InputError(path, "line " + std::to_string(line_number) + " has " + std::to_string(row.size()) +
+                                 " cells, the header " + std::to_string(header.size()));
+    }
+    try {
+      EpochRecord r;
+      r.epoch = std::stoi(row[epoch]);
+      r.learning_rate = std::stod(row[rate]);
+      r.samples = std::stoull(row[samples]);
+      r.loss = std::stod(row[loss]);
+      r.accuracy = std::stod(row[accuracy]);
+      r.seconds = std::stod(row[seconds]);
+      r.validated = !row[validation_accuracy].empty();
+      if (r.validated) {
+        r.validation_loss = std::stod(row[validation_loss]);
+        r.validation_accuracy = std::stod(row[validation_accuracy]);
+      }
+      records.push_back(r);
+    } catch (const std::logic_error&) {
+      throw InputError(path, "line " + std::to_string(line_number) + " holds a cell that is not a number");
+    }
+  }
+  return records;
 }
 
 }  // namespace patchseg::nn

@@ -65,6 +65,12 @@ struct EpochRecord {
   double validation_accuracy = 0.0;
 };
 
+// The records of a CSV log written by the trainer (TrainerOptions::log_path),
+// its columns found by the header's names; an empty list when the file does
+// not exist. Throws InputError naming the file when a column is missing or
+// a cell is not a number.
+std::vector<EpochRecord> read_training_log(const std::string& path);
+
 // "epoch 3/200 batch 120/625 lr 9.3e-04 loss 1.2345 acc 0.567 1234.5 samples/s ETA 1h02m"
 std::string format_progress(const TrainingProgress& progress);
 

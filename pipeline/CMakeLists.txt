@@ -15,4 +15,10 @@ target_sources(patchseg_pipeline PRIVATE
   model_inputs.cpp
   cache_sample_source.cpp
   segmenter.cpp
+  training_run.cpp
+  preprocess_dataset.cpp
+  evaluation.cpp
+  dataset_report.cpp
+  segmentation_files.cpp
+  dataset_copies.cpp
 )

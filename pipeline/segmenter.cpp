@@ -47,11 +47,10 @@ Segmenter::Segmenter(cl::DeviceContext& context, const std::vector<std::string>&
 
 int Segmenter::classes() const { return members_.front().model->options().classes; }
 
-std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
-                                                   int& chunks) {
+VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
+                                                    int& chunks) {
   const int n = mesh.num_vertices();
-  const int classes = this->classes();
-  std::vector<float> sum(static_cast<std::size_t>(n) * classes, 0.0f);
+  VertexProbabilities sum(static_cast<std::size_t>(n), classes());
   // Models trained on the same inputs share one computation of them.
   std::vector<std::vector<Member*>> groups;
   for (Member& member : members_) {
@@ -88,7 +87,7 @@ std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, con
       CacheSampleSource source(*context_, std::move(part));
       std::vector<std::size_t> ids(count);
       for (int i = 0; i < count; ++i) ids[i] = i;
-      float* out = sum.data() + static_cast<std::ptrdiff_t>(first) * classes;
+      float* out = sum.row(static_cast<std::size_t>(first));
       for (Member* member : group) {
         const std::vector<float> p = nn::predict(*member->model, source, ids, options.inference_chunk, options.mirror);
         for (std::size_t k = 0; k < p.size(); ++k) out[k] += p[k];
@@ -100,15 +99,15 @@ std::vector<float> Segmenter::vertex_probabilities(const TriangleMesh& mesh, con
     }
   }
   const float scale = 1.0f / static_cast<float>(members_.size());
-  for (float& p : sum) p *= scale;
+  for (float& p : sum.values()) p *= scale;
   return sum;
 }
 
-std::vector<float> Segmenter::refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
-                                                    int& chunks) {
-  std::vector<float> probabilities = vertex_probabilities(mesh, options, chunks);
-  adapt_class_prior(probabilities, classes(), options.prior_exponent);
-  smooth_vertex_probabilities(mesh, probabilities, classes(), options.smoothing_iterations);
+VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
+                                                     int& chunks) {
+  VertexProbabilities probabilities = vertex_probabilities(mesh, options, chunks);
+  adapt_class_prior(probabilities, options.prior_exponent);
+  smooth_vertex_probabilities(mesh, probabilities, options.smoothing_iterations);
   return probabilities;
 }
 
@@ -117,15 +116,14 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   const int n = mesh.num_vertices();
   const int classes = this->classes();
   Segmentation result;
-  result.classes = classes;
   if (options.max_vertices > 0 && n > options.max_vertices) {
     const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
     result.classified_vertices = simplified.mesh.num_vertices();
-    const std::vector<float> coarse = refined_probabilities(simplified.mesh, options, result.chunks);
-    result.probabilities.resize(static_cast<std::size_t>(n) * classes);
+    const VertexProbabilities coarse = refined_probabilities(simplified.mesh, options, result.chunks);
+    result.probabilities = VertexProbabilities(static_cast<std::size_t>(n), classes);
     for (int v = 0; v < n; ++v) {
-      std::copy_n(coarse.begin() + static_cast<std::ptrdiff_t>(simplified.representative[v]) * classes, classes,
-                  result.probabilities.begin() + static_cast<std::ptrdiff_t>(v) * classes);
+      std::copy_n(coarse.row(static_cast<std::size_t>(simplified.representative[v])), classes,
+                  result.probabilities.row(static_cast<std::size_t>(v)));
     }
   } else {
     result.classified_vertices = n;
@@ -133,10 +131,10 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   }
   result.vertex_labels = VertexData<int>(n);
   result.vertex_confidence = VertexData<float>(n);
-  const std::vector<int> best = nn::argmax_rows(result.probabilities, classes);
   for (int v = 0; v < n; ++v) {
-    result.vertex_labels[v] = best[v] + 1;
-    result.vertex_confidence[v] = result.probabilities[static_cast<std::size_t>(v) * classes + best[v]];
+    const int best = result.probabilities.argmax(static_cast<std::size_t>(v));
+    result.vertex_labels[v] = best + 1;
+    result.vertex_confidence[v] = result.probabilities(static_cast<std::size_t>(v), best);
   }
   if (options.face_vote == FaceVote::kMajority) {
     const VertexData<double> confidence(
@@ -144,12 +142,11 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     result.face_labels = vote_face_labels(vote_faces, result.vertex_labels, options.vote, confidence);
     return result;
   }
-  std::vector<float> face_probabilities = mean_corner_probabilities(vote_faces, result.probabilities, classes);
-  smooth_face_probabilities(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities, classes,
+  FaceProbabilities face_probabilities = mean_corner_probabilities(vote_faces, result.probabilities);
+  smooth_face_probabilities(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities,
                             options.face_smoothing_iterations);
-  const std::vector<int> face_best = nn::argmax_rows(face_probabilities, classes);
-  result.face_labels = FaceData<int>(face_best.size());
-  for (std::size_t f = 0; f < face_best.size(); ++f) result.face_labels[f] = face_best[f] + 1;
+  result.face_labels = FaceData<int>(face_probabilities.rows());
+  for (std::size_t f = 0; f < face_probabilities.rows(); ++f) result.face_labels[f] = face_probabilities.argmax(f) + 1;
   return result;
 }
 

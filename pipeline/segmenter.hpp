@@ -61,8 +61,7 @@ struct SegmentOptions {
 };
 
 struct Segmentation {
-  int classes = 0;
-  std::vector<float> probabilities;    // #V x classes, row-major
+  VertexProbabilities probabilities;   // per vertex, after the class prior and the smoothing
   VertexData<int> vertex_labels;       // #V body parts 1..8
   VertexData<float> vertex_confidence; // #V probability of the chosen label
   FaceData<int> face_labels;           // #F body parts 1..8, by face_vote
@@ -100,12 +99,12 @@ class Segmenter {
   };
   static Member read_member(cl::DeviceContext& context, const std::string& path);
 
-  // #V x classes probabilities of every vertex of `mesh`, in vertex chunks,
-  // the mean over the models.
-  std::vector<float> vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
+  // The probabilities of every vertex of `mesh`, in vertex chunks, the mean
+  // over the models.
+  VertexProbabilities vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
   // The same after the class-prior adaptation and the smoothing over `mesh`:
   // what the labels are taken from.
-  std::vector<float> refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
+  VertexProbabilities refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
 
   cl::DeviceContext* context_;
   std::vector<Member> members_;

@@ -11,7 +11,7 @@ target_link_libraries(patchseg_test_main PUBLIC Catch2::Catch2)
 function(patchseg_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:patchseg_test_main>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 PatchSeg::host ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 PatchSeg::host PatchSeg::test_support ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PATCHSEG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
@@ -30,3 +30,7 @@ foreach(dir nn pipeline kernels tools fuzz)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The include rules between the layers and between host/'s modules.
+add_test(NAME layers:includes_point_down
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -333,4 +333,12 @@ DatasetIndex index_dataset(const std::string& dir, const DatasetIndexOptions& op
   return index;
 }
 
+std::vector<DatasetEntry> split_entries(const DatasetIndex& index, const std::string& split) {
+  std::vector<DatasetEntry> entries;
+  for (const DatasetEntry& entry : index.entries)
+    if (split == "all" || to_string(entry.split) == split) entries.push_back(entry);
+  if (entries.empty()) throw InputError(index.root, "no labelled mesh in split '" + split + "'");
+  return entries;
+}
+
 }  // namespace patchseg

@@ -88,4 +88,8 @@ DatasetLayout detect_dataset_layout(const std::string& dir);
 // layout needs; every other problem goes to DatasetIndex::problems.
 DatasetIndex index_dataset(const std::string& dir, const DatasetIndexOptions& options = {});
 
+// The entries of one split ("train", "test", or "all"), in index order.
+// Throws InputError naming the dataset when the split has none.
+std::vector<DatasetEntry> split_entries(const DatasetIndex& index, const std::string& split);
+
 }  // namespace patchseg

@@ -11,13 +11,13 @@
 // stored with the model. The exponent tempers the step: p(c | x) pi_c^t, with
 // 0 the classifier as it is and 1 the full Bayes correction.
 
-#include <vector>
+#include "host/mesh/class_probabilities.hpp"
 
 namespace patchseg {
 
-// probabilities  #V x classes, row-major, rows summing to 1; corrected in place
+// probabilities  rows summing to 1; corrected in place
 // exponent       t >= 0; 0 leaves them as they are
-// Throws patchseg::Error when the size is not a multiple of classes or t < 0.
-void adapt_class_prior(std::vector<float>& probabilities, int classes, double exponent);
+// Throws patchseg::Error when t < 0.
+void adapt_class_prior(VertexProbabilities& probabilities, double exponent);
 
 }  // namespace patchseg

@@ -33,20 +33,16 @@ std::string to_string(FaceVote vote) { return name_of(kFaceVoteNames, vote); }
 
 FaceVote parse_face_vote(const std::string& name) { return value_named(kFaceVoteNames, name, "face vote"); }
 
-std::vector<float> mean_corner_probabilities(const Triangles& faces, const std::vector<float>& vertex_probabilities,
-                                             int classes) {
-  if (classes < 1 || vertex_probabilities.size() % static_cast<std::size_t>(classes) != 0)
-    throw Error(std::to_string(vertex_probabilities.size()) + " vertex probabilities are no whole rows of " +
-                std::to_string(classes) + " classes");
-  check_face_indices(faces, vertex_probabilities.size() / static_cast<std::size_t>(classes),
-                     "rows of vertex probabilities");
+FaceProbabilities mean_corner_probabilities(const Triangles& faces, const VertexProbabilities& vertex_probabilities) {
+  check_face_indices(faces, vertex_probabilities.rows(), "rows of vertex probabilities");
+  const int classes = vertex_probabilities.classes();
   const int nf = static_cast<int>(faces.rows());
-  std::vector<float> out(static_cast<std::size_t>(nf) * classes);
+  FaceProbabilities out(static_cast<std::size_t>(nf), classes);
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < nf; ++f) {
-    float* row = out.data() + static_cast<std::size_t>(f) * classes;
+    float* row = out.row(static_cast<std::size_t>(f));
     for (int k = 0; k < 3; ++k) {
-      const float* corner = vertex_probabilities.data() + static_cast<std::size_t>(faces(f, k)) * classes;
+      const float* corner = vertex_probabilities.row(static_cast<std::size_t>(faces(f, k)));
       for (int c = 0; c < classes; ++c) row[c] += corner[c] / 3.0f;
     }
   }

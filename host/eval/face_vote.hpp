@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "host/mesh/triangle_mesh.hpp"
+#include "host/mesh/class_probabilities.hpp"
 
 namespace patchseg {
 
@@ -26,11 +26,10 @@ std::string to_string(FaceVote vote);               // "probability", "majority"
 FaceVote parse_face_vote(const std::string& name);  // throws patchseg::Error
 
 // faces                 #F by 3 vertex indices
-// vertex_probabilities  #V x classes, row-major
-// Returns #F x classes, row-major: per face the mean of its three corners'
-// rows. Throws patchseg::Error on mismatched sizes.
-std::vector<float> mean_corner_probabilities(const Triangles& faces, const std::vector<float>& vertex_probabilities,
-                                             int classes);
+// vertex_probabilities  one row per vertex
+// Returns per face the mean of its three corners' rows. Throws
+// patchseg::Error when a face names a vertex without a row.
+FaceProbabilities mean_corner_probabilities(const Triangles& faces, const VertexProbabilities& vertex_probabilities);
 
 enum class VoteTieBreak {
   // The paper's rule: a random corner. The pick of face f depends only on

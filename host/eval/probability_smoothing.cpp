@@ -9,12 +9,11 @@
 namespace patchseg {
 namespace {
 
-void check_arguments(const char* what, int count, const std::vector<float>& probabilities, int classes,
-                     int iterations) {
+void check_arguments(const char* what, int count, std::size_t rows, int iterations) {
   if (iterations < 0) throw Error("smoothing iterations must be >= 0, not " + std::to_string(iterations));
-  if (classes < 1 || probabilities.size() != static_cast<std::size_t>(count) * classes)
-    throw Error("smoothing: " + std::to_string(probabilities.size()) + " probabilities for " +
-                std::to_string(count) + " " + what + " of " + std::to_string(classes) + " classes");
+  if (rows != static_cast<std::size_t>(count))
+    throw Error("smoothing: " + std::to_string(rows) + " rows of probabilities for " + std::to_string(count) + " " +
+                what);
 }
 
 // The iteration both smoothings share. `weights` runs parallel to
@@ -49,19 +48,17 @@ void smooth_over_neighbours(const AdjacencyList& neighbours, const std::vector<f
 
 }  // namespace
 
-void smooth_vertex_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
-                                 int iterations) {
-  check_arguments("vertices", mesh.num_vertices(), probabilities, classes, iterations);
+void smooth_vertex_probabilities(const TriangleMesh& mesh, VertexProbabilities& probabilities, int iterations) {
+  check_arguments("vertices", mesh.num_vertices(), probabilities.rows(), iterations);
   if (iterations == 0) return;
   const MeshTopology topology = build_topology(mesh);
   const std::vector<float> unit(topology.vertex_neighbors.values.size(), 1.0f);
-  smooth_over_neighbours(topology.vertex_neighbors, unit, probabilities, classes, iterations);
+  smooth_over_neighbours(topology.vertex_neighbors, unit, probabilities.values(), probabilities.classes(), iterations);
 }
 
-void smooth_face_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
-                               int iterations) {
+void smooth_face_probabilities(const TriangleMesh& mesh, FaceProbabilities& probabilities, int iterations) {
   const int nf = mesh.num_faces();
-  check_arguments("faces", nf, probabilities, classes, iterations);
+  check_arguments("faces", nf, probabilities.rows(), iterations);
   if (iterations == 0) return;
   const MeshTopology topology = build_topology(mesh);
   // Calls visit(g, length) for every other face g around each of f's edges.
@@ -89,7 +86,7 @@ void smooth_face_probabilities(const TriangleMesh& mesh, std::vector<float>& pro
       weights[slot++] = length;
     });
   }
-  smooth_over_neighbours(neighbours, weights, probabilities, classes, iterations);
+  smooth_over_neighbours(neighbours, weights, probabilities.values(), probabilities.classes(), iterations);
 }
 
 }  // namespace patchseg

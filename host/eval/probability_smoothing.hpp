@@ -12,23 +12,19 @@
 // face's label then follows the neighbours it has most boundary with, so a
 // sliver touching a part at a corner of an edge counts for little.
 
-#include <vector>
-
-#include "host/mesh/triangle_mesh.hpp"
+#include "host/mesh/class_probabilities.hpp"
 
 namespace patchseg {
 
-// probabilities  #V x classes, row-major; smoothed in place
+// probabilities  one row per vertex of `mesh`; smoothed in place
 // iterations     0 leaves them as they are
-// Throws patchseg::Error when the sizes disagree or iterations < 0.
-void smooth_vertex_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
-                                 int iterations);
+// Throws patchseg::Error when the row count disagrees or iterations < 0.
+void smooth_vertex_probabilities(const TriangleMesh& mesh, VertexProbabilities& probabilities, int iterations);
 
 // mesh           the vertices and the faces whose probabilities these are
-// probabilities  #F x classes, row-major; smoothed in place
+// probabilities  one row per face of `mesh`; smoothed in place
 // Faces share an edge when they have its two vertices (more than two faces
 // on a non-manifold edge are all neighbours). Throws patchseg::Error as above.
-void smooth_face_probabilities(const TriangleMesh& mesh, std::vector<float>& probabilities, int classes,
-                               int iterations);
+void smooth_face_probabilities(const TriangleMesh& mesh, FaceProbabilities& probabilities, int iterations);
 
 }  // namespace patchseg

@@ -4,4 +4,5 @@ target_sources(patchseg_host PRIVATE
   png_writer.cpp
   mesh_renderer.cpp
   curve_plot.cpp
+  colormap.cpp
 )

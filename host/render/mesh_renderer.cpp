@@ -120,4 +120,14 @@ RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
   return image;
 }
 
+RgbImage render_side_by_side(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& left,
+                             const MeshView& right, const MeshRenderOptions& options) {
+  const RgbImage a = render_mesh(mesh, face_colors, left, options);
+  const RgbImage b = render_mesh(mesh, face_colors, right, options);
+  RgbImage both(a.width + b.width, std::max(a.height, b.height), options.background);
+  blit(both, a, 0, 0);
+  blit(both, b, a.width, 0);
+  return both;
+}
+
 }  // namespace patchseg

@@ -41,4 +41,8 @@ MeshView upright_back_view(const TriangleMesh& mesh);
 RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
                      const MeshView& view = {}, const MeshRenderOptions& options = {});
 
+// Two renders side by side, `left` then `right` (front and back, say).
+RgbImage render_side_by_side(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& left,
+                             const MeshView& right, const MeshRenderOptions& options = {});
+
 }  // namespace patchseg

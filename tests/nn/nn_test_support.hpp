@@ -14,7 +14,7 @@
 
 #include "nn/gemm.hpp"
 #include "nn/layers/conv3x3.hpp"
-#include "nn/layers/op_description.hpp"
+#include "tests/support/op_description.hpp"
 #include "nn/tensor.hpp"
 #include "tests/support/cl_test_device.hpp"
 

@@ -132,6 +132,48 @@ TEST_CASE("a tiny vgg16 learns a separable pattern data set", "[nn][trainer]") {
   CHECK(lines[0].rfind("epoch,learning_rate,", 0) == 0);
   CHECK(lines[1].rfind("0,0.02,192,", 0) == 0);
   CHECK(lines[4].rfind("3,0.005,192,", 0) == 0);
+
+  // The log reads back as the records (to the digits it keeps).
+  const std::vector<EpochRecord> logged = read_training_log(o.log_path);
+  REQUIRE(logged.size() == records.size());
+  for (std::size_t e = 0; e < logged.size(); ++e) {
+    INFO("epoch " << e);
+    CHECK(logged[e].epoch == records[e].epoch);
+    CHECK(logged[e].learning_rate == Approx(records[e].learning_rate).epsilon(1e-8));
+    CHECK(logged[e].samples == records[e].samples);
+    CHECK(logged[e].loss == Approx(records[e].loss).epsilon(1e-8));
+    CHECK(logged[e].accuracy == Approx(records[e].accuracy).epsilon(1e-8));
+    CHECK(logged[e].validated);
+    CHECK(logged[e].validation_accuracy == Approx(records[e].validation_accuracy).epsilon(1e-8));
+  }
+}
+
+TEST_CASE("the training log is read by its column names", "[nn][trainer]") {
+  const std::string path = trainer_temp_path("columns.csv").string();
+  const auto write = [&](const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+  };
+  // Columns in another order, and an epoch without validation.
+  write("loss,epoch,accuracy,samples,learning_rate,seconds,validation_accuracy,validation_loss\n"
+        "1.5,0,0.25,64,0.01,2.5,0.5,1.25\n"
+        "1.0,1,0.5,64,0.005,2.0,,\n");
+  const std::vector<EpochRecord> r = read_training_log(path);
+  REQUIRE(r.size() == 2);
+  CHECK(r[0].loss == 1.5);
+  CHECK(r[0].learning_rate == 0.01);
+  CHECK(r[0].validated);
+  CHECK(r[0].validation_loss == 1.25);
+  CHECK(r[0].validation_accuracy == 0.5);
+  CHECK(r[1].epoch == 1);
+  CHECK_FALSE(r[1].validated);
+  CHECK(read_training_log(trainer_temp_path("absent.csv").string()).empty());
+  write("epoch,learning_rate,samples,loss,accuracy,seconds\n0,0.01,64,1,0.5,2\n");
+  CHECK_THROWS_WITH(read_training_log(path), Catch::Contains("no column validation_loss"));
+  write("epoch,learning_rate,samples,loss,accuracy,seconds,validation_loss,validation_accuracy\n0,x,64,1,0.5,2,,\n");
+  CHECK_THROWS_WITH(read_training_log(path), Catch::Contains("line 2"));
+  write("epoch,learning_rate,samples,loss,accuracy,seconds,validation_loss,validation_accuracy\n0,0.01,64\n");
+  CHECK_THROWS_WITH(read_training_log(path), Catch::Contains("has 3 cells"));
 }
 
 TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run", "[nn][trainer]") {

@@ -1,7 +1,9 @@
 patchseg_add_test(test_pipeline SOURCES
+  mesh_inputs_test.cpp
   preprocess_cache_test.cpp
   mirror_inputs_test.cpp
   cache_sample_source_test.cpp
   model_inputs_test.cpp
+  segmenter_test.cpp
   LIBS PatchSeg::pipeline
 )

@@ -37,7 +37,7 @@ CacheEntry mannequin_entry(std::uint64_t seed, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("cache sample source batches equal the reference rasterizer across meshes", "[nn][cache]") {
+TEST_CASE("cache sample source batches equal the reference rasterizer across meshes", "[pipeline][cache]") {
   std::vector<CacheEntry> entries = {mannequin_entry(1, "a"), mannequin_entry(2, "b")};
   const std::vector<CacheEntry> copies = entries;
   CacheSampleSource source(device(), std::move(entries));
@@ -71,30 +71,7 @@ TEST_CASE("cache sample source batches equal the reference rasterizer across mes
   CHECK_THROWS_AS(source.batch(device(), {source.size()}, inputs, labels), patchseg::Error);
 }
 
-TEST_CASE("grids of vertex ranges equal the grids of the whole mesh", "[nn][cache]") {
-  MannequinOptions m;
-  m.cell_size = 0.12;
-  const Mannequin figure = make_mannequin(m);
-  MeshInputOptions options;
-  options.grids.patch.area_divisor = 50;
-  options.grids.grid.resolution = 8;
-  const MeshInputBuilder builder(figure.mesh, options);
-  const GridMaps all = builder.grids(0, figure.mesh.num_vertices());
-  const int first = 17, count = 40;
-  const GridMaps part = builder.grids(first, count);
-  const std::size_t stride = all.cells_per_grid() * 3;
-  REQUIRE(part.num_grids == count);
-  for (int g = 0; g < count; ++g) {
-    CHECK(part.center_vertex[g] == first + g);
-    CHECK(std::equal(part.cell_vertices.begin() + g * stride, part.cell_vertices.begin() + (g + 1) * stride,
-                     all.cell_vertices.begin() + (first + g) * stride));
-    CHECK(std::equal(part.cell_weights.begin() + g * stride, part.cell_weights.begin() + (g + 1) * stride,
-                     all.cell_weights.begin() + (first + g) * stride));
-  }
-  CHECK_THROWS_AS(builder.grids(figure.mesh.num_vertices() - 1, 2), patchseg::Error);
-}
-
-TEST_CASE("the validation split is stable and by name", "[nn][cache]") {
+TEST_CASE("the validation split is stable and by name", "[pipeline][cache]") {
   std::vector<CacheEntry> entries(200);
   for (int i = 0; i < 200; ++i) entries[i].name = "mesh_" + std::to_string(i);
   std::vector<CacheEntry> validation;

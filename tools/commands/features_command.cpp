@@ -4,9 +4,6 @@
 // written atomically; optionally one channel rendered on the mesh (front and
 // back views side by side).
 
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,6 +12,7 @@
 #include "host/descriptors/npy_writer.hpp"
 #include "host/descriptors/shape_descriptors.hpp"
 #include "host/mesh/mesh_validation.hpp"
+#include "host/render/colormap.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
 #include "tools/commands/commands.hpp"
@@ -36,19 +34,6 @@ struct FeaturesArgs {
   std::string channel;
 };
 
-// Viridis, sampled at 0, 0.25, 0.5, 0.75, 1 and interpolated linearly.
-Rgb colormap(double x) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {
-      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
-  x = std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0) * 4.0;
-  const int i = std::min(static_cast<int>(x), 3);
-  const double t = x - i;
-  Rgb c;
-  for (int k = 0; k < 3; ++k)
-    c[k] = static_cast<std::uint8_t>(std::lround((1 - t) * kStops[i][k] + t * kStops[i + 1][k]));
-  return c;
-}
-
 void render_channel(const TriangleMesh& mesh, const ShapeDescriptors& d, const std::string& channel,
                     const std::string& path) {
   const int c = d.channel_index(channel);
@@ -56,15 +41,9 @@ void render_channel(const TriangleMesh& mesh, const ShapeDescriptors& d, const s
   for (int f = 0; f < mesh.num_faces(); ++f) {
     double sum = 0.0;
     for (int k = 0; k < 3; ++k) sum += d.values(mesh.faces(f, k), c);
-    colors[f] = colormap(sum / 3.0);
+    colors[f] = viridis(sum / 3.0);
   }
-  MeshRenderOptions options;
-  const RgbImage front = render_mesh(mesh, colors, front_view(), options);
-  const RgbImage back = render_mesh(mesh, colors, back_view(), options);
-  RgbImage both(front.width + back.width, std::max(front.height, back.height));
-  blit(both, front, 0, 0);
-  blit(both, back, front.width, 0);
-  write_png(both, path);
+  write_png(render_side_by_side(mesh, colors, front_view(), back_view()), path);
 }
 
 std::string channel_help() {

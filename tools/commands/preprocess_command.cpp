@@ -1,21 +1,14 @@
 // patchseg preprocess --dataset DIR --out CACHE: descriptors and grid maps of
-// every mesh, one cache entry per mesh; entries already made with the same
-// options are kept, so an interrupted run resumes where it stopped. With
-// --like MODEL the options are those MODEL was trained on.
+// every mesh into a cache (pipeline/preprocess_dataset.hpp). With --like
+// MODEL the options are those MODEL was trained on.
 
-#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <string>
 
-#include "host/core/error.hpp"
 #include "host/core/progress_meter.hpp"
-#include "host/dataset/dataset_check.hpp"
-#include "host/dataset/dataset_index.hpp"
-#include "host/dataset/labeled_mesh.hpp"
-#include "pipeline/preprocess_cache.hpp"
-#include "nn/checkpoint.hpp"
-#include "pipeline/model_inputs.hpp"
+#include "pipeline/preprocess_dataset.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
 
@@ -33,65 +26,24 @@ struct PreprocessArgs {
   pipeline::MeshInputOptions options;
 };
 
-// True when `path` holds a valid entry made with `fingerprint`.
-bool is_current(const std::string& path, const std::string& fingerprint) {
-  if (!std::filesystem::exists(path)) return false;
-  try {
-    return pipeline::read_cache_entry(path).fingerprint == fingerprint;
-  } catch (const InputError& e) {
-    std::cerr << "\npatchseg: remaking " << e.what() << "\n";
-    return false;
-  }
-}
-
 void run_preprocess(PreprocessArgs& args) {
+  pipeline::PreprocessOptions options{args.dataset, args.out, args.split, args.options};
   if (!args.like.empty()) {
-    args.options = pipeline::model_inputs(nn::read_checkpoint(args.like), args.like).options;
+    options.inputs = pipeline::model_preprocess_options(args.like);
   } else {
-    args.options.grids.harmonic.weights = parse_harmonic_weights(args.weights);
-    args.options.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
-    args.options.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
+    options.inputs.grids.harmonic.weights = parse_harmonic_weights(args.weights);
+    options.inputs.grids.alignment.angle_reference = parse_flow_angle_reference(args.flow_angles);
+    options.inputs.descriptors.normalization.mode = parse_normalization_mode(args.normalization);
   }
-  FeatureSet::parse(args.options.descriptors.feature_set);  // refuse a bad set before any work
-  const DatasetIndex index = index_dataset(args.dataset);
-  std::vector<DatasetEntry> entries;
-  for (const auto& entry : index.entries)
-    if (args.split == "all" || to_string(entry.split) == args.split) entries.push_back(entry);
-  if (entries.empty()) throw InputError(args.dataset, "no labelled mesh in split '" + args.split + "'");
-
-  const std::string fingerprint = pipeline::preprocess_fingerprint(args.options);
-  require_loadable(entries);
-  ProgressMeter progress("preprocess", static_cast<int>(entries.size()), std::cerr);
-  int made = 0, kept = 0;
-  for (const auto& entry : entries) {
-    const std::filesystem::path folder = std::filesystem::path(args.out) / to_string(entry.split);
-    std::filesystem::create_directories(folder);
-    const std::string path = (folder / (entry.name + ".psc")).string();
-    if (is_current(path, fingerprint)) {
-      ++kept;
-      progress.step(entry.name, true);
-      continue;
-    }
-    const LabeledMesh labeled = load_labeled_mesh(entry);
-    const pipeline::MeshInputs inputs = pipeline::compute_mesh_inputs(labeled.mesh.working, args.options);
-    pipeline::CacheEntry cache;
-    cache.name = entry.name;
-    cache.split = to_string(entry.split);
-    cache.subset = entry.subset;
-    cache.mesh_path = entry.mesh_path;
-    cache.fingerprint = fingerprint;
-    cache.num_vertices = labeled.mesh.working.num_vertices();
-    cache.channel_names = inputs.descriptors.channel_names;
-    cache.descriptors.assign(inputs.descriptors.values.data(),
-                             inputs.descriptors.values.data() + inputs.descriptors.values.size());
-    cache.grids = inputs.grids;
-    cache.vertex_labels.assign(labeled.vertex_labels.begin(), labeled.vertex_labels.end());
-    pipeline::write_cache_entry(path, cache);
-    ++made;
-    progress.step(entry.name);
-  }
-  progress.finish();
-  std::cout << "preprocessed " << made << " meshes, kept " << kept << " current entries in " << args.out << "\n";
+  std::unique_ptr<ProgressMeter> progress;
+  pipeline::PreprocessCallbacks callbacks;
+  callbacks.on_start = [&](int meshes) { progress = std::make_unique<ProgressMeter>("preprocess", meshes, std::cerr); };
+  callbacks.on_mesh = [&](const std::string& name, bool kept) { progress->step(name, kept); };
+  callbacks.on_message = [](const std::string& line) { std::cerr << "\npatchseg: " << line << "\n"; };
+  const pipeline::PreprocessSummary summary = pipeline::preprocess_dataset(options, callbacks);
+  progress->finish();
+  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in "
+            << args.out << "\n";
 }
 
 }  // namespace

@@ -1,9 +1,6 @@
 // patchseg segment MESH -o OUT.ply [--model FILE]: body-part labels of any
-// supported mesh file. Writes OUT.ply (the input's vertices and triangles
-// with a colour and the label per vertex and face, and the vertex
-// confidences), the label files OUT.vertex.txt, OUT.face.txt and
-// OUT.confidence.txt (the prediction format `patchseg evaluate --pred`
-// reads) and OUT.png, the coloured mesh from the front and the back.
+// supported mesh file, written as OUT.ply, the label files and OUT.png
+// (pipeline/segmentation_files.hpp).
 
 #include <chrono>
 #include <filesystem>
@@ -11,15 +8,9 @@
 #include <iostream>
 
 #include "host/cl/device_context.hpp"
-#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/dataset/body_part_label.hpp"
-#include "host/dataset/label_file.hpp"
-#include "host/mesh/mesh_validation.hpp"
-#include "host/mesh/mesh_writer.hpp"
-#include "host/render/mesh_renderer.hpp"
-#include "host/render/png_writer.hpp"
-#include "pipeline/segmenter.hpp"
+#include "pipeline/segmentation_files.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/segment_options.hpp"
 
@@ -35,33 +26,9 @@ struct SegmentArgs {
   bool no_png = false;
 };
 
-std::string replace_extension(const std::string& path, const std::string& extension) {
-  return std::filesystem::path(path).replace_extension(extension).string();
-}
-
-void write_pictures(const TriangleMesh& mesh, const FaceData<int>& face_labels, int size,
-                    const std::string& path) {
-  FaceData<Rgb> colors(mesh.num_faces());
-  for (int f = 0; f < mesh.num_faces(); ++f) colors[f] = body_part_color(face_labels[f]);
-  MeshRenderOptions options;
-  options.width = options.height = size;
-  const RgbImage front = render_mesh(mesh, colors, upright_front_view(mesh), options);
-  const RgbImage back = render_mesh(mesh, colors, upright_back_view(mesh), options);
-  RgbImage both(2 * size, size);
-  blit(both, front, 0, 0);
-  blit(both, back, size, 0);
-  write_png(both, path);
-}
-
 void run_segment(const SegmentArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (std::filesystem::path(a.out).extension() != ".ply") {
-    throw InputError(a.out, "the output must be a .ply file (it carries colours and labels)");
-  }
-  const std::filesystem::path folder = std::filesystem::absolute(a.out).parent_path();
-  if (!std::filesystem::is_directory(folder)) {
-    throw InputError(a.out, "the folder " + folder.string() + " does not exist");
-  }
+  pipeline::check_segmentation_output(a.out);
   const ValidatedMesh mesh = load_mesh(a.mesh);
   for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
   const std::vector<std::string> models = a.models.empty() ? std::vector{pipeline::default_model_path()} : a.models;
@@ -81,24 +48,7 @@ void run_segment(const SegmentArgs& a) {
   };
   const pipeline::Segmentation s = segmenter.segment(mesh.working, mesh.input.faces, options);
 
-  MeshAttributes attributes;
-  attributes.vertex_labels = s.vertex_labels;
-  attributes.face_labels = s.face_labels;
-  attributes.vertex_confidence = s.vertex_confidence;
-  attributes.vertex_colors = VertexData<Rgb>(mesh.input.num_vertices());
-  for (int v = 0; v < mesh.input.num_vertices(); ++v) attributes.vertex_colors[v] = body_part_color(s.vertex_labels[v]);
-  attributes.face_colors = FaceData<Rgb>(mesh.input.num_faces());
-  for (int f = 0; f < mesh.input.num_faces(); ++f) attributes.face_colors[f] = body_part_color(s.face_labels[f]);
-  write_mesh(a.out, mesh.input, attributes);
-  write_label_file(replace_extension(a.out, ".vertex.txt"),
-                   std::vector<int>(s.vertex_labels.begin(), s.vertex_labels.end()));
-  write_label_file(replace_extension(a.out, ".face.txt"),
-                   std::vector<int>(s.face_labels.begin(), s.face_labels.end()));
-  write_file_atomically(replace_extension(a.out, ".confidence.txt"), [&](std::ostream& o) {
-    o << std::setprecision(6);
-    for (const float c : s.vertex_confidence) o << c << "\n";
-  });
-  if (!a.no_png) write_pictures(mesh.input, s.face_labels, a.image_size, replace_extension(a.out, ".png"));
+  pipeline::write_segmentation_files(a.out, mesh, s, {!a.no_png, a.image_size});
 
   std::array<int, kNumBodyParts> counts{};
   for (const int l : s.face_labels) ++counts[body_part_slot(l)];
@@ -114,8 +64,8 @@ void run_segment(const SegmentArgs& a) {
   std::cout << ")\nfaces per part:";
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
     std::cout << " " << body_part_name(l) << " " << counts[body_part_slot(l)] << ";";
-  std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + replace_extension(a.out, ".png"))
-            << " and the label files " << replace_extension(a.out, ".{vertex,face,confidence}.txt") << "\n";
+  std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + pipeline::companion_path(a.out, ".png"))
+            << " and the label files " << pipeline::companion_path(a.out, ".{vertex,face,confidence}.txt") << "\n";
 }
 
 }  // namespace

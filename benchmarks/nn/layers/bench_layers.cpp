@@ -25,7 +25,7 @@
 #include "nn/layers/conv3x3.hpp"
 #include "nn/layers/linear.hpp"
 #include "nn/layers/max_pool2x2.hpp"
-#include "nn/layers/op_description.hpp"
+#include "tests/support/op_description.hpp"
 #include "nn/layers/reference/batch_norm2d_reference.hpp"
 #include "nn/layers/reference/conv3x3_reference.hpp"
 #include "nn/layers/reference/linear_reference.hpp"

@@ -23,4 +23,4 @@ if(TARGET patchseg)
 endif()
 
 # The per-device CLBlast tuning store (host/cl/clblast_tuning.hpp).
-patchseg_add_test(test_clblast_tuning SOURCES test_clblast_tuning.cpp)
+patchseg_add_test(test_clblast_tuning SOURCES clblast_tuning_test.cpp)

@@ -90,16 +90,17 @@ TEST_CASE("the probability vote: a face's row is the mean of its corners' rows",
   patchseg::Triangles faces(2, 3);
   faces << 0, 1, 2, 1, 3, 2;
   // Two classes; vertex 1 is sure of class 1, vertices 0 and 2 lean to class 0.
-  const std::vector<float> vertices = {0.6f, 0.4f, 0.0f, 1.0f, 0.6f, 0.4f, 0.2f, 0.8f};
-  const std::vector<float> rows = patchseg::mean_corner_probabilities(faces, vertices, 2);
-  REQUIRE(rows.size() == 4);
+  const patchseg::VertexProbabilities vertices({0.6f, 0.4f, 0.0f, 1.0f, 0.6f, 0.4f, 0.2f, 0.8f}, 2);
+  const patchseg::FaceProbabilities rows = patchseg::mean_corner_probabilities(faces, vertices);
+  REQUIRE(rows.rows() == 2);
+  REQUIRE(rows.classes() == 2);
   // Face 0: two of its three corners lean to class 0, yet the mean is class 1's.
-  CHECK(rows[0] == Approx(1.2 / 3.0));
-  CHECK(rows[1] == Approx(1.8 / 3.0));
-  CHECK(rows[2] == Approx(0.8 / 3.0));
-  CHECK(rows[3] == Approx(2.2 / 3.0));
-  CHECK_THROWS_AS(patchseg::mean_corner_probabilities(faces, std::vector<float>(6, 0.5f), 2), patchseg::Error);
-  CHECK_THROWS_AS(patchseg::mean_corner_probabilities(faces, std::vector<float>(7, 0.5f), 2), patchseg::Error);
+  CHECK(rows(0, 0) == Approx(1.2 / 3.0));
+  CHECK(rows(0, 1) == Approx(1.8 / 3.0));
+  CHECK(rows(1, 0) == Approx(0.8 / 3.0));
+  CHECK(rows(1, 1) == Approx(2.2 / 3.0));
+  // Face 1 names vertex 3; three rows do not cover it.
+  CHECK_THROWS_AS(patchseg::mean_corner_probabilities(faces, patchseg::VertexProbabilities(3, 2)), patchseg::Error);
 }
 
 TEST_CASE("face vote rules have names", "[eval][vote]") {

@@ -6,4 +6,5 @@ patchseg_add_test(test_mesh SOURCES
   mannequin_test.cpp
   mesh_simplification_test.cpp
   mesh_stretch_test.cpp
+  class_probabilities_test.cpp
 )

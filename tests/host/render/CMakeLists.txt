@@ -1,5 +1,6 @@
 patchseg_add_test(test_host_render SOURCES
   png_writer_test.cpp
   mesh_renderer_test.cpp
+  colormap_test.cpp
   LIBS PNG::PNG
 )

@@ -55,3 +55,21 @@ TEST_CASE("the back view mirrors the front view", "[render]") {
   CHECK(back.at(24, 24) == Rgb{200, 0, 0});
   CHECK_THROWS_AS(render_mesh(mesh, FaceData<Rgb>(1), front_view(), options), Error);
 }
+
+TEST_CASE("two renders side by side are the two views' pictures, left then right", "[render]") {
+  const TriangleMesh mesh = two_triangles();
+  const FaceData<Rgb> colors(2, Rgb{200, 0, 0});
+  MeshRenderOptions options;
+  options.width = 40;
+  options.height = 30;
+  const RgbImage front = render_mesh(mesh, colors, front_view(), options);
+  const RgbImage back = render_mesh(mesh, colors, back_view(), options);
+  const RgbImage both = render_side_by_side(mesh, colors, front_view(), back_view(), options);
+  REQUIRE(both.width == 80);
+  REQUIRE(both.height == 30);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      CHECK(both.at(x, y) == front.at(x, y));
+      CHECK(both.at(x + 40, y) == back.at(x, y));
+    }
+}

@@ -1,4 +1,4 @@
-#include "nn/layers/op_description.hpp"
+#include "tests/support/op_description.hpp"
 
 #include <cmath>
 

@@ -1,0 +1,42 @@
+#pragma once
+// Copies of a dataset's labelled meshes at another resolution, tessellation
+// or proportion, as a generic-layout dataset (OUT/<split>/<name>.obj with
+// <name>.face.txt), the labels carried exactly:
+// - Loop subdivision: every new triangle lies in one old triangle and takes
+//   its label (a model's accuracy on finer meshes);
+// - remeshing: each subdivided mesh simplified to a multiple of its input's
+//   vertex count (quadric edge collapses), every face labelled by the nearest
+//   subdivided face (the same surface with new connectivity);
+// - stretching, first: x, y and z multiplied by factors drawn in
+//   [1 - A, 1 + A] per mesh from a seed and its name (other body
+//   proportions, for training-data augmentation).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace patchseg::pipeline {
+
+struct DatasetCopyOptions {
+  std::string dataset, out, split = "test";  // split: all, train or test
+  int levels = 1;             // subdivision steps (each makes 4x the faces)
+  double remesh_ratio = 0.0;  // 0: keep the subdivided mesh
+  double stretch = 0.0;       // 0: keep the proportions
+  std::uint64_t seed = 1;     // of the stretch factors
+};
+
+struct MeshCopy {
+  std::string name;
+  int input_vertices = 0, vertices = 0;
+  Eigen::Vector3d stretch_factors;
+};
+
+// Writes the copies; `on_mesh` hears of each. Throws Error when the options
+// would copy the meshes unchanged, InputError for a split without labelled
+// meshes or a mesh that cannot be read (checked before anything is written).
+// Returns the number of meshes written.
+int copy_dataset(const DatasetCopyOptions& options, const std::function<void(const MeshCopy&)>& on_mesh = {});
+
+}  // namespace patchseg::pipeline

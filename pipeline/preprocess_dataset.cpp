@@ -1,0 +1,74 @@
+#include "pipeline/preprocess_dataset.hpp"
+
+#include <filesystem>
+
+#include "host/core/error.hpp"
+#include "host/dataset/dataset_check.hpp"
+#include "host/dataset/dataset_index.hpp"
+#include "host/dataset/labeled_mesh.hpp"
+#include "pipeline/model_inputs.hpp"
+#include "pipeline/preprocess_cache.hpp"
+
+namespace patchseg::pipeline {
+namespace {
+
+// True when `path` holds a valid entry made with `fingerprint`.
+bool is_current(const std::string& path, const std::string& fingerprint, const PreprocessCallbacks& callbacks) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    return read_cache_entry(path).fingerprint == fingerprint;
+  } catch (const InputError& e) {
+    if (callbacks.on_message) callbacks.on_message(std::string("remaking ") + e.what());
+    return false;
+  }
+}
+
+CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options, const std::string& fingerprint) {
+  const LabeledMesh labeled = load_labeled_mesh(entry);
+  const MeshInputs inputs = compute_mesh_inputs(labeled.mesh.working, options);
+  CacheEntry cache;
+  cache.name = entry.name;
+  cache.split = to_string(entry.split);
+  cache.subset = entry.subset;
+  cache.mesh_path = entry.mesh_path;
+  cache.fingerprint = fingerprint;
+  cache.num_vertices = labeled.mesh.working.num_vertices();
+  cache.channel_names = inputs.descriptors.channel_names;
+  cache.descriptors.assign(inputs.descriptors.values.data(),
+                           inputs.descriptors.values.data() + inputs.descriptors.values.size());
+  cache.grids = inputs.grids;
+  cache.vertex_labels.assign(labeled.vertex_labels.begin(), labeled.vertex_labels.end());
+  return cache;
+}
+
+}  // namespace
+
+PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const PreprocessCallbacks& callbacks) {
+  FeatureSet::parse(options.inputs.descriptors.feature_set);  // refuse a bad set before any work
+  const std::vector<DatasetEntry> entries = split_entries(index_dataset(options.dataset), options.split);
+
+  const std::string fingerprint = preprocess_fingerprint(options.inputs);
+  require_loadable(entries);
+  if (callbacks.on_start) callbacks.on_start(static_cast<int>(entries.size()));
+  PreprocessSummary summary;
+  for (const auto& entry : entries) {
+    const std::filesystem::path folder = std::filesystem::path(options.out) / to_string(entry.split);
+    std::filesystem::create_directories(folder);
+    const std::string path = (folder / (entry.name + ".psc")).string();
+    const bool kept = is_current(path, fingerprint, callbacks);
+    if (kept) {
+      ++summary.kept;
+    } else {
+      write_cache_entry(path, make_entry(entry, options.inputs, fingerprint));
+      ++summary.made;
+    }
+    if (callbacks.on_mesh) callbacks.on_mesh(entry.name, kept);
+  }
+  return summary;
+}
+
+MeshInputOptions model_preprocess_options(const std::string& path) {
+  return model_inputs(nn::read_checkpoint(path), path).options;
+}
+
+}  // namespace patchseg::pipeline

@@ -1,0 +1,40 @@
+#pragma once
+// Preprocessing a dataset: the descriptors and grid maps of every labelled
+// mesh of a split, one cache entry per mesh (pipeline/preprocess_cache.hpp).
+// Entries already made with the same options are kept, so an interrupted run
+// resumes where it stopped.
+
+#include <functional>
+#include <string>
+
+#include "pipeline/mesh_inputs.hpp"
+
+namespace patchseg::pipeline {
+
+struct PreprocessOptions {
+  std::string dataset;      // dataset folder (MeshCNN, Maron et al. or generic layout)
+  std::string out;          // cache folder: entries go to <out>/<split>/<name>.psc
+  std::string split = "all";  // all, train or test
+  MeshInputOptions inputs;
+};
+
+struct PreprocessCallbacks {
+  std::function<void(int meshes)> on_start;                        // before the first mesh
+  std::function<void(const std::string& name, bool kept)> on_mesh;  // after each mesh
+  std::function<void(const std::string& line)> on_message;          // an entry remade, and why
+};
+
+struct PreprocessSummary {
+  int made = 0;  // entries computed
+  int kept = 0;  // entries already current
+};
+
+// Throws InputError for a dataset without labelled meshes in the split or a
+// mesh that cannot be read (every mesh is checked before any work).
+PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const PreprocessCallbacks& callbacks = {});
+
+// The preprocess options the model at `path` was trained on (preprocess
+// --like): a cache to train or fine-tune a model like it on.
+MeshInputOptions model_preprocess_options(const std::string& path);
+
+}  // namespace patchseg::pipeline

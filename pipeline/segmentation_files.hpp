@@ -1,0 +1,33 @@
+#pragma once
+// The files `patchseg segment` writes for one mesh:
+//   OUT.ply             the input's vertices and triangles with a colour and
+//                       the label (1..8) per vertex and face, and the vertex
+//                       confidences
+//   OUT.vertex.txt, OUT.face.txt, OUT.confidence.txt
+//                       one line per vertex / face (the prediction format
+//                       `patchseg evaluate --pred` reads)
+//   OUT.png             the coloured mesh from the front and the back
+// Each is written atomically.
+
+#include <string>
+
+#include "host/mesh/mesh_validation.hpp"
+#include "pipeline/segmenter.hpp"
+
+namespace patchseg::pipeline {
+
+struct SegmentationFileOptions {
+  bool picture = true;   // write OUT.png
+  int image_size = 512;  // pixels per view
+};
+
+// `out` must end in .ply and its folder exist (InputError naming `out`
+// otherwise; checked by check_segmentation_output before any work).
+void check_segmentation_output(const std::string& out);
+void write_segmentation_files(const std::string& out, const ValidatedMesh& mesh, const Segmentation& segmentation,
+                              const SegmentationFileOptions& options = {});
+
+// OUT.png beside OUT.ply, OUT.vertex.txt, ...: `out` with another extension.
+std::string companion_path(const std::string& out, const std::string& extension);
+
+}  // namespace patchseg::pipeline

@@ -1,0 +1,334 @@
+#include "pipeline/training_run.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string_view>
+
+#include "host/cl/device_context.hpp"
+#include "host/core/atomic_file.hpp"
+#include "host/core/error.hpp"
+#include "host/render/curve_plot.hpp"
+#include "host/render/png_writer.hpp"
+#include "nn/checkpoint.hpp"
+#include "pipeline/cache_sample_source.hpp"
+#include "pipeline/model_inputs.hpp"
+
+namespace patchseg::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunFiles {
+  explicit RunFiles(const std::string& out)
+      : folder(out),
+        checkpoint(folder / "checkpoint.psm"),
+        model(folder / "model.psm"),
+        best(folder / "best.json"),
+        log(folder / "log.csv"),
+        curves(folder / "curves.png"),
+        record(folder / "run.json") {}
+  fs::path folder, checkpoint, model, best, log, curves, record;
+};
+
+nlohmann::json read_run_record(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "cannot read it (is " + path.parent_path().string() +
+                                               " a patchseg train --out folder?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), std::string("malformed: ") + e.what());
+  }
+}
+
+void write_curves(const RunFiles& files) {
+  std::vector<double> loss, accuracy, validation_loss, validation_accuracy;
+  const double missing = std::numeric_limits<double>::quiet_NaN();
+  for (const nn::EpochRecord& r : nn::read_training_log(files.log.string())) {
+    loss.push_back(r.loss);
+    accuracy.push_back(r.accuracy);
+    validation_loss.push_back(r.validated ? r.validation_loss : missing);
+    validation_accuracy.push_back(r.validated ? r.validation_accuracy : missing);
+  }
+  const Rgb train{31, 119, 180}, validation{214, 39, 40};
+  const std::vector<CurvePanel> panels = {{{{loss, train}, {validation_loss, validation}}, false},
+                                          {{{accuracy, train}, {validation_accuracy, validation}}, true}};
+  write_png(plot_curves(panels), files.curves.string());
+}
+
+// `word` as one POSIX shell word: single-quoted unless it is plain.
+std::string shell_word(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || std::string_view("_./:=+-,@%").find(ch) != std::string_view::npos;
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (const char ch : word) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return quoted + "'";
+}
+
+std::vector<std::string> names(const std::vector<CacheEntry>& entries) {
+  std::vector<std::string> n;
+  for (const CacheEntry& e : entries) n.push_back(e.name);
+  return n;
+}
+
+// The epoch model.psm holds, kept in best.json across resumes.
+struct BestEpoch {
+  int epoch = -1;
+  double accuracy = -1.0;
+};
+
+BestEpoch read_best(const fs::path& path) {
+  BestEpoch b;
+  std::ifstream in(path);
+  if (!in) return b;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    b.epoch = j.at("epoch").get<int>();
+    if (j.contains("validation_accuracy")) b.accuracy = j.at("validation_accuracy").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), std::string("malformed: ") + e.what());
+  }
+  return b;
+}
+
+// init: the checkpoint to start from. Its architecture is the run's (a
+// width given must agree).
+nn::Checkpoint read_initial_model(TrainingRunOptions& options) {
+  nn::Checkpoint initial = nn::read_checkpoint(options.init);
+  if (options.width != 0 && options.width != initial.model.width) {
+    std::ostringstream message;
+    message << "the model has width " << initial.model.width << ", --width " << options.width << " was given";
+    throw InputError(options.init, message.str());
+  }
+  options.width = initial.model.width;
+  options.batch_norm = initial.model.batch_norm;
+  return initial;
+}
+
+// The training meshes of every cache, pooled; all made with the same
+// preprocess options (and with the options `initial` was trained on).
+std::vector<CacheEntry> pooled_training_meshes(const TrainingRunOptions& options, const nn::Checkpoint* initial,
+                                               const TrainingRunCallbacks& callbacks) {
+  std::vector<CacheEntry> pooled;
+  for (const std::string& cache : options.caches) {
+    if (callbacks.on_message) callbacks.on_message("reading " + cache + "/train");
+    std::vector<CacheEntry> entries = read_cache_split(cache, "train");
+    if (!pooled.empty() && entries.front().fingerprint != pooled.front().fingerprint) {
+      throw InputError(cache, "made with other preprocess options than " + options.caches.front() +
+                                  " (preprocess every cache with the same options)");
+    }
+    std::move(entries.begin(), entries.end(), std::back_inserter(pooled));
+  }
+  if (initial && preprocess_fingerprint(model_inputs(*initial, options.init).options) != pooled.front().fingerprint) {
+    throw InputError(options.caches.front(), "made with other preprocess options than " + options.init +
+                                                 " was trained on (make the cache with preprocess --like " +
+                                                 options.init + ")");
+  }
+  return pooled;
+}
+
+std::string describe_epoch(const nn::EpochRecord& r, int epochs) {
+  std::ostringstream line;
+  line << "epoch " << r.epoch + 1 << "/" << epochs << ": loss " << r.loss << " acc " << r.accuracy;
+  if (r.validated) line << ", validation loss " << r.validation_loss << " acc " << r.validation_accuracy;
+  line << " (" << r.seconds << " s)";
+  return line.str();
+}
+
+}  // namespace
+
+void apply_recipe(TrainingRunOptions& options) {
+  if (options.recipe != "cpu" && options.recipe != "paper") throw Error("unknown recipe " + options.recipe);
+  const Recipe& r = options.recipe == "cpu" ? kCpuRecipe : kPaperRecipe;
+  if (options.width == 0) options.width = r.width;
+  if (options.epochs == 0) options.epochs = r.epochs;
+  if (options.samples_per_class < 0) options.samples_per_class = r.samples_per_class;
+  if (options.lr_start == 0) options.lr_start = r.lr_start;
+  if (options.lr_end == 0) options.lr_end = r.lr_end;
+}
+
+nlohmann::json recorded_options(const TrainingRunOptions& o) {
+  nlohmann::json record = {{"cache", o.caches},
+                           {"recipe", o.recipe},
+                           {"width", o.width},
+                           {"epochs", o.epochs},
+                           {"samples-per-class", o.samples_per_class},
+                           {"lr-start", o.lr_start},
+                           {"lr-end", o.lr_end},
+                           {"schedule", o.schedule},
+                           {"batch", o.batch},
+                           {"batch-norm", o.batch_norm},
+                           {"dropout", o.dropout},
+                           {"validation-fraction", o.validation_fraction},
+                           {"validation-samples", o.validation_samples},
+                           {"seed", o.seed},
+                           {"mirror", o.mirror}};
+  if (!o.init.empty()) record["init"] = o.init;
+  return record;
+}
+
+nlohmann::json read_recorded_options(const std::string& run) {
+  const fs::path path = RunFiles(run).record;
+  const nlohmann::json record = read_run_record(path);
+  if (!record.contains("options") || !record.at("options").is_object()) {
+    throw InputError(path.string(), "records no options (a run started by an earlier release): give them again");
+  }
+  return record.at("options");
+}
+
+std::string canonical_command(const TrainingRunOptions& o) {
+  std::ostringstream c;
+  c << "patchseg train";
+  for (const std::string& cache : o.caches) c << " --cache " << shell_word(cache);
+  c << " --out " << shell_word(o.out);
+  if (!o.init.empty()) c << " --init " << shell_word(o.init);
+  c << " --recipe " << o.recipe << " --width " << o.width << " --epochs " << o.epochs << " --samples-per-class "
+    << o.samples_per_class << " --lr-start " << o.lr_start << " --lr-end " << o.lr_end << " --schedule "
+    << o.schedule << " --batch " << o.batch << " --batch-norm " << (o.batch_norm ? "true" : "false")
+    << " --dropout " << o.dropout << " --validation-fraction " << o.validation_fraction
+    << " --validation-samples " << o.validation_samples << " --seed " << o.seed << " --mirror " << o.mirror;
+  return c.str();
+}
+
+std::vector<std::string> held_out_meshes(const std::string& run) {
+  const fs::path path = RunFiles(run).record;
+  const nlohmann::json record = read_run_record(path);
+  std::vector<std::string> held_out;
+  try {
+    const nlohmann::json& list = record.at("validation_meshes");
+    if (!list.is_array()) throw InputError(path.string(), "validation_meshes is not a list of mesh names");
+    held_out = list.get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), std::string("malformed: ") + e.what());
+  }
+  if (held_out.empty()) throw InputError(path.string(), "the run held out no validation mesh");
+  return held_out;
+}
+
+TrainingRunResult run_training(TrainingRunOptions options, const TrainingRunCallbacks& callbacks) {
+  TrainingRunOptions& a = options;
+  // Resuming, the weights come from the run's checkpoint instead.
+  std::optional<nn::Checkpoint> initial;
+  if (!a.init.empty() && !a.resume) initial = read_initial_model(a);
+  apply_recipe(a);
+  const RunFiles files(a.out);
+  if (a.resume && !fs::exists(files.checkpoint)) {
+    throw InputError(files.checkpoint.string(), "nothing to resume: no checkpoint in " + a.out);
+  }
+  if (!a.resume && fs::exists(files.checkpoint)) {
+    throw InputError(files.checkpoint.string(),
+                     "a run is already here: pass --resume to continue it or choose another --out");
+  }
+  if (a.caches.empty()) throw InputError(files.record.string(), "records no cache to resume from: pass --cache");
+  std::vector<CacheEntry> train_entries = pooled_training_meshes(a, initial ? &*initial : nullptr, callbacks);
+  // By name: copies of a mesh in several caches (say, remeshed) all land on one side.
+  std::vector<CacheEntry> validation_entries;
+  split_validation(train_entries, a.validation_fraction, validation_entries);
+  if (train_entries.empty()) throw InputError(a.caches.front(), "every training mesh fell into validation");
+  const std::vector<std::string> train_names = names(train_entries);
+  const std::vector<std::string> validation_names = names(validation_entries);
+
+  cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
+  CacheSampleSource train(context, std::move(train_entries));
+  std::unique_ptr<CacheSampleSource> validation;
+  if (!validation_entries.empty()) {
+    validation = std::make_unique<CacheSampleSource>(context, std::move(validation_entries));
+  }
+
+  nn::Vgg16Options model_options = initial ? initial->model : nn::Vgg16Options{};
+  model_options.input_channels = train.sample_shape().c;
+  model_options.input_size = train.sample_shape().h;
+  model_options.width = a.width;
+  model_options.batch_norm = a.batch_norm;
+  model_options.dropout = a.dropout;
+  model_options.seed = a.seed;
+  nn::Vgg16 model(context, model_options);
+  if (initial) nn::restore_checkpoint(*initial, a.init, model, nullptr);
+
+  const CacheEntry& first = train.entries().front();
+  nn::TrainerOptions t;
+  t.epochs = a.epochs;
+  t.batch_size = a.batch;
+  t.samples_per_class = a.samples_per_class;
+  t.schedule = {nn::parse_schedule_kind(a.schedule), a.lr_start, a.lr_end};
+  t.seed = a.seed;
+  t.mirror_probability = a.mirror;
+  t.inputs = describe_model_inputs(first.fingerprint, first.channel_names);
+  t.checkpoint_path = files.checkpoint.string();
+  t.log_path = files.log.string();
+  t.validation_samples = a.validation_samples;
+  t.progress_every = a.progress_every;
+  t.on_progress = callbacks.on_progress;
+  BestEpoch best = read_best(files.best);
+  std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
+  t.on_epoch = [&](const nn::EpochRecord& r) {
+    write_curves(files);
+    // Without validation meshes model.psm follows the latest epoch, the end of the
+    // schedule: training accuracy (under dropout, over weights that move during the
+    // epoch) would pick an epoch by noise.
+    if (!r.validated || r.validation_accuracy > best.accuracy) {
+      best = {r.epoch, r.validated ? r.validation_accuracy : -1.0};
+      // Weights and state, without the optimizer's velocities (resuming reads checkpoint.psm).
+      nn::save_checkpoint(files.model.string(), trainer->model(), nullptr, trainer->state());
+      nlohmann::json best_json = {{"epoch", r.epoch}, {"validated", r.validated}};
+      if (r.validated) best_json["validation_accuracy"] = r.validation_accuracy;
+      write_file_atomically(files.best.string(), [&](std::ostream& o) { o << best_json.dump(2) << "\n"; });
+    }
+    if (callbacks.on_message) callbacks.on_message(describe_epoch(r, a.epochs));
+  };
+  // Made only once the inputs have been read and the device opened; a fresh
+  // run that fails before its first checkpoint (a device limit, say) takes
+  // its folder away again, so a failed start leaves nothing behind.
+  const bool new_folder = !fs::exists(files.folder);
+  fs::create_directories(files.folder);
+  trainer.emplace(model, t);
+  if (a.resume) trainer->resume(files.checkpoint.string());
+
+  const nlohmann::json description = {
+      {"command", canonical_command(a)},
+      {"options", recorded_options(a)},
+      {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)},
+      {"init", a.init.empty() ? nlohmann::json() : nlohmann::json(a.init)},
+      {"recipe", a.recipe}, {"device", context.info().name},
+      {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
+      {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
+      {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
+      {"seed", a.seed}, {"mirror", a.mirror}, {"validation_fraction", a.validation_fraction},
+      {"validation_samples", a.validation_samples}, {"train_meshes", train_names},
+      {"validation_meshes", validation_names}, {"train_samples", train.size()},
+      {"inputs", nlohmann::json::parse(t.inputs)}};
+  write_file_atomically(files.record.string(), [&](std::ostream& o) { o << description.dump(2) << "\n"; });
+  if (callbacks.on_message) {
+    std::ostringstream line;
+    line << nn::describe(model_options) << ", " << model.parameter_count() << " parameters, "
+         << train_names.size() << " training meshes (" << train.size() << " samples), " << validation_names.size()
+         << " validation meshes, on " << context.info().name << "; starting at epoch "
+         << trainer->state().epoch + 1 << "/" << a.epochs;
+    callbacks.on_message(line.str());
+  }
+  try {
+    trainer->fit(train, validation.get());
+  } catch (...) {
+    std::error_code ignored;
+    if (new_folder && !fs::exists(files.checkpoint)) fs::remove_all(files.folder, ignored);
+    throw;
+  }
+  TrainingRunResult result;
+  result.epochs = a.epochs;
+  result.validated = !validation_names.empty();
+  result.best_epoch = best.epoch;
+  result.best_accuracy = best.accuracy;
+  result.model_path = files.model.string();
+  return result;
+}
+
+}  // namespace patchseg::pipeline

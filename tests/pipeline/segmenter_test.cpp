@@ -1,0 +1,121 @@
+// Segmentation of a mesh by checkpoints: the labels are the argmax of the
+// probabilities, chunking and an ensemble of a model with itself change
+// nothing, a simplified mesh carries its labels back, and models that cannot
+// be averaged are refused.
+
+#include "pipeline/segmenter.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "host/core/error.hpp"
+#include "host/mesh/mannequin.hpp"
+#include "nn/checkpoint.hpp"
+#include "pipeline/model_inputs.hpp"
+#include "pipeline/preprocess_cache.hpp"
+#include "tests/nn/nn_test_support.hpp"
+#include "tests/nn/training_test_support.hpp"
+#include "tests/support/temp_path.hpp"
+
+using namespace patchseg;
+using namespace patchseg::pipeline;
+using patchseg::nn::testing::device;
+
+namespace {
+
+// An untrained width-1/8 VGG16 on the default inputs (WCA, 32 x 32), saved
+// with its inputs record as `patchseg train` saves a model.
+std::string untrained_model(const std::string& name, int classes = 8, std::uint64_t seed = 5) {
+  const MeshInputOptions inputs;
+  const std::vector<std::string> channels = descriptor_channel_names(FeatureSet::parse(inputs.descriptors.feature_set));
+  nn::Vgg16Options options = nn::testing::tiny_vgg16(static_cast<int>(channels.size()), true, seed);
+  options.classes = classes;
+  nn::Vgg16 model(device(), options);
+  nn::TrainingState state;
+  state.inputs = describe_model_inputs(preprocess_fingerprint(inputs), channels);
+  const std::string path = patchseg::testing::temp_path("patchseg_segmenter_test", name).string();
+  nn::save_checkpoint(path, model, nullptr, state);
+  return path;
+}
+
+const TriangleMesh& coarse_figure() {
+  static const TriangleMesh mesh = [] {
+    MannequinOptions m;
+    m.cell_size = 0.12;
+    return make_mannequin(m).mesh;
+  }();
+  return mesh;
+}
+
+void check_close(const VertexProbabilities& got, const VertexProbabilities& want) {
+  REQUIRE(got.rows() == want.rows());
+  REQUIRE(got.classes() == want.classes());
+  for (std::size_t i = 0; i < got.values().size(); ++i) {
+    INFO("entry " << i);
+    CHECK(got.values()[i] == Approx(want.values()[i]).margin(1e-6));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("segmenter: labels and confidences follow the vertex probabilities", "[pipeline][segmenter]") {
+  const TriangleMesh& mesh = coarse_figure();
+  Segmenter segmenter(device(), {untrained_model("a.psm")});
+  SegmentOptions options;
+  options.max_vertices = 0;
+  const Segmentation s = segmenter.segment(mesh, mesh.faces, options);
+  const auto n = static_cast<std::size_t>(mesh.num_vertices());
+  REQUIRE(s.probabilities.rows() == n);
+  REQUIRE(s.probabilities.classes() == 8);
+  REQUIRE(s.vertex_labels.size() == n);
+  REQUIRE(s.face_labels.size() == static_cast<std::size_t>(mesh.num_faces()));
+  CHECK(s.classified_vertices == mesh.num_vertices());
+  CHECK(s.chunks == 1);
+  for (std::size_t v = 0; v < n; ++v) {
+    INFO("vertex " << v);
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c) sum += s.probabilities(v, c);
+    CHECK(sum == Approx(1.0).margin(1e-5));
+    CHECK(s.vertex_labels[v] == s.probabilities.argmax(v) + 1);
+    CHECK(s.vertex_confidence[v] == s.probabilities(v, s.vertex_labels[v] - 1));
+  }
+  for (const int label : s.face_labels) CHECK((label >= 1 && label <= 8));
+
+  SECTION("chunks of a few vertices give the same probabilities") {
+    SegmentOptions chunked = options;
+    chunked.max_grid_bytes = 7 * 32 * 32 * 3 * 8;  // seven vertices' grid maps
+    const Segmentation c = segmenter.segment(mesh, mesh.faces, chunked);
+    CHECK(c.chunks == (mesh.num_vertices() + 6) / 7);
+    check_close(c.probabilities, s.probabilities);
+  }
+  SECTION("a model averaged with itself is the model") {
+    const std::string path = untrained_model("a.psm");
+    Segmenter twice(device(), {path, path});
+    check_close(twice.segment(mesh, mesh.faces, options).probabilities, s.probabilities);
+  }
+  SECTION("a simplified mesh gives every vertex the probabilities of a classified one") {
+    SegmentOptions simplified = options;
+    simplified.max_vertices = mesh.num_vertices() / 2;
+    const Segmentation c = segmenter.segment(mesh, mesh.faces, simplified);
+    CHECK(c.classified_vertices <= simplified.max_vertices);
+    REQUIRE(c.probabilities.rows() == n);
+    for (std::size_t v = 0; v < n; ++v) CHECK(c.vertex_labels[v] == c.probabilities.argmax(v) + 1);
+  }
+}
+
+TEST_CASE("segmenter: models of other class counts or without inputs are refused", "[pipeline][segmenter]") {
+  const std::string eight = untrained_model("eight.psm");
+  const std::string six = untrained_model("six.psm", 6);
+  CHECK_THROWS_AS(Segmenter(device(), {eight, six}), InputError);
+  CHECK_THROWS_AS(Segmenter(device(), {}), Error);
+  nn::Vgg16 bare(device(), nn::testing::tiny_vgg16(31));
+  const std::string no_inputs = patchseg::testing::temp_path("patchseg_segmenter_test", "bare.psm").string();
+  nn::save_checkpoint(no_inputs, bare, nullptr, nn::TrainingState{});
+  try {
+    Segmenter refused(device(), {no_inputs});
+    FAIL("a model without an inputs record was accepted");
+  } catch (const InputError& e) {
+    CHECK(e.path() == no_inputs);
+  }
+}
