@@ -1,4 +1,5 @@
 target_sources(patchseg_host PRIVATE
   atomic_file.cpp
+  binary_container.cpp
   progress_meter.cpp
 )
