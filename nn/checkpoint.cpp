@@ -1,44 +1,44 @@
 #include "nn/checkpoint.hpp"
 
-#include <bit>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
-#include "host/core/atomic_file.hpp"
+#include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/json_integer.hpp"
 
 namespace patchseg::nn {
 
-static_assert(std::endian::native == std::endian::little,
-              "checkpoints store little-endian values and are read by memcpy");
-
 namespace {
 
 using nlohmann::json;
 
-constexpr char kMagic[8] = {'P', 'S', 'G', 'C', 'K', 'P', 'T', '\0'};
-constexpr std::size_t kPreambleBytes = 40;  // magic, version, flags, sizes, checksum
 constexpr const char* kFormatName = "patchseg-checkpoint";
 
-template <typename T>
-void put(std::string& out, T value) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  out.append(bytes, sizeof(T));
+// Version 1 keeps each tensor's offset and count in its "tensors" entry.
+std::vector<ContainerArray> version1_arrays(const json& header, std::uint64_t /*payload_bytes*/) {
+  std::vector<ContainerArray> arrays;
+  for (const json& t : header.at("tensors")) {
+    ContainerArray a;
+    a.name = t.at("name").get<std::string>();
+    if (t.at("dtype").get<std::string>() != "float32")
+      throw Error("tensor " + a.name + " has unsupported dtype " + t.at("dtype").dump());
+    a.type = ContainerElement::kFloat32;
+    a.offset = json_integer_at<std::uint64_t>(t, "offset");
+    a.count = json_integer_at<std::uint64_t>(t, "count");
+    arrays.push_back(std::move(a));
+  }
+  return arrays;
 }
 
-template <typename T>
-T get(const std::string& in, std::size_t offset) {
-  T value;
-  std::memcpy(&value, in.data() + offset, sizeof(T));
-  return value;
+const ContainerFormat& checkpoint_format() {
+  static const ContainerFormat format{
+      {'P', 'S', 'G', 'C', 'K', 'P', 'T', '\0'}, "checkpoint", kCheckpointVersion, version1_arrays};
+  return format;
 }
 
 json model_to_json(const Vgg16Options& o, std::uint64_t training_steps) {
@@ -124,12 +124,6 @@ TrainingState training_from_json(const json& j) {
   return t;
 }
 
-std::string hex(std::uint64_t v) {
-  std::ostringstream s;
-  s << "0x" << std::hex << v;
-  return s.str();
-}
-
 std::string channels_str(const std::vector<int>& c) {
   std::string s;
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -185,101 +179,28 @@ Checkpoint capture_checkpoint(Vgg16& model, const Sgd* sgd, const TrainingState&
 }
 
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
-  json directory = json::array();
-  std::uint64_t offset = 0;
+  json tensors = json::array();
   for (const CheckpointTensor& t : checkpoint.tensors) {
     if (t.values.size() != t.shape.count()) {
       throw Error("checkpoint " + path + ": tensor " + t.name + " of shape " + t.shape.str() +
                   " has " + std::to_string(t.values.size()) + " values");
     }
-    directory.push_back({{"name", t.name},
-                         {"dtype", "float32"},
-                         {"shape", {t.shape.n, t.shape.c, t.shape.h, t.shape.w}},
-                         {"offset", offset},
-                         {"count", t.values.size()}});
-    offset += t.values.size() * sizeof(float);
+    tensors.push_back({{"name", t.name}, {"shape", {t.shape.n, t.shape.c, t.shape.h, t.shape.w}}});
   }
-  const json header_json = {{"format", kFormatName},
-                            {"model", model_to_json(checkpoint.model, checkpoint.model_training_steps)},
-                            {"training", training_to_json(checkpoint.training)},
-                            {"tensors", directory}};
-  const std::string header = header_json.dump(1);
-  std::uint64_t hash = fnv1a64(header.data(), header.size());
-  for (const CheckpointTensor& t : checkpoint.tensors) {
-    hash = fnv1a64(t.values.data(), t.values.size() * sizeof(float), hash);
-  }
-  std::string preamble(kMagic, sizeof(kMagic));
-  put<std::uint32_t>(preamble, kCheckpointVersion);
-  put<std::uint32_t>(preamble, 0);  // flags: none defined
-  put<std::uint64_t>(preamble, header.size());
-  put<std::uint64_t>(preamble, offset);
-  put<std::uint64_t>(preamble, hash);
-  write_file_atomically(
-      path,
-      [&](std::ostream& out) {
-        out.write(preamble.data(), static_cast<std::streamsize>(preamble.size()));
-        out.write(header.data(), static_cast<std::streamsize>(header.size()));
-        for (const CheckpointTensor& t : checkpoint.tensors) {
-          out.write(reinterpret_cast<const char*>(t.values.data()),
-                    static_cast<std::streamsize>(t.values.size() * sizeof(float)));
-        }
-        if (!out) throw InputError(path, "writing the checkpoint failed");
-      },
-      /*binary=*/true);
+  json header = {{"format", kFormatName},
+                 {"model", model_to_json(checkpoint.model, checkpoint.model_training_steps)},
+                 {"training", training_to_json(checkpoint.training)},
+                 {"tensors", std::move(tensors)}};
+  BinaryContainerWriter writer(std::move(header));
+  for (const CheckpointTensor& t : checkpoint.tensors) writer.add_array(t.name, t.values.data(), t.values.size());
+  writer.write(path, checkpoint_format());
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the checkpoint");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, "reading the checkpoint failed");
-
-  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
-    if (bytes.size() < sizeof(kMagic) &&
-        std::memcmp(bytes.data(), kMagic, bytes.size()) == 0) {
-      throw InputError(path, "truncated checkpoint: " + std::to_string(bytes.size()) +
-                                 " bytes, shorter than the " + std::to_string(kPreambleBytes) +
-                                 "-byte preamble");
-    }
-    throw InputError(path, "not a PatchSeg checkpoint (bad magic)");
-  }
-  if (bytes.size() < kPreambleBytes) {
-    throw InputError(path, "truncated checkpoint: " + std::to_string(bytes.size()) +
-                               " bytes, shorter than the " + std::to_string(kPreambleBytes) +
-                               "-byte preamble");
-  }
-  const auto version = get<std::uint32_t>(bytes, 8);
-  if (version != kCheckpointVersion) {
-    throw InputError(path, "checkpoint format version " + std::to_string(version) +
-                               " is not supported (this build reads version " +
-                               std::to_string(kCheckpointVersion) + ")");
-  }
-  const auto flags = get<std::uint32_t>(bytes, 12);
-  if (flags != 0) throw InputError(path, "unsupported checkpoint flags " + hex(flags));
-  const auto header_bytes = get<std::uint64_t>(bytes, 16);
-  const auto payload_bytes = get<std::uint64_t>(bytes, 24);
-  const auto stored_hash = get<std::uint64_t>(bytes, 32);
-  const std::uint64_t available = bytes.size() - kPreambleBytes;
-  if (header_bytes > available || payload_bytes > available - header_bytes) {
-    throw InputError(path, "truncated checkpoint: the preamble announces " +
-                               std::to_string(kPreambleBytes + header_bytes + payload_bytes) +
-                               " bytes, the file has " + std::to_string(bytes.size()));
-  }
-  if (header_bytes + payload_bytes != available) {
-    throw InputError(path, "checkpoint has " +
-                               std::to_string(available - header_bytes - payload_bytes) +
-                               " unexpected trailing bytes");
-  }
-  const std::uint64_t hash = fnv1a64(bytes.data() + kPreambleBytes, header_bytes + payload_bytes);
-  if (hash != stored_hash) {
-    throw InputError(path, "checkpoint checksum mismatch (stored " + hex(stored_hash) +
-                               ", computed " + hex(hash) + "): the file is corrupt");
-  }
-
+  const BinaryContainer file = BinaryContainer::read(path, checkpoint_format());
   Checkpoint c;
-  const std::size_t payload_start = kPreambleBytes + header_bytes;
   try {
-    const json header = json::parse(bytes.begin() + kPreambleBytes, bytes.begin() + payload_start);
+    const json& header = file.header();
     if (header.at("format").get<std::string>() != kFormatName) {
       throw Error("header format is not " + std::string(kFormatName));
     }
@@ -289,9 +210,6 @@ Checkpoint read_checkpoint(const std::string& path) {
     for (const json& t : header.at("tensors")) {
       CheckpointTensor tensor;
       tensor.name = t.at("name").get<std::string>();
-      if (t.at("dtype").get<std::string>() != "float32") {
-        throw Error("tensor " + tensor.name + " has unsupported dtype " + t.at("dtype").dump());
-      }
       const json& shape = t.at("shape");
       if (!shape.is_array() || shape.size() != 4)
         throw Error("tensor " + tensor.name + " does not have 4 dimensions");
@@ -301,17 +219,13 @@ Checkpoint read_checkpoint(const std::string& path) {
       // Negative dimensions could multiply (mod 2^64) to a plausible count.
       if (tensor.shape.n < 0 || tensor.shape.c < 0 || tensor.shape.h < 0 || tensor.shape.w < 0)
         throw Error("tensor " + tensor.name + " has a negative dimension: " + shape.dump());
-      const auto offset = json_integer_at<std::uint64_t>(t, "offset");
-      const auto count = json_integer_at<std::uint64_t>(t, "count");
-      if (count != tensor.shape.count() || offset % sizeof(float) != 0 ||
-          offset > payload_bytes || count > (payload_bytes - offset) / sizeof(float)) {
-        throw Error("tensor " + tensor.name + " (offset " + std::to_string(offset) + ", count " +
-                    std::to_string(count) + ") does not fit its shape or the " +
-                    std::to_string(payload_bytes) + "-byte payload");
+      const ContainerArray* array = file.find(tensor.name);
+      if (array == nullptr) throw Error("tensor " + tensor.name + " has no array in the payload");
+      if (array->count != tensor.shape.count()) {
+        throw Error("tensor " + tensor.name + " of shape " + shape.dump() + " has " +
+                    std::to_string(array->count) + " values in the payload");
       }
-      tensor.values.resize(count);
-      if (count != 0)  // memcpy to the null data() of an empty vector is undefined
-        std::memcpy(tensor.values.data(), bytes.data() + payload_start + offset, count * sizeof(float));
+      tensor.values = file.float_array(tensor.name);
       c.tensors.push_back(std::move(tensor));
     }
   } catch (const InputError&) {

@@ -1,10 +1,11 @@
 #pragma once
 // Checkpoints: a model's configuration and state, the optimizer's momentum
 // buffers and the training state in one file, written atomically. The format
-// is documented field by field in docs/CHECKPOINT.md: magic "PSGCKPT\0",
-// format version, a JSON header (model configuration, training state, tensor
-// directory), float32 little-endian tensor blobs, and a 64-bit FNV-1a
-// checksum of header and payload.
+// is documented field by field in docs/CHECKPOINT.md: a binary container
+// (host/core/binary_container.hpp) with magic "PSGCKPT\0", a JSON header
+// (model configuration, training state, tensor names and shapes) and one
+// float32 array per tensor. Version-1 checkpoints (the unaligned layout of
+// earlier releases) still load.
 //
 // Reading verifies the magic, the version, the sizes (a truncated file is
 // reported as such), the checksum, and, when loading into a model, that the
@@ -21,7 +22,8 @@
 
 namespace patchseg::nn {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+// The version written: 2, the binary container; read: 1 and 2.
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 // Where a training run stands after `epoch` completed epochs; with the model,
 // its momentum buffers and the same trainer options this is all a run needs

@@ -1,26 +1,18 @@
 #include "pipeline/preprocess_cache.hpp"
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <utility>
 
-#include "host/core/atomic_file.hpp"
+#include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
 #include "host/core/json_integer.hpp"
-#include "host/core/fnv1a.hpp"
 
 namespace patchseg::pipeline {
 namespace {
-
-static_assert(std::endian::native == std::endian::little, "the cache format is little-endian");
-
-constexpr char kMagic[8] = {'P', 'S', 'G', 'C', 'A', 'C', 'H', 'E'};
-constexpr std::size_t kPreambleBytes = 8 + 4 + 4 + 8 + 8 + 8;
 
 // The names a cache's options record (longer than the command line's, and fixed by the format).
 constexpr NamedValue<HarmonicWeights> kCachedWeightNames[] = {
@@ -34,22 +26,61 @@ HarmonicWeights weights_from_name(const std::string& name) {
   return value_named(kCachedWeightNames, name, "map weights");
 }
 
-template <typename T>
-void append(std::string& bytes, const T* data, std::size_t count) {
-  bytes.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+// The counts a header gives, and the array lengths they make.
+struct EntryCounts {
+  std::uint64_t vertices = 0, channels = 0, grids = 0, resolution = 0;
+
+  std::uint64_t descriptors() const { return product(vertices, channels); }
+  std::uint64_t corners() const { return product(product(grids, resolution), product(resolution, 3)); }
+
+  // a x b; throws patchseg::Error when it does not fit 64 bits.
+  static std::uint64_t product(std::uint64_t a, std::uint64_t b) {
+    if (a != 0 && b > UINT64_MAX / a) throw Error("the header's counts overflow");
+    return a * b;
+  }
+};
+
+EntryCounts counts_from_header(const nlohmann::json& header) {
+  const auto vertices = json_integer_at<int>(header, "vertices");
+  const auto grids = json_integer_at<int>(header, "grids");
+  const auto resolution = json_integer_at<int>(header, "resolution");
+  if (vertices < 0 || grids < 0 || resolution < 1) throw Error("negative counts in the header");
+  const nlohmann::json& channels = header.at("channel_names");
+  if (!channels.is_array()) throw Error("\"channel_names\" is not a list");
+  return {static_cast<std::uint64_t>(vertices), channels.size(), static_cast<std::uint64_t>(grids),
+          static_cast<std::uint64_t>(resolution)};
 }
 
-// Reads `count` values of T at `offset` of the payload, advancing it.
-template <typename T>
-std::vector<T> take(const std::string& payload, std::size_t& offset, std::size_t count, const std::string& path,
-                    const char* what) {
-  if (count > (payload.size() - offset) / sizeof(T))
-    throw InputError(path, std::string("payload too short for the ") + what);
-  std::vector<T> values(count);
-  // memcpy from or to the null data() of an empty vector is undefined.
-  if (count != 0) std::memcpy(values.data(), payload.data() + offset, count * sizeof(T));
-  offset += count * sizeof(T);
-  return values;
+constexpr const char* kDescriptors = "descriptors";
+constexpr const char* kCellVertices = "cell_vertices";
+constexpr const char* kCellWeights = "cell_weights";
+constexpr const char* kCenterVertex = "center_vertex";
+constexpr const char* kVertexLabels = "vertex_labels";
+
+// Version 1 stores the five arrays back to back, in this order, without padding.
+std::vector<ContainerArray> version1_arrays(const nlohmann::json& header, std::uint64_t payload_bytes) {
+  const EntryCounts k = counts_from_header(header);
+  std::vector<ContainerArray> arrays;
+  std::uint64_t offset = 0;
+  const auto next = [&](const char* name, ContainerElement type, std::uint64_t count) {
+    static_assert(sizeof(float) == sizeof(std::int32_t));
+    if (count > (payload_bytes - offset) / sizeof(float)) throw Error(std::string("payload too short for the ") + name);
+    arrays.push_back({name, type, count, offset});
+    offset += count * sizeof(float);
+  };
+  next(kDescriptors, ContainerElement::kFloat32, k.descriptors());
+  next(kCellVertices, ContainerElement::kInt32, k.corners());
+  next(kCellWeights, ContainerElement::kFloat32, k.corners());
+  next(kCenterVertex, ContainerElement::kInt32, k.grids);
+  next(kVertexLabels, ContainerElement::kInt32, k.vertices);
+  if (offset != payload_bytes) throw Error("payload longer than its header's counts");
+  return arrays;
+}
+
+const ContainerFormat& cache_format() {
+  static const ContainerFormat format{
+      {'P', 'S', 'G', 'C', 'A', 'C', 'H', 'E'}, "cache entry", kCacheFormatVersion, version1_arrays};
+  return format;
 }
 
 }  // namespace
@@ -138,72 +169,30 @@ void write_cache_entry(const std::string& path, const CacheEntry& entry) {
       entry.vertex_labels.size() != v)
     throw Error("cache entry " + entry.name + ": array sizes disagree with its counts");
 
-  const nlohmann::json header = {{"name", entry.name},
-                                 {"split", entry.split},
-                                 {"subset", entry.subset},
-                                 {"mesh_path", entry.mesh_path},
-                                 {"fingerprint", entry.fingerprint},
-                                 {"vertices", entry.num_vertices},
-                                 {"channel_names", entry.channel_names},
-                                 {"resolution", entry.grids.resolution},
-                                 {"grids", entry.grids.num_grids}};
-  const std::string header_text = header.dump();
-  std::string payload;
-  append(payload, entry.descriptors.data(), entry.descriptors.size());
-  append(payload, entry.grids.cell_vertices.data(), entry.grids.cell_vertices.size());
-  append(payload, entry.grids.cell_weights.data(), entry.grids.cell_weights.size());
-  append(payload, entry.grids.center_vertex.data(), entry.grids.center_vertex.size());
-  append(payload, entry.vertex_labels.data(), entry.vertex_labels.size());
-
-  const std::uint64_t header_bytes = header_text.size(), payload_bytes = payload.size();
-  const std::uint64_t checksum = fnv1a64(payload.data(), payload.size(), fnv1a64(header_text.data(), header_bytes));
-  const std::uint32_t version = kCacheFormatVersion, reserved = 0;
-  write_file_atomically(
-      path,
-      [&](std::ostream& out) {
-        out.write(kMagic, 8);
-        out.write(reinterpret_cast<const char*>(&version), 4);
-        out.write(reinterpret_cast<const char*>(&reserved), 4);
-        out.write(reinterpret_cast<const char*>(&header_bytes), 8);
-        out.write(reinterpret_cast<const char*>(&payload_bytes), 8);
-        out.write(reinterpret_cast<const char*>(&checksum), 8);
-        out << header_text << payload;
-      },
-      true);
+  nlohmann::json header = {{"name", entry.name},
+                           {"split", entry.split},
+                           {"subset", entry.subset},
+                           {"mesh_path", entry.mesh_path},
+                           {"fingerprint", entry.fingerprint},
+                           {"vertices", entry.num_vertices},
+                           {"channel_names", entry.channel_names},
+                           {"resolution", entry.grids.resolution},
+                           {"grids", entry.grids.num_grids}};
+  BinaryContainerWriter writer(std::move(header));
+  writer.add_array(kDescriptors, entry.descriptors.data(), entry.descriptors.size());
+  writer.add_array(kCellVertices, entry.grids.cell_vertices.data(), entry.grids.cell_vertices.size());
+  writer.add_array(kCellWeights, entry.grids.cell_weights.data(), entry.grids.cell_weights.size());
+  writer.add_array(kCenterVertex, entry.grids.center_vertex.data(), entry.grids.center_vertex.size());
+  writer.add_array(kVertexLabels, entry.vertex_labels.data(), entry.vertex_labels.size());
+  writer.write(path, cache_format());
 }
 
 CacheEntry read_cache_entry(const std::string& path) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(path, "cannot read the cache entry: " + ec.message());
-  if (size < kPreambleBytes) throw InputError(path, "truncated: shorter than a cache preamble");
-  std::ifstream in(path, std::ios::binary);
-  std::string preamble(kPreambleBytes, '\0');
-  in.read(preamble.data(), kPreambleBytes);
-  if (std::memcmp(preamble.data(), kMagic, 8) != 0) throw InputError(path, "not a PatchSeg cache entry");
-  std::uint32_t version = 0;
-  std::uint64_t header_bytes = 0, payload_bytes = 0, checksum = 0;
-  std::memcpy(&version, preamble.data() + 8, 4);
-  std::memcpy(&header_bytes, preamble.data() + 16, 8);
-  std::memcpy(&payload_bytes, preamble.data() + 24, 8);
-  std::memcpy(&checksum, preamble.data() + 32, 8);
-  if (version != kCacheFormatVersion)
-    throw InputError(path, "cache format version " + std::to_string(version) + ", this build reads version " +
-                               std::to_string(kCacheFormatVersion) + " (run preprocess again)");
-  if (header_bytes > size || payload_bytes > size || kPreambleBytes + header_bytes + payload_bytes != size)
-    throw InputError(path, "truncated or padded: the preamble declares " +
-                               std::to_string(kPreambleBytes + header_bytes + payload_bytes) + " bytes, the file has " +
-                               std::to_string(size));
-  std::string header_text(header_bytes, '\0'), payload(payload_bytes, '\0');
-  in.read(header_text.data(), static_cast<std::streamsize>(header_bytes));
-  in.read(payload.data(), static_cast<std::streamsize>(payload_bytes));
-  if (!in) throw InputError(path, "read error");
-  if (fnv1a64(payload.data(), payload.size(), fnv1a64(header_text.data(), header_text.size())) != checksum)
-    throw InputError(path, "checksum mismatch: the file is corrupt");
-
+  const BinaryContainer file = BinaryContainer::read(path, cache_format());
   CacheEntry entry;
+  EntryCounts k;
   try {
-    const nlohmann::json header = nlohmann::json::parse(header_text);
+    const nlohmann::json& header = file.header();
     entry.name = header.at("name").get<std::string>();
     entry.split = header.at("split").get<std::string>();
     entry.subset = header.at("subset").get<std::string>();
@@ -213,26 +202,30 @@ CacheEntry read_cache_entry(const std::string& path) {
     entry.channel_names = header.at("channel_names").get<std::vector<std::string>>();
     entry.grids.resolution = json_integer_at<int>(header, "resolution");
     entry.grids.num_grids = json_integer_at<int>(header, "grids");
+    k = counts_from_header(header);
+    // Checked before any array is copied, so that the counts cannot overflow below.
+    k.descriptors();
+    k.corners();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, std::string("malformed header: ") + e.what());
   } catch (const Error& e) {
     throw InputError(path, std::string("malformed header: ") + e.what());
   }
-  if (entry.num_vertices < 0 || entry.grids.num_grids < 0 || entry.grids.resolution < 1)
-    throw InputError(path, "negative counts in the header");
-  const std::size_t v = entry.num_vertices, c = entry.channel_names.size();
-  const std::size_t n = entry.grids.num_grids, cells = entry.grids.cells_per_grid();
-  // Checked before multiplying, so that a huge resolution cannot wrap n x R x R x 3 around.
-  if (n != 0 && cells > payload.size() / (3 * n))
-    throw InputError(path, "payload too short for " + std::to_string(n) + " grids of resolution " +
-                               std::to_string(entry.grids.resolution));
-  std::size_t offset = 0;
-  entry.descriptors = take<float>(payload, offset, v * c, path, "descriptors");
-  entry.grids.cell_vertices = take<std::int32_t>(payload, offset, n * cells * 3, path, "cell vertices");
-  entry.grids.cell_weights = take<float>(payload, offset, n * cells * 3, path, "cell weights");
-  entry.grids.center_vertex = take<std::int32_t>(payload, offset, n, path, "centre vertices");
-  entry.vertex_labels = take<std::int32_t>(payload, offset, v, path, "vertex labels");
-  if (offset != payload.size()) throw InputError(path, "payload longer than its header's counts");
+  // Each array of the length the header's counts give.
+  const auto expect = [&](const char* name, std::uint64_t count) {
+    const ContainerArray* a = file.find(name);
+    if (a == nullptr) throw InputError(path, std::string("no ") + name + " array in the cache entry");
+    if (a->count != count) {
+      throw InputError(path, std::string("the ") + name + " array has " + std::to_string(a->count) +
+                                 " values, the header's counts make " + std::to_string(count));
+    }
+    return name;
+  };
+  entry.descriptors = file.float_array(expect(kDescriptors, k.descriptors()));
+  entry.grids.cell_vertices = file.int32_array(expect(kCellVertices, k.corners()));
+  entry.grids.cell_weights = file.float_array(expect(kCellWeights, k.corners()));
+  entry.grids.center_vertex = file.int32_array(expect(kCenterVertex, k.grids));
+  entry.vertex_labels = file.int32_array(expect(kVertexLabels, k.vertices));
   for (std::int32_t vertex : entry.grids.cell_vertices)
     if (vertex < -1 || vertex >= entry.num_vertices)
       throw InputError(path, "a grid cell names vertex " + std::to_string(vertex) + " of " +

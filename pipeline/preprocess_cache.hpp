@@ -1,18 +1,16 @@
 #pragma once
 // One preprocessed mesh on disk: its descriptors, grid maps and vertex labels,
-// so training reads grids instead of recomputing geodesics. Format (all
-// little-endian), documented in docs/CACHE.md:
+// so training reads grids instead of recomputing geodesics. The file is a
+// binary container (host/core/binary_container.hpp; docs/CACHE.md gives it
+// field by field) with magic "PSGCACHE":
 //
-//   8 bytes  magic "PSGCACHE"
-//   u32      format version (kCacheFormatVersion)
-//   u32      reserved, 0
-//   u64      header bytes H, u64 payload bytes P
-//   u64      FNV-1a 64 of the header and payload
-//   H bytes  JSON header: name, split, subset, mesh path, counts, channel
-//            names and the options that produced the entry (its fingerprint)
-//   P bytes  descriptors f32 #V x C | cell vertices i32 N x R x R x 3 |
-//            cell weights f32 N x R x R x 3 | centre vertex i32 N |
-//            vertex labels i32 #V (0 where unlabelled)
+//   JSON header  name, split, subset, mesh path, counts, channel names and
+//                the options that produced the entry (its fingerprint)
+//   arrays       descriptors f32 #V x C | cell_vertices i32 N x R x R x 3 |
+//                cell_weights f32 N x R x R x 3 | center_vertex i32 N |
+//                vertex_labels i32 #V (0 where unlabelled), each 64-byte aligned
+//
+// Version-1 entries (the unaligned layout of earlier releases) still load.
 
 #include <cstdint>
 #include <string>
@@ -22,7 +20,8 @@
 
 namespace patchseg::pipeline {
 
-inline constexpr std::uint32_t kCacheFormatVersion = 1;
+// The version written: 2, the binary container; read: 1 and 2.
+inline constexpr std::uint32_t kCacheFormatVersion = 2;
 
 struct CacheEntry {
   std::string name;       // dataset entry name

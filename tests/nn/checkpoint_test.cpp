@@ -169,6 +169,11 @@ TEST_CASE("checkpoint header layout and checksum", "[nn][checkpoint]") {
   CHECK(40 + header + payload == bytes.size());
   CHECK(hash == fnv1a64(bytes.data() + 40, header + payload));
   CHECK(bytes[40] == '{');
+  // Every tensor lies 64-byte aligned in the file.
+  CHECK((40 + header) % 64 == 0);
+  const nlohmann::json directory = nlohmann::json::parse(bytes.substr(40, header)).at("arrays");
+  CHECK(directory.size() == nlohmann::json::parse(bytes.substr(40, header)).at("tensors").size());
+  for (const nlohmann::json& a : directory) CHECK(a.at("offset").get<std::uint64_t>() % 64 == 0);
   // FNV-1a 64 of "a" (a published test vector).
   CHECK(fnv1a64("a", 1) == 0xaf63dc4c8601ec8cull);
 }
@@ -218,7 +223,8 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     nlohmann::json& tensor = header.at("tensors").at(0);
     const int channels = tensor.at("shape").at(1).get<int>();
     tensor["shape"] = {-1, -channels, 1, 1};  // (2^64 - 1)(2^64 - c) = c mod 2^64
-    const std::string header_text = header.dump(1);
+    std::string header_text = header.dump(1);
+    header_text.append((64 - (40 + header_text.size()) % 64) % 64, ' ');  // keeps the payload aligned
     std::string b = bytes.substr(0, 40) + header_text + bytes.substr(40 + header_bytes);
     const std::uint64_t new_header_bytes = header_text.size();
     std::memcpy(b.data() + 16, &new_header_bytes, 8);
@@ -234,8 +240,56 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     std::memcpy(b.data() + 8, &v, 4);
     const fs::path p = checkpoint_temp_path("future.ckpt");
     write_bytes(p, b);
-    check_load_fails(p, "format version 2 is not supported");
+    check_load_fails(p, "format version " + std::to_string(kCheckpointVersion + 1) + " is not supported");
   }
+}
+
+TEST_CASE("a version-1 checkpoint of the previous release still loads", "[nn][checkpoint]") {
+  // Written by the release before the binary container (tests/fuzz/write_seeds.cpp's tiny checkpoint).
+  const std::string v1 = std::string(PATCHSEG_TEST_DATA) + "/v1/tiny_width_0.03.psm";
+  const std::string bytes = read_bytes(v1);
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  REQUIRE(version == 1);
+  const Checkpoint c = read_checkpoint(v1);
+  CHECK(c.model.width == 0.03);
+  CHECK(c.model_training_steps == 12);
+  CHECK(c.training.epoch == 1);
+  CHECK(c.training.samples_seen == 96);
+  CHECK(c.training.inputs == "{\"channels\":[\"agd\"]}");
+  REQUIRE(c.tensors.size() == 4);
+  CHECK(c.tensors[0].name == "conv1_1.bias");
+  CHECK(c.tensors[0].values == std::vector<float>(8, 0.5f));
+  CHECK(c.find("bn1_1.running_var")->values == std::vector<float>(8, 1.f));
+  CHECK((c.find("fc8.weight")->shape == Shape{1, 1, 8, 15}));
+  CHECK(c.find("fc8.weight")->values == std::vector<float>(120, -0.125f));
+  CHECK(c.find("conv1_1.bias.velocity")->values == std::vector<float>(8, 0.f));
+
+  // Written again, it is a current-version file with the same content.
+  const fs::path p = checkpoint_temp_path("from_v1.psm");
+  write_checkpoint(p.string(), c);
+  const std::string rewritten = read_bytes(p);
+  std::memcpy(&version, rewritten.data() + 8, 4);
+  CHECK(version == kCheckpointVersion);
+  const Checkpoint back = read_checkpoint(p.string());
+  REQUIRE(back.tensors.size() == c.tensors.size());
+  for (std::size_t i = 0; i < c.tensors.size(); ++i) {
+    CHECK(back.tensors[i].name == c.tensors[i].name);
+    CHECK(back.tensors[i].shape == c.tensors[i].shape);
+    CHECK(back.tensors[i].values == c.tensors[i].values);
+  }
+  CHECK(back.training.inputs == c.training.inputs);
+}
+
+TEST_CASE("a damaged version-1 checkpoint fails clearly", "[nn][checkpoint]") {
+  const std::string bytes = read_bytes(std::string(PATCHSEG_TEST_DATA) + "/v1/tiny_width_0.03.psm");
+  std::string flipped = bytes;
+  flipped[bytes.size() - 3] ^= 0x40;
+  const fs::path p = checkpoint_temp_path("v1_flipped.psm");
+  write_bytes(p, flipped);
+  check_load_fails(p, "checksum mismatch");
+  write_bytes(p, bytes.substr(0, bytes.size() - 4));
+  check_load_fails(p, "truncated checkpoint");
 }
 
 TEST_CASE("a checkpoint of another architecture fails naming the mismatch", "[nn][checkpoint]") {

@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "host/core/error.hpp"
+#include "host/core/fnv1a.hpp"
 #include "host/mesh/mannequin.hpp"
 #include "pipeline/preprocess_cache.hpp"
 #include "tests/support/temp_path.hpp"
@@ -118,13 +121,81 @@ TEST_CASE("damaged cache entries fail with the file and the problem", "[pipeline
   expect_error(flipped, "checksum mismatch");
   expect_error(good.substr(0, good.size() - 1), "truncated");
   expect_error(good.substr(0, 20), "truncated");
-  expect_error(good + "x", "truncated or padded");
+  expect_error(good + "x", "1 unexpected trailing bytes");
   std::string other_version = good;
   other_version[8] = 9;
   expect_error(other_version, "format version 9");
   expect_error("not a cache file at all, but long enough to have a preamble", "not a PatchSeg cache entry");
   std::filesystem::remove(path);
   CHECK_THROWS_AS(read_cache_entry(path), InputError);
+}
+
+TEST_CASE("a version-1 cache entry of the previous release still loads", "[pipeline]") {
+  // Written by the release before the binary container: patchseg preprocess
+  // --dataset tests/data/datasets/meshcnn --m 4 --resolution 4, train/tetra.psc.
+  const std::string v1 = std::string(PATCHSEG_TEST_DATA) + "/v1/tetra.psc";
+  const std::string bytes = read_bytes(v1);
+  REQUIRE(bytes.size() > 40);
+  REQUIRE(bytes[8] == 1);  // format version 1
+  const CacheEntry entry = read_cache_entry(v1);
+  CHECK(entry.name == "tetra");
+  CHECK(entry.split == "train");
+  CHECK(entry.num_vertices == 4);
+  CHECK(entry.grids.resolution == 4);
+  CHECK(entry.grids.num_grids == 4);
+  CHECK(entry.num_channels() == 31);
+  CHECK(mesh_input_options_from_fingerprint(entry.fingerprint).grids.grid.resolution == 4);
+  CHECK(mesh_input_options_from_fingerprint(entry.fingerprint).grids.patch.area_divisor == 4);
+  // Version 1 stores the arrays back to back after the header: read in that
+  // order, they are the file's payload, byte for byte.
+  std::uint64_t header_bytes = 0;
+  std::memcpy(&header_bytes, bytes.data() + 16, 8);
+  std::string arrays;
+  const auto add = [&arrays](const auto& values) {
+    arrays.append(reinterpret_cast<const char*>(values.data()), values.size() * 4);
+  };
+  add(entry.descriptors);
+  add(entry.grids.cell_vertices);
+  add(entry.grids.cell_weights);
+  add(entry.grids.center_vertex);
+  add(entry.vertex_labels);
+  CHECK(arrays == bytes.substr(40 + header_bytes));
+  for (const std::int32_t label : entry.vertex_labels) CHECK((label >= 0 && label <= 8));
+
+  // Written again, it is a current-version entry with the same content.
+  const std::string path = cache_temp_path("from_v1.psc");
+  write_cache_entry(path, entry);
+  CHECK(read_bytes(path)[8] == static_cast<char>(kCacheFormatVersion));
+  const CacheEntry back = read_cache_entry(path);
+  CHECK(back.fingerprint == entry.fingerprint);
+  CHECK(back.channel_names == entry.channel_names);
+  CHECK(back.descriptors == entry.descriptors);
+  CHECK(back.grids.cell_vertices == entry.grids.cell_vertices);
+  CHECK(back.grids.cell_weights == entry.grids.cell_weights);
+  CHECK(back.grids.center_vertex == entry.grids.center_vertex);
+  CHECK(back.vertex_labels == entry.vertex_labels);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a version-1 cache entry whose counts disagree with its payload fails", "[pipeline]") {
+  const std::string bytes = read_bytes(std::string(PATCHSEG_TEST_DATA) + "/v1/tetra.psc");
+  const std::string path = cache_temp_path("v1_damaged.psc");
+  write_bytes(path, bytes.substr(0, bytes.size() - 4));
+  CHECK_THROWS_WITH(read_cache_entry(path), Catch::Contains(path) && Catch::Contains("truncated"));
+  // One vertex more in a re-sealed header: the payload is too short for the labels.
+  std::uint64_t header_bytes = 0;
+  std::memcpy(&header_bytes, bytes.data() + 16, 8);
+  nlohmann::json header = nlohmann::json::parse(bytes.substr(40, header_bytes));
+  header["vertices"] = 5;
+  const std::string text = header.dump();
+  std::string b = bytes.substr(0, 40) + text + bytes.substr(40 + header_bytes);
+  const std::uint64_t new_header_bytes = text.size();
+  std::memcpy(b.data() + 16, &new_header_bytes, 8);
+  const std::uint64_t hash = fnv1a64(b.data() + 40, b.size() - 40);
+  std::memcpy(b.data() + 32, &hash, 8);
+  write_bytes(path, b);
+  CHECK_THROWS_WITH(read_cache_entry(path), Catch::Contains(path) && Catch::Contains("payload too short"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("the fingerprint changes with every option that changes the content", "[pipeline]") {
