@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
 
@@ -70,12 +71,14 @@ void expect_clean(Read&& read) {
   }
 }
 
-// The cache entry and the checkpoint share a 40-byte preamble whose last
-// 8 bytes are the FNV-1a 64 of everything after it. A copy of `bytes` with
-// that checksum recomputed lets the fuzzer reach the header and payload
-// parsers; empty when `bytes` is shorter than the preamble.
+// The cache entry and the checkpoint are binary containers
+// (host/core/binary_container.hpp): in every format version, a 40-byte
+// preamble whose last 8 bytes are the FNV-1a 64 of everything after it. A
+// copy of `bytes` with that checksum recomputed lets the fuzzer reach the
+// header, array directory and payload checks; empty when `bytes` is shorter
+// than the preamble.
 inline std::string with_fnv1a_preamble_checksum(const std::uint8_t* data, std::size_t size) {
-  constexpr std::size_t kPreambleBytes = 40, kChecksumOffset = 32;
+  constexpr std::size_t kPreambleBytes = kContainerPreambleBytes, kChecksumOffset = 32;
   if (size < kPreambleBytes) return {};
   std::string bytes(reinterpret_cast<const char*>(data), size);
   const std::uint64_t hash = fnv1a64(bytes.data() + kPreambleBytes, size - kPreambleBytes);

@@ -1,5 +1,6 @@
 // Writes the binary seeds of the cache and checkpoint targets with the
-// library's own writers, so the seeds follow the formats as they evolve:
+// library's own writers, so the seeds follow the formats as they evolve
+// (the *_v1 seeds beside them are the previous format, never rewritten):
 //
 //   fuzz_write_seeds <tests/fuzz/corpus>
 //
