@@ -24,7 +24,6 @@ namespace {
 using nlohmann::json;
 
 constexpr std::size_t kChecksumOffset = 32;
-constexpr char kZeros[kContainerAlignment] = {};
 
 std::size_t element_bytes(ContainerElement type) {
   switch (type) {
@@ -97,6 +96,10 @@ void check_arrays(const std::vector<ContainerArray>& arrays, std::uint64_t paylo
 
 }  // namespace
 
+std::uint64_t container_checksum(std::uint32_t version, const void* data, std::size_t size) {
+  return version == 1 ? fnv1a64(data, size) : fnv1a64_words(data, size);
+}
+
 const char* container_element_name(ContainerElement type) {
   switch (type) {
     case ContainerElement::kFloat32: return "float32";
@@ -140,34 +143,28 @@ void BinaryContainerWriter::write(const std::string& path, const ContainerFormat
   std::string text = header.dump(1);
   text.append(align_up(kContainerPreambleBytes + text.size()) - kContainerPreambleBytes - text.size(), ' ');
 
-  // Visits the payload as written: zero padding before each array, then its bytes.
-  const auto each_payload_piece = [&](const auto& visit) {
-    std::uint64_t at = 0;
-    for (const Pending& p : arrays_) {
-      visit(kZeros, p.array.offset - at);
-      const std::uint64_t bytes = p.array.count * element_bytes(p.array.type);
-      if (bytes != 0) visit(p.data, bytes);
-      at = p.array.offset + bytes;
-    }
-  };
-  std::uint64_t checksum = fnv1a64(text.data(), text.size());
-  each_payload_piece([&](const void* data, std::uint64_t bytes) { checksum = fnv1a64(data, bytes, checksum); });
-
-  char preamble[kContainerPreambleBytes];
-  std::memcpy(preamble, format.magic.data(), format.magic.size());
-  put<std::uint32_t>(preamble + 8, format.version);
-  put<std::uint32_t>(preamble + 12, 0);  // flags: none defined
-  put<std::uint64_t>(preamble + 16, text.size());
-  put<std::uint64_t>(preamble + 24, payload_bytes_);
-  put<std::uint64_t>(preamble + kChecksumOffset, checksum);
+  // The whole file in memory, then one checksum pass and one write.
+  std::string file(kContainerPreambleBytes, '\0');
+  file.reserve(kContainerPreambleBytes + text.size() + payload_bytes_);
+  file += text;
+  const std::size_t payload_start = file.size();
+  file.resize(payload_start + payload_bytes_, '\0');  // zero padding between the arrays
+  for (const Pending& p : arrays_) {
+    const std::uint64_t bytes = p.array.count * element_bytes(p.array.type);
+    if (bytes != 0) std::memcpy(file.data() + payload_start + p.array.offset, p.data, bytes);
+  }
+  std::memcpy(file.data(), format.magic.data(), format.magic.size());
+  put<std::uint32_t>(file.data() + 8, format.version);
+  put<std::uint32_t>(file.data() + 12, 0);  // flags: none defined
+  put<std::uint64_t>(file.data() + 16, text.size());
+  put<std::uint64_t>(file.data() + 24, payload_bytes_);
+  put<std::uint64_t>(file.data() + kChecksumOffset,
+                     container_checksum(format.version, file.data() + kContainerPreambleBytes,
+                                        file.size() - kContainerPreambleBytes));
   write_file_atomically(
       path,
       [&](std::ostream& out) {
-        out.write(preamble, sizeof(preamble));
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        each_payload_piece([&](const void* data, std::uint64_t bytes) {
-          out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
-        });
+        out.write(file.data(), static_cast<std::streamsize>(file.size()));
         if (!out) throw InputError(path, "writing the " + format.description + " failed");
       },
       /*binary=*/true);
@@ -224,7 +221,7 @@ BinaryContainer BinaryContainer::read(const std::string& path, const ContainerFo
   c.bytes_ = std::make_unique_for_overwrite<char[]>(available);
   in.read(c.bytes_.get(), static_cast<std::streamsize>(available));
   if (!in) throw InputError(path, "reading the " + kind + " failed");
-  const std::uint64_t checksum = fnv1a64(c.bytes_.get(), available);
+  const std::uint64_t checksum = container_checksum(c.version_, c.bytes_.get(), available);
   if (checksum != stored_checksum) {
     throw InputError(path, kind + " checksum mismatch (stored " + hex(stored_checksum) + ", computed " +
                                hex(checksum) + "): the file is corrupt");

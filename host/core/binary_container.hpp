@@ -12,7 +12,8 @@
 //   12      4     u32 flags, 0 (no flag is defined)
 //   16      8     u64 header bytes H
 //   24      8     u64 payload bytes P
-//   32      8     u64 FNV-1a 64 of the H + P bytes that follow
+//   32      8     u64 checksum of the H + P bytes that follow:
+//                 fnv1a64_words (host/core/fnv1a.hpp)
 //   40      H     JSON header, padded with spaces so that 40 + H is a
 //                 multiple of kContainerAlignment
 //   40 + H  P     payload: the arrays at the offsets of the header's
@@ -24,7 +25,8 @@
 // multiple of kContainerAlignment)}.
 //
 // Version 1 of every kind (the release before this container) has the same
-// preamble and checksum but no array directory and no alignment: its header
+// preamble, a byte-wise FNV-1a 64 checksum (fnv1a64), and neither an array
+// directory nor alignment: its header
 // describes its payload in a kind-specific way, which the kind translates
 // into a directory (ContainerFormat::version1_arrays); the reader then checks
 // and serves its arrays exactly as those of the current layout.
@@ -46,6 +48,10 @@ inline constexpr std::size_t kContainerAlignment = 64;
 // The first format version written in the container layout; version 1 is the
 // legacy layout.
 inline constexpr std::uint32_t kFirstContainerVersion = 2;
+
+// The checksum a file of format `version` stores at offset 32, of the `size`
+// bytes after the preamble: fnv1a64 for version 1, fnv1a64_words after.
+std::uint64_t container_checksum(std::uint32_t version, const void* data, std::size_t size);
 
 enum class ContainerElement { kFloat32, kInt32 };
 

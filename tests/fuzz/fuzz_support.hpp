@@ -9,13 +9,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
-#include "host/core/fnv1a.hpp"
 
 namespace patchseg::fuzz {
 
@@ -73,15 +73,18 @@ void expect_clean(Read&& read) {
 
 // The cache entry and the checkpoint are binary containers
 // (host/core/binary_container.hpp): in every format version, a 40-byte
-// preamble whose last 8 bytes are the FNV-1a 64 of everything after it. A
-// copy of `bytes` with that checksum recomputed lets the fuzzer reach the
-// header, array directory and payload checks; empty when `bytes` is shorter
-// than the preamble.
+// preamble whose last 8 bytes are the checksum of everything after it
+// (container_checksum of the version at offset 8). A copy of `bytes` with
+// that checksum recomputed lets the fuzzer reach the header, array directory
+// and payload checks; empty when `bytes` is shorter than the preamble.
 inline std::string with_fnv1a_preamble_checksum(const std::uint8_t* data, std::size_t size) {
-  constexpr std::size_t kPreambleBytes = kContainerPreambleBytes, kChecksumOffset = 32;
-  if (size < kPreambleBytes) return {};
+  constexpr std::size_t kVersionOffset = 8, kChecksumOffset = 32;
+  if (size < kContainerPreambleBytes) return {};
   std::string bytes(reinterpret_cast<const char*>(data), size);
-  const std::uint64_t hash = fnv1a64(bytes.data() + kPreambleBytes, size - kPreambleBytes);
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + kVersionOffset, sizeof(version));
+  const std::uint64_t hash =
+      container_checksum(version, bytes.data() + kContainerPreambleBytes, size - kContainerPreambleBytes);
   for (std::size_t i = 0; i < 8; ++i) bytes[kChecksumOffset + i] = static_cast<char>((hash >> (8 * i)) & 0xff);
   return bytes;
 }

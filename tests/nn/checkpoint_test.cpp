@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
 #include "nn/checkpoint.hpp"
@@ -167,7 +168,7 @@ TEST_CASE("checkpoint header layout and checksum", "[nn][checkpoint]") {
   std::memcpy(&hash, bytes.data() + 32, 8);
   CHECK(version == kCheckpointVersion);
   CHECK(40 + header + payload == bytes.size());
-  CHECK(hash == fnv1a64(bytes.data() + 40, header + payload));
+  CHECK(hash == patchseg::container_checksum(kCheckpointVersion, bytes.data() + 40, header + payload));
   CHECK(bytes[40] == '{');
   // Every tensor lies 64-byte aligned in the file.
   CHECK((40 + header) % 64 == 0);
@@ -228,7 +229,7 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     std::string b = bytes.substr(0, 40) + header_text + bytes.substr(40 + header_bytes);
     const std::uint64_t new_header_bytes = header_text.size();
     std::memcpy(b.data() + 16, &new_header_bytes, 8);
-    const std::uint64_t hash = fnv1a64(b.data() + 40, b.size() - 40);
+    const std::uint64_t hash = patchseg::container_checksum(kCheckpointVersion, b.data() + 40, b.size() - 40);
     std::memcpy(b.data() + 32, &hash, 8);
     const fs::path p = checkpoint_temp_path("negative_shape.ckpt");
     write_bytes(p, b);

@@ -80,9 +80,10 @@ std::string write_sample(const std::string& name) {
   return path;
 }
 
-// `bytes` with its checksum recomputed.
+// `bytes` with its checksum recomputed for the version it states.
 std::string sealed(std::string bytes) {
-  set_field<std::uint64_t>(bytes, 32, fnv1a64(bytes.data() + 40, bytes.size() - 40));
+  set_field<std::uint64_t>(bytes, 32,
+                           container_checksum(field<std::uint32_t>(bytes, 8), bytes.data() + 40, bytes.size() - 40));
   return bytes;
 }
 
@@ -155,7 +156,7 @@ TEST_CASE("the container layout: preamble, padded header, 64-byte aligned arrays
   const auto header_bytes = field<std::uint64_t>(bytes, 16);
   const auto payload_bytes = field<std::uint64_t>(bytes, 24);
   CHECK(40 + header_bytes + payload_bytes == bytes.size());
-  CHECK(field<std::uint64_t>(bytes, 32) == fnv1a64(bytes.data() + 40, header_bytes + payload_bytes));
+  CHECK(field<std::uint64_t>(bytes, 32) == fnv1a64_words(bytes.data() + 40, header_bytes + payload_bytes));
   CHECK(bytes[40] == '{');
   const std::size_t payload_start = 40 + header_bytes;
   CHECK(payload_start % kContainerAlignment == 0);
@@ -178,6 +179,28 @@ TEST_CASE("the container layout: preamble, padded header, 64-byte aligned arrays
   CHECK(directory[2] == json({{"name", "ints"}, {"type", "int32"}, {"count", 7}, {"offset", 64}}));
   // The values lie at their offsets, as in memory.
   CHECK(std::memcmp(bytes.data() + payload_start + 64, kInts.data(), kInts.size() * 4) == 0);
+}
+
+TEST_CASE("the checksums: byte-wise FNV-1a 64 for version 1, word-wise after", "[core][binary_container]") {
+  // FNV-1a 64 of "a" (a published test vector); word-wise, a tail shorter
+  // than a word is hashed byte by byte, so the two agree below 8 bytes.
+  CHECK(fnv1a64("a", 1) == 0xaf63dc4c8601ec8cull);
+  CHECK(fnv1a64_words("a", 1) == 0xaf63dc4c8601ec8cull);
+  CHECK(container_checksum(1, "a", 1) == 0xaf63dc4c8601ec8cull);
+  // One word: (offset basis ^ word) * prime, mod 2^64.
+  const std::uint64_t word = 0x0807060504030201ull;
+  const unsigned char bytes[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  CHECK(fnv1a64_words(bytes, 8) == (kFnv1aOffsetBasis ^ word) * 1099511628211ull);
+  CHECK(fnv1a64_words(bytes, 9) == fnv1a64(bytes + 8, 1, (kFnv1aOffsetBasis ^ word) * 1099511628211ull));
+  CHECK(container_checksum(2, bytes, 9) == fnv1a64_words(bytes, 9));
+  CHECK(container_checksum(2, bytes, 9) != container_checksum(1, bytes, 9));
+  // Any one flipped bit changes it.
+  const std::string text = "a header and a payload, 40 bytes long...";
+  for (std::size_t i = 0; i < text.size() * 8; ++i) {
+    std::string t = text;
+    t[i / 8] = static_cast<char>(t[i / 8] ^ (1 << (i % 8)));
+    CHECK(fnv1a64_words(t.data(), t.size()) != fnv1a64_words(text.data(), text.size()));
+  }
 }
 
 TEST_CASE("damaged containers fail naming the file and the problem", "[core][binary_container]") {
