@@ -131,6 +131,8 @@ void BinaryContainerWriter::add(const std::string& name, ContainerElement type, 
 }
 
 void BinaryContainerWriter::write(const std::string& path, const ContainerFormat& format) const {
+  if (format.version < kFirstContainerVersion)
+    throw Error("format version " + std::to_string(format.version) + " is not a container layout version");
   json header = header_;
   json directory = json::array();
   for (const Pending& p : arrays_) {

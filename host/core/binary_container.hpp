@@ -93,7 +93,8 @@ class BinaryContainerWriter {
   void add_array(const std::string& name, const float* data, std::size_t count);
   void add_array(const std::string& name, const std::int32_t* data, std::size_t count);
 
-  // Writes the file; throws InputError naming `path` when it cannot.
+  // Writes the file in `format` (its version at least kFirstContainerVersion:
+  // version 1 is only read); throws InputError naming `path` when it cannot.
   void write(const std::string& path, const ContainerFormat& format) const;
 
  private:

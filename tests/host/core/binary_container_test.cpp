@@ -145,6 +145,9 @@ TEST_CASE("the writer refuses a header it would clobber and repeated array names
   BinaryContainerWriter writer(json::object());
   writer.add_array("a", kFloats.data(), kFloats.size());
   CHECK_THROWS_AS(writer.add_array("a", kInts.data(), kInts.size()), Error);
+  ContainerFormat legacy = test_format();
+  legacy.version = 1;  // the legacy layout is read, never written
+  CHECK_THROWS_AS(writer.write(temp_file("legacy.bin"), legacy), Error);
 }
 
 TEST_CASE("the container layout: preamble, padded header, 64-byte aligned arrays", "[core][binary_container]") {
