@@ -1,4 +1,5 @@
 target_sources(patchseg_host PRIVATE
   atomic_file.cpp
+  bundled_data.cpp
   progress_meter.cpp
 )

@@ -1,4 +1,5 @@
 patchseg_add_test(test_core SOURCES
   named_values_test.cpp
   process_choice_test.cpp
+  bundled_data_test.cpp
 )
