@@ -42,7 +42,9 @@ add_subdirectory(kernels)
 add_subdirectory(host)
 add_subdirectory(nn)
 add_subdirectory(pipeline)
-if(PATCHSEG_BUILD_TOOLS)
+# tools/ also holds the settings library of every entry point (the tests' and
+# benchmarks' mains), built whenever any of them is.
+if(PATCHSEG_BUILD_TOOLS OR PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS)
   add_subdirectory(tools)
 endif()
 if(PATCHSEG_BUILD_TESTS)

@@ -14,8 +14,6 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
-#include "host/core/process_choice.hpp"
-#include "nn/openblas_kernels.hpp"
 
 namespace patchseg::nn {
 namespace {
@@ -44,8 +42,9 @@ clblast::Transpose to_clblast(Transpose t) {
 
 CBLAS_TRANSPOSE to_cblas(Transpose t) { return t == Transpose::kNo ? CblasNoTrans : CblasTrans; }
 
-ProcessChoice<GemmBackend>& backend_choice() {
-  static ProcessChoice<GemmBackend> choice("PATCHSEG_GEMM", GemmBackend::kAuto, parse_gemm_backend);
+// The process-wide choice (set by the entry points from PATCHSEG_GEMM).
+GemmBackend& backend_choice() {
+  static GemmBackend choice = GemmBackend::kAuto;
   return choice;
 }
 
@@ -97,8 +96,8 @@ void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t 
                float alpha, const cl::Buffer<float>& a, std::size_t lda,
                const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
                std::size_t ldc, const GemmBatch& batch) {
+  // The kernel set was chosen by the entry point (select_openblas_kernels).
   static const bool blas_ready = [] {
-    select_openblas_kernels();
     openblas_set_num_threads(1);
     return true;
   }();
@@ -136,9 +135,9 @@ GemmBackend parse_gemm_backend(const std::string& name) { return value_named(kBa
 
 const char* gemm_backend_name(GemmBackend backend) { return name_of(kBackendNames, backend); }
 
-GemmBackend gemm_backend() { return backend_choice().get(); }
+GemmBackend gemm_backend() { return backend_choice(); }
 
-void set_gemm_backend(GemmBackend backend) { backend_choice().set(backend); }
+void set_gemm_backend(GemmBackend backend) { backend_choice() = backend; }
 
 GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
   const bool cpu = context.info().type == "CPU";

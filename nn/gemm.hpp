@@ -30,8 +30,8 @@ enum class GemmBackend {
 // "auto", "clblast" or "host"; throws patchseg::Error on another name.
 GemmBackend parse_gemm_backend(const std::string& name);
 const char* gemm_backend_name(GemmBackend backend);  // the inverse
-// The process-wide choice: set_gemm_backend, else the PATCHSEG_GEMM
-// environment variable, else kAuto.
+// The process-wide choice: the last set_gemm_backend, else kAuto. The entry
+// points set it from PATCHSEG_GEMM (tools/runtime_settings.hpp).
 GemmBackend gemm_backend();
 void set_gemm_backend(GemmBackend backend);
 // The backend gemm() uses on `context` under the current choice (never

@@ -2,7 +2,7 @@
 
 #include <cblas.h>
 
-#include <cstdlib>
+#include <cstdlib>  // setenv, unsetenv
 
 // OpenBLAS reads OPENBLAS_CORETYPE only in its load-time constructor; these
 // two exported functions of its DYNAMIC_ARCH builds drop the kernel table and
@@ -24,23 +24,26 @@ std::string openblas_kernels_for_cpu() {
   return "";
 }
 
-std::string select_openblas_kernels() {
-  static const std::string selected = [] {
-    const std::string loaded = openblas_get_corename();
-    const std::string better = openblas_kernels_for_cpu();
-    const char* user_choice = std::getenv("OPENBLAS_CORETYPE");
-    const bool fell_back = loaded == "Prescott";
-    if (fell_back && !better.empty() && (user_choice == nullptr || *user_choice == '\0') &&
-        gotoblas_dynamic_init != nullptr && gotoblas_dynamic_quit != nullptr) {
-      // Set only while the table is chosen: the environment stays the user's.
+std::string openblas_kernels_to_switch_to(const std::string& loaded, const std::string& user_choice,
+                                          const std::string& for_cpu) {
+  return loaded == "Prescott" && user_choice.empty() ? for_cpu : std::string();
+}
+
+std::string select_openblas_kernels(const std::string& user_choice) {
+  static const std::string selected = [&user_choice] {
+    const std::string better =
+        openblas_kernels_to_switch_to(openblas_get_corename(), user_choice, openblas_kernels_for_cpu());
+    if (!better.empty() && gotoblas_dynamic_init != nullptr && gotoblas_dynamic_quit != nullptr) {
       setenv("OPENBLAS_CORETYPE", better.c_str(), 1);
       gotoblas_dynamic_quit();
       gotoblas_dynamic_init();
       unsetenv("OPENBLAS_CORETYPE");
     }
-    return std::string(openblas_get_corename());
+    return openblas_kernels_in_use();
   }();
   return selected;
 }
+
+std::string openblas_kernels_in_use() { return openblas_get_corename(); }
 
 }  // namespace patchseg::nn

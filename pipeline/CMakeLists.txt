@@ -7,8 +7,6 @@ target_include_directories(patchseg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(patchseg_pipeline PUBLIC PatchSeg::host PatchSeg::nn
                       PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD})
 patchseg_warnings(patchseg_pipeline)
-target_compile_definitions(patchseg_pipeline PRIVATE
-  PATCHSEG_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/default.psm")
 target_sources(patchseg_pipeline PRIVATE
   mesh_inputs.cpp
   preprocess_cache.cpp

@@ -14,12 +14,6 @@
 
 namespace patchseg::pipeline {
 
-std::string default_model_path() {
-  const char* env = std::getenv("PATCHSEG_MODEL");
-  if (env != nullptr && *env != '\0') return env;
-  return PATCHSEG_DEFAULT_MODEL;
-}
-
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
   const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
   ModelInputs inputs = model_inputs(checkpoint, path);

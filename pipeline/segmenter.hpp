@@ -70,10 +70,6 @@ struct Segmentation {
   int classified_vertices = 0;         // vertices of the mesh classified (after any simplification)
 };
 
-// The model `patchseg segment` uses without --model: $PATCHSEG_MODEL, else
-// the bundled models/default.psm of the source tree the binary was built from.
-std::string default_model_path();
-
 class Segmenter {
  public:
   // Reads the model checkpoints (InputError naming one that is damaged, of

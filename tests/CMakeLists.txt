@@ -3,7 +3,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_library(patchseg_test_main OBJECT catch_main.cpp)
-target_link_libraries(patchseg_test_main PUBLIC Catch2::Catch2)
+target_link_libraries(patchseg_test_main PUBLIC Catch2::Catch2 PatchSeg::runtime_settings)
 
 # patchseg_add_test(<name> SOURCES <files> [LIBS <targets>])
 # One executable per module folder; PATCHSEG_TEST_DATA points at tests/data and
@@ -11,7 +11,7 @@ target_link_libraries(patchseg_test_main PUBLIC Catch2::Catch2)
 function(patchseg_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:patchseg_test_main>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 PatchSeg::host ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 PatchSeg::host PatchSeg::runtime_settings ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PATCHSEG_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

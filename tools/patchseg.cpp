@@ -9,25 +9,29 @@
 
 #include "host/core/error.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/runtime_settings.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"PatchSeg: deep patch-based segmentation of 3D human meshes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "patchseg 0.1.0");
-  patchseg::tools::add_info_command(app);
-  patchseg::tools::add_mannequin_command(app);
-  patchseg::tools::add_geodesic_command(app);
-  patchseg::tools::add_patch_command(app);
-  patchseg::tools::add_dataset_command(app);
-  patchseg::tools::add_evaluate_command(app);
-  patchseg::tools::add_devices_command(app);
-  patchseg::tools::add_tune_command(app);
-  patchseg::tools::add_features_command(app);
-  patchseg::tools::add_preprocess_command(app);
-  patchseg::tools::add_train_command(app);
-  patchseg::tools::add_segment_command(app);
-  patchseg::tools::add_subdivide_command(app);
   try {
+    // The environment, read once (tools/runtime_settings.hpp lists the variables).
+    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::apply_runtime_settings(settings);
+    patchseg::tools::add_info_command(app);
+    patchseg::tools::add_mannequin_command(app);
+    patchseg::tools::add_geodesic_command(app);
+    patchseg::tools::add_patch_command(app);
+    patchseg::tools::add_dataset_command(app);
+    patchseg::tools::add_evaluate_command(app, settings);
+    patchseg::tools::add_devices_command(app, settings);
+    patchseg::tools::add_tune_command(app, settings);
+    patchseg::tools::add_features_command(app);
+    patchseg::tools::add_preprocess_command(app);
+    patchseg::tools::add_train_command(app, settings);
+    patchseg::tools::add_segment_command(app, settings);
+    patchseg::tools::add_subdivide_command(app);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

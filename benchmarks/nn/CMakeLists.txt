@@ -1,10 +1,10 @@
 # GEMM speed of the VGG16 layers: CLBlast untuned, CLBlast tuned and OpenBLAS.
 add_executable(bench_vgg_gemm bench_vgg_gemm.cpp)
-target_link_libraries(bench_vgg_gemm PRIVATE PatchSeg::nn PkgConfig::PATCHSEG_OPENBLAS)
+target_link_libraries(bench_vgg_gemm PRIVATE PatchSeg::runtime_settings PatchSeg::nn PkgConfig::PATCHSEG_OPENBLAS)
 target_include_directories(bench_vgg_gemm PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(bench_vgg_gemm)
 add_executable(bench_vgg16 bench_vgg16.cpp)
-target_link_libraries(bench_vgg16 PRIVATE PatchSeg::nn CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(bench_vgg16 PRIVATE PatchSeg::runtime_settings PatchSeg::nn CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(bench_vgg16 PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_vgg16 PRIVATE PATCHSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 patchseg_warnings(bench_vgg16)

@@ -44,6 +44,7 @@
 #include "nn/optim/sgd.hpp"
 #include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
+#include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
 using namespace patchseg::nn;
@@ -195,14 +196,17 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    patchseg::cl::DeviceContext context = patchseg::cl::DeviceContext::from_spec(device_spec);
+    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::apply_runtime_settings(settings);
+    patchseg::cl::DeviceContext context =
+        patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
     std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
               << json_escape(context.info().name) << "\", \"batch\": " << batch
               << ", \"input\": [" << channels << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
               << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds
               << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
               << gemm_backend_name(resolved_gemm_backend(context)) << "\", \"openblas_kernels\": \""
-              << json_escape(select_openblas_kernels()) << "\"}" << std::endl;
+              << json_escape(openblas_kernels_in_use()) << "\"}" << std::endl;
     RoundMedians medians;
     std::map<double, double> flops;  // of one training step, per width
     bool peer_ok = true;

@@ -41,6 +41,7 @@
 #include "nn/openblas_kernels.hpp"
 #include "benchmarks/bench_json.hpp"
 #include "benchmarks/bench_median.hpp"
+#include "tools/runtime_settings.hpp"
 
 namespace {
 
@@ -211,9 +212,13 @@ Options parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
-    auto context = patchseg::cl::DeviceContext::from_spec(options.device);
+    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::apply_runtime_settings(settings);
+    auto context = patchseg::cl::DeviceContext::from_options(settings.device_options(options.device));
+    patchseg::cl::ClblastTuningOptions tuning_options;
+    tuning_options.locations = settings.tuning;
     std::optional<patchseg::cl::ClblastTuning> tuning =
-        patchseg::cl::ClblastTuning::for_device(context.device());
+        patchseg::cl::ClblastTuning::for_device(context.device(), tuning_options);
     const auto& info = context.info();
     std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"setup\", \"device\": \""
               << json_escape(info.name) << "\", \"driver\": \"" << json_escape(info.driver_version)
@@ -221,7 +226,7 @@ int main(int argc, char** argv) {
               << (tuning ? "\"" + json_escape(tuning->file().string()) + "\"" : "null")
               << ", \"tuning_driver_matches\": "
               << (tuning && tuning->driver_matches() ? "true" : "false")
-              << ", \"openblas_core\": \"" << json_escape(patchseg::nn::select_openblas_kernels())
+              << ", \"openblas_core\": \"" << json_escape(patchseg::nn::openblas_kernels_in_use())
               << "\", \"openblas_threads\": " << openblas_get_num_threads()
               << ", \"OPENBLAS_CORETYPE\": " << env_or_unset("OPENBLAS_CORETYPE")
               << ", \"OPENBLAS_L2_SIZE\": " << env_or_unset("OPENBLAS_L2_SIZE")

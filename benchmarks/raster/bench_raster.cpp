@@ -29,6 +29,7 @@
 #include "pipeline/mesh_inputs.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "host/raster/reference_raster.hpp"
+#include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
 using namespace patchseg::pipeline;
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   CLI11_PARSE(app, argc, argv);
   try {
+    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::apply_runtime_settings(settings);
     if (path.empty()) path = bench::default_mesh_path();
     const TriangleMesh mesh = load_mesh(path).working;
     MeshInputOptions options;
@@ -79,7 +82,8 @@ int main(int argc, char** argv) {
     const int channels = inputs.descriptors.num_channels();
     const std::span<const float> values(descriptors.data(), static_cast<std::size_t>(descriptors.size()));
 
-    patchseg::cl::DeviceContext context = patchseg::cl::DeviceContext::from_spec(device_spec);
+    patchseg::cl::DeviceContext context =
+        patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
     ClRasterizer rasterizer(context);
     const nlohmann::json base = {{"bench", "raster"}, {"mesh", path}, {"vertices", mesh.num_vertices()},
                                  {"channels", channels}, {"resolution", maps.resolution},

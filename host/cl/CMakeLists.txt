@@ -9,5 +9,3 @@ target_sources(patchseg_host PRIVATE
 
 # Per-device CLBlast tuning store and the reader of CLBlast's tuner output.
 target_sources(patchseg_host PRIVATE clblast_tuning.cpp clblast_tuner_output.cpp)
-set_property(SOURCE clblast_tuning.cpp TARGET_DIRECTORY patchseg_host APPEND PROPERTY COMPILE_DEFINITIONS
-             PATCHSEG_TUNING_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tuning")

@@ -13,10 +13,6 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 
-#ifndef PATCHSEG_TUNING_SOURCE_DIR
-#error "PATCHSEG_TUNING_SOURCE_DIR (the repository's tuning/ folder) must be defined"
-#endif
-
 namespace patchseg::cl {
 namespace {
 
@@ -215,26 +211,32 @@ std::string clblast_tuning_file_name(const std::string& device_name) {
   return out + ".json";
 }
 
-std::vector<std::filesystem::path> clblast_tuning_dirs() {
+std::vector<std::filesystem::path> clblast_tuning_dirs(const ClblastTuningLocations& locations) {
   std::vector<std::filesystem::path> dirs;
-  if (const char* user = std::getenv(kTuningDirEnvironmentVariable); user && *user) {
-    dirs.push_back(std::filesystem::path(user) / "clblast");
+  for (const auto& dir : {locations.user_dir, locations.per_user_dir}) {
+    if (!dir.empty()) dirs.push_back(dir / "clblast");
   }
-  dirs.push_back(std::filesystem::path(PATCHSEG_TUNING_SOURCE_DIR) / "clblast");
   return dirs;
 }
 
-std::optional<std::filesystem::path> find_clblast_tuning_file(const std::string& device_name) {
+std::optional<std::filesystem::path> find_clblast_tuning_file(const std::string& device_name,
+                                                              const ClblastTuningLocations& locations) {
   const std::string file = clblast_tuning_file_name(device_name);
-  for (const auto& dir : clblast_tuning_dirs()) {
+  for (const auto& dir : clblast_tuning_dirs(locations)) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(dir / file, ec)) return dir / file;
   }
   return std::nullopt;
 }
 
-std::filesystem::path default_clblast_tuning_path(const std::string& device_name) {
-  return clblast_tuning_dirs().front() / clblast_tuning_file_name(device_name);
+std::filesystem::path default_clblast_tuning_path(const std::string& device_name,
+                                                  const ClblastTuningLocations& locations) {
+  const auto dirs = clblast_tuning_dirs(locations);
+  if (dirs.empty()) {
+    throw Error("no folder for CLBlast tuning stores: set PATCHSEG_TUNING_DIR or HOME, or name "
+                "the store's file");
+  }
+  return dirs.front() / clblast_tuning_file_name(device_name);
 }
 
 ClblastTuning::ClblastTuning(const ::cl::Device& device, ClblastTuningStore store,
@@ -251,7 +253,7 @@ ClblastTuning::ClblastTuning(const ::cl::Device& device, ClblastTuningStore stor
 std::optional<ClblastTuning> ClblastTuning::for_device(const ::cl::Device& device,
                                                        const ClblastTuningOptions& options) {
   const std::string name = device_name_of(device);
-  const auto file = find_clblast_tuning_file(name);
+  const auto file = find_clblast_tuning_file(name, options.locations);
   if (!file) return std::nullopt;
   ClblastTuningStore store = read_clblast_tuning(*file);
   if (store.device_name != name) {

@@ -5,9 +5,10 @@
 // pad and transpose kernels it runs around the main kernel) use them instead of
 // the library's built-in defaults for that device.
 //
-// Where the store lives (first match wins):
-//   $PATCHSEG_TUNING_DIR/clblast/<file>   a user folder (kTuningDirEnvironmentVariable)
-//   <repository>/tuning/clblast/<file>    the tunings shipped with the project
+// Where the store lives (first match wins, see ClblastTuningLocations):
+//   <user_dir>/clblast/<file>       a folder the user names ($PATCHSEG_TUNING_DIR)
+//   <per_user_dir>/clblast/<file>   the per-user store
+//                                   (~/.local/share/patchseg/tuning by default)
 // with <file> = clblast_tuning_file_name(device name), e.g.
 // "pthread-haswell-AMD_EPYC.json". A store is keyed by the device name and
 // driver version it was measured with (both stored in the file); a store
@@ -42,10 +43,6 @@
 #include <vector>
 
 namespace patchseg::cl {
-
-// Environment variable naming a user folder searched before the repository's
-// tuning/ folder (it holds clblast/<file>.json like tuning/ does).
-inline constexpr const char* kTuningDirEnvironmentVariable = "PATCHSEG_TUNING_DIR";
 
 // The CLBlast kernels a store may hold (the names of CLBlast's database and of
 // clblast::OverrideParameters): the indirect GEMM kernel, the direct one, the
@@ -96,16 +93,29 @@ void merge_clblast_tuning(ClblastTuningStore& store, const ClblastKernelTuning& 
 // than [A-Za-z0-9._-] replaced by '_' (runs collapsed), plus ".json".
 std::string clblast_tuning_file_name(const std::string& device_name);
 
-// Folders searched for stores, in order: $PATCHSEG_TUNING_DIR/clblast (when
-// set and not empty), then the repository's tuning/clblast.
-std::vector<std::filesystem::path> clblast_tuning_dirs();
+// The folders that may hold stores, each laid out as <folder>/clblast/<file>.
+// Nothing here reads the environment: the entry points fill this from
+// PATCHSEG_TUNING_DIR and the user's home (tools/runtime_settings.hpp).
+struct ClblastTuningLocations {
+  std::filesystem::path user_dir;      // searched first; default empty: none
+  std::filesystem::path per_user_dir;  // searched next; default empty: none
+};
+
+// Folders searched for stores, in order: user_dir/clblast, per_user_dir/clblast
+// (each only when not empty).
+std::vector<std::filesystem::path> clblast_tuning_dirs(const ClblastTuningLocations& locations);
 // The first existing store file for `device_name` in clblast_tuning_dirs().
-std::optional<std::filesystem::path> find_clblast_tuning_file(const std::string& device_name);
+std::optional<std::filesystem::path> find_clblast_tuning_file(const std::string& device_name,
+                                                              const ClblastTuningLocations& locations);
 // Where a new store for `device_name` is written: the first folder of
-// clblast_tuning_dirs() plus clblast_tuning_file_name(device_name).
-std::filesystem::path default_clblast_tuning_path(const std::string& device_name);
+// clblast_tuning_dirs() plus clblast_tuning_file_name(device_name). Throws
+// Error when both locations are empty.
+std::filesystem::path default_clblast_tuning_path(const std::string& device_name,
+                                                  const ClblastTuningLocations& locations);
 
 struct ClblastTuningOptions {
+  // Where stores are searched (default: nowhere, so for_device finds none).
+  ClblastTuningLocations locations;
   // Refuse (return no tuning) when the store was measured with another driver
   // version. Default false: the parameters remain correct, only their speed
   // may differ, so they are applied.

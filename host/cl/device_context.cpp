@@ -21,8 +21,8 @@ DeviceContext::~DeviceContext() {
   }
 }
 
-DeviceContext DeviceContext::from_spec(const std::string& spec) {
-  return DeviceContext(select_device(resolve_device_spec(spec)));
+DeviceContext DeviceContext::from_options(const DeviceOptions& options) {
+  return DeviceContext(select_device(options));
 }
 
 ::cl::Program DeviceContext::program(const std::string& file, const std::string& options) {

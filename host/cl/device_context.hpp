@@ -16,9 +16,9 @@ namespace patchseg::cl {
 class DeviceContext {
  public:
   explicit DeviceContext(const DeviceInfo& info);
-  // The device a specification names (see device_selection.hpp); an empty
-  // spec falls back to PATCHSEG_DEVICE, then to the first GPU, then CPU.
-  static DeviceContext from_spec(const std::string& spec);
+  // The device options.spec names (see device_selection.hpp); an empty spec
+  // picks the first GPU, else the first CPU.
+  static DeviceContext from_options(const DeviceOptions& options);
   DeviceContext(DeviceContext&&) = default;
   DeviceContext& operator=(DeviceContext&&) = default;
   // Waits for the queue: an error thrown while the driver still compiles or

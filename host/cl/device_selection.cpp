@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
+#include <cstdlib>  // strtol
 
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
@@ -53,7 +53,7 @@ DeviceInfo describe_device(const ::cl::Device& device) {
   return info;
 }
 
-std::vector<DeviceInfo> list_devices() {
+std::vector<DeviceInfo> list_devices(const DeviceOptions& options) {
   std::vector<::cl::Platform> platforms;
   cl_int status = CL_SUCCESS;
   try {
@@ -62,11 +62,11 @@ std::vector<DeviceInfo> list_devices() {
     status = e.err();
   }
   if (status != CL_SUCCESS || platforms.empty()) {
-    const char* vendors = std::getenv("OCL_ICD_VENDORS");
     throw DeviceError(
         "no OpenCL platform found: clGetPlatformIDs returned " + cl_error_name(status) +
         " after searching the ICD loader's vendor files (" +
-        (vendors ? std::string("OCL_ICD_VENDORS=") + vendors : std::string("/etc/OpenCL/vendors")) +
+        (options.icd_vendors.empty() ? std::string("/etc/OpenCL/vendors")
+                                     : "OCL_ICD_VENDORS=" + options.icd_vendors) +
         "); install an OpenCL driver such as pocl-opencl-icd (scripts/setup.sh)");
   }
   std::vector<DeviceInfo> devices;
@@ -91,15 +91,9 @@ std::vector<DeviceInfo> list_devices() {
   return devices;
 }
 
-std::string resolve_device_spec(const std::string& spec) {
-  if (!trim(spec).empty()) return trim(spec);
-  const char* env = std::getenv(kDeviceEnvironmentVariable);
-  return env ? trim(env) : std::string();
-}
-
-DeviceInfo select_device(const std::string& spec_in) {
-  const std::string spec = trim(spec_in);
-  const std::vector<DeviceInfo> devices = list_devices();
+DeviceInfo select_device(const DeviceOptions& options) {
+  const std::string spec = trim(options.spec);
+  const std::vector<DeviceInfo> devices = list_devices(options);
   if (spec.empty()) {
     for (const char* wanted : {"GPU", "CPU"}) {
       for (const auto& d : devices) {

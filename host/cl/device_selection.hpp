@@ -5,8 +5,9 @@
 // A device specification is either empty (the default: the first GPU, else
 // the first CPU, else the first device of any type), a decimal index into that
 // numbering, or a case-insensitive substring of "<platform name> <device name>".
-// Tools take it from --device, falling back to the PATCHSEG_DEVICE environment
-// variable (see resolve_device_spec).
+// Nothing here reads the environment: the entry points (tools/, the tests' and
+// benchmarks' mains) fill DeviceOptions from --device and PATCHSEG_DEVICE
+// (tools/runtime_settings.hpp).
 
 #include <CL/opencl.hpp>
 
@@ -15,9 +16,6 @@
 #include <vector>
 
 namespace patchseg::cl {
-
-// Environment variable read when no --device option is given.
-inline constexpr const char* kDeviceEnvironmentVariable = "PATCHSEG_DEVICE";
 
 struct DeviceInfo {
   int index = 0;                    // position in the numbering above
@@ -36,21 +34,29 @@ struct DeviceInfo {
   ::cl::Device device;
 };
 
+// Which device to use and what to say when none is found.
+struct DeviceOptions {
+  // Device specification (see above); leading and trailing blanks ignored.
+  // Default "": the first GPU, else the first CPU, else the first device.
+  std::string spec;
+  // The ICD loader's vendor folder when the user overrode it (the loader
+  // reads $OCL_ICD_VENDORS itself); only named in the error when no platform
+  // is found. Default "": the loader's own /etc/OpenCL/vendors.
+  std::string icd_vendors;
+};
+
 // Every device of every platform. Throws DeviceError when no platform exists
-// (the message says that the ICD loader was searched and how to install one);
-// platforms without devices are skipped.
-std::vector<DeviceInfo> list_devices();
+// (the message names the vendor folder searched, options.icd_vendors or
+// /etc/OpenCL/vendors, and how to install a driver); platforms without
+// devices are skipped.
+std::vector<DeviceInfo> list_devices(const DeviceOptions& options = {});
 
 // Properties of one device (index and platform fields left at 0 / empty
 // except platform_name).
 DeviceInfo describe_device(const ::cl::Device& device);
 
-// `spec` when it is not empty, else the PATCHSEG_DEVICE environment
-// variable, else "".
-std::string resolve_device_spec(const std::string& spec);
-
-// The device a specification names (see above). Throws DeviceError when no
+// The device options.spec names (see above). Throws DeviceError when no
 // device exists or none matches, listing the devices that were searched.
-DeviceInfo select_device(const std::string& spec);
+DeviceInfo select_device(const DeviceOptions& options);
 
 }  // namespace patchseg::cl

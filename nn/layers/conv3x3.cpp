@@ -6,7 +6,6 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
-#include "host/core/process_choice.hpp"
 #include "nn/gemm.hpp"
 #include "nn/init.hpp"
 #include "nn/reduction_work_group.hpp"
@@ -71,8 +70,9 @@ bool winograd4x4_wins(int in_channels, int out_channels, int height, int width) 
          static_cast<long long>(in_channels) * out_channels >= 2048;
 }
 
-ProcessChoice<ConvAlgorithm>& algorithm_choice() {
-  static ProcessChoice<ConvAlgorithm> choice("PATCHSEG_CONV", ConvAlgorithm::kAuto, parse_conv_algorithm);
+// The process-wide choice (set by the entry points from PATCHSEG_CONV).
+ConvAlgorithm& algorithm_choice() {
+  static ConvAlgorithm choice = ConvAlgorithm::kAuto;
   return choice;
 }
 
@@ -98,9 +98,9 @@ ConvAlgorithm parse_conv_algorithm(const std::string& name) {
 
 const char* conv_algorithm_name(ConvAlgorithm algorithm) { return name_of(kAlgorithmNames, algorithm); }
 
-ConvAlgorithm conv_algorithm() { return algorithm_choice().get(); }
+ConvAlgorithm conv_algorithm() { return algorithm_choice(); }
 
-void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice().set(algorithm); }
+void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice() = algorithm; }
 
 Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
                  std::uint64_t seed)

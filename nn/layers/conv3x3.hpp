@@ -54,8 +54,8 @@ enum class ConvAlgorithm {
 // "auto", "im2col", "winograd", "winograd2x2" or "direct"; throws patchseg::Error on another name.
 ConvAlgorithm parse_conv_algorithm(const std::string& name);
 const char* conv_algorithm_name(ConvAlgorithm algorithm);  // the inverse
-// The process-wide choice: set_conv_algorithm, else the PATCHSEG_CONV
-// environment variable, else kAuto.
+// The process-wide choice: the last set_conv_algorithm, else kAuto. The entry
+// points set it from PATCHSEG_CONV (tools/runtime_settings.hpp).
 ConvAlgorithm conv_algorithm();
 void set_conv_algorithm(ConvAlgorithm algorithm);
 

@@ -5,6 +5,7 @@
 #include "host/core/error.hpp"
 #include "nn/openblas_kernels.hpp"
 #include "tests/nn/nn_test_support.hpp"
+#include "tests/support/test_settings.hpp"
 
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
@@ -62,13 +63,25 @@ TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
   }
 }
 
+TEST_CASE("OpenBLAS kernels: only the Prescott fallback is replaced, never the user's choice",
+          "[nn][gemm]") {
+  CHECK(openblas_kernels_to_switch_to("Prescott", "", "SkylakeX") == "SkylakeX");
+  CHECK(openblas_kernels_to_switch_to("Prescott", "", "Haswell") == "Haswell");
+  CHECK(openblas_kernels_to_switch_to("Prescott", "Prescott", "Haswell").empty());
+  CHECK(openblas_kernels_to_switch_to("Prescott", "Sandybridge", "Haswell").empty());
+  CHECK(openblas_kernels_to_switch_to("Zen", "", "Haswell").empty());
+  CHECK(openblas_kernels_to_switch_to("Prescott", "", "").empty());
+}
+
 // Also run with OPENBLAS_CORETYPE=Haswell set (tests/nn/CMakeLists.txt).
 TEST_CASE("host GEMMs run the user's OpenBLAS kernels, else never the Prescott fallback on a newer CPU",
           "[nn][gemm]") {
-  const char* user_choice = std::getenv("OPENBLAS_CORETYPE");
-  const std::string asked = user_choice != nullptr ? user_choice : "";
-  const std::string kernels = select_openblas_kernels();
-  CHECK(select_openblas_kernels() == kernels);
+  // The test main selected the kernels with the user's choice; later calls change nothing.
+  const std::string asked = patchseg::testing::test_settings().openblas_coretype;
+  const std::string kernels = openblas_kernels_in_use();
+  CHECK(select_openblas_kernels(asked) == kernels);
+  CHECK(select_openblas_kernels("Prescott") == kernels);
+  CHECK(openblas_kernels_in_use() == kernels);
   const char* after = std::getenv("OPENBLAS_CORETYPE");
   CHECK((after != nullptr ? after : "") == asked);
   if (!openblas_kernels_for_cpu().empty()) {

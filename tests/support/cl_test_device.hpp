@@ -5,11 +5,12 @@
 // programs are compiled once (set POCL_CACHE_DIR to keep PoCL's binaries).
 
 #include "host/cl/device_context.hpp"
+#include "tests/support/test_settings.hpp"
 
 namespace patchseg::testing {
 
 inline cl::DeviceContext& cl_test_device() {
-  static cl::DeviceContext context = cl::DeviceContext::from_spec("");
+  static cl::DeviceContext context = cl::DeviceContext::from_options(test_settings().device_options());
   return context;
 }
 

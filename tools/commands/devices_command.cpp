@@ -29,11 +29,11 @@ struct DevicesOptions {
   bool no_smoke = false;
 };
 
-void run_devices(const DevicesOptions& options) {
-  const auto devices = cl::list_devices();
+void run_devices(const DevicesOptions& options, const RuntimeSettings& settings) {
+  const auto devices = cl::list_devices(settings.device_options());
   int selected = -1;
-  if (!options.device.empty()) selected = cl::select_device(options.device).index;
-  const int default_index = cl::select_device(cl::resolve_device_spec("")).index;
+  if (!options.device.empty()) selected = cl::select_device(settings.device_options(options.device)).index;
+  const int default_index = cl::select_device(settings.device_options()).index;
   int failures = 0;
   int last_platform = -1;
   for (const auto& d : devices) {
@@ -72,14 +72,14 @@ void run_devices(const DevicesOptions& options) {
 
 }  // namespace
 
-void add_devices_command(CLI::App& app) {
+void add_devices_command(CLI::App& app, const RuntimeSettings& settings) {
   auto options = std::make_shared<DevicesOptions>();
   CLI::App* command = app.add_subcommand(
       "devices", "List OpenCL platforms and devices and run a smoke kernel on each");
   command->add_option("--device", options->device,
                       "Only this device: index or name substring");
   command->add_flag("--no-smoke", options->no_smoke, "List only, run no kernel");
-  command->callback([options]() { run_devices(*options); });
+  command->callback([options, &settings]() { run_devices(*options, settings); });
 }
 
 }  // namespace patchseg::tools

@@ -208,7 +208,7 @@ void print_text(const std::vector<MeshScore>& scores, const DatasetScore& s, int
   }
 }
 
-void run_evaluate(const EvaluateArgs& args) {
+void run_evaluate(const EvaluateArgs& args, const RuntimeSettings& settings) {
   DatasetIndexOptions options;
   if (args.layout != "auto") options.layout = parse_dataset_layout(args.layout);
   options.generic_label_kind = parse_label_kind(args.labels);
@@ -222,7 +222,7 @@ void run_evaluate(const EvaluateArgs& args) {
   std::unique_ptr<pipeline::Segmenter> segmenter;
   PredictionSource predict;
   if (!args.models.empty()) {
-    context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
+    context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_options(settings.device_options(args.device)));
     segmenter = std::make_unique<pipeline::Segmenter>(*context, args.models);
     pipeline::SegmentOptions options = args.classification;
     options.vote = vote;
@@ -278,7 +278,7 @@ void run_evaluate(const EvaluateArgs& args) {
 
 }  // namespace
 
-void add_evaluate_command(CLI::App& app) {
+void add_evaluate_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand(
       "evaluate",
       "Score predicted labels against a dataset's ground truth (area-weighted accuracy, IoU)");
@@ -326,10 +326,10 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--allow-missing", args->allow_missing, "Skip meshes without a prediction file");
   cmd->add_flag("--json", args->json, "Print JSON instead of text");
-  cmd->callback([args, pred, model] {
+  cmd->callback([args, pred, model, &settings] {
     if (pred->count() == 0 && model->count() == 0) throw CLI::RequiredError("--pred or --model");
     if (!args->held_out.empty()) args->split = "train";
-    run_evaluate(*args);
+    run_evaluate(*args, settings);
   });
 }
 

@@ -53,7 +53,7 @@ void write_pictures(const TriangleMesh& mesh, const FaceData<int>& face_labels, 
   write_png(both, path);
 }
 
-void run_segment(const SegmentArgs& a) {
+void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   if (std::filesystem::path(a.out).extension() != ".ply") {
     throw InputError(a.out, "the output must be a .ply file (it carries colours and labels)");
@@ -64,13 +64,13 @@ void run_segment(const SegmentArgs& a) {
   }
   const ValidatedMesh mesh = load_mesh(a.mesh);
   for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
-  const std::vector<std::string> models = a.models.empty() ? std::vector{pipeline::default_model_path()} : a.models;
+  const std::vector<std::string> models = a.models.empty() ? std::vector{default_model_path(settings)} : a.models;
   for (const std::string& path : models) {
     if (!std::filesystem::exists(path)) {
       throw InputError(path, "no such model (train one with patchseg train, or pass --model)");
     }
   }
-  cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
+  cl::DeviceContext context = cl::DeviceContext::from_options(settings.device_options(a.device));
   pipeline::Segmenter segmenter(context, models);
 
   pipeline::SegmentOptions options = a.classification;
@@ -120,7 +120,7 @@ void run_segment(const SegmentArgs& a) {
 
 }  // namespace
 
-void add_segment_command(CLI::App& app) {
+void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand("segment", "Label the body parts of a mesh with a trained model");
   auto a = std::make_shared<SegmentArgs>();
   cmd->add_option("mesh", a->mesh, "Mesh file (OBJ, OFF, PLY, STL)")->required();
@@ -144,7 +144,7 @@ void add_segment_command(CLI::App& app) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
-  cmd->callback([a] { run_segment(*a); });
+  cmd->callback([a, &settings] { run_segment(*a, settings); });
 }
 
 }  // namespace patchseg::tools

@@ -212,7 +212,7 @@ nn::Checkpoint read_initial_model(TrainArgs& a) {
   return initial;
 }
 
-void run_train(TrainArgs& a) {
+void run_train(TrainArgs& a, const RuntimeSettings& settings) {
   // Resuming, the weights come from the run's checkpoint instead.
   std::optional<nn::Checkpoint> initial;
   if (!a.init.empty() && !a.resume) initial = read_initial_model(a);
@@ -252,7 +252,7 @@ void run_train(TrainArgs& a) {
   const std::vector<std::string> train_names = names(train_entries);
   const std::vector<std::string> validation_names = names(validation_entries);
 
-  cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
+  cl::DeviceContext context = cl::DeviceContext::from_options(settings.device_options(a.device));
   pipeline::CacheSampleSource train(context, std::move(train_entries));
   std::unique_ptr<pipeline::CacheSampleSource> validation;
   if (!validation_entries.empty()) {
@@ -379,7 +379,7 @@ void take_recorded_options(CLI::App& command, const std::string& out) {
 
 }  // namespace
 
-void add_train_command(CLI::App& app) {
+void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand("train", "Train the classifier on a preprocess cache");
   auto a = std::make_shared<TrainArgs>();
   cmd->add_option("--cache", a->caches,
@@ -430,10 +430,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_flag("--resume", a->resume,
                 "Continue the run in --out from its checkpoint, with the options it was started with "
                 "(those given here must agree with them)");
-  cmd->callback([cmd, a] {
+  cmd->callback([cmd, a, &settings] {
     if (a->resume) take_recorded_options(*cmd, a->out);
     if (a->caches.empty() && !a->resume) throw CLI::RequiredError("--cache");
-    run_train(*a);
+    run_train(*a, settings);
   });
 }
 

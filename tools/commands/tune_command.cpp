@@ -37,20 +37,20 @@ void print_entry(const cl::ClblastKernelTuning& e) {
   std::cout << "\n";
 }
 
-cl::DeviceInfo device_named(const std::string& name) {
-  for (const auto& d : cl::list_devices()) {
+cl::DeviceInfo device_named(const std::string& name, const RuntimeSettings& settings) {
+  for (const auto& d : cl::list_devices(settings.device_options())) {
     if (d.name == name) return d;
   }
   throw DeviceError("the tuner results are for device \"" + name +
                     "\", which is not present; name the device with --device");
 }
 
-void run_show(const TuneOptions& options) {
-  const cl::DeviceInfo device = cl::select_device(cl::resolve_device_spec(options.device));
-  const auto file = cl::find_clblast_tuning_file(device.name);
+void run_show(const TuneOptions& options, const RuntimeSettings& settings) {
+  const cl::DeviceInfo device = cl::select_device(settings.device_options(options.device));
+  const auto file = cl::find_clblast_tuning_file(device.name, settings.tuning);
   if (!file) {
     std::cout << "no CLBlast tuning for \"" << device.name << "\"; searched:\n";
-    for (const auto& dir : cl::clblast_tuning_dirs()) {
+    for (const auto& dir : cl::clblast_tuning_dirs(settings.tuning)) {
       std::cout << "  " << (dir / cl::clblast_tuning_file_name(device.name)).string() << "\n";
     }
     return;
@@ -64,25 +64,25 @@ void run_show(const TuneOptions& options) {
   for (const auto& e : store.kernels) print_entry(e);
 }
 
-void run_import(const TuneOptions& options) {
+void run_import(const TuneOptions& options, const RuntimeSettings& settings) {
   std::string named;
   const auto entries = cl::import_clblast_tuner_runs(options.from, &named);
   cl::DeviceInfo device;
   if (!options.device.empty()) {
-    device = cl::select_device(options.device);
+    device = cl::select_device(settings.device_options(options.device));
     if (!named.empty() && named != device.name) {
       throw InputError(options.from, "results are for \"" + named + "\", not for the selected \"" +
                                          device.name + "\"");
     }
   } else if (!named.empty()) {
-    device = device_named(named);
+    device = device_named(named, settings);
   } else {
-    device = cl::select_device(cl::resolve_device_spec(""));
+    device = cl::select_device(settings.device_options());
     std::cerr << "patchseg tune: no tuner JSON names the device; assuming \"" << device.name
               << "\"\n";
   }
   const std::string output =
-      options.output.empty() ? cl::default_clblast_tuning_path(device.name).string()
+      options.output.empty() ? cl::default_clblast_tuning_path(device.name, settings.tuning).string()
                              : options.output;
   cl::ClblastTuningStore store;
   if (!options.replace && std::filesystem::exists(output)) {
@@ -104,7 +104,7 @@ void run_import(const TuneOptions& options) {
 
 }  // namespace
 
-void add_tune_command(CLI::App& app) {
+void add_tune_command(CLI::App& app, const RuntimeSettings& settings) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* command = app.add_subcommand(
       "tune", "Import CLBlast tuner results (tools/tune_clblast.sh) into the device's tuning store");
@@ -113,15 +113,15 @@ void add_tune_command(CLI::App& app) {
   add_device_option(*command, options->device);
   command->add_option("--output", options->output,
                       "store to write (default: $PATCHSEG_TUNING_DIR/clblast/<device>.json, "
-                      "else the repository's tuning/clblast/<device>.json)");
+                      "else ~/.local/share/patchseg/tuning/clblast/<device>.json)");
   command->add_flag("--replace", options->replace,
                     "write a new store instead of merging into the existing one");
   command->add_flag("--show", options->show, "print the tuning store that applies to the device");
-  command->callback([options]() {
+  command->callback([options, &settings]() {
     if (options->show) {
-      run_show(*options);
+      run_show(*options, settings);
     } else if (!options->from.empty()) {
-      run_import(*options);
+      run_import(*options, settings);
     } else {
       throw CLI::CallForHelp();
     }

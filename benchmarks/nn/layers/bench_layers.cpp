@@ -33,6 +33,7 @@
 #include "nn/layers/reference/relu_reference.hpp"
 #include "nn/layers/relu.hpp"
 #include "nn/init.hpp"
+#include "tools/runtime_settings.hpp"
 
 namespace {
 
@@ -81,7 +82,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    auto ctx = patchseg::cl::DeviceContext::from_spec(device_spec);
+    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::apply_runtime_settings(settings);
+    auto ctx = patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
     const std::string device = ctx.info().name;
     auto wanted = [&](const std::string& name) { return only.empty() || only == name; };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <string>
 
 #include "host/cl/device_selection.hpp"
@@ -27,7 +26,7 @@ TEST_CASE("list_devices numbers every device with its properties", "[cl]") {
 
 TEST_CASE("select_device: default prefers a GPU, else a CPU", "[cl]") {
   const auto devices = list_devices();
-  const DeviceInfo chosen = select_device("");
+  const DeviceInfo chosen = select_device({});
   const bool any_gpu = std::any_of(devices.begin(), devices.end(),
                                    [](const DeviceInfo& d) { return d.type == "GPU"; });
   if (any_gpu) {
@@ -48,38 +47,27 @@ TEST_CASE("select_device: default prefers a GPU, else a CPU", "[cl]") {
 
 TEST_CASE("select_device by index and by case-insensitive name substring", "[cl]") {
   const auto devices = list_devices();
-  const DeviceInfo last = select_device(std::to_string(devices.size() - 1));
+  const DeviceInfo last = select_device({.spec = std::to_string(devices.size() - 1)});
   CHECK(last.index == static_cast<int>(devices.size()) - 1);
 
   std::string upper = devices[0].name.substr(0, std::min<std::size_t>(6, devices[0].name.size()));
   std::transform(upper.begin(), upper.end(), upper.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  const DeviceInfo by_name = select_device(upper);
+  const DeviceInfo by_name = select_device({.spec = upper});
   CHECK(by_name.index <= devices[0].index);  // the first device containing it
-  const DeviceInfo by_platform = select_device(devices[0].platform_name);
+  const DeviceInfo by_platform = select_device({.spec = devices[0].platform_name});
   CHECK(by_platform.platform_name == devices[0].platform_name);
 }
 
 TEST_CASE("select_device fails clearly, listing the searched devices", "[cl]") {
   const auto devices = list_devices();
   try {
-    select_device("no such device anywhere");
+    select_device({.spec = "no such device anywhere"});
     FAIL("no exception");
   } catch (const patchseg::DeviceError& e) {
     const std::string what = e.what();
     CHECK(what.find("no such device anywhere") != std::string::npos);
     CHECK(what.find(devices[0].name) != std::string::npos);
   }
-  CHECK_THROWS_AS(select_device(std::to_string(devices.size())), patchseg::DeviceError);
-}
-
-TEST_CASE("resolve_device_spec prefers the option, then PATCHSEG_DEVICE", "[cl]") {
-  const char* saved = std::getenv(kDeviceEnvironmentVariable);
-  const std::string saved_value = saved ? saved : "";
-  setenv(kDeviceEnvironmentVariable, "  from-env ", 1);
-  CHECK(resolve_device_spec("") == "from-env");
-  CHECK(resolve_device_spec(" 1 ") == "1");
-  unsetenv(kDeviceEnvironmentVariable);
-  CHECK(resolve_device_spec("") == "");
-  if (saved) setenv(kDeviceEnvironmentVariable, saved_value.c_str(), 1);
+  CHECK_THROWS_AS(select_device({.spec = std::to_string(devices.size())}), patchseg::DeviceError);
 }

@@ -26,6 +26,7 @@
 #include "host/cl/clblast_tuning.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "tests/support/test_settings.hpp"
 
 namespace fs = std::filesystem;
 using patchseg::cl::ClblastKernelTuning;
@@ -102,14 +103,6 @@ std::string device_name_of(const ::cl::Device& device) {
   return name;
 }
 
-// RAII setting of PATCHSEG_TUNING_DIR.
-struct TuningDirOverride {
-  explicit TuningDirOverride(const fs::path& dir) {
-    setenv(patchseg::cl::kTuningDirEnvironmentVariable, dir.c_str(), 1);
-  }
-  ~TuningDirOverride() { unsetenv(patchseg::cl::kTuningDirEnvironmentVariable); }
-};
-
 }  // namespace
 
 TEST_CASE("clblast tuning store round-trips through its file", "[clblast_tuning]") {
@@ -182,18 +175,30 @@ TEST_CASE("clblast tuning files are found per device, user folder first", "[clbl
   CHECK(patchseg::cl::clblast_tuning_file_name("///") == "device.json");
 
   const fs::path dir = temp_dir("search");
+  const fs::path per_user = temp_dir("search_per_user");
   const std::string name = "Test Device 1";
-  {
-    TuningDirOverride user(dir);
-    REQUIRE(patchseg::cl::clblast_tuning_dirs().front() == dir / "clblast");
-    CHECK(patchseg::cl::default_clblast_tuning_path(name) == dir / "clblast" / "Test_Device_1.json");
-    CHECK_FALSE(patchseg::cl::find_clblast_tuning_file(name));
-    write_text(dir / "clblast" / "Test_Device_1.json", "{}");
-    const auto found = patchseg::cl::find_clblast_tuning_file(name);
-    REQUIRE(found);
-    CHECK(*found == dir / "clblast" / "Test_Device_1.json");
-  }
-  CHECK(patchseg::cl::clblast_tuning_dirs().size() == 1);
+  using patchseg::cl::ClblastTuningLocations;
+  const ClblastTuningLocations both{dir, per_user};
+  REQUIRE(patchseg::cl::clblast_tuning_dirs(both) ==
+          std::vector<fs::path>{dir / "clblast", per_user / "clblast"});
+  CHECK(patchseg::cl::default_clblast_tuning_path(name, both) == dir / "clblast" / "Test_Device_1.json");
+  CHECK_FALSE(patchseg::cl::find_clblast_tuning_file(name, both));
+  // The per-user store is found when the user folder has no store ...
+  write_text(per_user / "clblast" / "Test_Device_1.json", "{}");
+  CHECK(patchseg::cl::find_clblast_tuning_file(name, both) == per_user / "clblast" / "Test_Device_1.json");
+  // ... and the user folder wins when both have one.
+  write_text(dir / "clblast" / "Test_Device_1.json", "{}");
+  CHECK(patchseg::cl::find_clblast_tuning_file(name, both) == dir / "clblast" / "Test_Device_1.json");
+
+  // Without a user folder the per-user store is the only one, and where new stores go.
+  const ClblastTuningLocations per_user_only{{}, per_user};
+  CHECK(patchseg::cl::clblast_tuning_dirs(per_user_only) == std::vector<fs::path>{per_user / "clblast"});
+  CHECK(patchseg::cl::default_clblast_tuning_path(name, per_user_only) ==
+        per_user / "clblast" / "Test_Device_1.json");
+  // Without any folder nothing is found and nowhere to write is an error.
+  CHECK(patchseg::cl::clblast_tuning_dirs({}).empty());
+  CHECK_FALSE(patchseg::cl::find_clblast_tuning_file(name, {}));
+  CHECK_THROWS_AS(patchseg::cl::default_clblast_tuning_path(name, {}), patchseg::Error);
 }
 
 TEST_CASE("tuner output is imported: JSON files and cut-off console logs", "[clblast_tuning]") {
@@ -304,7 +309,7 @@ void require_close_to_reference(const GemmProblem& p, const std::vector<float>& 
 TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblast_tuning][device]") {
   std::optional<patchseg::cl::DeviceContext> context;
   try {
-    context.emplace(patchseg::cl::DeviceContext::from_spec(""));
+    context.emplace(patchseg::cl::DeviceContext::from_options(patchseg::testing::test_settings().device_options()));
   } catch (const patchseg::DeviceError& e) {
     WARN("no OpenCL device, skipping: " << e.what());
     return;
@@ -385,18 +390,20 @@ TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblas
   CHECK_THROWS_AS(ClblastTuning(device, other, "other.json"), patchseg::Error);
 }
 
-TEST_CASE("the shipped tuning of this device applies and computes correct GEMMs",
+TEST_CASE("the stored tuning of this device applies and computes correct GEMMs",
           "[clblast_tuning][device]") {
   std::optional<patchseg::cl::DeviceContext> context;
   try {
-    context.emplace(patchseg::cl::DeviceContext::from_spec(""));
+    context.emplace(patchseg::cl::DeviceContext::from_options(patchseg::testing::test_settings().device_options()));
   } catch (const patchseg::DeviceError& e) {
     WARN("no OpenCL device, skipping: " << e.what());
     return;
   }
-  auto tuning = ClblastTuning::for_device(context->device());
+  patchseg::cl::ClblastTuningOptions options;
+  options.locations = patchseg::testing::test_settings().tuning;
+  auto tuning = ClblastTuning::for_device(context->device(), options);
   if (!tuning) {
-    WARN("no CLBlast tuning shipped for \"" << device_name_of(context->device()) << "\"");
+    WARN("no CLBlast tuning stored for \"" << device_name_of(context->device()) << "\"");
     return;
   }
   std::mt19937 rng(11);

@@ -1,5 +1,4 @@
 patchseg_add_test(test_core SOURCES
   named_values_test.cpp
-  process_choice_test.cpp
   bundled_data_test.cpp
 )

@@ -1,0 +1,88 @@
+#include "tools/runtime_settings.hpp"
+
+#include <cstdlib>
+
+#include "host/core/bundled_data.hpp"
+#include "host/core/error.hpp"
+#include "host/core/trim.hpp"
+#include "nn/openblas_kernels.hpp"
+
+namespace patchseg::tools {
+namespace {
+
+// The value of `name`, "" when unset.
+std::string value_of(const EnvironmentLookup& lookup, const std::string& name) {
+  return lookup(name).value_or("");
+}
+
+// parse(value of `name`), else `fallback` when unset; a parse error names the variable.
+template <typename T, typename Parse>
+T choice_of(const EnvironmentLookup& lookup, const std::string& name, T fallback, Parse parse) {
+  const std::string value = value_of(lookup, name);
+  if (value.empty()) return fallback;
+  try {
+    return parse(value);
+  } catch (const Error& e) {
+    throw Error("environment variable " + name + "=" + value + ": " + e.what());
+  }
+}
+
+cl::ClblastTuningLocations tuning_locations(const EnvironmentLookup& lookup) {
+  cl::ClblastTuningLocations locations;
+  locations.user_dir = value_of(lookup, "PATCHSEG_TUNING_DIR");
+  const std::string data_home = value_of(lookup, "XDG_DATA_HOME");
+  const std::string home = value_of(lookup, "HOME");
+  if (!data_home.empty()) {
+    locations.per_user_dir = std::filesystem::path(data_home) / "patchseg" / "tuning";
+  } else if (!home.empty()) {
+    locations.per_user_dir = std::filesystem::path(home) / ".local" / "share" / "patchseg" / "tuning";
+  }
+  return locations;
+}
+
+}  // namespace
+
+cl::DeviceOptions RuntimeSettings::device_options(const std::string& option) const {
+  cl::DeviceOptions options;
+  options.spec = trim(option).empty() ? device : trim(option);
+  options.icd_vendors = icd_vendors;
+  return options;
+}
+
+std::optional<std::string> process_environment(const std::string& name) {
+  const char* value = std::getenv(name.c_str());
+  if (value == nullptr) return std::nullopt;
+  return std::string(value);
+}
+
+RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup) {
+  RuntimeSettings settings;
+  settings.device = trim(value_of(lookup, "PATCHSEG_DEVICE"));
+  settings.icd_vendors = value_of(lookup, "OCL_ICD_VENDORS");
+  settings.tuning = tuning_locations(lookup);
+  settings.gemm_backend =
+      choice_of(lookup, "PATCHSEG_GEMM", nn::GemmBackend::kAuto, nn::parse_gemm_backend);
+  settings.conv_algorithm =
+      choice_of(lookup, "PATCHSEG_CONV", nn::ConvAlgorithm::kAuto, nn::parse_conv_algorithm);
+  settings.model = value_of(lookup, "PATCHSEG_MODEL");
+  settings.openblas_coretype = value_of(lookup, "OPENBLAS_CORETYPE");
+  return settings;
+}
+
+void apply_runtime_settings(const RuntimeSettings& settings) {
+  nn::set_gemm_backend(settings.gemm_backend);
+  nn::set_conv_algorithm(settings.conv_algorithm);
+  nn::select_openblas_kernels(settings.openblas_coretype);
+}
+
+std::string default_model_path(const RuntimeSettings& settings) {
+  if (!settings.model.empty()) return settings.model;
+  try {
+    return find_bundled_data("models/default.psm").string();
+  } catch (const InputError& e) {
+    throw InputError(e.path(), "bundled model not found (looked for share/patchseg/models/default.psm "
+                               "beside the executable's folder); pass --model or set PATCHSEG_MODEL");
+  }
+}
+
+}  // namespace patchseg::tools

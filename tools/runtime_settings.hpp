@@ -1,0 +1,71 @@
+#pragma once
+// The environment variables PatchSeg honours, read once by an entry point (the
+// patchseg command line, the tests' and the benchmarks' mains) and passed down
+// as options: no code under host/, nn/ or pipeline/ reads the environment.
+//
+//   PATCHSEG_DEVICE      OpenCL device when --device is absent: an index or a
+//                        name substring (host/cl/device_selection.hpp)
+//   OCL_ICD_VENDORS      read by the ICD loader itself; named in the error when
+//                        no OpenCL platform is found
+//   PATCHSEG_TUNING_DIR  a folder of CLBlast tuning stores searched first and
+//                        written by `patchseg tune` (host/cl/clblast_tuning.hpp)
+//   XDG_DATA_HOME, HOME  the per-user tuning store, searched next and written
+//                        when PATCHSEG_TUNING_DIR is unset:
+//                        $XDG_DATA_HOME/patchseg/tuning, else
+//                        $HOME/.local/share/patchseg/tuning
+//   PATCHSEG_GEMM        GEMM backend: auto (default), clblast, host (nn/gemm.hpp)
+//   PATCHSEG_CONV        convolution algorithm: auto (default), im2col, winograd,
+//                        winograd2x2, direct (nn/layers/conv3x3.hpp)
+//   PATCHSEG_MODEL       the model `segment` uses without --model; unset: the
+//                        bundled one beside the executable (host/core/bundled_data.hpp)
+//   OPENBLAS_CORETYPE    read by OpenBLAS itself; when set, the user's kernel
+//                        set is kept (nn/openblas_kernels.hpp)
+// An empty value counts as unset.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "host/cl/clblast_tuning.hpp"
+#include "host/cl/device_selection.hpp"
+#include "nn/gemm.hpp"
+#include "nn/layers/conv3x3.hpp"
+
+namespace patchseg::tools {
+
+struct RuntimeSettings {
+  std::string device;                     // PATCHSEG_DEVICE, trimmed; "" = the default choice
+  std::string icd_vendors;                // OCL_ICD_VENDORS; "" = unset
+  cl::ClblastTuningLocations tuning;      // PATCHSEG_TUNING_DIR, the per-user store
+  nn::GemmBackend gemm_backend = nn::GemmBackend::kAuto;         // PATCHSEG_GEMM
+  nn::ConvAlgorithm conv_algorithm = nn::ConvAlgorithm::kAuto;   // PATCHSEG_CONV
+  std::string model;                      // PATCHSEG_MODEL; "" = the bundled model
+  std::string openblas_coretype;          // OPENBLAS_CORETYPE; "" = unset
+
+  // The device a command uses: `option` (its --device) when not blank, else
+  // PATCHSEG_DEVICE.
+  cl::DeviceOptions device_options(const std::string& option = "") const;
+};
+
+// A variable's value, or nothing when it is unset.
+using EnvironmentLookup = std::function<std::optional<std::string>(const std::string& name)>;
+
+// The process environment (std::getenv).
+std::optional<std::string> process_environment(const std::string& name);
+
+// Reads every variable above through `lookup`. Throws Error naming the
+// variable, its value and the accepted values when PATCHSEG_GEMM or
+// PATCHSEG_CONV holds another value.
+RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup = process_environment);
+
+// The process-wide parts, once at start, before any GEMM: sets the GEMM
+// backend and the convolution algorithm and selects the OpenBLAS kernels
+// (nn::select_openblas_kernels with the user's OPENBLAS_CORETYPE).
+void apply_runtime_settings(const RuntimeSettings& settings);
+
+// The model `segment` uses without --model: PATCHSEG_MODEL when set, else the
+// bundled share/patchseg/models/default.psm beside the executable. Throws
+// InputError naming the path looked at when the bundled model is missing.
+std::string default_model_path(const RuntimeSettings& settings);
+
+}  // namespace patchseg::tools
