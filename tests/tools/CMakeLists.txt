@@ -1,3 +1,6 @@
+# The settings every entry point reads from the environment (tools/runtime_settings.hpp).
+patchseg_add_test(test_tools SOURCES runtime_settings_test.cpp LIBS PatchSeg::runtime_settings)
+
 # The command line end to end: exit codes and messages on good and bad input.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 set(meshes ${PROJECT_SOURCE_DIR}/tests/data/mesh)
@@ -61,6 +64,19 @@ patchseg_cli_test(preprocess_bad_features 1 "WXA" preprocess --dataset ${dataset
 add_test(NAME cli:train_segment_end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_segment_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/train_segment)
+
+# The bundled model beside the executable: found from any working directory,
+# a copy without share/ fails naming the path, PATCHSEG_MODEL overrides it.
+add_test(NAME cli:bundled_model
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_model_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bundled_model)
+# An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
+add_test(NAME cli:unknown_gemm_backend
+         COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_GEMM=cublas
+                 ${expect} 1 "PATCHSEG_GEMM=cublas: unknown GEMM backend" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
+add_test(NAME cli:unknown_conv_algorithm
+         COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_CONV=fft
+                 ${expect} 1 "PATCHSEG_CONV=fft: unknown convolution algorithm" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
 
 # Every malformed input (meshes, label and prediction files, models,
 # checkpoints, caches) through every command that reads it: exit 3 naming the
