@@ -11,8 +11,8 @@
 #   -x PATH      the patchseg executable used to import the results
 #                (default: patchseg on PATH, else build/tools/patchseg)
 #   -o FILE      store to write (default: what `patchseg tune` chooses, i.e.
-#                $PATCHSEG_TUNING_DIR/clblast/<device>.json, else the repo's
-#                tuning/clblast/<device>.json)
+#                $PATCHSEG_TUNING_DIR/clblast/<device>.json, else the per-user
+#                ~/.local/share/patchseg/tuning/clblast/<device>.json)
 #   -i           only import an existing work folder (-w), run no tuner
 #
 # Every tuner runs under `nice -n 19` with its share of the budget (see JOBS
