@@ -81,7 +81,7 @@ Evaluation evaluate(EvaluationOptions args, const std::function<void(const std::
   std::unique_ptr<Segmenter> segmenter;
   PredictionSource predict;
   if (!args.models.empty()) {
-    context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_spec(args.device));
+    context = std::make_unique<cl::DeviceContext>(cl::DeviceContext::from_options(args.device));
     segmenter = std::make_unique<Segmenter>(*context, args.models);
     SegmentOptions segment_options = args.classification;
     segment_options.vote = vote;

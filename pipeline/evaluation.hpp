@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cl/device_selection.hpp"
 #include "host/dataset/label_transfer.hpp"
 #include "host/eval/segmentation_score.hpp"
 #include "pipeline/segmenter.hpp"
@@ -21,7 +22,7 @@ struct EvaluationOptions {
   std::string dataset;              // dataset folder (docs/DATASETS.md)
   std::string pred;                 // folder of prediction files, or
   std::vector<std::string> models;  // models that segment every mesh (their probabilities averaged)
-  std::string device;               // OpenCL device for the models
+  cl::DeviceOptions device;         // OpenCL device for the models
   std::string split = "test";       // test, train or all
   std::string held_out;             // a training run's folder: score only its validation meshes
   std::string layout = "auto";      // dataset layout: auto, meshcnn, maron or generic

@@ -237,7 +237,7 @@ TrainingRunResult run_training(TrainingRunOptions options, const TrainingRunCall
   const std::vector<std::string> train_names = names(train_entries);
   const std::vector<std::string> validation_names = names(validation_entries);
 
-  cl::DeviceContext context = cl::DeviceContext::from_spec(a.device);
+  cl::DeviceContext context = cl::DeviceContext::from_options(a.device);
   CacheSampleSource train(context, std::move(train_entries));
   std::unique_ptr<CacheSampleSource> validation;
   if (!validation_entries.empty()) {

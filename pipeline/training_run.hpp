@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "host/cl/device_selection.hpp"
 #include "nn/trainer.hpp"
 
 namespace patchseg::pipeline {
@@ -51,7 +52,7 @@ struct TrainingRunOptions {
   double mirror = 0;
   std::uint64_t seed = 1;
   bool resume = false;  // continue the run in `out` from its checkpoint
-  std::string device;   // OpenCL device spec (cl::DeviceContext::from_spec)
+  cl::DeviceOptions device;  // the OpenCL device
   std::size_t progress_every = 50;
 };
 

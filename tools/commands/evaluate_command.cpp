@@ -65,12 +65,13 @@ void print_text(const std::vector<MeshScore>& scores, const DatasetScore& s, int
 
 }  // namespace
 
-void add_evaluate_command(CLI::App& app) {
+void add_evaluate_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand(
       "evaluate",
       "Score predicted labels against a dataset's ground truth (area-weighted accuracy, IoU)");
   auto args = std::make_shared<pipeline::EvaluationOptions>();
   auto json = std::make_shared<bool>(false);
+  auto device = std::make_shared<std::string>();
   cmd->add_option("--dataset", args->dataset, "Dataset folder (docs/DATASETS.md)")->required();
   auto* pred = cmd->add_option("--pred", args->pred,
                                "Folder of prediction files <name>.vertex.txt, <name>.face.txt or <name>.txt");
@@ -80,7 +81,7 @@ void add_evaluate_command(CLI::App& app) {
                     ->allow_extra_args(false);
   pred->excludes(model);
   model->excludes(pred);
-  cmd->add_option("--device", args->device, "OpenCL device for --model: index or name substring");
+  cmd->add_option("--device", *device, "OpenCL device for --model: index or name substring");
   add_classification_options(*cmd, args->classification);
   auto* split = cmd->add_option("--split", args->split, "Split to score: test, train or all")
                     ->check(CLI::IsMember({"test", "train", "all"}))
@@ -114,8 +115,9 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--allow-missing", args->allow_missing, "Skip meshes without a prediction file");
   cmd->add_flag("--json", *json, "Print JSON instead of text");
-  cmd->callback([args, json, pred, model] {
+  cmd->callback([args, json, device, pred, model, &settings] {
     if (pred->count() == 0 && model->count() == 0) throw CLI::RequiredError("--pred or --model");
+    args->device = settings.device_options(*device);
     const pipeline::Evaluation evaluation = pipeline::evaluate(
         *args, [](const std::string& name) { std::cerr << "evaluate: segmenting " << name << "\n"; });
     if (*json)

@@ -38,9 +38,10 @@ void take_recorded_options(CLI::App& command, const std::string& out) {
 
 }  // namespace
 
-void add_train_command(CLI::App& app) {
+void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand("train", "Train the classifier on a preprocess cache");
   auto a = std::make_shared<pipeline::TrainingRunOptions>();
+  auto device = std::make_shared<std::string>();
   cmd->add_option("--cache", a->caches,
                   "Preprocess cache (patchseg preprocess --out); repeated, the caches' training meshes are pooled "
                   "(same preprocess options; a mesh name in several caches goes to one side of the validation split); "
@@ -82,16 +83,17 @@ void add_train_command(CLI::App& app) {
                   "(left and right limbs are mirror images)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--device", a->device, "OpenCL device: index or name substring");
+  cmd->add_option("--device", *device, "OpenCL device: index or name substring");
   cmd->add_option("--progress-every", a->progress_every, "Batches between progress lines")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--resume", a->resume,
                 "Continue the run in --out from its checkpoint, with the options it was started with "
                 "(those given here must agree with them)");
-  cmd->callback([cmd, a] {
+  cmd->callback([cmd, a, device, &settings] {
     if (a->resume) take_recorded_options(*cmd, a->out);
     if (a->caches.empty() && !a->resume) throw CLI::RequiredError("--cache");
+    a->device = settings.device_options(*device);
     pipeline::TrainingRunCallbacks callbacks;
     callbacks.on_message = [](const std::string& line) { std::cerr << "patchseg train: " << line << "\n"; };
     const pipeline::TrainingRunResult r = pipeline::run_training(*a, callbacks);
