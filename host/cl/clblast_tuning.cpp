@@ -356,4 +356,33 @@ void ClblastTuning::reset() {
   applied_ = false;
 }
 
+ClblastTuningStore update_clblast_tuning(const std::filesystem::path& path, const std::string& device_name,
+                                         const std::string& driver_version, const std::string& platform_name,
+                                         const std::vector<ClblastKernelTuning>& entries, bool replace) {
+  ClblastTuningStore store;
+  if (!replace && std::filesystem::exists(path)) {
+    store = read_clblast_tuning(path);
+    if (store.device_name != device_name) {
+      throw InputError(path.string(), "holds the tuning of \"" + store.device_name + "\", not of \"" + device_name +
+                                          "\"; use --replace or another --output");
+    }
+  }
+  store.device_name = device_name;
+  store.driver_version = driver_version;
+  store.platform_name = platform_name;
+  for (const ClblastKernelTuning& e : entries) merge_clblast_tuning(store, e);
+  write_clblast_tuning(store, path);
+  return store;
+}
+
+std::string describe(const ClblastKernelTuning& e) {
+  std::ostringstream text;
+  text << e.kernel << " (precision " << static_cast<int>(e.precision) << ")";
+  if (!e.shape.empty()) text << " at " << e.shape.m << "x" << e.shape.n << "x" << e.shape.k;
+  if (e.time_ms > 0.0) text << ", " << e.time_ms << " ms";
+  text << ":";
+  for (const auto& [name, value] : e.parameters) text << " " << name << "=" << value;
+  return text.str();
+}
+
 }  // namespace patchseg::cl

@@ -89,6 +89,17 @@ void write_clblast_tuning(const ClblastTuningStore& store, const std::filesystem
 // and shape.
 void merge_clblast_tuning(ClblastTuningStore& store, const ClblastKernelTuning& entry);
 
+// Merges `entries` into the store at `path` (a new store when `replace` or
+// when there is none) for the device named `device_name` with its driver
+// and platform, writes it and returns it. Throws InputError(path, ...) when
+// the file holds another device's tuning (without `replace`).
+ClblastTuningStore update_clblast_tuning(const std::filesystem::path& path, const std::string& device_name,
+                                         const std::string& driver_version, const std::string& platform_name,
+                                         const std::vector<ClblastKernelTuning>& entries, bool replace);
+
+// "xgemm (precision 32) at 64x64x64, 1.5 ms: KWG=16 MWG=64 ..." (shape and time when known).
+std::string describe(const ClblastKernelTuning& entry);
+
 // File name of a device's store: the device name with every character other
 // than [A-Za-z0-9._-] replaced by '_' (runs collapsed), plus ".json".
 std::string clblast_tuning_file_name(const std::string& device_name);

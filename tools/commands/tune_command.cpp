@@ -28,15 +28,6 @@ struct TuneOptions {
   bool show = false;
 };
 
-void print_entry(const cl::ClblastKernelTuning& e) {
-  std::cout << "  " << e.kernel << " (precision " << static_cast<int>(e.precision) << ")";
-  if (!e.shape.empty()) std::cout << " at " << e.shape.m << "x" << e.shape.n << "x" << e.shape.k;
-  if (e.time_ms > 0.0) std::cout << ", " << e.time_ms << " ms";
-  std::cout << ":";
-  for (const auto& [name, value] : e.parameters) std::cout << " " << name << "=" << value;
-  std::cout << "\n";
-}
-
 cl::DeviceInfo device_named(const std::string& name, const RuntimeSettings& settings) {
   for (const auto& d : cl::list_devices(settings.device_options())) {
     if (d.name == name) return d;
@@ -61,7 +52,7 @@ void run_show(const TuneOptions& options, const RuntimeSettings& settings) {
             << (store.driver_version == device.driver_version ? "" : " (device has " +
                                                                      device.driver_version + ")")
             << "\n";
-  for (const auto& e : store.kernels) print_entry(e);
+  for (const auto& e : store.kernels) std::cout << "  " << cl::describe(e) << "\n";
 }
 
 void run_import(const TuneOptions& options, const RuntimeSettings& settings) {
@@ -84,22 +75,11 @@ void run_import(const TuneOptions& options, const RuntimeSettings& settings) {
   const std::string output =
       options.output.empty() ? cl::default_clblast_tuning_path(device.name, settings.tuning).string()
                              : options.output;
-  cl::ClblastTuningStore store;
-  if (!options.replace && std::filesystem::exists(output)) {
-    store = cl::read_clblast_tuning(output);
-    if (store.device_name != device.name) {
-      throw InputError(output, "holds the tuning of \"" + store.device_name + "\", not of \"" +
-                                   device.name + "\"; use --replace or another --output");
-    }
-  }
-  store.device_name = device.name;
-  store.driver_version = device.driver_version;
-  store.platform_name = device.platform_name;
-  for (const auto& e : entries) cl::merge_clblast_tuning(store, e);
-  cl::write_clblast_tuning(store, output);
+  const cl::ClblastTuningStore store = cl::update_clblast_tuning(
+      output, device.name, device.driver_version, device.platform_name, entries, options.replace);
   std::cout << "wrote " << output << " (" << store.kernels.size() << " entries; imported "
             << entries.size() << " from " << options.from << "):\n";
-  for (const auto& e : entries) print_entry(e);
+  for (const auto& e : entries) std::cout << "  " << cl::describe(e) << "\n";
 }
 
 }  // namespace

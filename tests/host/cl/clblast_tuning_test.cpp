@@ -129,6 +129,36 @@ TEST_CASE("clblast tuning store round-trips through its file", "[clblast_tuning]
   CHECK(store.kernels.size() == 4);
 }
 
+TEST_CASE("imported entries update a device's store, refused for another device's", "[clblast_tuning]") {
+  const fs::path file = temp_dir("update") / "store.json";
+  fs::remove(file);
+  const ClblastTuningStore first = patchseg::cl::update_clblast_tuning(
+      file, "device A", "1.0", "platform", {test_xgemm({512, 512, 512})}, false);
+  CHECK(first.kernels.size() == 1);
+  auto faster = test_xgemm({512, 512, 512});
+  faster.parameters["MWG"] = 64;
+  const ClblastTuningStore merged = patchseg::cl::update_clblast_tuning(
+      file, "device A", "1.1", "platform", {faster, test_xgemm({64, 64, 64})}, false);
+  REQUIRE(merged.kernels.size() == 2);
+  CHECK(merged.driver_version == "1.1");
+  CHECK(merged.kernels[0].parameters.at("MWG") == 64);
+  require_equal(patchseg::cl::read_clblast_tuning(file), merged);
+  try {
+    patchseg::cl::update_clblast_tuning(file, "device B", "1.0", "platform", {faster}, false);
+    FAIL("another device's store was merged into");
+  } catch (const patchseg::InputError& e) {
+    CHECK(e.path() == file.string());
+    CHECK(std::string(e.what()).find("holds the tuning of \"device A\"") != std::string::npos);
+  }
+  const ClblastTuningStore replaced =
+      patchseg::cl::update_clblast_tuning(file, "device B", "2.0", "platform", {faster}, true);
+  CHECK(replaced.device_name == "device B");
+  CHECK(replaced.kernels.size() == 1);
+  const std::string text = patchseg::cl::describe(faster);
+  CHECK(text.rfind("Xgemm (precision 32) at 512x512x512", 0) == 0);
+  CHECK(text.find(" MWG=64") != std::string::npos);
+}
+
 TEST_CASE("malformed clblast tuning files are rejected naming the file", "[clblast_tuning]") {
   const fs::path dir = temp_dir("malformed");
   const std::string head =
