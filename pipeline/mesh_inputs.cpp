@@ -1,7 +1,7 @@
 #include "pipeline/mesh_inputs.hpp"
 
 #include "host/descriptors/average_geodesic_distance.hpp"
-#include "host/param/flow_field.hpp"
+#include "host/grid_maps/flow_field.hpp"
 
 namespace patchseg::pipeline {
 

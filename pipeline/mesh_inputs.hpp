@@ -4,7 +4,7 @@
 // turns the two into the N x C x R x R input tensor.
 
 #include "host/descriptors/shape_descriptors.hpp"
-#include "host/raster/patch_grid_builder.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 
 namespace patchseg::pipeline {
 

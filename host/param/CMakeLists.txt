@@ -6,6 +6,4 @@ target_sources(patchseg_host PRIVATE
   mobius_centering.cpp
   harmonic_map.cpp
   polar_map.cpp
-  flow_field.cpp
-  flow_alignment.cpp
 )

@@ -9,8 +9,8 @@
 
 #include "host/core/error.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "host/raster/patch_grid_builder.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
 #include "tools/commands/commands.hpp"

@@ -14,10 +14,10 @@
 #include <algorithm>
 
 #include "benchmarks/host/patch/bench_support.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "host/raster/patch_grid_builder.hpp"
 
 using namespace patchseg;
 

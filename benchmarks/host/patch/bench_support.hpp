@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/bench_median.hpp"
 #include "host/core/error.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
-#include "host/param/flow_field.hpp"
-#include "benchmarks/bench_median.hpp"
+#include "host/grid_maps/flow_field.hpp"
 
 namespace patchseg::bench {
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks/host/patch/bench_support.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "host/raster/patch_grid_builder.hpp"
 
 using namespace patchseg;
 

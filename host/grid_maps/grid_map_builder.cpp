@@ -1,4 +1,4 @@
-#include "host/raster/grid_map_builder.hpp"
+#include "host/grid_maps/grid_map_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

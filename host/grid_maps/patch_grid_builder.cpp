@@ -1,4 +1,4 @@
-#include "host/raster/patch_grid_builder.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 
 #include <algorithm>
 #include <cmath>

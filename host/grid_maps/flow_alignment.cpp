@@ -1,4 +1,4 @@
-#include "host/param/flow_alignment.hpp"
+#include "host/grid_maps/flow_alignment.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "host/param/flow_field.hpp"
+#include "host/grid_maps/flow_field.hpp"
 #include "host/param/planar_map.hpp"
 #include "host/patch/center_fan.hpp"
 

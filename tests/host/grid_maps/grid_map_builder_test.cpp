@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "host/core/error.hpp"
-#include "host/raster/grid_map_builder.hpp"
+#include "host/grid_maps/grid_map_builder.hpp"
 #include "tests/host/patch/patch_test_support.hpp"
 
 using namespace patchseg;

@@ -2,8 +2,8 @@
 
 #include <omp.h>
 
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_geometry.hpp"
-#include "host/raster/patch_grid_builder.hpp"
 #include "tests/host/patch/patch_test_support.hpp"
 
 using namespace patchseg;

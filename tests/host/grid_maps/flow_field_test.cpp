@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "host/param/flow_field.hpp"
+#include "host/grid_maps/flow_field.hpp"
 #include "tests/host/patch/patch_test_support.hpp"
 
 using namespace patchseg;

@@ -1,4 +1,4 @@
-#include "host/param/flow_field.hpp"
+#include "host/grid_maps/flow_field.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>

@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "host/geodesic/ich_geodesic.hpp"
-#include "host/param/flow_alignment.hpp"
+#include "host/grid_maps/flow_alignment.hpp"
+#include "host/grid_maps/grid_map_builder.hpp"
 #include "host/param/harmonic_map.hpp"
 #include "host/patch/local_patch.hpp"
 #include "host/patch/patch_topology.hpp"
-#include "host/raster/grid_map_builder.hpp"
 
 namespace patchseg {
 

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "host/param/flow_alignment.hpp"
+#include "host/grid_maps/flow_alignment.hpp"
 #include "host/param/harmonic_map.hpp"
 #include "host/param/polar_map.hpp"
 #include "host/patch/patch_topology.hpp"

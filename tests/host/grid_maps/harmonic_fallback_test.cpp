@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/grid_maps/grid_map_builder.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/param/harmonic_map.hpp"
-#include "host/raster/grid_map_builder.hpp"
-#include "host/raster/patch_grid_builder.hpp"
 
 using namespace patchseg;
 
