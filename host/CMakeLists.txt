@@ -8,6 +8,6 @@ target_link_libraries(patchseg_host
   PRIVATE OpenMeshCore OpenMeshTools Spectra::Spectra nlohmann_json::nlohmann_json PNG::PNG ${PATCHSEG_ZSTD})
 patchseg_warnings(patchseg_host)
 
-foreach(module core mesh dataset eval cl geodesic patch param grid_maps descriptors raster render)
+foreach(module core mesh dataset eval cl geodesic geometry patch param grid_maps descriptors raster render)
   add_subdirectory(${module})
 endforeach()

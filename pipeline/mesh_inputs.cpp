@@ -1,7 +1,6 @@
 #include "pipeline/mesh_inputs.hpp"
 
 #include "host/descriptors/average_geodesic_distance.hpp"
-#include "host/grid_maps/flow_field.hpp"
 
 namespace patchseg::pipeline {
 
@@ -10,16 +9,18 @@ namespace {
 // The flow field orienting the grids, from the AGD: the descriptors' column
 // when the feature set has it (min-max normalization is monotone, so the
 // flow's sources and sinks are the same), else computed.
-FlowField flow_from_agd(const TriangleMesh& mesh, const MeshTopology& topology,
-                        const ShapeDescriptors& descriptors, const ShapeDescriptorOptions& options) {
+// The flow's stiffness is the descriptors' operator (the same corner options).
+FlowField flow_from_agd(const SurfaceGeometry& geometry, const ShapeDescriptors& descriptors,
+                        const ShapeDescriptorOptions& options) {
+  const TriangleMesh& mesh = geometry.mesh();
   VertexData<double> agd(mesh.num_vertices());
   if (FeatureSet::parse(options.feature_set).agd) {
     const int column = descriptors.channel_index("agd");
     for (int v = 0; v < mesh.num_vertices(); ++v) agd[v] = descriptors.values(v, column);
   } else {
-    agd = average_geodesic_distance(mesh, options.agd).distance;
+    agd = average_geodesic_distance(geometry, options.agd).distance;
   }
-  return compute_flow_field(mesh, topology, agd);
+  return compute_flow_field(geometry, agd, {}, options.spectrum.operator_options);
 }
 
 }  // namespace
@@ -27,12 +28,12 @@ FlowField flow_from_agd(const TriangleMesh& mesh, const MeshTopology& topology,
 MeshInputBuilder::MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options)
     : mesh_(mesh),
       options_(options),
-      descriptors_(compute_shape_descriptors(mesh, options.descriptors)),
-      topology_(build_topology(mesh)),
-      flow_(flow_from_agd(mesh, topology_, descriptors_, options.descriptors)) {}
+      geometry_(mesh),
+      descriptors_(compute_shape_descriptors(geometry_, options.descriptors)),
+      flow_(flow_from_agd(geometry_, descriptors_, options.descriptors)) {}
 
 GridMaps MeshInputBuilder::grids(int first, int count, PatchGridReport* report) const {
-  return compute_grid_maps(mesh_, topology_, flow_, options_.grids, first, count, report);
+  return compute_grid_maps(mesh_, geometry_.topology(), flow_, options_.grids, first, count, report);
 }
 
 std::size_t MeshInputBuilder::grid_bytes() const {

@@ -4,6 +4,8 @@
 // turns the two into the N x C x R x R input tensor.
 
 #include "host/descriptors/shape_descriptors.hpp"
+#include "host/geometry/surface_geometry.hpp"
+#include "host/grid_maps/flow_field.hpp"
 #include "host/grid_maps/patch_grid_builder.hpp"
 
 namespace patchseg::pipeline {
@@ -28,7 +30,9 @@ MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions&
 // The same in parts, for meshes whose grids do not fit in memory at once:
 // the constructor computes the descriptors and the flow field, grids() the
 // grid maps of one range of vertices at a time (see compute_grid_maps). The
-// mesh must outlive the builder.
+// topology, corner geometry and Laplace-Beltrami operator are built once
+// (one SurfaceGeometry) and shared by all three. The mesh must outlive the
+// builder.
 class MeshInputBuilder {
  public:
   MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options);
@@ -40,8 +44,8 @@ class MeshInputBuilder {
  private:
   const TriangleMesh& mesh_;
   MeshInputOptions options_;
+  SurfaceGeometry geometry_;  // shared by the descriptors, the flow field and the grids
   ShapeDescriptors descriptors_;
-  MeshTopology topology_;
   FlowField flow_;
 };
 

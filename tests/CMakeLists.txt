@@ -20,7 +20,7 @@ function(patchseg_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(module core mesh dataset eval cl geodesic patch param grid_maps descriptors raster render)
+foreach(module core mesh dataset eval cl geodesic geometry patch param grid_maps descriptors raster render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/host/${module}/CMakeLists.txt)
     add_subdirectory(host/${module})
   endif()

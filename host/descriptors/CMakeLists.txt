@@ -1,7 +1,5 @@
 # Sources of host/descriptors.
 target_sources(patchseg_host PRIVATE
-  triangle_corner_geometry.cpp
-  laplace_beltrami.cpp
   laplacian_spectrum.cpp
   wave_kernel_signature.cpp
   scale_invariant_hks.cpp

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "host/geodesic/ich_geodesic.hpp"
-#include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg {
 namespace {
@@ -83,9 +82,16 @@ std::vector<int> farthest_point_sources(const TriangleMesh& mesh, const MeshTopo
 }  // namespace
 
 AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh, const AgdOptions& options) {
+  const SurfaceGeometry geometry(mesh);
+  return average_geodesic_distance(geometry, options);
+}
+
+AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry,
+                                                  const AgdOptions& options) {
+  const TriangleMesh& mesh = geometry.mesh();
   const int nv = mesh.num_vertices();
-  const MeshTopology topology = build_topology(mesh);
-  const LaplaceBeltrami lb = laplace_beltrami(mesh, options.mass_options);
+  const MeshTopology& topology = geometry.topology();
+  const LaplaceBeltrami& lb = geometry.laplace_beltrami(options.mass_options);
   std::vector<unsigned char> valid(nv);
   for (int v = 0; v < nv; ++v) valid[v] = !lb.unsupported[v];
   const int num_valid = static_cast<int>(std::count(valid.begin(), valid.end(), 1));
@@ -113,7 +119,7 @@ AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh, cons
       GeodesicResult result;
 #pragma omp for schedule(dynamic, 1)
       for (int k = 0; k < ns; ++k) {
-        if (!solver) solver = std::make_unique<IchGeodesicSolver>(mesh);
+        if (!solver) solver = std::make_unique<IchGeodesicSolver>(mesh, topology);
         const int s = agd.sources[k];
         solver->compute(s, geodesic_options, result);
         double sum = 0.0, weight = 0.0;
@@ -137,7 +143,7 @@ AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh, cons
     GeodesicResult result;
 #pragma omp for schedule(dynamic, 1)
     for (int k = 0; k < ns; ++k) {
-      if (!solver) solver = std::make_unique<IchGeodesicSolver>(mesh);
+      if (!solver) solver = std::make_unique<IchGeodesicSolver>(mesh, topology);
       solver->compute(agd.sources[k], geodesic_options, result);
       dist[k].assign(result.distance.begin(), result.distance.end());
     }

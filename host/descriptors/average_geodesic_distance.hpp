@@ -9,7 +9,7 @@
 // where w_k is the area (sum of vertex masses) of the geodesic Voronoi cell of
 // s_k and d(v, s_k) = d(s_k, v) comes from one exact ICH run per source.
 
-#include "host/descriptors/laplace_beltrami.hpp"
+#include "host/geometry/surface_geometry.hpp"
 
 namespace patchseg {
 
@@ -38,6 +38,11 @@ struct AverageGeodesicDistance {
 // the vertex farthest from all chosen ones (ties to the lower index). The
 // exact geodesics of the sources run in parallel (OpenMP; the result does not
 // depend on the thread count).
+// The AGD of geometry.mesh(), from its shared topology and operator
+// (geometry.laplace_beltrami(options.mass_options)).
+AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry,
+                                                  const AgdOptions& options = {});
+// The one-call form, for a mesh whose geometry no other step shares.
 AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh,
                                                   const AgdOptions& options = {});
 

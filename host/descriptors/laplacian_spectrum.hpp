@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "host/descriptors/laplace_beltrami.hpp"
+#include "host/geometry/laplace_beltrami.hpp"
 
 namespace patchseg {
 

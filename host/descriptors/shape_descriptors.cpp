@@ -83,6 +83,13 @@ int ShapeDescriptors::channel_index(std::string_view name) const {
 
 ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
                                            const ShapeDescriptorOptions& options) {
+  const SurfaceGeometry geometry(mesh);
+  return compute_shape_descriptors(geometry, options);
+}
+
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry,
+                                           const ShapeDescriptorOptions& options) {
+  const TriangleMesh& mesh = geometry.mesh();
   const FeatureSet set = FeatureSet::parse(options.feature_set);
   const int nv = mesh.num_vertices();
   ShapeDescriptors out;
@@ -90,7 +97,7 @@ ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
       descriptor_channel_names(set, options.wks.num_energies, options.sihks.num_frequencies);
   out.values.setZero(nv, out.num_channels());
 
-  const LaplaceBeltrami lb = laplace_beltrami(mesh, options.spectrum.operator_options);
+  const LaplaceBeltrami& lb = geometry.laplace_beltrami(options.spectrum.operator_options);
   out.valid = VertexData<unsigned char>(nv, 0);
   for (int v = 0; v < nv; ++v) out.valid[v] = !lb.unsupported[v];
 
@@ -104,14 +111,14 @@ ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
     column += static_cast<int>(wks.cols());
   }
   if (set.curvature) {
-    const VertexCurvatures c = vertex_curvatures(mesh, options.curvature);
+    const VertexCurvatures c = vertex_curvatures(geometry, options.curvature);
     for (const VertexData<double>* channel : {&c.minimal, &c.maximal, &c.mean, &c.gaussian}) {
       DescriptorBlock block = Eigen::Map<const Eigen::VectorXd>(channel->data(), nv);
       place(block, column++, options, out.valid, out);
     }
   }
   if (set.agd) {
-    const AverageGeodesicDistance agd = average_geodesic_distance(mesh, options.agd);
+    const AverageGeodesicDistance agd = average_geodesic_distance(geometry, options.agd);
     DescriptorBlock block = Eigen::Map<const Eigen::VectorXd>(agd.distance.data(), nv);
     place(block, column++, options, out.valid, out);
   }

@@ -14,6 +14,7 @@
 #include "host/descriptors/scale_invariant_hks.hpp"
 #include "host/descriptors/vertex_curvatures.hpp"
 #include "host/descriptors/wave_kernel_signature.hpp"
+#include "host/geometry/surface_geometry.hpp"
 
 namespace patchseg {
 
@@ -69,6 +70,12 @@ struct ShapeDescriptors {
   int channel_index(std::string_view name) const;
 };
 
+// The descriptors of geometry.mesh(); the spectrum, the curvatures and the AGD
+// take the topology, corner geometry and Laplace-Beltrami operator from
+// `geometry` (one build per option set).
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry,
+                                           const ShapeDescriptorOptions& options = {});
+// The one-call form, for a mesh whose geometry no other step shares.
 ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
                                            const ShapeDescriptorOptions& options = {});
 

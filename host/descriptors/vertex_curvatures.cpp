@@ -8,18 +8,16 @@
 #include <Eigen/SparseCholesky>
 
 #include "host/core/error.hpp"
-#include "host/descriptors/laplace_beltrami.hpp"
-#include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg {
 namespace {
 
 // (M + t L) k_s = M k for each channel, t from the smoothing length.
-void diffuse(const TriangleMesh& mesh, const CurvatureOptions& options, VertexCurvatures& c) {
+void diffuse(const SurfaceGeometry& geometry, const CurvatureOptions& options, VertexCurvatures& c) {
   LaplaceBeltramiOptions lb_options;
   lb_options.corners = options.corners;
-  const LaplaceBeltrami lb = laplace_beltrami(mesh, lb_options);
-  const int nv = mesh.num_vertices();
+  const LaplaceBeltrami& lb = geometry.laplace_beltrami(lb_options);
+  const int nv = geometry.mesh().num_vertices();
   double area = 0.0;
   for (int v = 0; v < nv; ++v) area += lb.unsupported[v] ? 0.0 : lb.mass[v];
   const double length = options.smoothing_length * std::sqrt(area);
@@ -41,10 +39,16 @@ void diffuse(const TriangleMesh& mesh, const CurvatureOptions& options, VertexCu
 }  // namespace
 
 VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOptions& options) {
+  const SurfaceGeometry geometry(mesh);
+  return vertex_curvatures(geometry, options);
+}
+
+VertexCurvatures vertex_curvatures(const SurfaceGeometry& geometry, const CurvatureOptions& options) {
+  const TriangleMesh& mesh = geometry.mesh();
   const int nv = mesh.num_vertices();
-  const TriangleCornerGeometry g = compute_corner_geometry(mesh, options.corners);
+  const TriangleCornerGeometry& g = geometry.corners(options.corners);
   const VertexData<double> area = vertex_mixed_areas(mesh, g);
-  const MeshTopology topology = build_topology(mesh);
+  const MeshTopology& topology = geometry.topology();
 
   std::vector<double> angle_sum(nv, 0.0);
   std::vector<Eigen::Vector3d> laplace(nv, Eigen::Vector3d::Zero());
@@ -111,7 +115,7 @@ VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOpti
     c.mean[v] = sums[2] / count;
     c.gaussian[v] = sums[3] / count;
   }
-  if (options.smoothing_length > 0.0 && nv > 0) diffuse(mesh, options, c);
+  if (options.smoothing_length > 0.0 && nv > 0) diffuse(geometry, options, c);
   return c;
 }
 

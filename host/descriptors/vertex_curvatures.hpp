@@ -14,7 +14,7 @@
 // flow, (M + t L) k_s = M k), which leaves constant curvature unchanged and
 // makes the values depend on the surface rather than on its triangles.
 
-#include "host/descriptors/triangle_corner_geometry.hpp"
+#include "host/geometry/surface_geometry.hpp"
 
 namespace patchseg {
 
@@ -38,6 +38,11 @@ struct VertexCurvatures {
   VertexData<unsigned char> extrapolated;
 };
 
+// The curvatures of geometry.mesh(), from its shared topology, corner
+// geometry and (when smoothing) Laplace-Beltrami operator with options.corners.
+VertexCurvatures vertex_curvatures(const SurfaceGeometry& geometry,
+                                   const CurvatureOptions& options = {});
+// The one-call form, for a mesh whose geometry no other step shares.
 VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOptions& options = {});
 
 }  // namespace patchseg

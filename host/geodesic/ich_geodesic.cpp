@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "host/core/error.hpp"
@@ -136,7 +137,8 @@ struct IchGeodesicSolver::Impl {
   };
 
   const TriangleMesh& mesh;
-  MeshTopology topo;
+  std::optional<MeshTopology> own_topo;  // built here unless the caller shares one
+  const MeshTopology& topo;
   std::vector<double> edge_length;
   std::vector<Slot> slots;
   std::vector<int> edge_slot_offsets, edge_slot_values;  // slots on each edge
@@ -159,7 +161,10 @@ struct IchGeodesicSolver::Impl {
   double max_distance = kInf;
   IchStatistics stats;
 
-  explicit Impl(const TriangleMesh& m) : mesh(m), topo(build_topology(m)) { build_layout(); }
+  explicit Impl(const TriangleMesh& m) : mesh(m), own_topo(build_topology(m)), topo(*own_topo) {
+    build_layout();
+  }
+  Impl(const TriangleMesh& m, const MeshTopology& t) : mesh(m), topo(t) { build_layout(); }
 
   Eigen::Vector3d pos(int v) const { return mesh.vertices.row(v).transpose(); }
 
@@ -1002,6 +1007,8 @@ struct IchGeodesicSolver::Impl {
 };
 
 IchGeodesicSolver::IchGeodesicSolver(const TriangleMesh& mesh) : impl_(new Impl(mesh)) {}
+IchGeodesicSolver::IchGeodesicSolver(const TriangleMesh& mesh, const MeshTopology& topology)
+    : impl_(new Impl(mesh, topology)) {}
 IchGeodesicSolver::~IchGeodesicSolver() { delete impl_; }
 
 void IchGeodesicSolver::compute(int source, const GeodesicOptions& options, GeodesicResult& result) {

@@ -45,6 +45,9 @@ struct IchStatistics {
 class IchGeodesicSolver {
  public:
   explicit IchGeodesicSolver(const TriangleMesh& mesh);
+  // The same with the mesh's topology (build_topology(mesh)) shared rather
+  // than built again; `mesh` and `topology` must outlive the solver.
+  IchGeodesicSolver(const TriangleMesh& mesh, const MeshTopology& topology);
   ~IchGeodesicSolver();
   IchGeodesicSolver(const IchGeodesicSolver&) = delete;
   IchGeodesicSolver& operator=(const IchGeodesicSolver&) = delete;

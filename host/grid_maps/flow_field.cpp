@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "host/core/error.hpp"
-#include "host/param/cotangent_laplacian.hpp"
 
 namespace patchseg {
 
@@ -68,11 +67,16 @@ FaceData<Eigen::Vector3d> face_gradients(const TriangleMesh& mesh, const VertexD
 }
 
 FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
+                           const Eigen::SparseMatrix<double>& laplacian,
                            const VertexData<FlowRole>& role) {
   const int n = mesh.num_vertices();
   if (static_cast<int>(role.size()) != n)
     throw Error("solve_flow_field: " + std::to_string(role.size()) + " roles for " +
                 std::to_string(n) + " vertices");
+  if (laplacian.rows() != n || laplacian.cols() != n)
+    throw Error("solve_flow_field: a " + std::to_string(laplacian.rows()) + " by " +
+                std::to_string(laplacian.cols()) + " stiffness for " + std::to_string(n) +
+                " vertices");
   const int nc = topology.num_components;
   std::vector<char> has_source(nc, 0), has_sink(nc, 0);
   for (int v = 0; v < n; ++v) {
@@ -94,8 +98,6 @@ FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topolog
     else if (role[v] == FlowRole::kFree) unknown[v] = num_unknowns++;
   }
   if (num_unknowns > 0) {
-    const Eigen::SparseMatrix<double> laplacian =
-        cotangent_laplacian(n, mesh.faces, face_edge_lengths(mesh));
     std::vector<Eigen::Triplet<double>> triplets;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_unknowns);
     for (int col = 0; col < n; ++col)
@@ -119,9 +121,13 @@ FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topolog
   return field;
 }
 
-FlowField compute_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
-                             const VertexData<double>& scalar, const FlowSourceSinkOptions& options) {
-  return solve_flow_field(mesh, topology, flow_sources_and_sinks(mesh, topology, scalar, options));
+FlowField compute_flow_field(const SurfaceGeometry& geometry, const VertexData<double>& scalar,
+                             const FlowSourceSinkOptions& options,
+                             const LaplaceBeltramiOptions& laplacian) {
+  const TriangleMesh& mesh = geometry.mesh();
+  const MeshTopology& topology = geometry.topology();
+  return solve_flow_field(mesh, topology, geometry.laplace_beltrami(laplacian).stiffness,
+                          flow_sources_and_sinks(mesh, topology, scalar, options));
 }
 
 }  // namespace patchseg

@@ -3,10 +3,11 @@
 // section 3.2, "Alignment"): u solves the cotangent Laplace equation with u = 0
 // at source vertices and u = 1 at sink vertices.
 
+#include <Eigen/SparseCore>
 #include <cstdint>
 #include <vector>
 
-#include "host/mesh/mesh_topology.hpp"
+#include "host/geometry/surface_geometry.hpp"
 
 namespace patchseg {
 
@@ -39,16 +40,20 @@ VertexData<FlowRole> flow_sources_and_sinks(const TriangleMesh& mesh, const Mesh
                                             const VertexData<double>& scalar,
                                             const FlowSourceSinkOptions& options = {});
 
-// Solves for u with the given roles. In a component without both a source
-// and a sink u is 0 (and the gradient zero). Throws patchseg::Error when the
-// sizes disagree or the solve fails.
+// Solves L u = 0 for u with the given roles, L the #V by #V cotangent
+// stiffness of the mesh (LaplaceBeltrami::stiffness). In a component without
+// both a source and a sink u is 0 (and the gradient zero). Throws
+// patchseg::Error when the sizes disagree or the solve fails.
 FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
+                           const Eigen::SparseMatrix<double>& stiffness,
                            const VertexData<FlowRole>& role);
 
-// flow_sources_and_sinks followed by solve_flow_field.
-FlowField compute_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
-                             const VertexData<double>& scalar,
-                             const FlowSourceSinkOptions& options = {});
+// flow_sources_and_sinks followed by solve_flow_field, with the topology and
+// the stiffness of geometry.laplace_beltrami(laplacian) (only its corner
+// options matter to the stiffness).
+FlowField compute_flow_field(const SurfaceGeometry& geometry, const VertexData<double>& scalar,
+                             const FlowSourceSinkOptions& options = {},
+                             const LaplaceBeltramiOptions& laplacian = {});
 
 // Gradient of the piecewise-linear function `values` on each face (zero on a
 // degenerate face).

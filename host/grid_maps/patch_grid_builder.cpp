@@ -18,7 +18,7 @@ PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology&
     throw Error("PatchGridBuilder: flow field does not match the mesh");
   radius_ = patch_radius(total_area(mesh), options.patch);
   full_reach_ = patch_geodesic_reach(mesh, topology, radius_);
-  solver_ = std::make_unique<IchGeodesicSolver>(mesh);
+  solver_ = std::make_unique<IchGeodesicSolver>(mesh, topology);
   scratch_.assign(mesh.num_vertices(), -1);
 }
 

@@ -1,5 +1,6 @@
 #include "host/mesh/mesh_topology.hpp"
 
+#include "host/core/build_counts.hpp"
 #include "host/core/disjoint_sets.hpp"
 
 #include <algorithm>
@@ -33,6 +34,7 @@ AdjacencyList make_adjacency(int rows, std::vector<std::pair<int, int>> pairs) {
 }  // namespace
 
 MeshTopology build_topology(const TriangleMesh& mesh) {
+  record_build(BuildKind::kTopology);
   const int nv = mesh.num_vertices();
   const int nf = mesh.num_faces();
   MeshTopology topo;

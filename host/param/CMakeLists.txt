@@ -1,6 +1,5 @@
 # Sources of host/param.
 target_sources(patchseg_host PRIVATE
-  cotangent_laplacian.cpp
   intrinsic_delaunay.cpp
   planar_map.cpp
   mobius_centering.cpp

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "host/param/cotangent_laplacian.hpp"
+#include "host/geometry/cotangent_laplacian.hpp"
 #include "host/param/planar_map.hpp"
 
 namespace patchseg {

@@ -4,7 +4,7 @@
 // re-triangulated until every interior edge is Delaunay (opposite angles
 // summing to at most pi), so every interior cotangent weight is >= 0.
 
-#include "host/param/cotangent_laplacian.hpp"
+#include "host/geometry/cotangent_laplacian.hpp"
 
 namespace patchseg {
 

@@ -3,5 +3,6 @@ patchseg_add_test(test_pipeline SOURCES
   mirror_inputs_test.cpp
   cache_sample_source_test.cpp
   model_inputs_test.cpp
+  mesh_inputs_test.cpp
   LIBS PatchSeg::pipeline
 )

@@ -9,6 +9,7 @@
 
 #include "host/core/error.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/geometry/surface_geometry.hpp"
 #include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/render/mesh_renderer.hpp"
@@ -88,11 +89,12 @@ void run_patch_command(const PatchCommandArgs& args) {
   if (args.vertex < 0 || args.vertex >= mesh.num_vertices())
     throw Error("--vertex " + std::to_string(args.vertex) + " is not a vertex of " + args.mesh + " (" +
                 std::to_string(mesh.num_vertices()) + " vertices)");
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   if (topology.vertex_faces.row_size(args.vertex) == 0)
     throw Error("vertex " + std::to_string(args.vertex) + " belongs to no face");
   const FlowField flow =
-      compute_flow_field(mesh, topology, average_geodesic_distance(mesh).distance);
+      compute_flow_field(geometry, average_geodesic_distance(geometry).distance);
 
   PatchGridOptions options;
   options.patch.area_divisor = args.m;

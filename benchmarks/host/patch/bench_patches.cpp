@@ -64,9 +64,10 @@ int main(int argc, char** argv) {
     if (path.empty()) path = bench::default_mesh_path();
     TriangleMesh mesh = load_mesh(path).working;
     for (int i = 0; i < subdivisions; ++i) mesh = loop_subdivide(mesh).mesh;
-    const MeshTopology topology = build_topology(mesh);
+    const SurfaceGeometry geometry(mesh);
+    const MeshTopology& topology = geometry.topology();
     auto start = std::chrono::steady_clock::now();
-    const FlowField flow = bench::agd_flow(mesh, topology);
+    const FlowField flow = bench::agd_flow(geometry);
     const double flow_s = bench::seconds_since(start);
     const int threads = omp_get_max_threads();
     nlohmann::json base = {{"mesh", path}, {"subdivisions", subdivisions}, {"vertices", mesh.num_vertices()},

@@ -11,6 +11,7 @@
 #include "benchmarks/bench_median.hpp"
 #include "host/core/error.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/geometry/surface_geometry.hpp"
 #include "host/grid_maps/flow_field.hpp"
 
 namespace patchseg::bench {
@@ -44,8 +45,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // The default flow field: sources and sinks from the AGD (host/descriptors).
-inline FlowField agd_flow(const TriangleMesh& mesh, const MeshTopology& topology) {
-  return compute_flow_field(mesh, topology, average_geodesic_distance(mesh).distance);
+inline FlowField agd_flow(const SurfaceGeometry& geometry) {
+  return compute_flow_field(geometry, average_geodesic_distance(geometry).distance);
 }
 
 }  // namespace patchseg::bench

@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
     if (paths.empty()) throw Error("no meshes (pass paths or provide the shared data)");
     for (const std::string& path : paths) {
       const TriangleMesh mesh = load_mesh(path).working;
-      const MeshTopology topology = build_topology(mesh);
-      const FlowField flow = bench::agd_flow(mesh, topology);
+      const SurfaceGeometry geometry(mesh);
+      const MeshTopology& topology = geometry.topology();
+      const FlowField flow = bench::agd_flow(geometry);
       for (double m : ms) {
         PatchGridOptions options;
         options.patch.area_divisor = m;

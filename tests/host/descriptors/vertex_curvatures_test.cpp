@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "host/descriptors/laplace_beltrami.hpp"
+#include "host/geometry/laplace_beltrami.hpp"
 #include "tests/host/descriptors/descriptor_test_support.hpp"
 
 using namespace patchseg;

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "host/geometry/surface_geometry.hpp"
 #include "host/grid_maps/flow_alignment.hpp"
 #include "host/param/harmonic_map.hpp"
 #include "host/param/polar_map.hpp"
@@ -25,7 +26,8 @@ TEST_CASE("alignment turns a planar patch's flow direction into +x (polar map)",
   const Eigen::Vector3d normal = rotation * Eigen::Vector3d::UnitZ();
   const TriangleMesh flat = make_plane_grid(10, 10, 1.0, 1.0, 0.3, 6);
   const TriangleMesh mesh = test::moved(flat, rotation, Eigen::Vector3d(0.3, -2.0, 1.0));
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   const double radius = 0.3;
   const int center = 5 * 11 + 5;
   const LocalPatch patch = test::planar_patch(mesh, topology, center, radius, normal);
@@ -35,7 +37,7 @@ TEST_CASE("alignment turns a planar patch's flow direction into +x (polar map)",
                                         Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, -1, 0)}) {
     VertexData<double> s(mesh.num_vertices());
     for (int v = 0; v < mesh.num_vertices(); ++v) s[v] = flat.vertex(v).dot(axis2d);
-    const FlowField flow = compute_flow_field(mesh, topology, s);
+    const FlowField flow = compute_flow_field(geometry, s);
     PlanarMap map;
     geodesic_polar_map(patch, map);
     const FlowAlignment alignment = align_to_flow(patch, flow, {}, map);
@@ -62,7 +64,7 @@ TEST_CASE("alignment turns a planar disk's flow direction into +x (harmonic map)
   role[0] = FlowRole::kSource;
   const int sink = 1 + 3 * 12 + 5;
   role[sink] = FlowRole::kSink;
-  const FlowField flow = solve_flow_field(disk, topology, role);
+  const FlowField flow = solve_flow_field(disk, topology, laplace_beltrami(disk).stiffness, role);
   const LocalPatch patch = test::planar_patch(disk, topology, 0, 0.99 * radius, normal);
   const PatchTopology topo = analyze_patch_topology(patch.mesh);
   REQUIRE(topo.is_disk());
@@ -95,7 +97,8 @@ TEST_CASE("alignment turns a planar disk's flow direction into +x (harmonic map)
 
 TEST_CASE("where the flow vanishes the steepest edge, then the first edge, orients the patch", "[param]") {
   const TriangleMesh mesh = make_plane_grid(6, 6, 1.0, 1.0, 0.2, 3);
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   const int center = 3 * 7 + 3;
   const LocalPatch patch = test::planar_patch(mesh, topology, center, 0.2);
   FlowField flow;

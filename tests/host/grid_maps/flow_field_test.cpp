@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "host/geometry/surface_geometry.hpp"
 #include "host/grid_maps/flow_field.hpp"
 #include "tests/host/patch/patch_test_support.hpp"
 
@@ -9,10 +10,11 @@ using test::kGeometryTolerance;
 TEST_CASE("sources and sinks of x on a plane are its left and right sides and u = x / width", "[param]") {
   const double width = 2.0;
   const TriangleMesh mesh = make_plane_grid(8, 6, width, 1.0, 0.3, 8);
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   VertexData<double> x(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) x[v] = mesh.vertex(v).x();
-  const FlowField flow = compute_flow_field(mesh, topology, x);
+  const FlowField flow = compute_flow_field(geometry, x);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const double px = mesh.vertex(v).x();
     CHECK((flow.role[v] == FlowRole::kSource) == (px == 0.0));
@@ -56,7 +58,7 @@ TEST_CASE("sinks are local maxima above the level, per component", "[param]") {
   }
   CHECK(sources == 2);
   CHECK(sinks == 8);
-  const FlowField flow = solve_flow_field(two, topology, role);
+  const FlowField flow = solve_flow_field(two, topology, laplace_beltrami(two).stiffness, role);
   for (int v = 0; v < two.num_vertices(); ++v) {
     CHECK(flow.potential[v] >= -kGeometryTolerance);
     CHECK(flow.potential[v] <= 1.0 + kGeometryTolerance);
@@ -65,8 +67,9 @@ TEST_CASE("sinks are local maxima above the level, per component", "[param]") {
 
 TEST_CASE("a constant scalar gives sources only and a zero field", "[param]") {
   const TriangleMesh mesh = make_plane_grid(3, 3, 1.0, 1.0);
-  const MeshTopology topology = build_topology(mesh);
-  const FlowField flow = compute_flow_field(mesh, topology, VertexData<double>(mesh.num_vertices(), 2.0));
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
+  const FlowField flow = compute_flow_field(geometry, VertexData<double>(mesh.num_vertices(), 2.0));
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     CHECK(flow.role[v] == FlowRole::kSource);
     CHECK(flow.potential[v] == 0.0);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/geometry/surface_geometry.hpp"
 #include "host/grid_maps/grid_map_builder.hpp"
 #include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
@@ -49,8 +50,9 @@ TEST_CASE("the default harmonic map falls back to intrinsic Delaunay only where 
     return;
   }
   const TriangleMesh mesh = load_mesh(path).working;
-  const MeshTopology topology = build_topology(mesh);
-  const FlowField flow = compute_flow_field(mesh, topology, average_geodesic_distance(mesh).distance);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
+  const FlowField flow = compute_flow_field(geometry, average_geodesic_distance(geometry).distance);
   PatchGridOptions options;
   options.patch.area_divisor = 50;
   PatchGridBuilder builder(mesh, topology, flow, options);

@@ -12,18 +12,20 @@ using test::kFloatTolerance;
 namespace {
 
 // u = x / width on a plane grid: sources on the left side, sinks on the right.
-FlowField x_flow(const TriangleMesh& mesh, const MeshTopology& topology) {
+FlowField x_flow(const SurfaceGeometry& geometry) {
+  const TriangleMesh& mesh = geometry.mesh();
   VertexData<double> x(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) x[v] = mesh.vertex(v).x();
-  return compute_flow_field(mesh, topology, x);
+  return compute_flow_field(geometry, x);
 }
 
 }  // namespace
 
 TEST_CASE("on a plane, polar grids sample the surface at centre + r_p (x, y)", "[raster]") {
   const TriangleMesh mesh = make_plane_grid(16, 16, 1.0, 1.0, 0.3, 12);
-  const MeshTopology topology = build_topology(mesh);
-  const FlowField flow = x_flow(mesh, topology);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
+  const FlowField flow = x_flow(geometry);
   PatchGridOptions options;
   options.patch.area_divisor = 60.0;
   options.force_polar = true;
@@ -58,11 +60,12 @@ TEST_CASE("on a plane, polar grids sample the surface at centre + r_p (x, y)", "
 
 TEST_CASE("interior planar patches are disks mapped harmonically without folds", "[raster]") {
   const TriangleMesh mesh = make_plane_grid(12, 12, 1.0, 1.0, 0.3, 4);
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   PatchGridOptions options;
   options.patch.area_divisor = 40.0;
   PatchGridReport report;
-  compute_grid_maps(mesh, topology, x_flow(mesh, topology), options, &report);
+  compute_grid_maps(mesh, topology, x_flow(geometry), options, &report);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const Eigen::Vector3d c = mesh.vertex(v);
     if (std::min({c.x(), 1.0 - c.x(), c.y(), 1.0 - c.y()}) < report.radius * 1.5) continue;
@@ -81,10 +84,11 @@ TEST_CASE("grid maps do not depend on the number of threads", "[raster]") {
     mesh.vertices.row(v) = (p * (1.0 + 0.2 * std::sin(5 * p.x()) * std::cos(3 * p.y()))).transpose();
     mesh.vertices(v, 0) *= 1.6;
   }
-  const MeshTopology topology = build_topology(mesh);
+  const SurfaceGeometry geometry(mesh);
+  const MeshTopology& topology = geometry.topology();
   VertexData<double> s(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) s[v] = mesh.vertex(v).x();
-  const FlowField flow = compute_flow_field(mesh, topology, s);
+  const FlowField flow = compute_flow_field(geometry, s);
   PatchGridOptions options;
   options.patch.area_divisor = 30.0;
   const int saved = omp_get_max_threads();

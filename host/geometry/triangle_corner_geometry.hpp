@@ -16,6 +16,8 @@ struct CornerGeometryOptions {
   // repeated-vertex face). Degenerate faces keep their angles but get zero
   // cotangents and zero mixed areas, so they add nothing to stiffness or mass.
   double degenerate_shape_ratio = 1e-6;
+
+  bool operator==(const CornerGeometryOptions&) const = default;
 };
 
 struct TriangleCornerGeometry {

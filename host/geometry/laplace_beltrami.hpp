@@ -4,7 +4,7 @@
 
 #include <Eigen/SparseCore>
 
-#include "host/descriptors/triangle_corner_geometry.hpp"
+#include "host/geometry/triangle_corner_geometry.hpp"
 
 namespace patchseg {
 
@@ -20,6 +20,8 @@ struct LaplaceBeltramiOptions {
   // this fraction of the mean positive vertex mass, so that M is positive
   // definite; they have no stiffness and are reported in `unsupported`.
   double mass_floor_ratio = 1e-8;
+
+  bool operator==(const LaplaceBeltramiOptions&) const = default;
 };
 
 struct LaplaceBeltrami {
@@ -34,6 +36,14 @@ struct LaplaceBeltrami {
   int num_degenerate_faces = 0;
 };
 
+// Builds the operator of `mesh` from its corner geometry, which must be
+// compute_corner_geometry(mesh, options.corners). The stiffness is
+// cotangent_laplacian() with weights cot / 2 and the degenerate faces left out.
+// A step that needs the operator of a mesh another step also uses takes it
+// from SurfaceGeometry (surface_geometry.hpp), which builds it once.
+LaplaceBeltrami laplace_beltrami(const TriangleMesh& mesh, const TriangleCornerGeometry& corners,
+                                 const LaplaceBeltramiOptions& options = {});
+// The one-call form: computes the corner geometry, then the operator.
 LaplaceBeltrami laplace_beltrami(const TriangleMesh& mesh, const LaplaceBeltramiOptions& options = {});
 
 }  // namespace patchseg

@@ -1,12 +1,15 @@
-#include "host/descriptors/triangle_corner_geometry.hpp"
+#include "host/geometry/triangle_corner_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "host/core/build_counts.hpp"
 
 namespace patchseg {
 
 TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh,
                                                const CornerGeometryOptions& options) {
+  record_build(BuildKind::kCornerGeometry);
   const int nf = mesh.num_faces();
   TriangleCornerGeometry g;
   g.angle = FaceData<Eigen::Vector3d>(nf, Eigen::Vector3d::Zero());

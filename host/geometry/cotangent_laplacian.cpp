@@ -1,4 +1,4 @@
-#include "host/param/cotangent_laplacian.hpp"
+#include "host/geometry/cotangent_laplacian.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,13 +32,15 @@ double half_cotangent(const Eigen::Vector3d& l, int corner) {
 }
 
 Eigen::SparseMatrix<double> cotangent_laplacian(int num_vertices, const Triangles& faces,
-                                                const FaceEdgeLengths& lengths) {
+                                                const FaceData<Eigen::Vector3d>& half_cotangents,
+                                                const FaceData<unsigned char>& skip) {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(static_cast<std::size_t>(faces.rows()) * 12);
   for (Eigen::Index f = 0; f < faces.rows(); ++f) {
-    const Eigen::Vector3d l = lengths.row(f).transpose();
+    if (!skip.empty() && skip[f]) continue;
     for (int k = 0; k < 3; ++k) {
-      const double w = half_cotangent(l, k);
+      // The edge opposite corner k joins corners k+1 and k+2.
+      const double w = half_cotangents[f][k];
       const int i = faces(f, (k + 1) % 3);
       const int j = faces(f, (k + 2) % 3);
       triplets.emplace_back(i, j, -w);
@@ -50,6 +52,16 @@ Eigen::SparseMatrix<double> cotangent_laplacian(int num_vertices, const Triangle
   Eigen::SparseMatrix<double> laplacian(num_vertices, num_vertices);
   laplacian.setFromTriplets(triplets.begin(), triplets.end());
   return laplacian;
+}
+
+Eigen::SparseMatrix<double> cotangent_laplacian(int num_vertices, const Triangles& faces,
+                                                const FaceEdgeLengths& lengths) {
+  FaceData<Eigen::Vector3d> weights(static_cast<std::size_t>(faces.rows()));
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    const Eigen::Vector3d l = lengths.row(f).transpose();
+    for (int k = 0; k < 3; ++k) weights[f][k] = half_cotangent(l, k);
+  }
+  return cotangent_laplacian(num_vertices, faces, weights);
 }
 
 }  // namespace patchseg

@@ -1,0 +1,4 @@
+patchseg_add_test(test_host_geometry SOURCES
+  cotangent_laplacian_test.cpp
+  surface_geometry_test.cpp
+)
