@@ -7,7 +7,6 @@ find_package(Spectra REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(zstd REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 # OpenBLAS: the GEMMs of CPU devices (nn/gemm.hpp) and the benchmarks' peer.
@@ -21,12 +20,6 @@ if(NOT TARGET PatchSeg::OpenCL)
   target_compile_definitions(PatchSeg::OpenCL INTERFACE
     CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120
     CL_HPP_ENABLE_EXCEPTIONS CL_TARGET_OPENCL_VERSION=120)
-endif()
-
-if(TARGET zstd::libzstd_shared)
-  set(PATCHSEG_ZSTD zstd::libzstd_shared)
-else()
-  set(PATCHSEG_ZSTD zstd::libzstd_static)
 endif()
 
 # Warnings for the project's own targets.

@@ -4,8 +4,8 @@
 add_library(patchseg_nn STATIC)
 add_library(PatchSeg::nn ALIAS patchseg_nn)
 target_include_directories(patchseg_nn PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(patchseg_nn PUBLIC PatchSeg::host clblast
-                      PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD} PkgConfig::PATCHSEG_OPENBLAS)
+target_link_libraries(patchseg_nn PUBLIC PatchSeg::host_cl clblast
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::PATCHSEG_OPENBLAS)
 patchseg_warnings(patchseg_nn)
 target_sources(patchseg_nn PRIVATE
   tensor.cpp

@@ -61,8 +61,7 @@ json model_to_json(const Vgg16Options& o, std::uint64_t training_steps) {
 
 Vgg16Options model_from_json(const json& j) {
   if (j.at("architecture").get<std::string>() != "vgg16") {
-    throw Error("architecture \"" + j.at("architecture").get<std::string>() +
-                "\" is not vgg16");
+    throw Error("architecture \"" + j.at("architecture").get<std::string>() + "\" is not vgg16");
   }
   Vgg16Options o;
   o.input_channels = json_integer_at<int>(j, "input_channels");
@@ -182,8 +181,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
   json tensors = json::array();
   for (const CheckpointTensor& t : checkpoint.tensors) {
     if (t.values.size() != t.shape.count()) {
-      throw Error("checkpoint " + path + ": tensor " + t.name + " of shape " + t.shape.str() +
-                  " has " + std::to_string(t.values.size()) + " values");
+      throw Error("checkpoint " + path + ": tensor " + t.name + " of shape " + t.shape.str() + " has " +
+                  std::to_string(t.values.size()) + " values");
     }
     tensors.push_back({{"name", t.name}, {"shape", {t.shape.n, t.shape.c, t.shape.h, t.shape.w}}});
   }
@@ -211,8 +210,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       CheckpointTensor tensor;
       tensor.name = t.at("name").get<std::string>();
       const json& shape = t.at("shape");
-      if (!shape.is_array() || shape.size() != 4)
-        throw Error("tensor " + tensor.name + " does not have 4 dimensions");
+      if (!shape.is_array() || shape.size() != 4) throw Error("tensor " + tensor.name + " does not have 4 dimensions");
       const std::string dimension = "a dimension of tensor " + tensor.name;
       tensor.shape = {json_integer<int>(shape[0], dimension), json_integer<int>(shape[1], dimension),
                       json_integer<int>(shape[2], dimension), json_integer<int>(shape[3], dimension)};
@@ -222,8 +220,8 @@ Checkpoint read_checkpoint(const std::string& path) {
       const ContainerArray* array = file.find(tensor.name);
       if (array == nullptr) throw Error("tensor " + tensor.name + " has no array in the payload");
       if (array->count != tensor.shape.count()) {
-        throw Error("tensor " + tensor.name + " of shape " + shape.dump() + " has " +
-                    std::to_string(array->count) + " values in the payload");
+        throw Error("tensor " + tensor.name + " of shape " + shape.dump() + " has " + std::to_string(array->count) +
+                    " values in the payload");
       }
       tensor.values = file.float_array(tensor.name);
       c.tensors.push_back(std::move(tensor));
@@ -236,12 +234,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
-void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model,
-                        Sgd* sgd) {
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model, Sgd* sgd) {
   const std::vector<std::string> diff = architecture_differences(checkpoint.model, model.options());
   if (!diff.empty()) {
-    std::string message = "checkpoint architecture (" + describe(checkpoint.model) +
-                          ") does not match the model (" + describe(model.options()) + "): ";
+    std::string message = "checkpoint architecture (" + describe(checkpoint.model) + ") does not match the model (" +
+                          describe(model.options()) + "): ";
     for (std::size_t i = 0; i < diff.size(); ++i) message += (i ? "; " : "") + diff[i];
     throw InputError(path, message);
   }
@@ -251,8 +248,8 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
     const CheckpointTensor* c = checkpoint.find(t.name);
     if (c == nullptr) throw InputError(path, "checkpoint lacks tensor " + t.name);
     if (!(c->shape == t.tensor->shape())) {
-      throw InputError(path, "tensor " + t.name + " is " + c->shape.str() +
-                                 " in the checkpoint, " + t.tensor->shape().str() + " in the model");
+      throw InputError(path, "tensor " + t.name + " is " + c->shape.str() + " in the checkpoint, " +
+                                 t.tensor->shape().str() + " in the model");
     }
   }
   const auto named = model.named_parameters();
@@ -260,8 +257,8 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
     for (const auto& [name, p] : named) {
       const CheckpointTensor* v = checkpoint.find(name + ".velocity");
       if (v != nullptr && !(v->shape == p->value.shape())) {
-        throw InputError(path, "velocity of " + name + " is " + v->shape.str() +
-                                   " in the checkpoint, " + p->value.shape().str() + " in the model");
+        throw InputError(path, "velocity of " + name + " is " + v->shape.str() + " in the checkpoint, " +
+                                   p->value.shape().str() + " in the model");
       }
     }
   }
@@ -274,8 +271,7 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
   model.set_training_steps(checkpoint.model_training_steps);
 }
 
-void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
-                     const TrainingState& training) {
+void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd, const TrainingState& training) {
   write_checkpoint(path, capture_checkpoint(model, sgd, training));
 }
 

@@ -29,19 +29,19 @@ inline constexpr std::uint32_t kCheckpointVersion = 2;
 // its momentum buffers and the same trainer options this is all a run needs
 // to continue bit-identically.
 struct TrainingState {
-  int epoch = 0;                       // completed epochs; the next one to run
-  int epochs = 0;                      // planned epochs (the schedule's length)
-  std::uint64_t optimizer_steps = 0;   // SGD updates so far
-  std::uint64_t samples_seen = 0;      // training samples so far
-  std::string sampler_rng;             // std::mt19937_64 state, in its standard text form
-  LearningRateSchedule schedule{};     // the curve; rate(epoch, epochs) is the next rate
-  SgdOptions sgd{};                    // momentum and weight decay (the rate comes from schedule)
+  int epoch = 0;                      // completed epochs; the next one to run
+  int epochs = 0;                     // planned epochs (the schedule's length)
+  std::uint64_t optimizer_steps = 0;  // SGD updates so far
+  std::uint64_t samples_seen = 0;     // training samples so far
+  std::string sampler_rng;            // std::mt19937_64 state, in its standard text form
+  LearningRateSchedule schedule{};    // the curve; rate(epoch, epochs) is the next rate
+  SgdOptions sgd{};                   // momentum and weight decay (the rate comes from schedule)
   int batch_size = 0;
-  int samples_per_class = 0;           // 0: every sample once per epoch
-  std::uint64_t seed = 0;              // the trainer's seed
-  double mirror_probability = 0.0;     // share of training samples mirrored (nn/grid_mirror.hpp)
-  double last_loss = 0.0;              // mean training loss of the last epoch
-  double last_accuracy = 0.0;          // training accuracy of the last epoch
+  int samples_per_class = 0;        // 0: every sample once per epoch
+  std::uint64_t seed = 0;           // the trainer's seed
+  double mirror_probability = 0.0;  // share of training samples mirrored (nn/grid_mirror.hpp)
+  double last_loss = 0.0;           // mean training loss of the last epoch
+  double last_accuracy = 0.0;       // training accuracy of the last epoch
   // What the model reads, as JSON the network does not interpret (the
   // pipeline layer writes and reads it: pipeline/model_inputs.hpp). Empty
   // for models trained on other data.
@@ -74,19 +74,16 @@ Checkpoint read_checkpoint(const std::string& path);
 // Copies a checkpoint into a model (and the velocities into `sgd`, if
 // given). Throws InputError(path, ...) when the architecture or a tensor
 // differs; `path` only names the source in messages.
-void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model,
-                        Sgd* sgd);
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model, Sgd* sgd);
 
 // capture + write, and read + restore (returning the training state).
-void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd,
-                     const TrainingState& training);
+void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd, const TrainingState& training);
 TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
 
 // The differences between two configurations that change the architecture
 // ("width 0.25 in the checkpoint, 0.125 in the model"), empty when they match.
 // The seed, dropout probability and batch-norm options do not count.
-std::vector<std::string> architecture_differences(const Vgg16Options& checkpoint,
-                                                  const Vgg16Options& model);
+std::vector<std::string> architecture_differences(const Vgg16Options& checkpoint, const Vgg16Options& model);
 
 using patchseg::fnv1a64;
 

@@ -20,8 +20,8 @@ namespace {
 
 // Row-major op(X) rows x cols stored with leading dimension ld, the last of
 // `count` such matrices starting at element (count - 1) * stride.
-void check_matrix(const char* name, const cl::Buffer<float>& x, Transpose t, std::size_t rows,
-                  std::size_t cols, std::size_t ld, std::size_t count, std::size_t stride) {
+void check_matrix(const char* name, const cl::Buffer<float>& x, Transpose t, std::size_t rows, std::size_t cols,
+                  std::size_t ld, std::size_t count, std::size_t stride) {
   const std::size_t stored_rows = t == Transpose::kNo ? rows : cols;
   const std::size_t stored_cols = t == Transpose::kNo ? cols : rows;
   if (ld < stored_cols) {
@@ -54,8 +54,8 @@ GemmBackend& backend_choice() {
 class MappedBuffer {
  public:
   MappedBuffer(const cl::Buffer<float>& buffer, cl_map_flags flags) : buffer_(&buffer) {
-    data_ = static_cast<float*>(PATCHSEG_CL_CHECK(buffer.context().queue().enqueueMapBuffer(
-        buffer.handle(), CL_TRUE, flags, 0, buffer.bytes())));
+    data_ = static_cast<float*>(PATCHSEG_CL_CHECK(
+        buffer.context().queue().enqueueMapBuffer(buffer.handle(), CL_TRUE, flags, 0, buffer.bytes())));
   }
   MappedBuffer(const MappedBuffer&) = delete;
   MappedBuffer& operator=(const MappedBuffer&) = delete;
@@ -76,8 +76,7 @@ class MappedBuffer {
 // threads (OpenBLAS's, OpenMP's) spin after each call before they sleep, and
 // on a CPU device they then take the cores from the OpenCL kernels that follow.
 void run_on_threads(std::size_t tasks, const std::function<void(std::size_t)>& body) {
-  const std::size_t threads =
-      std::min(tasks, static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  const std::size_t threads = std::min(tasks, static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
   const auto share = [&](std::size_t first) {
     for (std::size_t t = first; t < tasks; t += threads) body(t);
   };
@@ -92,10 +91,9 @@ void run_on_threads(std::size_t tasks, const std::function<void(std::size_t)>& b
 // threads spin for about 2^28 cycles after every call (its
 // OPENBLAS_THREAD_TIMEOUT), which made the width-0.25 training step 1.3 times
 // slower on two cores.
-void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
-               float alpha, const cl::Buffer<float>& a, std::size_t lda,
-               const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
-               std::size_t ldc, const GemmBatch& batch) {
+void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,
+               const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b, std::size_t ldb, float beta,
+               cl::Buffer<float>& c, std::size_t ldc, const GemmBatch& batch) {
   // The kernel set was chosen by the entry point (select_openblas_kernels).
   static const bool blas_ready = [] {
     openblas_set_num_threads(1);
@@ -119,9 +117,8 @@ void host_gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t 
     // Column j of op(B) starts at element j (no transpose) or j * ldb (transposed).
     const std::size_t b_offset = trans_b == Transpose::kNo ? first : first * ldb;
     cblas_sgemm(CblasRowMajor, to_cblas(trans_a), to_cblas(trans_b), static_cast<blasint>(m),
-                static_cast<blasint>(columns), static_cast<blasint>(k), alpha,
-                ma.data() + i * batch.stride_a, static_cast<blasint>(lda),
-                mb.data() + i * batch.stride_b + b_offset, static_cast<blasint>(ldb), beta,
+                static_cast<blasint>(columns), static_cast<blasint>(k), alpha, ma.data() + i * batch.stride_a,
+                static_cast<blasint>(lda), mb.data() + i * batch.stride_b + b_offset, static_cast<blasint>(ldb), beta,
                 mc.data() + i * batch.stride_c + first, static_cast<blasint>(ldc));
   });
 }
@@ -146,8 +143,8 @@ GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
       return GemmBackend::kClblast;
     case GemmBackend::kHostBlas:
       if (!cpu) {
-        throw Error("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name +
-                    "\" is a " + context.info().type + " (use clblast or auto)");
+        throw Error("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name + "\" is a " +
+                    context.info().type + " (use clblast or auto)");
       }
       return GemmBackend::kHostBlas;
     case GemmBackend::kAuto:
@@ -156,16 +153,15 @@ GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
   return cpu ? GemmBackend::kHostBlas : GemmBackend::kClblast;
 }
 
-void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
-          float alpha, const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b,
-          std::size_t ldb, float beta, cl::Buffer<float>& c, std::size_t ldc) {
+void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,
+          const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b, std::size_t ldb, float beta,
+          cl::Buffer<float>& c, std::size_t ldc) {
   gemm_batched(trans_a, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc, GemmBatch{});
 }
 
-void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n,
-                  std::size_t k, float alpha, const cl::Buffer<float>& a, std::size_t lda,
-                  const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
-                  std::size_t ldc, const GemmBatch& batch) {
+void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,
+                  const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b, std::size_t ldb, float beta,
+                  cl::Buffer<float>& c, std::size_t ldc, const GemmBatch& batch) {
   if (m == 0 || n == 0 || batch.count == 0) return;
   check_matrix("C", c, Transpose::kNo, m, n, ldc, batch.count, batch.stride_c);
   if (k == 0) {
@@ -179,15 +175,13 @@ void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size
   }
   cl_command_queue queue = c.context().queue()();
   if (batch.count == 1) {
-    PATCHSEG_CL_CHECK(clblast::Gemm<float>(clblast::Layout::kRowMajor, to_clblast(trans_a),
-                                           to_clblast(trans_b), m, n, k, alpha, a.get(), 0, lda,
-                                           b.get(), 0, ldb, beta, c.get(), 0, ldc, &queue));
+    PATCHSEG_CL_CHECK(clblast::Gemm<float>(clblast::Layout::kRowMajor, to_clblast(trans_a), to_clblast(trans_b), m, n,
+                                           k, alpha, a.get(), 0, lda, b.get(), 0, ldb, beta, c.get(), 0, ldc, &queue));
     return;
   }
   PATCHSEG_CL_CHECK(clblast::GemmStridedBatched<float>(
-      clblast::Layout::kRowMajor, to_clblast(trans_a), to_clblast(trans_b), m, n, k, alpha, a.get(), 0,
-      lda, batch.stride_a, b.get(), 0, ldb, batch.stride_b, beta, c.get(), 0, ldc, batch.stride_c,
-      batch.count, &queue));
+      clblast::Layout::kRowMajor, to_clblast(trans_a), to_clblast(trans_b), m, n, k, alpha, a.get(), 0, lda,
+      batch.stride_a, b.get(), 0, ldb, batch.stride_b, beta, c.get(), 0, ldc, batch.stride_c, batch.count, &queue));
 }
 
 }  // namespace patchseg::nn

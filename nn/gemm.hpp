@@ -22,9 +22,9 @@ namespace patchseg::nn {
 enum class Transpose { kNo, kYes };
 
 enum class GemmBackend {
-  kAuto,     // host BLAS on CPU devices, CLBlast elsewhere (the default)
-  kClblast,  // CLBlast on every device
-  kHostBlas, // host BLAS on the mapped buffers (CPU devices only)
+  kAuto,      // host BLAS on CPU devices, CLBlast elsewhere (the default)
+  kClblast,   // CLBlast on every device
+  kHostBlas,  // host BLAS on the mapped buffers (CPU devices only)
 };
 
 // "auto", "clblast" or "host"; throws patchseg::Error on another name.
@@ -38,9 +38,9 @@ void set_gemm_backend(GemmBackend backend);
 // kAuto). Throws patchseg::Error when host BLAS is asked of a non-CPU device.
 GemmBackend resolved_gemm_backend(const cl::DeviceContext& context);
 
-void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k,
-          float alpha, const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b,
-          std::size_t ldb, float beta, cl::Buffer<float>& c, std::size_t ldc);
+void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,
+          const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b, std::size_t ldb, float beta,
+          cl::Buffer<float>& c, std::size_t ldc);
 
 // `batch` GEMMs of the same shape on matrices `stride_*` elements apart in
 // each buffer: C_i = alpha op(A_i) op(B_i) + beta C_i, X_i at element
@@ -49,10 +49,9 @@ struct GemmBatch {
   std::size_t count = 1;
   std::size_t stride_a = 0, stride_b = 0, stride_c = 0;
 };
-void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n,
-                  std::size_t k, float alpha, const cl::Buffer<float>& a, std::size_t lda,
-                  const cl::Buffer<float>& b, std::size_t ldb, float beta, cl::Buffer<float>& c,
-                  std::size_t ldc, const GemmBatch& batch);
+void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,
+                  const cl::Buffer<float>& a, std::size_t lda, const cl::Buffer<float>& b, std::size_t ldb, float beta,
+                  cl::Buffer<float>& c, std::size_t ldc, const GemmBatch& batch);
 
 // 2 m n k: the multiply-adds of one GEMM, counted as two operations each.
 inline double gemm_flops(std::size_t m, std::size_t n, std::size_t k) {

@@ -13,8 +13,7 @@ GridMirror::GridMirror(cl::DeviceContext& context)
 void GridMirror::mirror(Tensor& batch, const std::vector<std::int32_t>& flags) {
   const Shape& shape = batch.shape();
   if (flags.size() != static_cast<std::size_t>(shape.n)) {
-    throw Error("grid mirror: " + std::to_string(flags.size()) + " flags for " + std::to_string(shape.n) +
-                " samples");
+    throw Error("grid mirror: " + std::to_string(flags.size()) + " flags for " + std::to_string(shape.n) + " samples");
   }
   if (shape.h != shape.w) throw Error("grid mirror: grids of " + shape.str() + " are not square");
   const std::size_t pairs = static_cast<std::size_t>(shape.n) * shape.c * (shape.h / 2) * shape.w;

@@ -6,8 +6,7 @@
 
 namespace patchseg::nn {
 
-MemorySampleSource::MemorySampleSource(Shape sample_shape, std::vector<float> inputs,
-                                       std::vector<int> labels)
+MemorySampleSource::MemorySampleSource(Shape sample_shape, std::vector<float> inputs, std::vector<int> labels)
     : sample_shape_(sample_shape), inputs_(std::move(inputs)), labels_(std::move(labels)) {
   sample_shape_.n = 1;
   if (inputs_.size() != labels_.size() * sample_shape_.sample_size()) {
@@ -16,15 +15,14 @@ MemorySampleSource::MemorySampleSource(Shape sample_shape, std::vector<float> in
   }
 }
 
-void MemorySampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids,
-                               Tensor& inputs, std::vector<int>& labels) {
+void MemorySampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, Tensor& inputs,
+                               std::vector<int>& labels) {
   const std::size_t per = sample_shape_.sample_size();
   staging_.resize(ids.size() * per);
   labels.resize(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (ids[i] >= labels_.size()) {
-      throw Error("memory sample source: sample " + std::to_string(ids[i]) + " of " +
-                  std::to_string(labels_.size()));
+      throw Error("memory sample source: sample " + std::to_string(ids[i]) + " of " + std::to_string(labels_.size()));
     }
     std::copy_n(inputs_.begin() + static_cast<std::ptrdiff_t>(ids[i] * per), per,
                 staging_.begin() + static_cast<std::ptrdiff_t>(i * per));

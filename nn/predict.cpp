@@ -20,8 +20,8 @@ constexpr NamedValue<TestTimeMirror> kTestTimeMirrorNames[] = {{TestTimeMirror::
 // Runs `model` in evaluation mode over `ids` in chunks; calls
 // `consume(first, inputs, labels)` with each chunk's batch on the device.
 template <typename Consume>
-void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
-                    int chunk, Consume consume) {
+void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
+                    Consume consume) {
   if (chunk <= 0) throw Error("predict: chunk must be positive, got " + std::to_string(chunk));
   const Mode saved = model.mode();
   model.set_mode(Mode::kEval);
@@ -31,8 +31,7 @@ void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::s
   try {
     for (std::size_t first = 0; first < ids.size(); first += static_cast<std::size_t>(chunk)) {
       const std::size_t last = std::min(ids.size(), first + static_cast<std::size_t>(chunk));
-      part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
-                  ids.begin() + static_cast<std::ptrdiff_t>(last));
+      part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first), ids.begin() + static_cast<std::ptrdiff_t>(last));
       source.batch(model.context(), part, inputs, labels);
       consume(first, inputs, labels);
     }
@@ -72,8 +71,8 @@ std::vector<int> argmax_rows(const std::vector<float>& values, int classes) {
   return best;
 }
 
-std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
-                           int chunk, TestTimeMirror mirror) {
+std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
+                           TestTimeMirror mirror) {
   const int classes = model.options().classes;
   std::vector<float> probabilities(ids.size() * classes);
   std::optional<GridMirror> mirrors;  // its program is built only when used
@@ -93,8 +92,8 @@ std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector
 std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk, TestTimeMirror mirror) {
   const Shape sample = model.input_shape(1);
   if (inputs.size() % sample.sample_size() != 0) {
-    throw Error("predict: " + std::to_string(inputs.size()) +
-                " values are not a whole number of samples of " + sample.str());
+    throw Error("predict: " + std::to_string(inputs.size()) + " values are not a whole number of samples of " +
+                sample.str());
   }
   const std::size_t n = inputs.size() / sample.sample_size();
   MemorySampleSource source(sample, inputs, std::vector<int>(n, -1));
@@ -114,25 +113,23 @@ Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t>
   e.predicted.resize(ids.size());
   double loss = 0.0;
   std::size_t correct = 0;
-  for_each_chunk(model, source, ids, chunk,
-                 [&](std::size_t first, Tensor& inputs, const std::vector<int>& labels) {
-                   const std::vector<float> logits = model.forward(inputs).download();
-                   const std::vector<int> best = argmax_rows(logits, classes);
-                   for (std::size_t i = 0; i < labels.size(); ++i) {  // sample of the chunk
-                     if (labels[i] < 0 || labels[i] >= classes) {
-                       throw Error("evaluate: sample " + std::to_string(ids[first + i]) +
-                                   " has label " + std::to_string(labels[i]));
-                     }
-                     const float* z = logits.data() + i * classes;
-                     double m = z[0];
-                     for (int k = 1; k < classes; ++k) m = std::max(m, static_cast<double>(z[k]));
-                     double sum = 0.0;
-                     for (int k = 0; k < classes; ++k) sum += std::exp(z[k] - m);
-                     loss += std::log(sum) - (z[labels[i]] - m);
-                     correct += best[i] == labels[i];
-                     e.predicted[first + i] = best[i];
-                   }
-                 });
+  for_each_chunk(model, source, ids, chunk, [&](std::size_t first, Tensor& inputs, const std::vector<int>& labels) {
+    const std::vector<float> logits = model.forward(inputs).download();
+    const std::vector<int> best = argmax_rows(logits, classes);
+    for (std::size_t i = 0; i < labels.size(); ++i) {  // sample of the chunk
+      if (labels[i] < 0 || labels[i] >= classes) {
+        throw Error("evaluate: sample " + std::to_string(ids[first + i]) + " has label " + std::to_string(labels[i]));
+      }
+      const float* z = logits.data() + i * classes;
+      double m = z[0];
+      for (int k = 1; k < classes; ++k) m = std::max(m, static_cast<double>(z[k]));
+      double sum = 0.0;
+      for (int k = 0; k < classes; ++k) sum += std::exp(z[k] - m);
+      loss += std::log(sum) - (z[labels[i]] - m);
+      correct += best[i] == labels[i];
+      e.predicted[first + i] = best[i];
+    }
+  });
   if (e.samples > 0) {
     e.loss = loss / static_cast<double>(e.samples);
     e.accuracy = static_cast<double>(correct) / static_cast<double>(e.samples);

@@ -19,7 +19,7 @@ inline constexpr int kDefaultInferenceChunk = 256;  // samples per forward pass
 // averaged with those of its mirror image (nn/grid_mirror.hpp), at twice the
 // inference cost.
 enum class TestTimeMirror { kOff, kAverage };
-std::string to_string(TestTimeMirror mirror);                     // "off", "average"
+std::string to_string(TestTimeMirror mirror);                    // "off", "average"
 TestTimeMirror parse_test_time_mirror(const std::string& name);  // throws patchseg::Error
 
 // Probabilities ids.size() x classes, row-major (rows sum to 1), of the
@@ -27,8 +27,8 @@ TestTimeMirror parse_test_time_mirror(const std::string& name);  // throws patch
 std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
                            int chunk = kDefaultInferenceChunk, TestTimeMirror mirror = TestTimeMirror::kOff);
 // The same for host inputs N x C x R x R (N = inputs.size() / (C R R)).
-std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs,
-                           int chunk = kDefaultInferenceChunk, TestTimeMirror mirror = TestTimeMirror::kOff);
+std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk = kDefaultInferenceChunk,
+                           TestTimeMirror mirror = TestTimeMirror::kOff);
 
 // Row-wise softmax of `rows` x `classes` logits, in double, rounded to float.
 std::vector<float> softmax_rows(const std::vector<float>& logits, int classes);
@@ -37,8 +37,8 @@ std::vector<int> argmax_rows(const std::vector<float>& values, int classes);
 
 struct Evaluation {
   std::size_t samples = 0;
-  double loss = 0.0;      // mean cross-entropy (natural log)
-  double accuracy = 0.0;  // fraction of samples whose most probable class is the label
+  double loss = 0.0;           // mean cross-entropy (natural log)
+  double accuracy = 0.0;       // fraction of samples whose most probable class is the label
   std::vector<int> predicted;  // per sample
 };
 

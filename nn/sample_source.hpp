@@ -23,8 +23,8 @@ class SampleSource {
   // Makes `inputs` the ids.size() x C x R x R batch of the samples `ids` (in
   // that order, repeats allowed) on `context` and `labels` their classes.
   // Throws patchseg::Error on an id >= size().
-  virtual void batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids,
-                     Tensor& inputs, std::vector<int>& labels) = 0;
+  virtual void batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, Tensor& inputs,
+                     std::vector<int>& labels) = 0;
 };
 
 }  // namespace patchseg::nn

@@ -5,8 +5,7 @@
 namespace patchseg::nn {
 
 std::string Shape::str() const {
-  return std::to_string(n) + "x" + std::to_string(c) + "x" + std::to_string(h) + "x" +
-         std::to_string(w);
+  return std::to_string(n) + "x" + std::to_string(c) + "x" + std::to_string(h) + "x" + std::to_string(w);
 }
 
 namespace {
@@ -22,8 +21,7 @@ Tensor::Tensor(cl::DeviceContext& context, Shape shape) : context_(&context), sh
   buffer_ = cl::Buffer<float>(context, shape.count());
 }
 
-Tensor::Tensor(cl::DeviceContext& context, Shape shape, const std::vector<float>& values)
-    : Tensor(context, shape) {
+Tensor::Tensor(cl::DeviceContext& context, Shape shape, const std::vector<float>& values) : Tensor(context, shape) {
   upload(values);
 }
 

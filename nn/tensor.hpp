@@ -17,9 +17,7 @@ struct Shape {
   int c = 1;  // channels (features for matrices)
   int h = 1;  // rows
   int w = 1;  // columns
-  std::size_t count() const {
-    return static_cast<std::size_t>(n) * c * h * w;
-  }
+  std::size_t count() const { return static_cast<std::size_t>(n) * c * h * w; }
   // Elements per sample: c * h * w.
   std::size_t sample_size() const { return static_cast<std::size_t>(c) * h * w; }
   std::string str() const;  // "2x3x32x32"

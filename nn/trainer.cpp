@@ -24,17 +24,18 @@ constexpr const char* kLogHeader =
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   char text[32];
-  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(text, sizeof text, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%lds", s);
   return text;
 }
 
@@ -42,18 +43,17 @@ std::string format_duration(double seconds) {
 
 std::string format_progress(const TrainingProgress& p) {
   char text[256];
-  std::snprintf(text, sizeof text,
-                "epoch %d/%d batch %zu/%zu lr %.2e loss %.4f acc %.3f %.1f samples/s ETA %s",
-                p.epoch + 1, p.epochs, p.batch, p.batches, p.learning_rate, p.loss, p.accuracy,
-                p.samples_per_second, format_duration(p.eta_seconds).c_str());
+  std::snprintf(text, sizeof text, "epoch %d/%d batch %zu/%zu lr %.2e loss %.4f acc %.3f %.1f samples/s ETA %s",
+                p.epoch + 1, p.epochs, p.batch, p.batches, p.learning_rate, p.loss, p.accuracy, p.samples_per_second,
+                format_duration(p.eta_seconds).c_str());
   return text;
 }
 
 Trainer::Trainer(Vgg16& model, TrainerOptions options)
     : model_(&model),
       options_(std::move(options)),
-      sgd_(model.context(), SgdOptions{static_cast<float>(options_.schedule.start),
-                                       options_.momentum, options_.weight_decay}),
+      sgd_(model.context(),
+           SgdOptions{static_cast<float>(options_.schedule.start), options_.momentum, options_.weight_decay}),
       loss_(model.context()),
       rng_(options_.seed) {
   if (options_.epochs <= 0) throw Error("trainer: epochs must be positive");
@@ -66,9 +66,7 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
   if (options_.mirror_probability > 0.0) mirror_.emplace(model.context());
   options_.schedule.rate(0, options_.epochs);  // validates the schedule
   if (!options_.on_progress) {
-    options_.on_progress = [](const TrainingProgress& p) {
-      std::cerr << format_progress(p) << "\n";
-    };
+    options_.on_progress = [](const TrainingProgress& p) { std::cerr << format_progress(p) << "\n"; };
   }
   state_.epochs = options_.epochs;
   state_.schedule = options_.schedule;
@@ -133,10 +131,10 @@ void Trainer::truncate_log() const {
 
 std::uint64_t Trainer::bounded(std::uint64_t n) {
   // Rejection sampling: accept draws below the largest multiple of n.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t x;
-  do x = rng_(); while (x >= limit);
+  do x = rng_();
+  while (x >= limit);
   return x % n;
 }
 
@@ -188,8 +186,7 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   }
   const Shape expected = model_->input_shape(1);
   if (!(train.sample_shape() == expected)) {
-    throw Error("trainer: samples are " + train.sample_shape().str() + ", the model takes " +
-                expected.str());
+    throw Error("trainer: samples are " + train.sample_shape().str() + ", the model takes " + expected.str());
   }
   const int epoch = state_.epoch;
   EpochRecord record;
@@ -222,18 +219,17 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     p.accuracy = done ? static_cast<double>(correct) / static_cast<double>(done) : 0.0;
     const double elapsed = seconds_since(t0);
     p.samples_per_second = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-    const double remaining = static_cast<double>(ids.size() - done) +
-                             static_cast<double>(ids.size()) * (options_.epochs - epoch - 1);
-    p.eta_seconds = p.samples_per_second > 0 ? remaining / p.samples_per_second
-                                             : std::numeric_limits<double>::infinity();
+    const double remaining =
+        static_cast<double>(ids.size() - done) + static_cast<double>(ids.size()) * (options_.epochs - epoch - 1);
+    p.eta_seconds =
+        p.samples_per_second > 0 ? remaining / p.samples_per_second : std::numeric_limits<double>::infinity();
     options_.on_progress(p);
   };
 
   for (std::size_t b = 0; b < batches; ++b) {
     const std::size_t first = b * batch_size;
     const std::size_t last = std::min(ids.size(), first + batch_size);
-    part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first),
-                ids.begin() + static_cast<std::ptrdiff_t>(last));
+    part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first), ids.begin() + static_cast<std::ptrdiff_t>(last));
     train.batch(model_->context(), part, inputs_, labels_);
     if (mirror_) {
       part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
@@ -308,12 +304,11 @@ void Trainer::write_log(const EpochRecord& r) {
   if (fresh) out << kLogHeader << "\n";
   char line[256];
   if (r.validated) {
-    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,%.9g,%.9g\n", r.epoch,
-                  r.learning_rate, r.samples, r.loss, r.accuracy, r.seconds, r.validation_loss,
-                  r.validation_accuracy);
+    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,%.9g,%.9g\n", r.epoch, r.learning_rate, r.samples,
+                  r.loss, r.accuracy, r.seconds, r.validation_loss, r.validation_accuracy);
   } else {
-    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,,\n", r.epoch, r.learning_rate,
-                  r.samples, r.loss, r.accuracy, r.seconds);
+    std::snprintf(line, sizeof line, "%d,%.9g,%zu,%.9g,%.9g,%.3f,,\n", r.epoch, r.learning_rate, r.samples, r.loss,
+                  r.accuracy, r.seconds);
   }
   out << line;
   if (!out) throw InputError(options_.log_path, "writing the training log failed");

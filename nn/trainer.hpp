@@ -41,13 +41,13 @@ namespace patchseg::nn {
 
 // A progress report, every `progress_every` batches and after each epoch.
 struct TrainingProgress {
-  int epoch = 0;           // 0-based
+  int epoch = 0;  // 0-based
   int epochs = 0;
-  std::size_t batch = 0;   // batches done in this epoch
-  std::size_t batches = 0; // batches in this epoch
+  std::size_t batch = 0;    // batches done in this epoch
+  std::size_t batches = 0;  // batches in this epoch
   double learning_rate = 0.0;
-  double loss = 0.0;       // mean training loss of the epoch so far
-  double accuracy = 0.0;   // training accuracy of the epoch so far
+  double loss = 0.0;                // mean training loss of the epoch so far
+  double accuracy = 0.0;            // training accuracy of the epoch so far
   double samples_per_second = 0.0;  // this epoch so far
   double eta_seconds = 0.0;         // to the end of the run at that speed
 };
@@ -75,17 +75,17 @@ std::vector<EpochRecord> read_training_log(const std::string& path);
 std::string format_progress(const TrainingProgress& progress);
 
 struct TrainerOptions {
-  int epochs = 200;                // the paper's
-  int batch_size = 64;             // the paper's
-  int samples_per_class = 5000;    // the paper's per-epoch draw; 0 = every sample once
-  LearningRateSchedule schedule{}; // 1e-3 -> 1e-9, exponential by default
-  float momentum = 0.9f;           // the paper is silent (VGG's value)
-  float weight_decay = 5e-4f;      // the paper is silent (VGG's value)
-  std::uint64_t seed = 1;          // sampling order
+  int epochs = 200;                 // the paper's
+  int batch_size = 64;              // the paper's
+  int samples_per_class = 5000;     // the paper's per-epoch draw; 0 = every sample once
+  LearningRateSchedule schedule{};  // 1e-3 -> 1e-9, exponential by default
+  float momentum = 0.9f;            // the paper is silent (VGG's value)
+  float weight_decay = 5e-4f;       // the paper is silent (VGG's value)
+  std::uint64_t seed = 1;           // sampling order
   // Share of the training samples mirrored across the flow direction
   // (nn/grid_mirror.hpp), drawn per sample and epoch from the sampler's engine.
   double mirror_probability = 0.0;
-  std::string inputs;              // stored in the checkpoint (TrainingState::inputs)
+  std::string inputs;  // stored in the checkpoint (TrainingState::inputs)
   // Written atomically after every epoch when not empty.
   std::string checkpoint_path;
   // CSV log, one line per epoch, when not empty: truncated with a header by

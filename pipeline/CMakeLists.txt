@@ -5,7 +5,7 @@ add_library(patchseg_pipeline STATIC)
 add_library(PatchSeg::pipeline ALIAS patchseg_pipeline)
 target_include_directories(patchseg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(patchseg_pipeline PUBLIC PatchSeg::host PatchSeg::nn
-                      PRIVATE nlohmann_json::nlohmann_json ${PATCHSEG_ZSTD})
+                      PRIVATE nlohmann_json::nlohmann_json)
 patchseg_warnings(patchseg_pipeline)
 target_sources(patchseg_pipeline PRIVATE
   mesh_inputs.cpp
@@ -19,4 +19,6 @@ target_sources(patchseg_pipeline PRIVATE
   dataset_report.cpp
   segmentation_files.cpp
   dataset_copies.cpp
+  patch_figure.cpp
+  mesh_report.cpp
 )

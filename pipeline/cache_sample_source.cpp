@@ -15,13 +15,13 @@ CacheSampleSource::CacheSampleSource(cl::DeviceContext& context, std::vector<Cac
   std::size_t rows = 0, samples = 0;
   for (const CacheEntry& e : entries_) {
     if (e.channel_names != first.channel_names || e.grids.resolution != first.grids.resolution) {
-      throw Error("cache sample source: mesh " + e.name + " has other channels or resolution than " +
-                  first.name + " (preprocess both with the same options)");
+      throw Error("cache sample source: mesh " + e.name + " has other channels or resolution than " + first.name +
+                  " (preprocess both with the same options)");
     }
     for (const std::int32_t v : e.grids.center_vertex) {
       if (v < 0 || v >= e.num_vertices) {
-        throw Error("cache sample source: mesh " + e.name + " has a grid centred on vertex " +
-                    std::to_string(v) + " of " + std::to_string(e.num_vertices));
+        throw Error("cache sample source: mesh " + e.name + " has a grid centred on vertex " + std::to_string(v) +
+                    " of " + std::to_string(e.num_vertices));
       }
     }
     if (e.vertex_labels.size() != static_cast<std::size_t>(e.num_vertices)) {
@@ -56,8 +56,8 @@ int CacheSampleSource::label(std::size_t id) const {
   return e.vertex_labels[vertex_of(id)] - 1;
 }
 
-void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids,
-                              nn::Tensor& inputs, std::vector<int>& labels) {
+void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, nn::Tensor& inputs,
+                              std::vector<int>& labels) {
   if (&context != context_) throw Error("cache sample source: batch asked on another device");
   const std::size_t cells = staging_.cells_per_grid() * 3;
   staging_.num_grids = static_cast<int>(ids.size());
@@ -67,8 +67,7 @@ void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std:
   labels.resize(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (ids[i] >= size()) {
-      throw Error("cache sample source: sample " + std::to_string(ids[i]) + " of " +
-                  std::to_string(size()));
+      throw Error("cache sample source: sample " + std::to_string(ids[i]) + " of " + std::to_string(size()));
     }
     const std::size_t mesh = mesh_of(ids[i]);
     const CacheEntry& e = entries_[mesh];
@@ -102,8 +101,7 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
   return entries;
 }
 
-void split_validation(std::vector<CacheEntry>& entries, double fraction,
-                      std::vector<CacheEntry>& validation) {
+void split_validation(std::vector<CacheEntry>& entries, double fraction, std::vector<CacheEntry>& validation) {
   if (!(fraction >= 0.0 && fraction < 1.0)) {
     throw Error("validation fraction must be in [0, 1), got " + std::to_string(fraction));
   }

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/preprocess_cache.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "nn/sample_source.hpp"
+#include "pipeline/preprocess_cache.hpp"
 
 namespace patchseg::pipeline {
 
@@ -38,8 +38,8 @@ class CacheSampleSource final : public nn::SampleSource {
  private:
   cl::DeviceContext* context_;
   std::vector<CacheEntry> entries_;
-  std::vector<std::size_t> first_sample_;  // per entry: its first sample id
-  std::vector<std::size_t> first_row_;     // per entry: its first stacked descriptor row
+  std::vector<std::size_t> first_sample_;   // per entry: its first sample id
+  std::vector<std::size_t> first_row_;      // per entry: its first stacked descriptor row
   std::vector<std::uint32_t> sample_mesh_;  // per sample: its entry
   nn::Shape sample_shape_;
   ClRasterizer rasterizer_;
@@ -53,7 +53,6 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
 // Splits `entries` into training and validation meshes: a mesh goes to
 // validation when the FNV-1a hash of its name, mod 10000, is below
 // fraction * 10000, so the choice is stable when meshes are added.
-void split_validation(std::vector<CacheEntry>& entries, double fraction,
-                      std::vector<CacheEntry>& validation);
+void split_validation(std::vector<CacheEntry>& entries, double fraction, std::vector<CacheEntry>& validation);
 
 }  // namespace patchseg::pipeline

@@ -21,10 +21,10 @@ namespace patchseg::pipeline {
 
 struct DatasetCopyOptions {
   std::string dataset, out, split = "test";  // split: all, train or test
-  int levels = 1;             // subdivision steps (each makes 4x the faces)
-  double remesh_ratio = 0.0;  // 0: keep the subdivided mesh
-  double stretch = 0.0;       // 0: keep the proportions
-  std::uint64_t seed = 1;     // of the stretch factors
+  int levels = 1;                            // subdivision steps (each makes 4x the faces)
+  double remesh_ratio = 0.0;                 // 0: keep the subdivided mesh
+  double stretch = 0.0;                      // 0: keep the proportions
+  std::uint64_t seed = 1;                    // of the stretch factors
 };
 
 struct MeshCopy {

@@ -22,15 +22,15 @@ struct DatasetReportOptions {
   std::string layout = "auto";  // auto, meshcnn, maron or generic
   std::string labels = "auto";  // generic layout: label files per face, vertex or auto
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
-  std::uint64_t seed = 0;       // of the vote's random tie-break (ceiling)
-  bool quick = false;           // file names only: no mesh or label file is read
-  bool ceiling = false;         // measure the vertex-label ceiling
-  std::string export_dir;       // write each mesh's ground truth here as <name>.vertex.txt, <name>.face.txt
+  std::uint64_t seed = 0;  // of the vote's random tie-break (ceiling)
+  bool quick = false;      // file names only: no mesh or label file is read
+  bool ceiling = false;    // measure the vertex-label ceiling
+  std::string export_dir;  // write each mesh's ground truth here as <name>.vertex.txt, <name>.face.txt
 };
 
 struct VertexLabelCeiling {
   std::map<Split, std::vector<MeshScore>> scores;  // per split, one per mesh
-  long long ties = 0;   // faces whose three vertex labels differ
+  long long ties = 0;                              // faces whose three vertex labels differ
   long long faces = 0;
   std::vector<MeshScore> all() const;
 };

@@ -1,12 +1,15 @@
 #include "pipeline/evaluation.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "host/dataset/body_part_label.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
 #include "host/eval/prediction_file.hpp"
@@ -25,9 +28,8 @@ PredictionSource files_in(const EvaluationOptions& args) {
     if (!file) {
       if (args.allow_missing) return std::nullopt;
       const std::string& n = truth.entry.name;
-      throw InputError(args.pred, "no prediction file for mesh " + truth.entry.mesh_path +
-                                      " (looked for " + n + ".vertex.txt, " + n + ".face.txt and " +
-                                      n + ".txt; --allow-missing skips it)");
+      throw InputError(args.pred, "no prediction file for mesh " + truth.entry.mesh_path + " (looked for " + n +
+                                      ".vertex.txt, " + n + ".face.txt and " + n + ".txt; --allow-missing skips it)");
     }
     return read_prediction_file(*file, truth, kind);
   };
@@ -47,9 +49,7 @@ PredictionSource segmented_by(Segmenter& segmenter, const SegmentOptions& option
   };
 }
 
-nlohmann::json nullable(double v) {
-  return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
-}
+nlohmann::json nullable(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
 nlohmann::json to_json(const ClassVector& v) {
   nlohmann::json out = nlohmann::json::array();
@@ -62,6 +62,13 @@ nlohmann::json to_json(const ClassMatrix<T>& m) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& row : m) out.push_back(row);
   return out;
+}
+
+std::string pct(double fraction) {
+  if (std::isnan(fraction)) return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << 100.0 * fraction;
+  return out.str();
 }
 
 }  // namespace
@@ -132,20 +139,59 @@ Evaluation evaluate(EvaluationOptions args, const std::function<void(const std::
   return evaluation;
 }
 
+std::string to_text(const Evaluation& evaluation) {
+  const std::vector<MeshScore>& scores = evaluation.meshes;
+  const DatasetScore& s = evaluation.summary;
+  const int skipped = evaluation.skipped;
+  std::ostringstream text;
+  std::size_t width = 4;
+  for (const auto& m : scores) width = std::max(width, m.name.size());
+  const auto row = [&](const std::string& name, const std::string& faces, const std::string& area,
+                       const std::string& face, const std::string& vertex, const std::string& ties) {
+    text << std::left << std::setw(static_cast<int>(width) + 2) << name << std::right << std::setw(7) << faces
+         << std::setw(10) << area << std::setw(10) << face << std::setw(10) << vertex << std::setw(7) << ties << "\n";
+  };
+  row("mesh", "faces", "area %", "face %", "vertex %", "ties");
+  for (const auto& m : scores)
+    row(m.name, std::to_string(m.num_faces), pct(m.area_accuracy), pct(m.face_accuracy),
+        m.vertex_accuracy ? pct(*m.vertex_accuracy) : "-", std::to_string(m.vote_ties));
+  row("mean (" + std::to_string(s.num_meshes) + " meshes)", "", pct(s.mean_area_accuracy), pct(s.mean_face_accuracy),
+      s.mean_vertex_accuracy ? pct(*s.mean_vertex_accuracy) : "-", "");
+  if (skipped > 0) text << skipped << " meshes without a prediction file were skipped\n";
+  text << "\naccuracy (Eq. 5, mean over meshes of area-weighted face accuracy): " << pct(s.mean_area_accuracy)
+       << "%\n\nper-class IoU (area-weighted, %)\n";
+  for (int c = 0; c < kNumBodyParts; ++c)
+    text << "  " << c + 1 << " " << std::left << std::setw(10) << body_part_name(c + 1) << std::right << std::setw(8)
+         << pct(s.iou[static_cast<std::size_t>(c)]) << "\n";
+  text << "  mean IoU    " << std::setw(8) << pct(s.mean_iou) << "\n";
+  text << "\nconfusion (rows true, columns predicted; % of the meshes' total area, each mesh "
+          "weighs 1)\n     ";
+  for (int c = 1; c <= kNumBodyParts; ++c) text << std::setw(7) << c;
+  text << "\n";
+  for (int t = 0; t < kNumBodyParts; ++t) {
+    text << "  " << t + 1 << "  ";
+    for (int p = 0; p < kNumBodyParts; ++p)
+      text << std::setw(7)
+           << pct(s.confusion.area[static_cast<std::size_t>(t)][static_cast<std::size_t>(p)] / s.num_meshes);
+    text << "\n";
+  }
+  return text.str();
+}
+
 nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluation) {
   const std::vector<MeshScore>& scores = evaluation.meshes;
   const DatasetScore& s = evaluation.summary;
   nlohmann::json meshes = nlohmann::json::array();
   for (const auto& m : scores)
-    meshes.push_back({{"name", m.name},
-                      {"faces", m.num_faces},
-                      {"vertices", m.num_vertices},
-                      {"area_accuracy", m.area_accuracy},
-                      {"face_accuracy", m.face_accuracy},
-                      {"vertex_accuracy", m.vertex_accuracy ? nlohmann::json(*m.vertex_accuracy)
-                                                            : nlohmann::json(nullptr)},
-                      {"vote_ties", m.vote_ties},
-                      {"iou", to_json(m.iou)}});
+    meshes.push_back(
+        {{"name", m.name},
+         {"faces", m.num_faces},
+         {"vertices", m.num_vertices},
+         {"area_accuracy", m.area_accuracy},
+         {"face_accuracy", m.face_accuracy},
+         {"vertex_accuracy", m.vertex_accuracy ? nlohmann::json(*m.vertex_accuracy) : nlohmann::json(nullptr)},
+         {"vote_ties", m.vote_ties},
+         {"iou", to_json(m.iou)}});
   nlohmann::json out = {
       {"dataset", args.dataset},
       {"pred", args.pred},
@@ -160,8 +206,8 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(nn::to_string(args.classification.mirror))},
       {"face_vote",
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(to_string(args.classification.face_vote))},
-      {"face_smoothing", args.models.empty() ? nlohmann::json(nullptr)
-                                             : nlohmann::json(args.classification.face_smoothing_iterations)},
+      {"face_smoothing",
+       args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.face_smoothing_iterations)},
       {"split", args.split},
       {"held_out", args.held_out.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.held_out)},
       {"tie_break", args.tie_break},
@@ -172,8 +218,7 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
        {{"meshes", s.num_meshes},
         {"area_accuracy", s.mean_area_accuracy},
         {"face_accuracy", s.mean_face_accuracy},
-        {"vertex_accuracy", s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy)
-                                                   : nlohmann::json(nullptr)},
+        {"vertex_accuracy", s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy) : nlohmann::json(nullptr)},
         {"iou", to_json(s.iou)},
         {"mean_iou", nullable(s.mean_iou)},
         {"confusion_area", to_json(s.confusion.area)},

@@ -19,20 +19,20 @@
 namespace patchseg::pipeline {
 
 struct EvaluationOptions {
-  std::string dataset;              // dataset folder (docs/DATASETS.md)
-  std::string pred;                 // folder of prediction files, or
-  std::vector<std::string> models;  // models that segment every mesh (their probabilities averaged)
-  cl::DeviceOptions device;         // OpenCL device for the models
-  std::string split = "test";       // test, train or all
-  std::string held_out;             // a training run's folder: score only its validation meshes
-  std::string layout = "auto";      // dataset layout: auto, meshcnn, maron or generic
-  std::string labels = "auto";      // generic layout: ground truth per face, vertex or auto
-  std::string pred_kind = "auto";   // prediction files per vertex, face or auto
-  std::string tie_break = "random"; // majority vote's three-way ties: random or confident
-  std::uint64_t seed = 0;           // of the random tie-break
-  SegmentOptions classification;    // with models
+  std::string dataset;               // dataset folder (docs/DATASETS.md)
+  std::string pred;                  // folder of prediction files, or
+  std::vector<std::string> models;   // models that segment every mesh (their probabilities averaged)
+  cl::DeviceOptions device;          // OpenCL device for the models
+  std::string split = "test";        // test, train or all
+  std::string held_out;              // a training run's folder: score only its validation meshes
+  std::string layout = "auto";       // dataset layout: auto, meshcnn, maron or generic
+  std::string labels = "auto";       // generic layout: ground truth per face, vertex or auto
+  std::string pred_kind = "auto";    // prediction files per vertex, face or auto
+  std::string tie_break = "random";  // majority vote's three-way ties: random or confident
+  std::uint64_t seed = 0;            // of the random tie-break
+  SegmentOptions classification;     // with models
   std::string vertex_rule = to_string(LabelTransferOptions{}.vertex_rule);
-  bool allow_missing = false;       // skip meshes without a prediction file
+  bool allow_missing = false;  // skip meshes without a prediction file
 };
 
 struct Evaluation {
@@ -46,6 +46,10 @@ struct Evaluation {
 // InputError for a missing prediction file, a run folder whose meshes the
 // dataset lacks, or predictions that match no mesh.
 Evaluation evaluate(EvaluationOptions options, const std::function<void(const std::string&)>& on_mesh = {});
+
+// The scores as `patchseg evaluate` prints them: a table per mesh, the mean,
+// per-class IoU and the confusion matrix.
+std::string to_text(const Evaluation& evaluation);
 
 // The options and the scores, as `patchseg evaluate --json` prints them.
 nlohmann::json to_json(const EvaluationOptions& options, const Evaluation& evaluation);

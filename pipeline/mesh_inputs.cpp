@@ -37,8 +37,7 @@ GridMaps MeshInputBuilder::grids(int first, int count, PatchGridReport* report) 
 }
 
 std::size_t MeshInputBuilder::grid_bytes() const {
-  const std::size_t cells = static_cast<std::size_t>(options_.grids.grid.resolution) *
-                            options_.grids.grid.resolution;
+  const std::size_t cells = static_cast<std::size_t>(options_.grids.grid.resolution) * options_.grids.grid.resolution;
   return cells * 3 * (sizeof(std::int32_t) + sizeof(float));
 }
 

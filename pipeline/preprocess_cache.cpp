@@ -8,8 +8,8 @@
 
 #include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
-#include "host/core/named_values.hpp"
 #include "host/core/json_integer.hpp"
+#include "host/core/named_values.hpp"
 
 namespace patchseg::pipeline {
 namespace {
@@ -161,6 +161,19 @@ std::vector<std::string> list_cache_entries(const std::string& cache_dir, const 
   return files;
 }
 
+CacheEntry make_cache_entry(const MeshInputs& inputs, const std::string& fingerprint,
+                            const VertexData<int>& vertex_labels) {
+  CacheEntry entry;
+  entry.fingerprint = fingerprint;
+  entry.num_vertices = static_cast<int>(inputs.descriptors.values.rows());
+  entry.channel_names = inputs.descriptors.channel_names;
+  entry.descriptors.assign(inputs.descriptors.values.data(),
+                           inputs.descriptors.values.data() + inputs.descriptors.values.size());
+  entry.grids = inputs.grids;
+  entry.vertex_labels.assign(vertex_labels.begin(), vertex_labels.end());
+  return entry;
+}
+
 void write_cache_entry(const std::string& path, const CacheEntry& entry) {
   const std::size_t v = entry.num_vertices, c = entry.channel_names.size();
   const std::size_t n = entry.grids.num_grids, cells = entry.grids.cells_per_grid();
@@ -228,8 +241,8 @@ CacheEntry read_cache_entry(const std::string& path) {
   entry.vertex_labels = file.int32_array(expect(kVertexLabels, k.vertices));
   for (std::int32_t vertex : entry.grids.cell_vertices)
     if (vertex < -1 || vertex >= entry.num_vertices)
-      throw InputError(path, "a grid cell names vertex " + std::to_string(vertex) + " of " +
-                                 std::to_string(entry.num_vertices));
+      throw InputError(
+          path, "a grid cell names vertex " + std::to_string(vertex) + " of " + std::to_string(entry.num_vertices));
   return entry;
 }
 

@@ -24,8 +24,8 @@ namespace patchseg::pipeline {
 inline constexpr std::uint32_t kCacheFormatVersion = 2;
 
 struct CacheEntry {
-  std::string name;       // dataset entry name
-  std::string split;      // "train" or "test"
+  std::string name;   // dataset entry name
+  std::string split;  // "train" or "test"
   std::string subset;
   std::string mesh_path;
   std::string fingerprint;  // preprocess_fingerprint of the options used
@@ -46,6 +46,12 @@ std::string preprocess_fingerprint(const MeshInputOptions& options);
 // preprocess_fingerprint for every field it holds; others keep their
 // defaults). Throws patchseg::Error on a malformed fingerprint.
 MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerprint);
+
+// The entry of one mesh's inputs and vertex labels (1..8, 0 where
+// unlabelled), made with the options of `fingerprint`; the dataset's fields
+// (name, split, subset, mesh path) are the caller's to fill.
+CacheEntry make_cache_entry(const MeshInputs& inputs, const std::string& fingerprint,
+                            const VertexData<int>& vertex_labels);
 
 // Writes `entry` atomically (temporary file, then rename). Throws
 // patchseg::Error when its arrays disagree with its counts.

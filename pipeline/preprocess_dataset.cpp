@@ -26,18 +26,11 @@ bool is_current(const std::string& path, const std::string& fingerprint, const P
 CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options, const std::string& fingerprint) {
   const LabeledMesh labeled = load_labeled_mesh(entry);
   const MeshInputs inputs = compute_mesh_inputs(labeled.mesh.working, options);
-  CacheEntry cache;
+  CacheEntry cache = make_cache_entry(inputs, fingerprint, labeled.vertex_labels);
   cache.name = entry.name;
   cache.split = to_string(entry.split);
   cache.subset = entry.subset;
   cache.mesh_path = entry.mesh_path;
-  cache.fingerprint = fingerprint;
-  cache.num_vertices = labeled.mesh.working.num_vertices();
-  cache.channel_names = inputs.descriptors.channel_names;
-  cache.descriptors.assign(inputs.descriptors.values.data(),
-                           inputs.descriptors.values.data() + inputs.descriptors.values.size());
-  cache.grids = inputs.grids;
-  cache.vertex_labels.assign(labeled.vertex_labels.begin(), labeled.vertex_labels.end());
   return cache;
 }
 

@@ -12,14 +12,14 @@
 namespace patchseg::pipeline {
 
 struct PreprocessOptions {
-  std::string dataset;      // dataset folder (MeshCNN, Maron et al. or generic layout)
-  std::string out;          // cache folder: entries go to <out>/<split>/<name>.psc
+  std::string dataset;        // dataset folder (MeshCNN, Maron et al. or generic layout)
+  std::string out;            // cache folder: entries go to <out>/<split>/<name>.psc
   std::string split = "all";  // all, train or test
   MeshInputOptions inputs;
 };
 
 struct PreprocessCallbacks {
-  std::function<void(int meshes)> on_start;                        // before the first mesh
+  std::function<void(int meshes)> on_start;                         // before the first mesh
   std::function<void(const std::string& name, bool kept)> on_mesh;  // after each mesh
   std::function<void(const std::string& line)> on_message;          // an entry remade, and why
 };

@@ -8,9 +8,9 @@
 #include "host/eval/class_prior_adaptation.hpp"
 #include "host/eval/probability_smoothing.hpp"
 #include "host/mesh/mesh_simplification.hpp"
-#include "pipeline/preprocess_cache.hpp"
 #include "pipeline/cache_sample_source.hpp"
 #include "pipeline/model_inputs.hpp"
+#include "pipeline/preprocess_cache.hpp"
 
 namespace patchseg::pipeline {
 
@@ -27,14 +27,13 @@ Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::
   return member;
 }
 
-Segmenter::Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths)
-    : context_(&context) {
+Segmenter::Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths) : context_(&context) {
   if (model_paths.empty()) throw Error("segment: no model given");
   for (const std::string& path : model_paths) {
     members_.push_back(read_member(context, path));
     if (members_.back().model->options().classes != classes()) {
-      throw InputError(path, "classifies " + std::to_string(members_.back().model->options().classes) +
-                                 " parts, " + members_.front().path + " " + std::to_string(classes()));
+      throw InputError(path, "classifies " + std::to_string(members_.back().model->options().classes) + " parts, " +
+                                 members_.front().path + " " + std::to_string(classes()));
     }
   }
 }
@@ -68,7 +67,7 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
       }
     }
     const int chunk = static_cast<int>(std::clamp<std::size_t>(options.max_grid_bytes / builder.grid_bytes(), 1,
-                                                                static_cast<std::size_t>(std::max(n, 1))));
+                                                               static_cast<std::size_t>(std::max(n, 1))));
     for (int first = 0; first < n; first += chunk) {
       const int count = std::min(chunk, n - first);
       std::vector<CacheEntry> part(1);
@@ -105,8 +104,7 @@ VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, c
   return probabilities;
 }
 
-Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces,
-                                const SegmentOptions& options) {
+Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces, const SegmentOptions& options) {
   const int n = mesh.num_vertices();
   const int classes = this->classes();
   Segmentation result;

@@ -14,9 +14,9 @@
 
 #include "host/eval/face_vote.hpp"
 #include "host/mesh/triangle_mesh.hpp"
-#include "pipeline/mesh_inputs.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/predict.hpp"
+#include "pipeline/mesh_inputs.hpp"
 
 namespace patchseg::pipeline {
 
@@ -61,12 +61,12 @@ struct SegmentOptions {
 };
 
 struct Segmentation {
-  VertexProbabilities probabilities;   // per vertex, after the class prior and the smoothing
-  VertexData<int> vertex_labels;       // #V body parts 1..8
-  VertexData<float> vertex_confidence; // #V probability of the chosen label
-  FaceData<int> face_labels;           // #F body parts 1..8, by face_vote
-  int chunks = 0;                      // vertex chunks used (summed over the models' input sets)
-  int classified_vertices = 0;         // vertices of the mesh classified (after any simplification)
+  VertexProbabilities probabilities;    // per vertex, after the class prior and the smoothing
+  VertexData<int> vertex_labels;        // #V body parts 1..8
+  VertexData<float> vertex_confidence;  // #V probability of the chosen label
+  FaceData<int> face_labels;            // #F body parts 1..8, by face_vote
+  int chunks = 0;                       // vertex chunks used (summed over the models' input sets)
+  int classified_vertices = 0;          // vertices of the mesh classified (after any simplification)
 };
 
 class Segmenter {
@@ -80,8 +80,7 @@ class Segmenter {
 
   // Labels of `mesh` (a validated working mesh); `vote_faces` are the faces
   // that receive labels (e.g. the input file's triangles over the same vertices).
-  Segmentation segment(const TriangleMesh& mesh, const Triangles& vote_faces,
-                       const SegmentOptions& options = {});
+  Segmentation segment(const TriangleMesh& mesh, const Triangles& vote_faces, const SegmentOptions& options = {});
 
   int classes() const;
 

@@ -39,8 +39,9 @@ struct RunFiles {
 
 nlohmann::json read_run_record(const fs::path& path) {
   std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "cannot read it (is " + path.parent_path().string() +
-                                               " a patchseg train --out folder?)");
+  if (!in)
+    throw InputError(path.string(),
+                     "cannot read it (is " + path.parent_path().string() + " a patchseg train --out folder?)");
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
@@ -66,7 +67,8 @@ void write_curves(const RunFiles& files) {
 // `word` as one POSIX shell word: single-quoted unless it is plain.
 std::string shell_word(const std::string& word) {
   const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || std::string_view("_./:=+-,@%").find(ch) != std::string_view::npos;
+    return std::isalnum(static_cast<unsigned char>(ch)) ||
+           std::string_view("_./:=+-,@%").find(ch) != std::string_view::npos;
   });
   if (plain) return word;
   std::string quoted = "'";
@@ -179,9 +181,11 @@ nlohmann::json recorded_options(const TrainingRunOptions& o) {
 nlohmann::json read_recorded_options(const std::string& run) {
   const fs::path path = RunFiles(run).record;
   const nlohmann::json record = read_run_record(path);
-  if (!record.contains("options") || !record.at("options").is_object()) {
-    throw InputError(path.string(), "records no options (a run started by an earlier release): give them again");
-  }
+  // A run started by an earlier release records only its command line: its
+  // options are then the ones given again (the checkpoint refuses any that
+  // differ from the run's).
+  if (!record.contains("options")) return nlohmann::json::object();
+  if (!record.at("options").is_object()) throw InputError(path.string(), "malformed: options is not an object");
   return record.at("options");
 }
 
@@ -192,10 +196,10 @@ std::string canonical_command(const TrainingRunOptions& o) {
   c << " --out " << shell_word(o.out);
   if (!o.init.empty()) c << " --init " << shell_word(o.init);
   c << " --recipe " << o.recipe << " --width " << o.width << " --epochs " << o.epochs << " --samples-per-class "
-    << o.samples_per_class << " --lr-start " << o.lr_start << " --lr-end " << o.lr_end << " --schedule "
-    << o.schedule << " --batch " << o.batch << " --batch-norm " << (o.batch_norm ? "true" : "false")
-    << " --dropout " << o.dropout << " --validation-fraction " << o.validation_fraction
-    << " --validation-samples " << o.validation_samples << " --seed " << o.seed << " --mirror " << o.mirror;
+    << o.samples_per_class << " --lr-start " << o.lr_start << " --lr-end " << o.lr_end << " --schedule " << o.schedule
+    << " --batch " << o.batch << " --batch-norm " << (o.batch_norm ? "true" : "false") << " --dropout " << o.dropout
+    << " --validation-fraction " << o.validation_fraction << " --validation-samples " << o.validation_samples
+    << " --seed " << o.seed << " --mirror " << o.mirror;
   return c.str();
 }
 
@@ -298,21 +302,29 @@ TrainingRunResult run_training(TrainingRunOptions options, const TrainingRunCall
       {"options", recorded_options(a)},
       {"cache", a.caches.size() == 1 ? nlohmann::json(a.caches.front()) : nlohmann::json(a.caches)},
       {"init", a.init.empty() ? nlohmann::json() : nlohmann::json(a.init)},
-      {"recipe", a.recipe}, {"device", context.info().name},
-      {"model", nn::describe(model_options)}, {"parameters", model.parameter_count()},
-      {"epochs", a.epochs}, {"batch", a.batch}, {"samples_per_class", a.samples_per_class},
+      {"recipe", a.recipe},
+      {"device", context.info().name},
+      {"model", nn::describe(model_options)},
+      {"parameters", model.parameter_count()},
+      {"epochs", a.epochs},
+      {"batch", a.batch},
+      {"samples_per_class", a.samples_per_class},
       {"schedule", {{"kind", a.schedule}, {"start", a.lr_start}, {"end", a.lr_end}}},
-      {"seed", a.seed}, {"mirror", a.mirror}, {"validation_fraction", a.validation_fraction},
-      {"validation_samples", a.validation_samples}, {"train_meshes", train_names},
-      {"validation_meshes", validation_names}, {"train_samples", train.size()},
+      {"seed", a.seed},
+      {"mirror", a.mirror},
+      {"validation_fraction", a.validation_fraction},
+      {"validation_samples", a.validation_samples},
+      {"train_meshes", train_names},
+      {"validation_meshes", validation_names},
+      {"train_samples", train.size()},
       {"inputs", nlohmann::json::parse(t.inputs)}};
   write_file_atomically(files.record.string(), [&](std::ostream& o) { o << description.dump(2) << "\n"; });
   if (callbacks.on_message) {
     std::ostringstream line;
-    line << nn::describe(model_options) << ", " << model.parameter_count() << " parameters, "
-         << train_names.size() << " training meshes (" << train.size() << " samples), " << validation_names.size()
-         << " validation meshes, on " << context.info().name << "; starting at epoch "
-         << trainer->state().epoch + 1 << "/" << a.epochs;
+    line << nn::describe(model_options) << ", " << model.parameter_count() << " parameters, " << train_names.size()
+         << " training meshes (" << train.size() << " samples), " << validation_names.size()
+         << " validation meshes, on " << context.info().name << "; starting at epoch " << trainer->state().epoch + 1
+         << "/" << a.epochs;
     callbacks.on_message(line.str());
   }
   try {

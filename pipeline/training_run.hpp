@@ -51,7 +51,7 @@ struct TrainingRunOptions {
   std::size_t validation_samples = 4000;
   double mirror = 0;
   std::uint64_t seed = 1;
-  bool resume = false;  // continue the run in `out` from its checkpoint
+  bool resume = false;       // continue the run in `out` from its checkpoint
   cl::DeviceOptions device;  // the OpenCL device
   std::size_t progress_every = 50;
 };
@@ -65,9 +65,9 @@ void apply_recipe(TrainingRunOptions& options);
 // ("samples-per-class"), so a resumed run can take each option it is not
 // given from the record.
 nlohmann::json recorded_options(const TrainingRunOptions& options);
-// The record of the run in folder `run` (its run.json "options"). Throws
-// InputError naming run.json when it is missing, malformed, or written
-// before runs recorded their options.
+// The record of the run in folder `run` (its run.json "options"; empty for a
+// run started before runs recorded their options). Throws InputError naming
+// run.json when it is missing or malformed.
 nlohmann::json read_recorded_options(const std::string& run);
 
 // The command line that repeats the run, every option spelled out.

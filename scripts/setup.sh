@@ -10,9 +10,10 @@ packages=(
   libclblast-dev clblast-utils
   libeigen3-dev libspectra-dev libopenmesh-dev
   catch2 libcli11-dev nlohmann-json3-dev
-  libpng-dev libzstd-dev
+  libpng-dev
   libcgal-dev libopenblas-dev
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
+  clang-format  # tests/layout/check_format.sh
 )
 
 missing=()

@@ -21,7 +21,7 @@ function(patchseg_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(module core mesh dataset eval cl geodesic geometry patch param grid_maps descriptors raster render)
+foreach(module ${PATCHSEG_HOST_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/host/${module}/CMakeLists.txt)
     add_subdirectory(host/${module})
   endif()
@@ -33,5 +33,7 @@ foreach(dir nn pipeline kernels tools fuzz)
 endforeach()
 
 # The include rules between the layers and between host/'s modules.
-add_test(NAME layers:includes_point_down
+add_test(NAME layout:includes_point_down
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.sh ${PROJECT_SOURCE_DIR})
+# Every source file laid out as .clang-format says.
+add_test(NAME layout:clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_format.sh ${PROJECT_SOURCE_DIR})

@@ -11,9 +11,7 @@ namespace patchseg::tools {
 namespace {
 
 // The value of `name`, "" when unset.
-std::string value_of(const EnvironmentLookup& lookup, const std::string& name) {
-  return lookup(name).value_or("");
-}
+std::string value_of(const EnvironmentLookup& lookup, const std::string& name) { return lookup(name).value_or(""); }
 
 // parse(value of `name`), else `fallback` when unset; a parse error names the variable.
 template <typename T, typename Parse>
@@ -60,10 +58,8 @@ RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup) {
   settings.device = trim(value_of(lookup, "PATCHSEG_DEVICE"));
   settings.icd_vendors = value_of(lookup, "OCL_ICD_VENDORS");
   settings.tuning = tuning_locations(lookup);
-  settings.gemm_backend =
-      choice_of(lookup, "PATCHSEG_GEMM", nn::GemmBackend::kAuto, nn::parse_gemm_backend);
-  settings.conv_algorithm =
-      choice_of(lookup, "PATCHSEG_CONV", nn::ConvAlgorithm::kAuto, nn::parse_conv_algorithm);
+  settings.gemm_backend = choice_of(lookup, "PATCHSEG_GEMM", nn::GemmBackend::kAuto, nn::parse_gemm_backend);
+  settings.conv_algorithm = choice_of(lookup, "PATCHSEG_CONV", nn::ConvAlgorithm::kAuto, nn::parse_conv_algorithm);
   settings.model = value_of(lookup, "PATCHSEG_MODEL");
   settings.openblas_coretype = value_of(lookup, "OPENBLAS_CORETYPE");
   return settings;
@@ -80,8 +76,9 @@ std::string default_model_path(const RuntimeSettings& settings) {
   try {
     return find_bundled_data("models/default.psm").string();
   } catch (const InputError& e) {
-    throw InputError(e.path(), "bundled model not found (looked for share/patchseg/models/default.psm "
-                               "beside the executable's folder); pass --model or set PATCHSEG_MODEL");
+    throw InputError(e.path(),
+                     "bundled model not found (looked for share/patchseg/models/default.psm "
+                     "beside the executable's folder); pass --model or set PATCHSEG_MODEL");
   }
 }
 

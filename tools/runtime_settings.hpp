@@ -34,13 +34,13 @@
 namespace patchseg::tools {
 
 struct RuntimeSettings {
-  std::string device;                     // PATCHSEG_DEVICE, trimmed; "" = the default choice
-  std::string icd_vendors;                // OCL_ICD_VENDORS; "" = unset
-  cl::ClblastTuningLocations tuning;      // PATCHSEG_TUNING_DIR, the per-user store
-  nn::GemmBackend gemm_backend = nn::GemmBackend::kAuto;         // PATCHSEG_GEMM
-  nn::ConvAlgorithm conv_algorithm = nn::ConvAlgorithm::kAuto;   // PATCHSEG_CONV
-  std::string model;                      // PATCHSEG_MODEL; "" = the bundled model
-  std::string openblas_coretype;          // OPENBLAS_CORETYPE; "" = unset
+  std::string device;                                           // PATCHSEG_DEVICE, trimmed; "" = the default choice
+  std::string icd_vendors;                                      // OCL_ICD_VENDORS; "" = unset
+  cl::ClblastTuningLocations tuning;                            // PATCHSEG_TUNING_DIR, the per-user store
+  nn::GemmBackend gemm_backend = nn::GemmBackend::kAuto;        // PATCHSEG_GEMM
+  nn::ConvAlgorithm conv_algorithm = nn::ConvAlgorithm::kAuto;  // PATCHSEG_CONV
+  std::string model;                                            // PATCHSEG_MODEL; "" = the bundled model
+  std::string openblas_coretype;                                // OPENBLAS_CORETYPE; "" = unset
 
   // The device a command uses: `option` (its --device) when not blank, else
   // PATCHSEG_DEVICE.

@@ -33,6 +33,8 @@
 #include <tuple>
 #include <vector>
 
+#include "benchmarks/bench_json.hpp"
+#include "benchmarks/bench_median.hpp"
 #include "host/cl/device_context.hpp"
 #include "nn/gemm.hpp"
 #include "nn/layers/batch_norm2d.hpp"
@@ -42,8 +44,6 @@
 #include "nn/models/vgg16.hpp"
 #include "nn/openblas_kernels.hpp"
 #include "nn/optim/sgd.hpp"
-#include "benchmarks/bench_json.hpp"
-#include "benchmarks/bench_median.hpp"
 #include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
@@ -86,8 +86,8 @@ std::vector<double> time_steps(patchseg::cl::DeviceContext& context, int warmup,
 // Median seconds of each layer's forward and backward pass in training mode,
 // and of each convolution's fused inference pass, the device drained around
 // every call: where a training step's and an inference pass's time goes.
-void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Tensor& x,
-                    SoftmaxCrossEntropy& xent, const std::vector<int>& labels, int iterations) {
+void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Tensor& x, SoftmaxCrossEntropy& xent,
+                    const std::vector<int>& labels, int iterations) {
   const auto& layers = model.layers();
   std::vector<std::vector<double>> forward_s(layers.size()), backward_s(layers.size());
   auto timed = [&](auto&& call) {
@@ -125,9 +125,9 @@ void profile_layers(patchseg::cl::DeviceContext& context, Vgg16& model, const Te
     }
   }
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    std::cout << "{\"bench\": \"vgg16_layer\", \"width\": " << model.options().width
-              << ", \"layer\": \"" << layers[i].name << "\", \"forward_ms\": "
-              << 1e3 * median(forward_s[i]) << ", \"backward_ms\": " << 1e3 * median(backward_s[i]);
+    std::cout << "{\"bench\": \"vgg16_layer\", \"width\": " << model.options().width << ", \"layer\": \""
+              << layers[i].name << "\", \"forward_ms\": " << 1e3 * median(forward_s[i])
+              << ", \"backward_ms\": " << 1e3 * median(backward_s[i]);
     if (!inference_s[i].empty()) std::cout << ", \"inference_ms\": " << 1e3 * median(inference_s[i]);
     std::cout << "}" << std::endl;
   }
@@ -161,8 +161,8 @@ bool run_peer(const std::string& command, RoundMedians& medians) {
 void print_line(const std::string& path, const std::string& mode, double width, int batch, const std::string& extra,
                 const std::vector<double>& seconds, double flops) {
   const double m = median(seconds);
-  std::cout << "{\"bench\": \"vgg16\", \"path\": \"" << path << "\", \"mode\": \"" << mode
-            << "\", \"width\": " << width << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
+  std::cout << "{\"bench\": \"vgg16\", \"path\": \"" << path << "\", \"mode\": \"" << mode << "\", \"width\": " << width
+            << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
             << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
             << ", \"samples_per_s\": " << batch / m;
   if (flops > 0) std::cout << ", \"gflops\": " << flops / m * 1e-9;
@@ -200,11 +200,11 @@ int main(int argc, char** argv) {
     patchseg::tools::apply_runtime_settings(settings);
     patchseg::cl::DeviceContext context =
         patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
-    std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \""
-              << json_escape(context.info().name) << "\", \"batch\": " << batch
-              << ", \"input\": [" << channels << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false")
-              << ", \"warmup\": " << warmup << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds
-              << ", \"conv_algorithm\": \"" << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
+    std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \"" << json_escape(context.info().name)
+              << "\", \"batch\": " << batch << ", \"input\": [" << channels
+              << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false") << ", \"warmup\": " << warmup
+              << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds << ", \"conv_algorithm\": \""
+              << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
               << gemm_backend_name(resolved_gemm_backend(context)) << "\", \"openblas_kernels\": \""
               << json_escape(openblas_kernels_in_use()) << "\"}" << std::endl;
     RoundMedians medians;
@@ -248,16 +248,18 @@ int main(int argc, char** argv) {
         if (!peer_python.empty() && peer_ok) {
           std::ostringstream command;
           command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --channels " << channels
-                  << " --warmup " << warmup << " --iterations " << iterations
-                  << (batch_norm ? "" : " --no-batch-norm") << " --widths " << width << " --round " << round;
+                  << " --warmup " << warmup << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm")
+                  << " --widths " << width << " --round " << round;
           peer_ok = run_peer(command.str(), medians);
-          if (!peer_ok) std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
+          if (!peer_ok)
+            std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
         }
       }
     }
     if (peer_python.empty()) {
       std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"skipped\": "
-                   "\"no --peer-python given\"}" << std::endl;
+                   "\"no --peer-python given\"}"
+                << std::endl;
     }
     const std::string rounds_field = ", \"rounds\": " + std::to_string(rounds);
     for (const auto& [key, seconds] : medians) {
@@ -271,8 +273,8 @@ int main(int argc, char** argv) {
       if (path != "opencl" || peer == medians.end() || peer->second.size() != ours.size()) continue;
       std::vector<double> ratios;  // OpenCL samples/s over the peer's, round by round
       for (std::size_t r = 0; r < ours.size(); ++r) ratios.push_back(peer->second[r] / ours[r]);
-      std::cout << "{\"bench\": \"vgg16_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width
-                << rounds_field << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
+      std::cout << "{\"bench\": \"vgg16_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width << rounds_field
+                << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_vgg16: " << e.what() << "\n";

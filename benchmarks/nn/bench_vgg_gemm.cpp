@@ -15,9 +15,9 @@
 //   bench_vgg_gemm [--width 1|0.5|0.25] [--reps 5] [--warmup 1] [--device SPEC]
 //                  [--no-square] [--only LAYER]
 
-#include <CL/opencl.hpp>
 #include <cblas.h>
 #include <clblast.h>
+#include <CL/opencl.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -32,6 +32,8 @@
 #include <tuple>
 #include <vector>
 
+#include "benchmarks/bench_json.hpp"
+#include "benchmarks/bench_median.hpp"
 #include "benchmarks/nn/cpu_fma_peak.hpp"
 #include "benchmarks/nn/vgg_gemm_shapes.hpp"
 #include "host/cl/cl_check.hpp"
@@ -39,8 +41,6 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
 #include "nn/openblas_kernels.hpp"
-#include "benchmarks/bench_json.hpp"
-#include "benchmarks/bench_median.hpp"
 #include "tools/runtime_settings.hpp"
 
 namespace {
@@ -67,8 +67,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // One GEMM shape with its operands on the host and the device.
 class GemmCase {
  public:
-  GemmCase(patchseg::cl::DeviceContext& context, const LayerGemm& g, std::mt19937& rng)
-      : context_(context), g_(g) {
+  GemmCase(patchseg::cl::DeviceContext& context, const LayerGemm& g, std::mt19937& rng) : context_(context), g_(g) {
     std::uniform_real_distribution<float> dist(-1.0f, 1.0f);
     a_.resize(g.m * g.k);
     b_.resize(g.k * g.n);
@@ -76,8 +75,8 @@ class GemmCase {
     for (auto& x : b_) x = dist(rng);
     c_.assign(g.m * g.n, 0.0f);
     auto buffer = [&](std::vector<float>& host, cl_mem_flags flags) {
-      return PATCHSEG_CL_CHECK(::cl::Buffer(context.context(), flags | CL_MEM_COPY_HOST_PTR,
-                                            host.size() * sizeof(float), host.data()));
+      return PATCHSEG_CL_CHECK(
+          ::cl::Buffer(context.context(), flags | CL_MEM_COPY_HOST_PTR, host.size() * sizeof(float), host.data()));
     };
     a_buf_ = buffer(a_, CL_MEM_READ_ONLY);
     b_buf_ = buffer(b_, CL_MEM_READ_ONLY);
@@ -92,10 +91,9 @@ class GemmCase {
     const auto start = std::chrono::steady_clock::now();
     cl_command_queue queue = context_.queue()();
     const auto status = clblast::Gemm<float>(
-        clblast::Layout::kRowMajor,
-        g_.trans_a ? clblast::Transpose::kYes : clblast::Transpose::kNo,
-        g_.trans_b ? clblast::Transpose::kYes : clblast::Transpose::kNo, g_.m, g_.n, g_.k, 1.0f,
-        a_buf_(), 0, lda(), b_buf_(), 0, ldb(), 0.0f, c_buf_(), 0, g_.n, &queue, nullptr);
+        clblast::Layout::kRowMajor, g_.trans_a ? clblast::Transpose::kYes : clblast::Transpose::kNo,
+        g_.trans_b ? clblast::Transpose::kYes : clblast::Transpose::kNo, g_.m, g_.n, g_.k, 1.0f, a_buf_(), 0, lda(),
+        b_buf_(), 0, ldb(), 0.0f, c_buf_(), 0, g_.n, &queue, nullptr);
     patchseg::cl::check_cl_status(static_cast<int>(status), "clblast::Gemm<float>");
     context_.finish();
     return seconds_since(start);
@@ -103,20 +101,17 @@ class GemmCase {
 
   double run_openblas() {
     const auto start = std::chrono::steady_clock::now();
-    cblas_sgemm(CblasRowMajor, g_.trans_a ? CblasTrans : CblasNoTrans,
-                g_.trans_b ? CblasTrans : CblasNoTrans, static_cast<int>(g_.m),
-                static_cast<int>(g_.n), static_cast<int>(g_.k), 1.0f, a_.data(),
-                static_cast<int>(lda()), b_.data(), static_cast<int>(ldb()), 0.0f, c_.data(),
-                static_cast<int>(g_.n));
+    cblas_sgemm(CblasRowMajor, g_.trans_a ? CblasTrans : CblasNoTrans, g_.trans_b ? CblasTrans : CblasNoTrans,
+                static_cast<int>(g_.m), static_cast<int>(g_.n), static_cast<int>(g_.k), 1.0f, a_.data(),
+                static_cast<int>(lda()), b_.data(), static_cast<int>(ldb()), 0.0f, c_.data(), static_cast<int>(g_.n));
     return seconds_since(start);
   }
 
   // Largest |device C - OpenBLAS C| relative to the largest |OpenBLAS C|.
   double relative_difference_to_openblas() {
     std::vector<float> device(c_.size());
-    PATCHSEG_CL_CHECK(context_.queue().enqueueReadBuffer(c_buf_, CL_TRUE, 0,
-                                                         device.size() * sizeof(float),
-                                                         device.data()));
+    PATCHSEG_CL_CHECK(
+        context_.queue().enqueueReadBuffer(c_buf_, CL_TRUE, 0, device.size() * sizeof(float), device.data()));
     double diff = 0.0, scale = 0.0;
     for (std::size_t i = 0; i < c_.size(); ++i) {
       diff = std::max(diff, double(std::abs(device[i] - c_[i])));
@@ -137,8 +132,8 @@ struct Timing {
   double diff_untuned = 0, diff_tuned = 0;      // relative difference to OpenBLAS
 };
 
-Timing time_case(patchseg::cl::DeviceContext& context, const LayerGemm& g,
-                 patchseg::cl::ClblastTuning* tuning, const Options& options, std::mt19937& rng) {
+Timing time_case(patchseg::cl::DeviceContext& context, const LayerGemm& g, patchseg::cl::ClblastTuning* tuning,
+                 const Options& options, std::mt19937& rng) {
   GemmCase c(context, g, rng);
   const patchseg::cl::GemmShape shape{g.m, g.n, g.k};
   auto untuned = [&] {
@@ -220,12 +215,10 @@ int main(int argc, char** argv) {
     std::optional<patchseg::cl::ClblastTuning> tuning =
         patchseg::cl::ClblastTuning::for_device(context.device(), tuning_options);
     const auto& info = context.info();
-    std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"setup\", \"device\": \""
-              << json_escape(info.name) << "\", \"driver\": \"" << json_escape(info.driver_version)
-              << "\", \"tuning_file\": "
-              << (tuning ? "\"" + json_escape(tuning->file().string()) + "\"" : "null")
-              << ", \"tuning_driver_matches\": "
-              << (tuning && tuning->driver_matches() ? "true" : "false")
+    std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"setup\", \"device\": \"" << json_escape(info.name)
+              << "\", \"driver\": \"" << json_escape(info.driver_version)
+              << "\", \"tuning_file\": " << (tuning ? "\"" + json_escape(tuning->file().string()) + "\"" : "null")
+              << ", \"tuning_driver_matches\": " << (tuning && tuning->driver_matches() ? "true" : "false")
               << ", \"openblas_core\": \"" << json_escape(patchseg::nn::openblas_kernels_in_use())
               << "\", \"openblas_threads\": " << openblas_get_num_threads()
               << ", \"OPENBLAS_CORETYPE\": " << env_or_unset("OPENBLAS_CORETYPE")
@@ -241,8 +234,7 @@ int main(int argc, char** argv) {
     // The fraction of the peak a GEMM reached, or null without a peak.
     const auto of_peak = [&](double gflops) { return peak ? std::to_string(gflops / peak->gflops) : "null"; };
     if (!tuning) {
-      std::cerr << "bench_vgg_gemm: no CLBlast tuning for \"" << info.name
-                << "\": tuned equals untuned\n";
+      std::cerr << "bench_vgg_gemm: no CLBlast tuning for \"" << info.name << "\": tuned equals untuned\n";
     }
 
     patchseg::bench::VggGemmOptions shapes_options;
@@ -264,27 +256,22 @@ int main(int argc, char** argv) {
     std::map<std::string, Timing> pass_totals;
     std::map<std::string, double> pass_flops;
 
-    auto report = [&](const LayerGemm& g, const std::vector<std::string>& names, const Timing& t,
-                      bool counted) {
+    auto report = [&](const LayerGemm& g, const std::vector<std::string>& names, const Timing& t, bool counted) {
       const double flops = g.flops();
       std::ostringstream line;
       line << "{\"bench\": \"vgg_gemm\", \"kind\": \"gemm\", \"pass\": \""
            << (g.layer == "square" ? "square" : pass_name(g.pass)) << "\", \"layers\": [";
       for (std::size_t i = 0; i < names.size(); ++i) line << (i ? ", " : "") << "\"" << names[i] << "\"";
       line << "], \"m\": " << g.m << ", \"n\": " << g.n << ", \"k\": " << g.k
-           << ", \"trans_a\": " << (g.trans_a ? "true" : "false")
-           << ", \"trans_b\": " << (g.trans_b ? "true" : "false")
-           << ", \"untuned_s\": " << t.untuned << ", \"tuned_s\": " << t.tuned
-           << ", \"openblas_s\": " << t.openblas
-           << ", \"untuned_gflops\": " << flops / t.untuned * 1e-9
-           << ", \"tuned_gflops\": " << flops / t.tuned * 1e-9
+           << ", \"trans_a\": " << (g.trans_a ? "true" : "false") << ", \"trans_b\": " << (g.trans_b ? "true" : "false")
+           << ", \"untuned_s\": " << t.untuned << ", \"tuned_s\": " << t.tuned << ", \"openblas_s\": " << t.openblas
+           << ", \"untuned_gflops\": " << flops / t.untuned * 1e-9 << ", \"tuned_gflops\": " << flops / t.tuned * 1e-9
            << ", \"openblas_gflops\": " << flops / t.openblas * 1e-9
            << ", \"tuned_over_openblas\": " << t.openblas / t.tuned
            << ", \"tuned_over_untuned\": " << t.untuned / t.tuned
            << ", \"tuned_of_peak\": " << of_peak(flops / t.tuned * 1e-9)
            << ", \"openblas_of_peak\": " << of_peak(flops / t.openblas * 1e-9)
-           << ", \"rel_diff_untuned\": " << t.diff_untuned
-           << ", \"rel_diff_tuned\": " << t.diff_tuned << "}";
+           << ", \"rel_diff_untuned\": " << t.diff_untuned << ", \"rel_diff_tuned\": " << t.diff_tuned << "}";
       std::cout << line.str() << std::endl;
       if (!counted) return;
       const double count = static_cast<double>(names.size());
@@ -304,9 +291,8 @@ int main(int argc, char** argv) {
     for (const auto& [pass, t] : pass_totals) {
       const double flops = pass_flops[pass];
       std::cout << "{\"bench\": \"vgg_gemm\", \"kind\": \"pass\", \"pass\": \"" << pass
-                << "\", \"gflop\": " << flops * 1e-9 << ", \"untuned_s\": " << t.untuned
-                << ", \"tuned_s\": " << t.tuned << ", \"openblas_s\": " << t.openblas
-                << ", \"untuned_gflops\": " << flops / t.untuned * 1e-9
+                << "\", \"gflop\": " << flops * 1e-9 << ", \"untuned_s\": " << t.untuned << ", \"tuned_s\": " << t.tuned
+                << ", \"openblas_s\": " << t.openblas << ", \"untuned_gflops\": " << flops / t.untuned * 1e-9
                 << ", \"tuned_gflops\": " << flops / t.tuned * 1e-9
                 << ", \"openblas_gflops\": " << flops / t.openblas * 1e-9
                 << ", \"tuned_over_openblas\": " << t.openblas / t.tuned << "}" << std::endl;

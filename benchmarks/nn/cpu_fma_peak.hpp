@@ -39,9 +39,7 @@ constexpr double kFlopsPerRound8 = 12 * 8 * 2;
 constexpr double kFlopsPerRound16 = 12 * 16 * 2;
 
 __attribute__((target("avx2,fma"))) inline float fma_chains_avx2(long rounds) { return fma_chains<Float8>(rounds); }
-__attribute__((target("avx512f"))) inline float fma_chains_avx512(long rounds) {
-  return fma_chains<Float16>(rounds);
-}
+__attribute__((target("avx512f"))) inline float fma_chains_avx512(long rounds) { return fma_chains<Float16>(rounds); }
 
 }  // namespace detail
 

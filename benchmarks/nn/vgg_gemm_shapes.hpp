@@ -31,9 +31,12 @@ enum class GemmPass { kForward, kWeightGrad, kInputGrad };
 
 inline const char* pass_name(GemmPass pass) {
   switch (pass) {
-    case GemmPass::kForward: return "forward";
-    case GemmPass::kWeightGrad: return "weight_grad";
-    case GemmPass::kInputGrad: return "input_grad";
+    case GemmPass::kForward:
+      return "forward";
+    case GemmPass::kWeightGrad:
+      return "weight_grad";
+    case GemmPass::kInputGrad:
+      return "input_grad";
   }
   return "";
 }
@@ -48,12 +51,12 @@ struct LayerGemm {
 };
 
 struct VggGemmOptions {
-  double width = 1.0;            // width multiplier w (1, 0.5, 0.25)
-  std::size_t batch = 64;        // mini-batch size B
+  double width = 1.0;      // width multiplier w (1, 0.5, 0.25)
+  std::size_t batch = 64;  // mini-batch size B
   std::size_t input_channels = 31;
-  std::size_t grid = 32;         // input grid side (32 x 32)
+  std::size_t grid = 32;  // input grid side (32 x 32)
   std::size_t classes = 8;
-  std::size_t fc_hidden = 512;   // hidden width of the two hidden FC layers before w
+  std::size_t fc_hidden = 512;  // hidden width of the two hidden FC layers before w
 };
 
 inline std::vector<LayerGemm> vgg_gemm_shapes(const VggGemmOptions& o = {}) {
@@ -65,12 +68,11 @@ inline std::vector<LayerGemm> vgg_gemm_shapes(const VggGemmOptions& o = {}) {
     std::size_t out;  // unscaled output width
   };
   // Blocks of configuration D; each block ends in a 2x2 max pooling.
-  const std::vector<std::vector<Conv>> blocks = {
-      {{"conv1_1", 64}, {"conv1_2", 64}},
-      {{"conv2_1", 128}, {"conv2_2", 128}},
-      {{"conv3_1", 256}, {"conv3_2", 256}, {"conv3_3", 256}},
-      {{"conv4_1", 512}, {"conv4_2", 512}, {"conv4_3", 512}},
-      {{"conv5_1", 512}, {"conv5_2", 512}, {"conv5_3", 512}}};
+  const std::vector<std::vector<Conv>> blocks = {{{"conv1_1", 64}, {"conv1_2", 64}},
+                                                 {{"conv2_1", 128}, {"conv2_2", 128}},
+                                                 {{"conv3_1", 256}, {"conv3_2", 256}, {"conv3_3", 256}},
+                                                 {{"conv4_1", 512}, {"conv4_2", 512}, {"conv4_3", 512}},
+                                                 {{"conv5_1", 512}, {"conv5_2", 512}, {"conv5_3", 512}}};
   std::vector<LayerGemm> out;
   std::size_t channels = o.input_channels;
   std::size_t side = o.grid;

@@ -26,9 +26,9 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "host/raster/reference_raster.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
@@ -65,7 +65,9 @@ int main(int argc, char** argv) {
   app.add_option("--features", features, "Descriptor feature set (the channels)")->capture_default_str();
   app.add_option("--m", m, "Patch radius divisor")->capture_default_str();
   app.add_option("--batch", batch, "Grids per mini-batch")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--reps", reps, "Timed repetitions (after one warm-up)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--reps", reps, "Timed repetitions (after one warm-up)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -85,9 +87,13 @@ int main(int argc, char** argv) {
     patchseg::cl::DeviceContext context =
         patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
     ClRasterizer rasterizer(context);
-    const nlohmann::json base = {{"bench", "raster"}, {"mesh", path}, {"vertices", mesh.num_vertices()},
-                                 {"channels", channels}, {"resolution", maps.resolution},
-                                 {"device", context.info().name}, {"reps", reps}};
+    const nlohmann::json base = {{"bench", "raster"},
+                                 {"mesh", path},
+                                 {"vertices", mesh.num_vertices()},
+                                 {"channels", channels},
+                                 {"resolution", maps.resolution},
+                                 {"device", context.info().name},
+                                 {"reps", reps}};
     auto report = [&](const std::string& path_name, const std::string& mode, std::size_t grids, auto&& run) {
       run();  // warm-up (and, on the device, the kernel build)
       std::vector<double> times;

@@ -1,11 +1,12 @@
-# Sources of host/cl (kernel_source.cpp belongs to the patchseg_kernels target).
-target_sources(patchseg_host PRIVATE
-  cl_check.cpp
-  device_selection.cpp
-  device_context.cpp
-  program_cache.cpp
-  smoke_kernel.cpp
-)
-
-# Per-device CLBlast tuning store and the reader of CLBlast's tuner output.
-target_sources(patchseg_host PRIVATE clblast_tuning.cpp clblast_tuner_output.cpp)
+# host/cl: the OpenCL runtime: device choice, contexts, the program cache (kernel_source.cpp belongs
+# to the patchseg_kernels target), the CLBlast tuning store and the reader of its tuners' output.
+patchseg_host_module(cl
+  SOURCES
+    cl_check.cpp
+    device_selection.cpp
+    device_context.cpp
+    program_cache.cpp
+    smoke_kernel.cpp
+    clblast_tuning.cpp
+    clblast_tuner_output.cpp
+  LINK PUBLIC PatchSeg::host_core PatchSeg::OpenCL clblast PRIVATE PatchSeg::kernels nlohmann_json::nlohmann_json)

@@ -31,10 +31,9 @@ class Buffer {
       : context_(&context), size_(count) {
     const std::size_t bytes = (count ? count : 1) * sizeof(T);
     if (bytes > context.info().max_alloc_bytes) {
-      throw DeviceError("buffer of " + std::to_string(bytes) + " bytes exceeds " +
-                        "CL_DEVICE_MAX_MEM_ALLOC_SIZE (" +
-                        std::to_string(context.info().max_alloc_bytes) + " bytes) of device \"" +
-                        context.info().name + "\"");
+      throw DeviceError("buffer of " + std::to_string(bytes) + " bytes exceeds " + "CL_DEVICE_MAX_MEM_ALLOC_SIZE (" +
+                        std::to_string(context.info().max_alloc_bytes) + " bytes) of device \"" + context.info().name +
+                        "\"");
     }
     buffer_ = PATCHSEG_CL_CHECK(::cl::Buffer(context.context(), flags, bytes));
   }
@@ -55,8 +54,8 @@ class Buffer {
   void write(const T* data, std::size_t count, std::size_t offset = 0) {
     check_range("write", count, offset);
     if (count == 0) return;
-    PATCHSEG_CL_CHECK(context_->queue().enqueueWriteBuffer(buffer_, CL_TRUE, offset * sizeof(T),
-                                                           count * sizeof(T), data));
+    PATCHSEG_CL_CHECK(
+        context_->queue().enqueueWriteBuffer(buffer_, CL_TRUE, offset * sizeof(T), count * sizeof(T), data));
   }
   // Copies the whole buffer from `host`, whose size must equal size().
   void write(const std::vector<T>& host) {
@@ -67,8 +66,8 @@ class Buffer {
   void read(T* data, std::size_t count, std::size_t offset = 0) const {
     check_range("read", count, offset);
     if (count == 0) return;
-    PATCHSEG_CL_CHECK(context_->queue().enqueueReadBuffer(buffer_, CL_TRUE, offset * sizeof(T),
-                                                          count * sizeof(T), data));
+    PATCHSEG_CL_CHECK(
+        context_->queue().enqueueReadBuffer(buffer_, CL_TRUE, offset * sizeof(T), count * sizeof(T), data));
   }
   std::vector<T> read() const {
     std::vector<T> host(size_);
@@ -92,14 +91,13 @@ class Buffer {
     if (context_ == nullptr && count != 0) throw Error(std::string(what) + " on an unallocated buffer");
     if (offset > size_ || count > size_ - offset) {
       throw Error(std::string("buffer ") + what + " of elements [" + std::to_string(offset) + ", " +
-                  std::to_string(offset + count) + ") is outside a buffer of " +
-                  std::to_string(size_) + " elements");
+                  std::to_string(offset + count) + ") is outside a buffer of " + std::to_string(size_) + " elements");
     }
   }
   void check_equal(const char* what, std::size_t count) const {
     if (count != size_) {
-      throw Error(std::string("buffer ") + what + " of " + std::to_string(count) +
-                  " elements into a buffer of " + std::to_string(size_) + " elements");
+      throw Error(std::string("buffer ") + what + " of " + std::to_string(count) + " elements into a buffer of " +
+                  std::to_string(size_) + " elements");
     }
   }
 

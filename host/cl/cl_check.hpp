@@ -8,8 +8,8 @@
 // value (returned unchanged) or nothing, and calls of the C++ bindings, which
 // throw ::cl::Error (CL_HPP_ENABLE_EXCEPTIONS).
 
-#include <CL/opencl.hpp>
 #include <clblast.h>
+#include <CL/opencl.hpp>
 
 #include <string>
 #include <type_traits>
@@ -54,8 +54,7 @@ decltype(auto) checked_call(F&& f, const char* call) {
 }  // namespace detail
 }  // namespace patchseg::cl
 
-#define PATCHSEG_CL_CHECK(call) \
-  ::patchseg::cl::detail::checked_call([&]() -> decltype(auto) { return (call); }, #call)
+#define PATCHSEG_CL_CHECK(call) ::patchseg::cl::detail::checked_call([&]() -> decltype(auto) { return (call); }, #call)
 
 namespace patchseg::cl {
 

@@ -12,9 +12,7 @@
 namespace patchseg::cl {
 namespace {
 
-bool starts_with(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 // Removes the terminal colour sequences (ESC [ ... m) the tuners print.
 std::string strip_ansi(const std::string& line) {
@@ -47,9 +45,7 @@ bool parse_size(const std::string& text, std::size_t& value) {
   return true;
 }
 
-bool is_gemm_kernel(const std::string& kernel) {
-  return kernel == "Xgemm" || kernel == "XgemmDirect";
-}
+bool is_gemm_kernel(const std::string& kernel) { return kernel == "Xgemm" || kernel == "XgemmDirect"; }
 
 // Moves the PRECISION pseudo-parameter into the entry's precision.
 void take_precision(ClblastKernelTuning& entry) {
@@ -82,8 +78,7 @@ std::string clblast_kernel_of(const std::map<std::string, std::size_t>& paramete
   return "";
 }
 
-ClblastKernelTuning read_clblast_tuner_json(const std::filesystem::path& path,
-                                            std::string* device_name) {
+ClblastKernelTuning read_clblast_tuner_json(const std::filesystem::path& path, std::string* device_name) {
   const std::string name = path.string();
   std::ifstream in(path);
   if (!in) throw InputError(name, "cannot open CLBlast tuner output");
@@ -181,8 +176,7 @@ std::vector<ClblastKernelTuning> read_clblast_tuner_log(const std::filesystem::p
     double time_ms = -1.0;
     for (std::size_t f = fields.size() - 1; f > 3; --f) {
       const std::string cell = trim(fields[f]);
-      if (cell.size() > 2 && cell.compare(cell.size() - 2, 2, "ms") == 0 &&
-          cell.find("OK") == std::string::npos) {
+      if (cell.size() > 2 && cell.compare(cell.size() - 2, 2, "ms") == 0 && cell.find("OK") == std::string::npos) {
         try {
           time_ms = std::stod(cell);
         } catch (const std::exception&) {
@@ -202,8 +196,7 @@ std::vector<ClblastKernelTuning> read_clblast_tuner_log(const std::filesystem::p
   return rows;
 }
 
-std::vector<ClblastKernelTuning> import_clblast_tuner_runs(const std::filesystem::path& dir,
-                                                           std::string* device_name) {
+std::vector<ClblastKernelTuning> import_clblast_tuner_runs(const std::filesystem::path& dir, std::string* device_name) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
     throw InputError(dir.string(), "not a folder of CLBlast tuning jobs");
@@ -239,8 +232,8 @@ std::vector<ClblastKernelTuning> import_clblast_tuner_runs(const std::filesystem
       candidates.push_back(read_clblast_tuner_json(file, &named));
       if (!named.empty()) {
         if (!device.empty() && named != device) {
-          throw InputError(file.string(), "results for device \"" + named + "\", but other files of " +
-                                              dir.string() + " are for \"" + device + "\"");
+          throw InputError(file.string(), "results for device \"" + named + "\", but other files of " + dir.string() +
+                                              " are for \"" + device + "\"");
         }
         device = named;
       }
@@ -250,9 +243,8 @@ std::vector<ClblastKernelTuning> import_clblast_tuner_runs(const std::filesystem
     }
     // The routine tuner also reads the kernel results copied into its folder;
     // those are imported from their own jobs.
-    const bool routine_job = std::any_of(candidates.begin(), candidates.end(), [](const auto& c) {
-      return c.kernel == "GemmRoutine";
-    });
+    const bool routine_job =
+        std::any_of(candidates.begin(), candidates.end(), [](const auto& c) { return c.kernel == "GemmRoutine"; });
     // Fastest per kernel (the switch point has no comparable time: its JSON wins).
     std::map<std::string, ClblastKernelTuning> per_kernel;
     for (auto& c : candidates) {
@@ -268,8 +260,9 @@ std::vector<ClblastKernelTuning> import_clblast_tuner_runs(const std::filesystem
     }
   }
   if (best.empty()) {
-    throw InputError(dir.string(), "no tuning result found (no clblast_*.json, no matching rows "
-                                   "in any <job>/tuner.log)");
+    throw InputError(dir.string(),
+                     "no tuning result found (no clblast_*.json, no matching rows "
+                     "in any <job>/tuner.log)");
   }
   if (device_name) *device_name = device;
   return best;

@@ -30,8 +30,7 @@ std::string clblast_kernel_of(const std::map<std::string, std::size_t>& paramete
 // pseudo-parameter becomes the entry's precision. `device_name` (optional)
 // receives the file's "device" field. Throws InputError(path, ...) when the
 // file is unreadable or lacks those fields.
-ClblastKernelTuning read_clblast_tuner_json(const std::filesystem::path& path,
-                                            std::string* device_name = nullptr);
+ClblastKernelTuning read_clblast_tuner_json(const std::filesystem::path& path, std::string* device_name = nullptr);
 
 // Every configuration of a tuner console log whose output matched the
 // reference ("results match"), with its time; the GEMM shape comes from the

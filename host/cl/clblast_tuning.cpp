@@ -19,13 +19,11 @@ namespace {
 constexpr const char* kFormatName = "patchseg-clblast-tuning";
 constexpr int kFormatVersion = 1;
 
-bool valid_precision(long value) {
-  return value == 16 || value == 32 || value == 64 || value == 3232 || value == 6464;
-}
+bool valid_precision(long value) { return value == 16 || value == 32 || value == 64 || value == 3232 || value == 6464; }
 
 // Field access that reports the JSON path of a problem.
-const nlohmann::json& field(const nlohmann::json& object, const char* name,
-                            const std::string& where, const std::string& path) {
+const nlohmann::json& field(const nlohmann::json& object, const char* name, const std::string& where,
+                            const std::string& path) {
   if (!object.is_object()) throw InputError(path, where + " is not a JSON object");
   const auto it = object.find(name);
   if (it == object.end()) {
@@ -38,26 +36,22 @@ std::string string_field(const nlohmann::json& object, const char* name, const s
                          const std::string& path) {
   const auto& value = field(object, name, where, path);
   if (!value.is_string()) {
-    throw InputError(path, "field \"" + where + (where.empty() ? "" : ".") + name +
-                               "\" must be a string");
+    throw InputError(path, "field \"" + where + (where.empty() ? "" : ".") + name + "\" must be a string");
   }
   return value.get<std::string>();
 }
 
-std::size_t size_field(const nlohmann::json& value, const std::string& where,
-                       const std::string& path) {
+std::size_t size_field(const nlohmann::json& value, const std::string& where, const std::string& path) {
   if (!value.is_number_integer() || value.get<long long>() < 0) {
     throw InputError(path, "field \"" + where + "\" must be a non-negative integer");
   }
   return value.get<std::size_t>();
 }
 
-ClblastKernelTuning parse_entry(const nlohmann::json& json, const std::string& where,
-                                const std::string& path) {
+ClblastKernelTuning parse_entry(const nlohmann::json& json, const std::string& where, const std::string& path) {
   ClblastKernelTuning entry;
   entry.kernel = string_field(json, "kernel", where, path);
-  if (std::find(kClblastKernels.begin(), kClblastKernels.end(), entry.kernel) ==
-      kClblastKernels.end()) {
+  if (std::find(kClblastKernels.begin(), kClblastKernels.end(), entry.kernel) == kClblastKernels.end()) {
     throw InputError(path, where + ".kernel: unknown CLBlast kernel \"" + entry.kernel + "\"");
   }
   const auto& precision = field(json, "precision", where, path);
@@ -137,8 +131,7 @@ ClblastTuningStore read_clblast_tuning(const std::filesystem::path& path) {
   }
   const auto& version = field(json, "version", "", name);
   if (!version.is_number_integer() || version.get<int>() != kFormatVersion) {
-    throw InputError(name, "unsupported version (this build reads version " +
-                               std::to_string(kFormatVersion) + ")");
+    throw InputError(name, "unsupported version (this build reads version " + std::to_string(kFormatVersion) + ")");
   }
   ClblastTuningStore store;
   const auto& device = field(json, "device", "", name);
@@ -172,9 +165,7 @@ void write_clblast_tuning(const ClblastTuningStore& store, const std::filesystem
       {"format", kFormatName},
       {"version", kFormatVersion},
       {"device",
-       {{"name", store.device_name},
-        {"driver_version", store.driver_version},
-        {"platform", store.platform_name}}},
+       {{"name", store.device_name}, {"driver_version", store.driver_version}, {"platform", store.platform_name}}},
       {"kernels", kernels}};
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
@@ -186,8 +177,7 @@ void write_clblast_tuning(const ClblastTuningStore& store, const std::filesystem
 
 void merge_clblast_tuning(ClblastTuningStore& store, const ClblastKernelTuning& entry) {
   for (auto& existing : store.kernels) {
-    if (existing.kernel == entry.kernel && existing.precision == entry.precision &&
-        existing.shape == entry.shape) {
+    if (existing.kernel == entry.kernel && existing.precision == entry.precision && existing.shape == entry.shape) {
       existing = entry;
       return;
     }
@@ -198,8 +188,8 @@ void merge_clblast_tuning(ClblastTuningStore& store, const ClblastKernelTuning& 
 std::string clblast_tuning_file_name(const std::string& device_name) {
   std::string out;
   for (const char c : device_name) {
-    const bool keep = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-                      c == '.' || c == '_' || c == '-';
+    const bool keep =
+        (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
     if (keep) {
       out += c;
     } else if (out.empty() || out.back() != '_') {
@@ -233,19 +223,19 @@ std::filesystem::path default_clblast_tuning_path(const std::string& device_name
                                                   const ClblastTuningLocations& locations) {
   const auto dirs = clblast_tuning_dirs(locations);
   if (dirs.empty()) {
-    throw Error("no folder for CLBlast tuning stores: set PATCHSEG_TUNING_DIR or HOME, or name "
-                "the store's file");
+    throw Error(
+        "no folder for CLBlast tuning stores: set PATCHSEG_TUNING_DIR or HOME, or name "
+        "the store's file");
   }
   return dirs.front() / clblast_tuning_file_name(device_name);
 }
 
-ClblastTuning::ClblastTuning(const ::cl::Device& device, ClblastTuningStore store,
-                             std::filesystem::path file)
+ClblastTuning::ClblastTuning(const ::cl::Device& device, ClblastTuningStore store, std::filesystem::path file)
     : device_(device), store_(std::move(store)), file_(std::move(file)) {
   const std::string name = device_name_of(device_);
   if (name != store_.device_name) {
-    throw Error((file_.empty() ? std::string("CLBlast tuning") : file_.string()) +
-                ": tuned for device \"" + store_.device_name + "\", not for \"" + name + "\"");
+    throw Error((file_.empty() ? std::string("CLBlast tuning") : file_.string()) + ": tuned for device \"" +
+                store_.device_name + "\", not for \"" + name + "\"");
   }
   driver_matches_ = driver_version_of(device_) == store_.driver_version;
 }
@@ -271,41 +261,35 @@ void ClblastTuning::override_entry(std::size_t index) {
   if (const auto it = active_.find(key); it != active_.end() && it->second == index) return;
   if (library_defaults_.find(key) == library_defaults_.end()) {
     std::unordered_map<std::string, std::size_t> current;
-    const auto status =
-        clblast::RetrieveParameters(device_(), entry.kernel, entry.precision, current);
+    const auto status = clblast::RetrieveParameters(device_(), entry.kernel, entry.precision, current);
     if (status != clblast::StatusCode::kSuccess) {
-      throw DeviceError(file_.string() + ": CLBlast cannot report its parameters of kernel \"" +
-                        entry.kernel + "\": " + cl_error_name(static_cast<int>(status)));
+      throw DeviceError(file_.string() + ": CLBlast cannot report its parameters of kernel \"" + entry.kernel +
+                        "\": " + cl_error_name(static_cast<int>(status)));
     }
     library_defaults_[key] = std::map<std::string, std::size_t>(current.begin(), current.end());
   }
-  const std::unordered_map<std::string, std::size_t> parameters(entry.parameters.begin(),
-                                                                entry.parameters.end());
-  const auto status =
-      clblast::OverrideParameters(device_(), entry.kernel, entry.precision, parameters);
+  const std::unordered_map<std::string, std::size_t> parameters(entry.parameters.begin(), entry.parameters.end());
+  const auto status = clblast::OverrideParameters(device_(), entry.kernel, entry.precision, parameters);
   if (status != clblast::StatusCode::kSuccess) {
     std::string expected;
     for (const auto& [name, value] : library_defaults_[key]) {
       expected += (expected.empty() ? "" : " ") + name;
     }
-    throw DeviceError(file_.string() + ": CLBlast refused the parameters of kernel \"" +
-                      entry.kernel + "\" (" + cl_error_name(static_cast<int>(status)) +
-                      "); it expects: " + expected);
+    throw DeviceError(file_.string() + ": CLBlast refused the parameters of kernel \"" + entry.kernel + "\" (" +
+                      cl_error_name(static_cast<int>(status)) + "); it expects: " + expected);
   }
   active_[key] = index;
 }
 
-long ClblastTuning::nearest(const std::string& kernel, clblast::Precision precision,
-                            const GemmShape& shape) const {
+long ClblastTuning::nearest(const std::string& kernel, clblast::Precision precision, const GemmShape& shape) const {
   long best = -1;
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < store_.kernels.size(); ++i) {
     const auto& entry = store_.kernels[i];
     if (entry.kernel != kernel || entry.precision != precision) continue;
     // Shape-free entries rank after every shaped one.
-    const double distance = entry.shape.empty() || shape.empty()
-                                ? std::numeric_limits<double>::max()
-                                : shape_distance(entry.shape, shape);
+    const double distance =
+        entry.shape.empty() || shape.empty() ? std::numeric_limits<double>::max() : shape_distance(entry.shape, shape);
     if (best < 0 || distance < best_distance) {
       best = static_cast<long>(i);
       best_distance = distance;
@@ -343,10 +327,9 @@ void ClblastTuning::prepare_gemm(const GemmShape& shape, clblast::Precision prec
 
 void ClblastTuning::reset() {
   for (const auto& [key, parameters] : library_defaults_) {
-    const std::unordered_map<std::string, std::size_t> values(parameters.begin(),
-                                                              parameters.end());
-    const auto status = clblast::OverrideParameters(
-        device_(), key.first, static_cast<clblast::Precision>(key.second), values);
+    const std::unordered_map<std::string, std::size_t> values(parameters.begin(), parameters.end());
+    const auto status =
+        clblast::OverrideParameters(device_(), key.first, static_cast<clblast::Precision>(key.second), values);
     if (status != clblast::StatusCode::kSuccess) {
       throw DeviceError("cannot restore CLBlast's parameters of kernel \"" + key.first +
                         "\": " + cl_error_name(static_cast<int>(status)));

@@ -32,8 +32,8 @@
 // Several entries may name the same kernel and precision with different
 // shapes: ClblastTuning::prepare_gemm picks the one nearest to each GEMM.
 
-#include <CL/opencl.hpp>
 #include <clblast.h>
+#include <CL/opencl.hpp>
 
 #include <cstddef>
 #include <filesystem>
@@ -48,8 +48,8 @@ namespace patchseg::cl {
 // clblast::OverrideParameters): the indirect GEMM kernel, the direct one, the
 // four pre-/post-processing kernels of indirect GEMM and the switch point
 // between direct and indirect GEMM ("GemmRoutine": XGEMM_MIN_INDIRECT_SIZE).
-inline const std::vector<std::string> kClblastKernels = {
-    "Xgemm", "XgemmDirect", "Copy", "Pad", "Transpose", "Padtranspose", "GemmRoutine"};
+inline const std::vector<std::string> kClblastKernels = {"Xgemm",     "XgemmDirect",  "Copy",       "Pad",
+                                                         "Transpose", "Padtranspose", "GemmRoutine"};
 
 // A GEMM size: C (m x n) = A (m x k) * B (k x n). All zero means "no shape".
 struct GemmShape {
@@ -62,18 +62,18 @@ struct GemmShape {
 
 // One tuned parameter set of one CLBlast kernel.
 struct ClblastKernelTuning {
-  std::string kernel;                               // one of kClblastKernels
+  std::string kernel;  // one of kClblastKernels
   clblast::Precision precision = clblast::Precision::kSingle;
-  std::map<std::string, std::size_t> parameters;    // name -> value, as the tuner reports them
-  GemmShape shape;                                  // size tuned at; empty when not size-bound
-  double time_ms = 0.0;                             // the tuner's best time (0 = unknown)
-  std::string source;                               // tuner command line (informative)
+  std::map<std::string, std::size_t> parameters;  // name -> value, as the tuner reports them
+  GemmShape shape;                                // size tuned at; empty when not size-bound
+  double time_ms = 0.0;                           // the tuner's best time (0 = unknown)
+  std::string source;                             // tuner command line (informative)
 };
 
 struct ClblastTuningStore {
-  std::string device_name;       // CL_DEVICE_NAME of the tuned device
-  std::string driver_version;    // its CL_DRIVER_VERSION
-  std::string platform_name;     // CL_PLATFORM_NAME (informative)
+  std::string device_name;     // CL_DEVICE_NAME of the tuned device
+  std::string driver_version;  // its CL_DRIVER_VERSION
+  std::string platform_name;   // CL_PLATFORM_NAME (informative)
   std::vector<ClblastKernelTuning> kernels;
 };
 
@@ -140,14 +140,12 @@ class ClblastTuning {
  public:
   // `file` is the store's path, used in error messages. Throws Error when the
   // store is for another device than `device` (by CL_DEVICE_NAME).
-  ClblastTuning(const ::cl::Device& device, ClblastTuningStore store,
-                std::filesystem::path file = {});
+  ClblastTuning(const ::cl::Device& device, ClblastTuningStore store, std::filesystem::path file = {});
 
   // The tuning found for `device` by find_clblast_tuning_file, or nothing when
   // no store exists (or, with require_same_driver, when its driver differs).
   // Throws InputError when the file found is malformed.
-  static std::optional<ClblastTuning> for_device(const ::cl::Device& device,
-                                                 const ClblastTuningOptions& options = {});
+  static std::optional<ClblastTuning> for_device(const ::cl::Device& device, const ClblastTuningOptions& options = {});
 
   const ClblastTuningStore& store() const { return store_; }
   const std::filesystem::path& file() const { return file_; }
@@ -164,16 +162,14 @@ class ClblastTuning {
   // |log(size ratio)| over m, n, k; shape-free entries count as a last
   // resort). Only calls CLBlast when the choice changes; compiled programs of
   // each choice stay in CLBlast's cache. Implies apply() on first use.
-  void prepare_gemm(const GemmShape& shape,
-                    clblast::Precision precision = clblast::Precision::kSingle);
+  void prepare_gemm(const GemmShape& shape, clblast::Precision precision = clblast::Precision::kSingle);
   // Restores the library's parameters for every kernel this object overrode.
   void reset();
 
  private:
   void override_entry(std::size_t index);
   // Index into store_.kernels of the entry nearest to `shape`, or -1.
-  long nearest(const std::string& kernel, clblast::Precision precision,
-               const GemmShape& shape) const;
+  long nearest(const std::string& kernel, clblast::Precision precision, const GemmShape& shape) const;
 
   ::cl::Device device_;
   ClblastTuningStore store_;

@@ -30,7 +30,7 @@ DeviceContext DeviceContext::from_options(const DeviceOptions& options) {
 }
 
 ::cl::Kernel DeviceContext::kernel(const std::string& file, const std::string& kernel_name,
-                                 const std::string& options) {
+                                   const std::string& options) {
   const ::cl::Program built = program(file, options);
   return PATCHSEG_CL_CHECK(::cl::Kernel(built, kernel_name.c_str()));
 }
@@ -42,21 +42,19 @@ void DeviceContext::enqueue_1d(const ::cl::Kernel& kernel, std::size_t n, std::s
   PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, global, group));
 }
 
-void DeviceContext::enqueue_2d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1,
-                               std::size_t local0, std::size_t local1) {
+void DeviceContext::enqueue_2d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1, std::size_t local0,
+                               std::size_t local1) {
   if (n0 == 0 || n1 == 0) return;
   const bool fixed = local0 != 0 && local1 != 0;
-  const ::cl::NDRange global = fixed ? ::cl::NDRange(round_up(n0, local0), round_up(n1, local1))
-                                   : ::cl::NDRange(n0, n1);
+  const ::cl::NDRange global =
+      fixed ? ::cl::NDRange(round_up(n0, local0), round_up(n1, local1)) : ::cl::NDRange(n0, n1);
   const ::cl::NDRange group = fixed ? ::cl::NDRange(local0, local1) : ::cl::NullRange;
   PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, global, group));
 }
 
-void DeviceContext::enqueue_3d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1,
-                               std::size_t n2) {
+void DeviceContext::enqueue_3d(const ::cl::Kernel& kernel, std::size_t n0, std::size_t n1, std::size_t n2) {
   if (n0 == 0 || n1 == 0 || n2 == 0) return;
-  PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(n0, n1, n2),
-                                                ::cl::NullRange));
+  PATCHSEG_CL_CHECK(queue_.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(n0, n1, n2), ::cl::NullRange));
 }
 
 void DeviceContext::finish() { PATCHSEG_CL_CHECK(queue_.finish()); }

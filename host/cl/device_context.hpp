@@ -36,8 +36,7 @@ class DeviceContext {
   // process-wide ProgramCache.
   ::cl::Program program(const std::string& file, const std::string& options = "");
   // A new kernel object for `kernel_name` of that program.
-  ::cl::Kernel kernel(const std::string& file, const std::string& kernel_name,
-                    const std::string& options = "");
+  ::cl::Kernel kernel(const std::string& file, const std::string& kernel_name, const std::string& options = "");
 
   // Enqueues a 1-D launch over `n` work-items: the global size is n rounded up
   // to a multiple of `local` (0 lets the driver choose the work-group size), so

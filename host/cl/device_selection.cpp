@@ -12,8 +12,7 @@ namespace patchseg::cl {
 namespace {
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -27,8 +26,7 @@ std::string type_name(cl_device_type type) {
 std::string describe_searched(const std::vector<DeviceInfo>& devices) {
   std::string text;
   for (const auto& d : devices) {
-    text += "\n  " + std::to_string(d.index) + ": " + d.name + " (" + d.type + ", " +
-            d.platform_name + ")";
+    text += "\n  " + std::to_string(d.index) + ": " + d.name + " (" + d.type + ", " + d.platform_name + ")";
   }
   return text;
 }
@@ -65,8 +63,7 @@ std::vector<DeviceInfo> list_devices(const DeviceOptions& options) {
     throw DeviceError(
         "no OpenCL platform found: clGetPlatformIDs returned " + cl_error_name(status) +
         " after searching the ICD loader's vendor files (" +
-        (options.icd_vendors.empty() ? std::string("/etc/OpenCL/vendors")
-                                     : "OCL_ICD_VENDORS=" + options.icd_vendors) +
+        (options.icd_vendors.empty() ? std::string("/etc/OpenCL/vendors") : "OCL_ICD_VENDORS=" + options.icd_vendors) +
         "); install an OpenCL driver such as pocl-opencl-icd (scripts/setup.sh)");
   }
   std::vector<DeviceInfo> devices;
@@ -102,20 +99,19 @@ DeviceInfo select_device(const DeviceOptions& options) {
     }
     return devices.front();
   }
-  const bool numeric = std::all_of(spec.begin(), spec.end(),
-                                   [](unsigned char c) { return std::isdigit(c) != 0; });
+  const bool numeric = std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
   if (numeric) {
     const long index = std::strtol(spec.c_str(), nullptr, 10);
     if (index >= 0 && index < static_cast<long>(devices.size())) return devices[index];
-    throw DeviceError("OpenCL device index " + spec + " is out of range; searched " +
-                      std::to_string(devices.size()) + " device(s):" + describe_searched(devices));
+    throw DeviceError("OpenCL device index " + spec + " is out of range; searched " + std::to_string(devices.size()) +
+                      " device(s):" + describe_searched(devices));
   }
   const std::string needle = lower(spec);
   for (const auto& d : devices) {
     if (lower(d.platform_name + " " + d.name).find(needle) != std::string::npos) return d;
   }
-  throw DeviceError("no OpenCL device matches \"" + spec + "\"; searched " +
-                    std::to_string(devices.size()) + " device(s):" + describe_searched(devices));
+  throw DeviceError("no OpenCL device matches \"" + spec + "\"; searched " + std::to_string(devices.size()) +
+                    " device(s):" + describe_searched(devices));
 }
 
 }  // namespace patchseg::cl

@@ -18,17 +18,17 @@
 namespace patchseg::cl {
 
 struct DeviceInfo {
-  int index = 0;                    // position in the numbering above
-  int platform_index = 0;           // position of its platform
+  int index = 0;           // position in the numbering above
+  int platform_index = 0;  // position of its platform
   std::string platform_name;
   std::string name;
-  std::string type;                 // "GPU", "CPU", "accelerator" or "other"
-  std::string version;              // CL_DEVICE_VERSION
+  std::string type;     // "GPU", "CPU", "accelerator" or "other"
+  std::string version;  // CL_DEVICE_VERSION
   std::string driver_version;
   std::uint32_t compute_units = 0;
   std::uint64_t global_mem_bytes = 0;
   std::uint64_t local_mem_bytes = 0;
-  std::uint64_t max_alloc_bytes = 0;    // CL_DEVICE_MAX_MEM_ALLOC_SIZE
+  std::uint64_t max_alloc_bytes = 0;  // CL_DEVICE_MAX_MEM_ALLOC_SIZE
   std::size_t max_work_group_size = 0;
   std::uint32_t native_float_width = 0;  // CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT (8 on AVX2, 16 on AVX-512)
   ::cl::Device device;

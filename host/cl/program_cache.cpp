@@ -8,9 +8,8 @@ namespace patchseg::cl {
 
 std::uint64_t source_hash(const std::string& text) { return fnv1a64(text.data(), text.size()); }
 
-::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device,
-                          const std::string& source, const std::string& options,
-                          const std::string& label) {
+::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device, const std::string& source,
+                            const std::string& options, const std::string& label) {
   ::cl::Program program = PATCHSEG_CL_CHECK(::cl::Program(context, source));
   cl_int status = CL_SUCCESS;
   try {
@@ -33,9 +32,9 @@ std::uint64_t source_hash(const std::string& text) { return fnv1a64(text.data(),
     } catch (const ::cl::Error&) {
       device_name = "(unknown device)";
     }
-    throw DeviceError("building OpenCL program " + label + " for device \"" + device_name +
-                      "\" with options \"" + options + "\" failed: " + cl_error_name(status) +
-                      " (" + std::to_string(status) + ")\nbuild log:\n" + log);
+    throw DeviceError("building OpenCL program " + label + " for device \"" + device_name + "\" with options \"" +
+                      options + "\" failed: " + cl_error_name(status) + " (" + std::to_string(status) +
+                      ")\nbuild log:\n" + log);
   }
   return program;
 }
@@ -45,9 +44,8 @@ ProgramCache& ProgramCache::instance() {
   return cache;
 }
 
-::cl::Program ProgramCache::get(const ::cl::Context& context, const ::cl::Device& device,
-                              const std::string& source, const std::string& options,
-                              const std::string& label) {
+::cl::Program ProgramCache::get(const ::cl::Context& context, const ::cl::Device& device, const std::string& source,
+                                const std::string& options, const std::string& label) {
   const std::string full_options =
       options.empty() ? std::string(kDefaultBuildOptions) : std::string(kDefaultBuildOptions) + " " + options;
   Key key{context(), device(), source_hash(source), full_options};

@@ -27,9 +27,8 @@ std::uint64_t source_hash(const std::string& text);
 // Builds `source` for one device; throws DeviceError carrying the device name,
 // the options and the full build log when compilation fails.
 // `label` names the source in messages (its kernel file path).
-::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device,
-                          const std::string& source, const std::string& options,
-                          const std::string& label);
+::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device, const std::string& source,
+                            const std::string& options, const std::string& label);
 
 class ProgramCache {
  public:
@@ -39,7 +38,7 @@ class ProgramCache {
   // The program built from `source` with kDefaultBuildOptions + " " + options,
   // building it on first use.
   ::cl::Program get(const ::cl::Context& context, const ::cl::Device& device, const std::string& source,
-                  const std::string& options, const std::string& label);
+                    const std::string& options, const std::string& label);
 
   // Number of programs built so far (cache misses).
   std::size_t builds() const;

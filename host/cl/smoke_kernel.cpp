@@ -28,8 +28,8 @@ SmokeResult run_smoke_kernel(DeviceContext& context, int n) {
     for (int i = 0; i < n; ++i) {
       const float expected = a * x[i] + y[i];
       if (out[i] != expected) {
-        result.message = "element " + std::to_string(i) + " is " + std::to_string(out[i]) +
-                         ", expected " + std::to_string(expected);
+        result.message =
+            "element " + std::to_string(i) + " is " + std::to_string(out[i]) + ", expected " + std::to_string(expected);
         return result;
       }
     }

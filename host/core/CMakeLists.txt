@@ -1,6 +1,8 @@
-target_sources(patchseg_host PRIVATE
-  atomic_file.cpp
-  binary_container.cpp
-  bundled_data.cpp
-  progress_meter.cpp
-)
+# host/core: errors, atomic files, the binary container, bundled data, progress lines.
+patchseg_host_module(core
+  SOURCES
+    atomic_file.cpp
+    binary_container.cpp
+    bundled_data.cpp
+    progress_meter.cpp
+  LINK PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)

@@ -30,8 +30,7 @@ void remove_stale_temporaries(const std::filesystem::path& target) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                           bool binary) {
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const std::filesystem::path target(path);
   if (target.has_parent_path() && !std::filesystem::is_directory(target.parent_path()))
     throw InputError(path, "the folder " + target.parent_path().string() + " does not exist");

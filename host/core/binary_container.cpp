@@ -27,8 +27,10 @@ constexpr std::size_t kChecksumOffset = 32;
 
 std::size_t element_bytes(ContainerElement type) {
   switch (type) {
-    case ContainerElement::kFloat32: return sizeof(float);
-    case ContainerElement::kInt32: return sizeof(std::int32_t);
+    case ContainerElement::kFloat32:
+      return sizeof(float);
+    case ContainerElement::kInt32:
+      return sizeof(std::int32_t);
   }
   return 1;
 }
@@ -83,12 +85,11 @@ void check_arrays(const std::vector<ContainerArray>& arrays, std::uint64_t paylo
   for (const ContainerArray& a : arrays) {
     if (!names.insert(a.name).second) throw InputError(path, "array " + a.name + " is listed twice");
     const std::uint64_t size = element_bytes(a.type);
-    const std::string what = "array " + a.name + " (" + std::to_string(a.count) + " " +
-                             container_element_name(a.type) + " values at payload offset " +
-                             std::to_string(a.offset) + ")";
+    const std::string what = "array " + a.name + " (" + std::to_string(a.count) + " " + container_element_name(a.type) +
+                             " values at payload offset " + std::to_string(a.offset) + ")";
     if (a.offset % std::max<std::uint64_t>(alignment, size) != 0)
-      throw InputError(path, what + " is not aligned to " + std::to_string(std::max<std::uint64_t>(alignment, size)) +
-                                 " bytes");
+      throw InputError(
+          path, what + " is not aligned to " + std::to_string(std::max<std::uint64_t>(alignment, size)) + " bytes");
     if (a.offset > payload_bytes || a.count > (payload_bytes - a.offset) / size)
       throw InputError(path, what + " lies outside the " + std::to_string(payload_bytes) + "-byte payload");
   }
@@ -102,8 +103,10 @@ std::uint64_t container_checksum(std::uint32_t version, const void* data, std::s
 
 const char* container_element_name(ContainerElement type) {
   switch (type) {
-    case ContainerElement::kFloat32: return "float32";
-    case ContainerElement::kInt32: return "int32";
+    case ContainerElement::kFloat32:
+      return "float32";
+    case ContainerElement::kInt32:
+      return "int32";
   }
   return "unknown";
 }
@@ -121,8 +124,7 @@ void BinaryContainerWriter::add_array(const std::string& name, const std::int32_
   add(name, ContainerElement::kInt32, data, count);
 }
 
-void BinaryContainerWriter::add(const std::string& name, ContainerElement type, const void* data,
-                                std::size_t count) {
+void BinaryContainerWriter::add(const std::string& name, ContainerElement type, const void* data, std::size_t count) {
   for (const Pending& p : arrays_)
     if (p.array.name == name) throw Error("container array " + name + " added twice");
   const std::uint64_t offset = align_up(payload_bytes_);
@@ -160,9 +162,9 @@ void BinaryContainerWriter::write(const std::string& path, const ContainerFormat
   put<std::uint32_t>(file.data() + 12, 0);  // flags: none defined
   put<std::uint64_t>(file.data() + 16, text.size());
   put<std::uint64_t>(file.data() + 24, payload_bytes_);
-  put<std::uint64_t>(file.data() + kChecksumOffset,
-                     container_checksum(format.version, file.data() + kContainerPreambleBytes,
-                                        file.size() - kContainerPreambleBytes));
+  put<std::uint64_t>(
+      file.data() + kChecksumOffset,
+      container_checksum(format.version, file.data() + kContainerPreambleBytes, file.size() - kContainerPreambleBytes));
   write_file_atomically(
       path,
       [&](std::ostream& out) {
@@ -215,8 +217,8 @@ BinaryContainer BinaryContainer::read(const std::string& path, const ContainerFo
                                std::to_string(size) + " bytes");
   }
   if (header_bytes + payload_bytes != available) {
-    throw InputError(path, kind + " has " + std::to_string(available - header_bytes - payload_bytes) +
-                               " unexpected trailing bytes");
+    throw InputError(
+        path, kind + " has " + std::to_string(available - header_bytes - payload_bytes) + " unexpected trailing bytes");
   }
 
   // One read of everything after the preamble into uninitialized memory.
@@ -225,8 +227,8 @@ BinaryContainer BinaryContainer::read(const std::string& path, const ContainerFo
   if (!in) throw InputError(path, "reading the " + kind + " failed");
   const std::uint64_t checksum = container_checksum(c.version_, c.bytes_.get(), available);
   if (checksum != stored_checksum) {
-    throw InputError(path, kind + " checksum mismatch (stored " + hex(stored_checksum) + ", computed " +
-                               hex(checksum) + "): the file is corrupt");
+    throw InputError(path, kind + " checksum mismatch (stored " + hex(stored_checksum) + ", computed " + hex(checksum) +
+                               "): the file is corrupt");
   }
   c.payload_start_ = header_bytes;
 

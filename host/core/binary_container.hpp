@@ -77,8 +77,7 @@ struct ContainerFormat {
   // The array directory of a version-1 file from its parsed header and its
   // payload size (throws patchseg::Error when the header does not describe
   // a payload); empty: version 1 is refused.
-  std::function<std::vector<ContainerArray>(const nlohmann::json& header, std::uint64_t payload_bytes)>
-      version1_arrays;
+  std::function<std::vector<ContainerArray>(const nlohmann::json& header, std::uint64_t payload_bytes)> version1_arrays;
 };
 
 // Collects a header and arrays, then writes them as one file, atomically

@@ -22,8 +22,8 @@ std::filesystem::path find_bundled_data(const std::filesystem::path& relative) {
   const std::filesystem::path path = bundled_data_path(relative, executable_path());
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path.string(), "bundled file not found (looked for share/patchseg/" +
-                                        relative.string() + " beside the executable's folder)");
+    throw InputError(path.string(), "bundled file not found (looked for share/patchseg/" + relative.string() +
+                                        " beside the executable's folder)");
   }
   return path;
 }

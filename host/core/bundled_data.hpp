@@ -16,8 +16,7 @@ std::filesystem::path executable_path();
 
 // <folder of `executable`>/../share/patchseg/<relative>, lexically normalised;
 // whether it exists is not checked.
-std::filesystem::path bundled_data_path(const std::filesystem::path& relative,
-                                        const std::filesystem::path& executable);
+std::filesystem::path bundled_data_path(const std::filesystem::path& relative, const std::filesystem::path& executable);
 
 // The bundled file `relative` (e.g. "models/default.psm") of the running
 // program. Throws InputError naming the path looked at when no such file exists.

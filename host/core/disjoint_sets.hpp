@@ -19,8 +19,10 @@ class DisjointSets {
   // result does not depend on the order of the merges.
   void unite(int a, int b) {
     const int ra = find(a), rb = find(b);
-    if (ra < rb) parent_[rb] = ra;
-    else if (rb < ra) parent_[ra] = rb;
+    if (ra < rb)
+      parent_[rb] = ra;
+    else if (rb < ra)
+      parent_[ra] = rb;
   }
   bool is_root(int i) const { return parent_[i] == i; }
 

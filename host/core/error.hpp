@@ -17,8 +17,7 @@ class Error : public std::runtime_error {
 // with the file's path.
 class InputError : public Error {
  public:
-  InputError(const std::string& path, const std::string& problem)
-      : Error(path + ": " + problem), path_(path) {}
+  InputError(const std::string& path, const std::string& problem) : Error(path + ": " + problem), path_(path) {}
   const std::string& path() const { return path_; }
 
  private:

@@ -28,8 +28,7 @@ T value_named(const NamedValue<T> (&table)[N], const std::string& name, const ch
   for (const NamedValue<T>& entry : table)
     if (name == entry.name) return entry.value;
   std::string expected;
-  for (std::size_t i = 0; i < N; ++i)
-    expected += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + table[i].name;
+  for (std::size_t i = 0; i < N; ++i) expected += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + table[i].name;
   throw Error("unknown " + std::string(what) + " '" + name + "' (expected " + expected + ")");
 }
 

@@ -7,10 +7,9 @@
 namespace patchseg {
 
 std::string body_part_name(int label) {
-  static const std::array<const char*, kNumBodyParts> kNames = {
-      "head", "hand", "lower arm", "upper arm", "torso", "upper leg", "lower leg", "foot"};
-  if (!is_body_part_label(label))
-    throw Error("body part label " + std::to_string(label) + " outside 1..8");
+  static const std::array<const char*, kNumBodyParts> kNames = {"head",  "hand",      "lower arm", "upper arm",
+                                                                "torso", "upper leg", "lower leg", "foot"};
+  if (!is_body_part_label(label)) throw Error("body part label " + std::to_string(label) + " outside 1..8");
   return kNames[body_part_slot(label)];
 }
 

@@ -20,9 +20,7 @@ std::string body_part_name(int label);
 // grey for anything else (unlabelled).
 std::array<std::uint8_t, 3> body_part_color(int label);
 
-inline bool is_body_part_label(int label) {
-  return label >= kFirstBodyPart && label < kFirstBodyPart + kNumBodyParts;
-}
+inline bool is_body_part_label(int label) { return label >= kFirstBodyPart && label < kFirstBodyPart + kNumBodyParts; }
 
 // The 0-based index of a body-part label, for per-part arrays.
 inline std::size_t body_part_slot(int label) { return static_cast<std::size_t>(label - kFirstBodyPart); }

@@ -165,8 +165,7 @@ void index_maron(const fs::path& root, DatasetIndex& index) {
     const fs::path segs = root / "segs" / to_string(split);
     for (const auto& mesh : list_meshes(base, true)) {
       const fs::path relative = fs::relative(mesh, base);
-      const MaronLabels labels =
-          maron_labels(segs, split, folders_of(relative), mesh.stem().string());
+      const MaronLabels labels = maron_labels(segs, split, folders_of(relative), mesh.stem().string());
       used.insert(labels.path);
       if (!is_file(labels.path)) {
         // A shared file missing is named once, with the first mesh that needs it.
@@ -186,8 +185,7 @@ void index_maron(const fs::path& root, DatasetIndex& index) {
     }
   }
   for (const auto& file : list_files(root / "segs", true))
-    if (file.extension() == ".txt" && !used.count(file))
-      add_missing(index, file, "label file without a mesh");
+    if (file.extension() == ".txt" && !used.count(file)) add_missing(index, file, "label file without a mesh");
 }
 
 const std::vector<std::string>& generic_label_folders() {
@@ -197,8 +195,8 @@ const std::vector<std::string>& generic_label_folders() {
 
 // The first label file found for a mesh of the generic layout, searched beside
 // the mesh, in <label folder>/<same sub-folders>/, then in <label folder>/.
-std::optional<LabelSource> find_generic_labels(const fs::path& root, const fs::path& mesh,
-                                               const fs::path& relative, LabelKind forced) {
+std::optional<LabelSource> find_generic_labels(const fs::path& root, const fs::path& mesh, const fs::path& relative,
+                                               LabelKind forced) {
   std::vector<fs::path> dirs = {mesh.parent_path()};
   for (const auto& folder : generic_label_folders()) {
     if (!is_dir(root / folder)) continue;
@@ -206,16 +204,14 @@ std::optional<LabelSource> find_generic_labels(const fs::path& root, const fs::p
     dirs.push_back(root / folder);
   }
   const std::string stem = mesh.stem().string();
-  const std::vector<std::pair<std::string, LabelKind>> names = {
-      {stem + ".face.txt", LabelKind::kFace},
-      {stem + ".vertex.txt", LabelKind::kVertex},
-      {stem + ".txt", forced},
-      {stem + ".seg", forced},
-      {stem + ".labels", forced}};
+  const std::vector<std::pair<std::string, LabelKind>> names = {{stem + ".face.txt", LabelKind::kFace},
+                                                                {stem + ".vertex.txt", LabelKind::kVertex},
+                                                                {stem + ".txt", forced},
+                                                                {stem + ".seg", forced},
+                                                                {stem + ".labels", forced}};
   for (const auto& dir : dirs)
     for (const auto& [name, kind] : names)
-      if (is_file(dir / name))
-        return LabelSource{kind, (dir / name).lexically_normal().string(), "", false};
+      if (is_file(dir / name)) return LabelSource{kind, (dir / name).lexically_normal().string(), "", false};
   return std::nullopt;
 }
 
@@ -266,8 +262,7 @@ void index_generic(const fs::path& root, DatasetIndex& index, LabelKind forced) 
   for (const auto& folder : generic_label_folders())
     for (const auto& file : list_files(root / folder, true)) {
       const std::string ext = file.extension().string();
-      if ((ext == ".txt" || ext == ".seg" || ext == ".labels") &&
-          !used.count(file.lexically_normal().string()))
+      if ((ext == ".txt" || ext == ".seg" || ext == ".labels") && !used.count(file.lexically_normal().string()))
         add_missing(index, file, "label file without a mesh");
     }
 }
@@ -319,16 +314,15 @@ DatasetIndex index_dataset(const std::string& dir, const DatasetIndexOptions& op
       index_generic(root, index, options.generic_label_kind);
       break;
   }
-  std::stable_sort(
-      index.entries.begin(), index.entries.end(), [](const DatasetEntry& a, const DatasetEntry& b) {
-        return std::tie(a.split, a.subset, a.name) < std::tie(b.split, b.subset, b.name);
-      });
+  std::stable_sort(index.entries.begin(), index.entries.end(), [](const DatasetEntry& a, const DatasetEntry& b) {
+    return std::tie(a.split, a.subset, a.name) < std::tie(b.split, b.subset, b.name);
+  });
   std::map<std::pair<Split, std::string>, std::string> seen;
   for (const auto& entry : index.entries) {
     const auto [it, inserted] = seen.try_emplace({entry.split, entry.name}, entry.mesh_path);
     if (!inserted)
-      index.problems.push_back({entry.mesh_path, "name '" + entry.name + "' already used by " +
-                                                     it->second + " in the same split"});
+      index.problems.push_back(
+          {entry.mesh_path, "name '" + entry.name + "' already used by " + it->second + " in the same split"});
   }
   return index;
 }

@@ -28,8 +28,7 @@ std::vector<std::pair<int, std::string>> read_lines(const std::string& path) {
       continue;
     }
     if (first_blank != 0)
-      throw InputError(path,
-                       "line " + std::to_string(first_blank) + ": blank line inside the file");
+      throw InputError(path, "line " + std::to_string(first_blank) + ": blank line inside the file");
     lines.emplace_back(number, std::move(content));
   }
   return lines;
@@ -48,8 +47,8 @@ std::vector<int> read_label_file(const std::string& path) {
     if (ec != std::errc() || ptr != end)
       throw InputError(path, line_prefix(number) + "'" + text + "' is not an integer label");
     if (!is_body_part_label(value))
-      throw InputError(path, line_prefix(number) + "label " + std::to_string(value) +
-                                 " outside 1.." + std::to_string(kNumBodyParts));
+      throw InputError(path, line_prefix(number) + "label " + std::to_string(value) + " outside 1.." +
+                                 std::to_string(kNumBodyParts));
     labels.push_back(value);
   }
   return labels;
@@ -80,8 +79,7 @@ std::vector<SoftLabel> read_soft_label_file(const std::string& path) {
       row[static_cast<std::size_t>(count++)] = value;
     }
     if (count != kNumBodyParts)
-      throw InputError(path, line_prefix(number) + "expected " + std::to_string(kNumBodyParts) +
-                                 " scores per line");
+      throw InputError(path, line_prefix(number) + "expected " + std::to_string(kNumBodyParts) + " scores per line");
     scores.push_back(row);
   }
   return scores;

@@ -36,8 +36,8 @@ int smallest_label(unsigned mask) {
 
 void check_label(int label, const char* what, int index) {
   if (!is_body_part_label(label))
-    throw Error(std::string(what) + " " + std::to_string(index) + " has label " +
-                std::to_string(label) + " outside 1..8");
+    throw Error(std::string(what) + " " + std::to_string(index) + " has label " + std::to_string(label) +
+                " outside 1..8");
 }
 
 double edge_length(const TriangleMesh& mesh, const MeshTopology& topology, int e) {
@@ -71,11 +71,9 @@ void check_edge_inputs(const MeshTopology& topology, const EdgeData<int>& edge_l
                        const EdgeData<SoftLabel>& edge_scores) {
   const auto ne = static_cast<std::size_t>(topology.num_edges());
   if (edge_labels.size() != ne)
-    throw Error(std::to_string(edge_labels.size()) + " edge labels for " + std::to_string(ne) +
-                " edges");
+    throw Error(std::to_string(edge_labels.size()) + " edge labels for " + std::to_string(ne) + " edges");
   if (!edge_scores.empty() && edge_scores.size() != ne)
-    throw Error(std::to_string(edge_scores.size()) + " soft edge labels for " + std::to_string(ne) +
-                " edges");
+    throw Error(std::to_string(edge_scores.size()) + " soft edge labels for " + std::to_string(ne) + " edges");
   for (std::size_t e = 0; e < ne; ++e) check_label(edge_labels[e], "edge", static_cast<int>(e));
 }
 
@@ -89,8 +87,7 @@ int majority_of_three(int a, int b, int c) {
 }  // namespace
 
 FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshTopology& topology,
-                                           const EdgeData<int>& edge_labels,
-                                           const EdgeData<SoftLabel>& edge_scores) {
+                                           const EdgeData<int>& edge_labels, const EdgeData<SoftLabel>& edge_scores) {
   check_edge_inputs(topology, edge_labels, edge_scores);
   const int nf = mesh.num_faces();
   FaceData<int> labels(static_cast<std::size_t>(nf), kUnlabelled);
@@ -126,8 +123,8 @@ FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshT
   return labels;
 }
 
-constexpr NamedValue<VertexLabelRule> kVertexLabelRuleNames[] = {
-    {VertexLabelRule::kEdgeLengthMajority, "edge-length"}, {VertexLabelRule::kFaceAreaMajority, "face-area"}};
+constexpr NamedValue<VertexLabelRule> kVertexLabelRuleNames[] = {{VertexLabelRule::kEdgeLengthMajority, "edge-length"},
+                                                                 {VertexLabelRule::kFaceAreaMajority, "face-area"}};
 
 std::string to_string(VertexLabelRule rule) { return name_of(kVertexLabelRuleNames, rule); }
 
@@ -135,14 +132,11 @@ VertexLabelRule parse_vertex_label_rule(const std::string& name) {
   return value_named(kVertexLabelRuleNames, name, "vertex label rule");
 }
 
-VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh,
-                                               const MeshTopology& topology,
-                                               const EdgeData<int>& edge_labels,
-                                               const EdgeData<SoftLabel>& edge_scores,
+VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh, const MeshTopology& topology,
+                                               const EdgeData<int>& edge_labels, const EdgeData<SoftLabel>& edge_scores,
                                                VertexLabelRule rule) {
   if (rule == VertexLabelRule::kFaceAreaMajority)
-    return vertex_labels_from_face_labels(
-        mesh, face_labels_from_edge_labels(mesh, topology, edge_labels, edge_scores));
+    return vertex_labels_from_face_labels(mesh, face_labels_from_edge_labels(mesh, topology, edge_labels, edge_scores));
 
   check_edge_inputs(topology, edge_labels, edge_scores);
   const int nv = mesh.num_vertices();
@@ -173,13 +167,11 @@ VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh,
   return labels;
 }
 
-VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh,
-                                               const FaceData<int>& face_labels) {
+VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh, const FaceData<int>& face_labels) {
   const int nf = mesh.num_faces();
   const int nv = mesh.num_vertices();
   if (face_labels.size() != static_cast<std::size_t>(nf))
-    throw Error(std::to_string(face_labels.size()) + " face labels for " + std::to_string(nf) +
-                " faces");
+    throw Error(std::to_string(face_labels.size()) + " face labels for " + std::to_string(nf) + " faces");
   const FaceData<double> area = face_areas(mesh);
   std::vector<ClassWeights> area_sum(static_cast<std::size_t>(nv), ClassWeights{});
   std::vector<ClassWeights> count(static_cast<std::size_t>(nv), ClassWeights{});
@@ -207,14 +199,12 @@ VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh,
   return labels;
 }
 
-FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh,
-                                             const VertexData<int>& vertex_labels) {
+FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh, const VertexData<int>& vertex_labels) {
   const int nf = mesh.num_faces();
   if (vertex_labels.size() != static_cast<std::size_t>(mesh.num_vertices()))
-    throw Error(std::to_string(vertex_labels.size()) + " vertex labels for " +
-                std::to_string(mesh.num_vertices()) + " vertices");
-  for (std::size_t v = 0; v < vertex_labels.size(); ++v)
-    check_label(vertex_labels[v], "vertex", static_cast<int>(v));
+    throw Error(std::to_string(vertex_labels.size()) + " vertex labels for " + std::to_string(mesh.num_vertices()) +
+                " vertices");
+  for (std::size_t v = 0; v < vertex_labels.size(); ++v) check_label(vertex_labels[v], "vertex", static_cast<int>(v));
   FaceData<int> labels(static_cast<std::size_t>(nf), kUnlabelled);
   for (int f = 0; f < nf; ++f) {
     std::array<int, 3> l{};

@@ -21,8 +21,7 @@ namespace patchseg {
 // edges (with no soft scores, or on an exact tie, the label of the longest of
 // the three edges, then the smallest label).
 FaceData<int> face_labels_from_edge_labels(const TriangleMesh& mesh, const MeshTopology& topology,
-                                           const EdgeData<int>& edge_labels,
-                                           const EdgeData<SoftLabel>& edge_scores);
+                                           const EdgeData<int>& edge_labels, const EdgeData<SoftLabel>& edge_scores);
 
 enum class VertexLabelRule {
   // Majority of the incident edges' labels, each edge weighted by its length;
@@ -40,24 +39,20 @@ VertexLabelRule parse_vertex_label_rule(const std::string& name);
 
 // Per vertex, from per-edge labels by `rule`. Vertices without incident edges
 // take the label of the nearest (Euclidean) labelled vertex.
-VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh,
-                                               const MeshTopology& topology,
-                                               const EdgeData<int>& edge_labels,
-                                               const EdgeData<SoftLabel>& edge_scores,
+VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh, const MeshTopology& topology,
+                                               const EdgeData<int>& edge_labels, const EdgeData<SoftLabel>& edge_scores,
                                                VertexLabelRule rule);
 
 // Per vertex: the label covering the largest area among its incident faces
 // (ties by the number of faces, then the smallest label). Vertices without
 // faces take the label of the nearest (Euclidean) labelled vertex.
-VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh,
-                                               const FaceData<int>& face_labels);
+VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh, const FaceData<int>& face_labels);
 
 // Per face: the label held by two or three of its corners; where all three
 // differ, the label of the corner with the largest interior angle (then the
 // first corner). Deterministic, unlike the evaluation vote (host/eval/face_vote.hpp),
 // which follows the paper's random pick.
-FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh,
-                                             const VertexData<int>& vertex_labels);
+FaceData<int> face_labels_from_vertex_labels(const TriangleMesh& mesh, const VertexData<int>& vertex_labels);
 
 // Per face of `target`, a resampling of the surface of `source` (a
 // remeshing): the label of the source face whose centroid is nearest its

@@ -9,8 +9,7 @@ namespace {
 
 std::string count_text(std::size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
-FaceData<int> per_input_triangle(const ValidatedMesh& mesh,
-                                 const std::vector<int>& polygon_labels) {
+FaceData<int> per_input_triangle(const ValidatedMesh& mesh, const std::vector<int>& polygon_labels) {
   FaceData<int> labels(static_cast<std::size_t>(mesh.input.num_faces()));
   for (std::size_t t = 0; t < labels.size(); ++t)
     labels[t] = polygon_labels[static_cast<std::size_t>(mesh.input_face_polygon[t])];
@@ -30,19 +29,17 @@ LabeledMesh load_labeled_mesh(const DatasetEntry& entry, const LabelTransferOpti
   out.num_file_faces = static_cast<int>(npolygons);
   const std::string& path = entry.labels.path;
   const std::vector<int> labels = read_label_file(path);
-  const std::string mesh_counts = entry.mesh_path + " has " + count_text(nv, "vertices") + " and " +
-                                  count_text(npolygons, "faces");
+  const std::string mesh_counts =
+      entry.mesh_path + " has " + count_text(nv, "vertices") + " and " + count_text(npolygons, "faces");
 
   LabelKind kind = entry.labels.kind;
   if (kind == LabelKind::kAuto) {
     const bool vertices = labels.size() == nv;
     const bool faces = labels.size() == npolygons;
     if (vertices && faces)
-      throw InputError(path, count_text(labels.size(), "labels") +
-                                 " match both the vertex and the face count of " + entry.mesh_path +
-                                 "; say which they are with --labels face or --labels vertex");
-    if (!vertices && !faces)
-      throw InputError(path, count_text(labels.size(), "labels") + ", but " + mesh_counts);
+      throw InputError(path, count_text(labels.size(), "labels") + " match both the vertex and the face count of " +
+                                 entry.mesh_path + "; say which they are with --labels face or --labels vertex");
+    if (!vertices && !faces) throw InputError(path, count_text(labels.size(), "labels") + ", but " + mesh_counts);
     kind = vertices ? LabelKind::kVertex : LabelKind::kFace;
   }
   out.source_kind = kind;
@@ -52,20 +49,18 @@ LabeledMesh load_labeled_mesh(const DatasetEntry& entry, const LabelTransferOpti
       const MeshTopology topology = build_topology(mesh);
       const auto ne = static_cast<std::size_t>(topology.num_edges());
       if (labels.size() != ne)
-        throw InputError(path, count_text(labels.size(), "edge labels") + ", but " +
-                                   entry.mesh_path + " has " + count_text(ne, "edges"));
+        throw InputError(path, count_text(labels.size(), "edge labels") + ", but " + entry.mesh_path + " has " +
+                                   count_text(ne, "edges"));
       const EdgeData<int> edge_labels(labels);
       EdgeData<SoftLabel> edge_scores;
       if (!entry.labels.soft_path.empty()) {
         edge_scores = EdgeData<SoftLabel>(read_soft_label_file(entry.labels.soft_path));
         if (edge_scores.size() != ne)
-          throw InputError(entry.labels.soft_path,
-                           count_text(edge_scores.size(), "soft edge labels") + ", but " +
-                               entry.mesh_path + " has " + count_text(ne, "edges"));
+          throw InputError(entry.labels.soft_path, count_text(edge_scores.size(), "soft edge labels") + ", but " +
+                                                       entry.mesh_path + " has " + count_text(ne, "edges"));
       }
       out.face_labels = face_labels_from_edge_labels(mesh, topology, edge_labels, edge_scores);
-      out.vertex_labels = vertex_labels_from_edge_labels(mesh, topology, edge_labels, edge_scores,
-                                                         options.vertex_rule);
+      out.vertex_labels = vertex_labels_from_edge_labels(mesh, topology, edge_labels, edge_scores, options.vertex_rule);
       break;
     }
     case LabelKind::kFace:

@@ -16,8 +16,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Lowers `distance` to the edge-graph distance from `source` where that is smaller.
-void relax_from(const TriangleMesh& mesh, const MeshTopology& topology, int source,
-                std::vector<double>& distance) {
+void relax_from(const TriangleMesh& mesh, const MeshTopology& topology, int source, std::vector<double>& distance) {
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   distance[source] = 0.0;
@@ -37,8 +36,8 @@ void relax_from(const TriangleMesh& mesh, const MeshTopology& topology, int sour
 }
 
 std::vector<int> farthest_point_sources(const TriangleMesh& mesh, const MeshTopology& topology,
-                                        const VertexData<double>& mass,
-                                        const std::vector<unsigned char>& valid, int count) {
+                                        const VertexData<double>& mass, const std::vector<unsigned char>& valid,
+                                        int count) {
   const int nv = mesh.num_vertices();
   // One seed per component: the valid vertex nearest to its area centroid.
   const int nc = topology.num_components;
@@ -86,8 +85,7 @@ AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh, cons
   return average_geodesic_distance(geometry, options);
 }
 
-AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry,
-                                                  const AgdOptions& options) {
+AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry, const AgdOptions& options) {
   const TriangleMesh& mesh = geometry.mesh();
   const int nv = mesh.num_vertices();
   const MeshTopology& topology = geometry.topology();

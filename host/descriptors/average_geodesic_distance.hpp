@@ -40,10 +40,8 @@ struct AverageGeodesicDistance {
 // depend on the thread count).
 // The AGD of geometry.mesh(), from its shared topology and operator
 // (geometry.laplace_beltrami(options.mass_options)).
-AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry,
-                                                  const AgdOptions& options = {});
+AverageGeodesicDistance average_geodesic_distance(const SurfaceGeometry& geometry, const AgdOptions& options = {});
 // The one-call form, for a mesh whose geometry no other step shares.
-AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh,
-                                                  const AgdOptions& options = {});
+AverageGeodesicDistance average_geodesic_distance(const TriangleMesh& mesh, const AgdOptions& options = {});
 
 }  // namespace patchseg

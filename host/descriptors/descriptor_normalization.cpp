@@ -21,8 +21,8 @@ std::vector<double> valid_values(const DescriptorBlock& block, const VertexData<
     if (valid[v])
       for (Eigen::Index c = 0; c < block.cols(); ++c) {
         if (!std::isfinite(block(v, c)))
-          throw Error("normalization: non-finite descriptor value at vertex " + std::to_string(v) +
-                      ", channel " + std::to_string(c));
+          throw Error("normalization: non-finite descriptor value at vertex " + std::to_string(v) + ", channel " +
+                      std::to_string(c));
         values.push_back(block(v, c));
       }
   return values;
@@ -45,7 +45,7 @@ void map_block(DescriptorBlock& block, const VertexData<unsigned char>& valid, b
 }  // namespace
 
 constexpr NamedValue<NormalizationMode> kNormalizationNames[] = {{NormalizationMode::min_max, "minmax"},
-                                                                  {NormalizationMode::robust, "robust"}};
+                                                                 {NormalizationMode::robust, "robust"}};
 
 const char* normalization_mode_name(NormalizationMode mode) { return name_of(kNormalizationNames, mode); }
 
@@ -53,8 +53,7 @@ NormalizationMode parse_normalization_mode(const std::string& name) {
   return value_named(kNormalizationNames, name, "descriptor normalization");
 }
 
-NormalizationRange normalization_range(const DescriptorBlock& block,
-                                       const VertexData<unsigned char>& valid,
+NormalizationRange normalization_range(const DescriptorBlock& block, const VertexData<unsigned char>& valid,
                                        const NormalizationOptions& options) {
   if (!(options.clip_fraction >= 0.0 && options.clip_fraction < 0.5))
     throw Error("normalization: clip_fraction must be in [0, 0.5)");
@@ -90,8 +89,7 @@ void normalize_block(DescriptorBlock& block, const VertexData<unsigned char>& va
       const NormalizationRange full = normalization_range(block, valid, NormalizationOptions{});
       scale = full.high - full.low;
     }
-    map_block(block, valid, scale > 0.0,
-              [&](double x) { return 0.5 + 0.5 * std::tanh((x - stats.median) / scale); });
+    map_block(block, valid, scale > 0.0, [&](double x) { return 0.5 + 0.5 * std::tanh((x - stats.median) / scale); });
     return;
   }
   const NormalizationRange range = normalization_range(block, valid, options);

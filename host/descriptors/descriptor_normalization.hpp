@@ -41,8 +41,7 @@ struct NormalizationRange {
 };
 
 // Range over the rows where `valid` is 1 (all channels of the block together).
-NormalizationRange normalization_range(const DescriptorBlock& block,
-                                       const VertexData<unsigned char>& valid,
+NormalizationRange normalization_range(const DescriptorBlock& block, const VertexData<unsigned char>& valid,
                                        const NormalizationOptions& options = {});
 
 // Median and interquartile range over the valid rows (nearest-rank quantiles).

@@ -1,8 +1,8 @@
 #include "host/descriptors/laplacian_spectrum.hpp"
 
+#include <Spectra/SymGEigsShiftSolver.h>
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
-#include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
 #include <numeric>
@@ -30,8 +30,8 @@ class LdltShiftInvert {
     for (int v = 0; v < shifted.rows(); ++v) shifted.coeffRef(v, v) -= sigma * mass_[v];
     solver_.compute(shifted);
     if (solver_.info() != Eigen::Success)
-      throw Error("laplacian_spectrum: LDL^T factorization of L - sigma M failed (sigma " +
-                  std::to_string(sigma) + ")");
+      throw Error("laplacian_spectrum: LDL^T factorization of L - sigma M failed (sigma " + std::to_string(sigma) +
+                  ")");
   }
   // Spectra applies (L - sigma M)^-1 to M x; with a deflation basis Z
   // (M-orthonormal eigenvectors already known) the input is first made
@@ -80,17 +80,14 @@ class DiagonalMassProduct {
   const VertexData<double>& mass_;
 };
 
-double total_mass(const VertexData<double>& mass) {
-  return std::accumulate(mass.begin(), mass.end(), 0.0);
-}
+double total_mass(const VertexData<double>& mass) { return std::accumulate(mass.begin(), mass.end(), 0.0); }
 
 // Sorts eigenpairs by increasing eigenvalue and M-normalizes the vectors.
 void sort_and_normalize(LaplacianSpectrum& s) {
   const int k = static_cast<int>(s.eigenvalues.size());
   std::vector<int> order(k);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return s.eigenvalues[a] < s.eigenvalues[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return s.eigenvalues[a] < s.eigenvalues[b]; });
   Eigen::VectorXd values(k);
   Eigen::MatrixXd vectors(s.eigenvectors.rows(), k);
   const Eigen::Map<const Eigen::VectorXd> mass(s.laplacian.mass.data(),
@@ -163,11 +160,9 @@ LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOp
   const int n = static_cast<int>(laplacian.stiffness.rows());
   if (n == 0) throw Error("laplacian_spectrum: empty mesh");
   if (options.num_eigenpairs < 1)
-    throw Error("laplacian_spectrum: num_eigenpairs must be positive, got " +
-                std::to_string(options.num_eigenpairs));
+    throw Error("laplacian_spectrum: num_eigenpairs must be positive, got " + std::to_string(options.num_eigenpairs));
   const int k = std::min(options.num_eigenpairs, n);
-  if (n <= options.dense_max_vertices || k >= n - 1)
-    return dense_laplacian_spectrum(std::move(laplacian), k);
+  if (n <= options.dense_max_vertices || k >= n - 1) return dense_laplacian_spectrum(std::move(laplacian), k);
 
   // The kernel is known exactly: one M-normalized indicator per component.
   Eigen::MatrixXd found = null_space_basis(laplacian);
@@ -190,18 +185,16 @@ LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOp
     int ncv = options.basis_size > 0 ? options.basis_size : std::max(2 * wanted + 1, wanted + 20);
     ncv = std::clamp(ncv, wanted + 1, room);
     op.set_deflation(&found);
-    Spectra::SymGEigsShiftSolver<LdltShiftInvert, DiagonalMassProduct, Spectra::GEigsMode::ShiftInvert>
-        solver(op, bop, wanted, ncv, sigma);
+    Spectra::SymGEigsShiftSolver<LdltShiftInvert, DiagonalMassProduct, Spectra::GEigsMode::ShiftInvert> solver(
+        op, bop, wanted, ncv, sigma);
     solver.init();
-    const Eigen::Index converged =
-        solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
-                       Spectra::SortRule::SmallestAlge);
+    const Eigen::Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations,
+                                                  options.tolerance, Spectra::SortRule::SmallestAlge);
     restarts += static_cast<int>(solver.num_iterations());
     if (solver.info() != Spectra::CompInfo::Successful || converged < wanted)
-      throw Error("laplacian_spectrum: Lanczos iteration converged for " + std::to_string(converged) +
-                  " of " + std::to_string(wanted) + " eigenpairs after " +
-                  std::to_string(solver.num_iterations()) + " restarts (#V " + std::to_string(n) +
-                  ", basis " + std::to_string(ncv) + ")");
+      throw Error("laplacian_spectrum: Lanczos iteration converged for " + std::to_string(converged) + " of " +
+                  std::to_string(wanted) + " eigenpairs after " + std::to_string(solver.num_iterations()) +
+                  " restarts (#V " + std::to_string(n) + ", basis " + std::to_string(ncv) + ")");
     values = solver.eigenvalues();
     vectors = solver.eigenvectors();
   };
@@ -230,8 +223,7 @@ LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOp
   const auto truncate = [&]() {
     std::vector<int> order(found_values.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return found_values[a] < found_values[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return found_values[a] < found_values[b]; });
     order.resize(std::min<std::size_t>(order.size(), static_cast<std::size_t>(k)));
     Eigen::MatrixXd vectors(n, static_cast<Eigen::Index>(order.size()));
     std::vector<double> values;
@@ -262,8 +254,8 @@ LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOp
   }
 
   LaplacianSpectrum s;
-  s.eigenvalues = Eigen::Map<const Eigen::VectorXd>(found_values.data(),
-                                                    static_cast<Eigen::Index>(found_values.size()));
+  s.eigenvalues =
+      Eigen::Map<const Eigen::VectorXd>(found_values.data(), static_cast<Eigen::Index>(found_values.size()));
   s.eigenvectors = std::move(found);
   s.iterations = restarts;
   s.laplacian = std::move(laplacian);

@@ -15,8 +15,8 @@ namespace patchseg {
 static_assert(std::endian::native == std::endian::little, "npy_writer writes '<f4' from memory");
 
 std::string npy_float32_header(std::size_t rows, std::size_t cols) {
-  std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
-                     ", " + std::to_string(cols) + "), }";
+  std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
+                     std::to_string(cols) + "), }";
   constexpr std::size_t kPrefix = 10;  // magic (6) + version (2) + header length (2)
   constexpr std::size_t kAlign = 64;
   const std::size_t unpadded = kPrefix + dict.size() + 1;  // + '\n'

@@ -36,17 +36,23 @@ FeatureSet FeatureSet::parse(std::string_view letters) {
   for (char ch : letters) {
     bool* flag = nullptr;
     switch (std::toupper(static_cast<unsigned char>(ch))) {
-      case 'S': flag = &set.sihks; break;
-      case 'W': flag = &set.wks; break;
-      case 'C': flag = &set.curvature; break;
-      case 'A': flag = &set.agd; break;
+      case 'S':
+        flag = &set.sihks;
+        break;
+      case 'W':
+        flag = &set.wks;
+        break;
+      case 'C':
+        flag = &set.curvature;
+        break;
+      case 'A':
+        flag = &set.agd;
+        break;
       default:
-        throw Error("feature set '" + std::string(letters) + "': unknown letter '" +
-                    std::string(1, ch) + "' (use S, W, C, A)");
+        throw Error("feature set '" + std::string(letters) + "': unknown letter '" + std::string(1, ch) +
+                    "' (use S, W, C, A)");
     }
-    if (*flag)
-      throw Error("feature set '" + std::string(letters) + "': letter '" + std::string(1, ch) +
-                  "' repeated");
+    if (*flag) throw Error("feature set '" + std::string(letters) + "': letter '" + std::string(1, ch) + "' repeated");
     *flag = true;
   }
   return set;
@@ -81,20 +87,17 @@ int ShapeDescriptors::channel_index(std::string_view name) const {
   throw Error("unknown descriptor channel '" + std::string(name) + "'; this set has: " + known);
 }
 
-ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
-                                           const ShapeDescriptorOptions& options) {
+ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh, const ShapeDescriptorOptions& options) {
   const SurfaceGeometry geometry(mesh);
   return compute_shape_descriptors(geometry, options);
 }
 
-ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry,
-                                           const ShapeDescriptorOptions& options) {
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options) {
   const TriangleMesh& mesh = geometry.mesh();
   const FeatureSet set = FeatureSet::parse(options.feature_set);
   const int nv = mesh.num_vertices();
   ShapeDescriptors out;
-  out.channel_names =
-      descriptor_channel_names(set, options.wks.num_energies, options.sihks.num_frequencies);
+  out.channel_names = descriptor_channel_names(set, options.wks.num_energies, options.sihks.num_frequencies);
   out.values.setZero(nv, out.num_channels());
 
   const LaplaceBeltrami& lb = geometry.laplace_beltrami(options.spectrum.operator_options);

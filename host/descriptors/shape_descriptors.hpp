@@ -38,8 +38,7 @@ struct FeatureSet {
 // Channel names of a feature set, in matrix column order:
 // "wks_00".."wks_25", "curv_min", "curv_max", "curv_mean", "curv_gauss", "agd",
 // "sihks_00".."sihks_18" (the counts follow the options).
-std::vector<std::string> descriptor_channel_names(const FeatureSet& set, int num_wks = 26,
-                                                  int num_sihks = 19);
+std::vector<std::string> descriptor_channel_names(const FeatureSet& set, int num_wks = 26, int num_sihks = 19);
 
 struct ShapeDescriptorOptions {
   std::string feature_set = "WCA";
@@ -73,10 +72,8 @@ struct ShapeDescriptors {
 // The descriptors of geometry.mesh(); the spectrum, the curvatures and the AGD
 // take the topology, corner geometry and Laplace-Beltrami operator from
 // `geometry` (one build per option set).
-ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry,
-                                           const ShapeDescriptorOptions& options = {});
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options = {});
 // The one-call form, for a mesh whose geometry no other step shares.
-ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh,
-                                           const ShapeDescriptorOptions& options = {});
+ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh, const ShapeDescriptorOptions& options = {});
 
 }  // namespace patchseg

@@ -40,8 +40,7 @@ struct VertexCurvatures {
 
 // The curvatures of geometry.mesh(), from its shared topology, corner
 // geometry and (when smoothing) Laplace-Beltrami operator with options.corners.
-VertexCurvatures vertex_curvatures(const SurfaceGeometry& geometry,
-                                   const CurvatureOptions& options = {});
+VertexCurvatures vertex_curvatures(const SurfaceGeometry& geometry, const CurvatureOptions& options = {});
 // The one-call form, for a mesh whose geometry no other step shares.
 VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOptions& options = {});
 

@@ -24,8 +24,7 @@ WksEnergies wks_energies(const Eigen::VectorXd& eigenvalues, const WksOptions& o
     throw Error("wave_kernel_signature: energy counts must be positive");
   const std::vector<int> modes = nonzero_modes(eigenvalues, options.zero_eigenvalue_ratio);
   if (modes.size() < 2)
-    throw Error("wave_kernel_signature: needs at least two nonzero eigenvalues, got " +
-                std::to_string(modes.size()));
+    throw Error("wave_kernel_signature: needs at least two nonzero eigenvalues, got " + std::to_string(modes.size()));
   double lo = INFINITY, hi = -INFINITY;
   for (int i : modes) {
     lo = std::min(lo, std::log(eigenvalues[i]));
@@ -40,9 +39,8 @@ WksEnergies wks_energies(const Eigen::VectorXd& eigenvalues, const WksOptions& o
   const double first = lo + m * e.sigma, last = hi - m * e.sigma;
   e.log_energy.resize(options.num_energies);
   for (int i = 0; i < options.num_energies; ++i)
-    e.log_energy[i] = options.num_energies == 1
-                          ? 0.5 * (first + last)
-                          : first + (last - first) * i / (options.num_energies - 1);
+    e.log_energy[i] =
+        options.num_energies == 1 ? 0.5 * (first + last) : first + (last - first) * i / (options.num_energies - 1);
   if (!(e.sigma > 0.0)) throw Error("wave_kernel_signature: all nonzero eigenvalues are equal");
   return e;
 }

@@ -41,7 +41,6 @@ WksEnergies wks_energies(const Eigen::VectorXd& eigenvalues, const WksOptions& o
 
 // #V by num_energies, row-major; in 1 / squared mesh units (phi^2 scales as
 // 1 / area). Throws patchseg::Error with fewer than two nonzero eigenvalues.
-DescriptorBlock wave_kernel_signature(const LaplacianSpectrum& spectrum,
-                                      const WksOptions& options = {});
+DescriptorBlock wave_kernel_signature(const LaplacianSpectrum& spectrum, const WksOptions& options = {});
 
 }  // namespace patchseg

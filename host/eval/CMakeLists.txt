@@ -1,8 +1,9 @@
-# Sources of host/eval.
-target_sources(patchseg_host PRIVATE
-  class_prior_adaptation.cpp
-  face_vote.cpp
-  segmentation_score.cpp
-  prediction_file.cpp
-  probability_smoothing.cpp
-)
+# host/eval: class-prior adaptation, probability smoothing, the face vote, the accuracy metric.
+patchseg_host_module(eval
+  SOURCES
+    class_prior_adaptation.cpp
+    face_vote.cpp
+    segmentation_score.cpp
+    prediction_file.cpp
+    probability_smoothing.cpp
+  LINK PUBLIC PatchSeg::host_dataset)

@@ -20,14 +20,14 @@ void check_face_indices(const Triangles& faces, std::size_t num_vertices, const 
   for (int f = 0; f < faces.rows(); ++f)
     for (int k = 0; k < 3; ++k)
       if (faces(f, k) < 0 || static_cast<std::size_t>(faces(f, k)) >= num_vertices)
-        throw Error("face " + std::to_string(f) + " names vertex " + std::to_string(faces(f, k)) +
-                    " but there are " + std::to_string(num_vertices) + " " + what);
+        throw Error("face " + std::to_string(f) + " names vertex " + std::to_string(faces(f, k)) + " but there are " +
+                    std::to_string(num_vertices) + " " + what);
 }
 
 }  // namespace
 
 constexpr NamedValue<FaceVote> kFaceVoteNames[] = {{FaceVote::kProbability, "probability"},
-                                                    {FaceVote::kMajority, "majority"}};
+                                                   {FaceVote::kMajority, "majority"}};
 
 std::string to_string(FaceVote vote) { return name_of(kFaceVoteNames, vote); }
 
@@ -54,19 +54,14 @@ constexpr NamedValue<VoteTieBreak> kTieBreakNames[] = {{VoteTieBreak::kRandom, "
 
 std::string to_string(VoteTieBreak tie_break) { return name_of(kTieBreakNames, tie_break); }
 
-VoteTieBreak parse_vote_tie_break(const std::string& name) {
-  return value_named(kTieBreakNames, name, "tie-break");
-}
+VoteTieBreak parse_vote_tie_break(const std::string& name) { return value_named(kTieBreakNames, name, "tie-break"); }
 
 FaceData<int> vote_face_labels(const Triangles& faces, const VertexData<int>& vertex_labels,
-                               const FaceVoteOptions& options,
-                               const VertexData<double>& confidence) {
+                               const FaceVoteOptions& options, const VertexData<double>& confidence) {
   check_face_indices(faces, vertex_labels.size(), "vertex labels");
-  if (options.tie_break == VoteTieBreak::kMostConfident &&
-      confidence.size() != vertex_labels.size())
-    throw Error("the most-confident tie-break needs one confidence per vertex: " +
-                std::to_string(confidence.size()) + " for " + std::to_string(vertex_labels.size()) +
-                " vertices");
+  if (options.tie_break == VoteTieBreak::kMostConfident && confidence.size() != vertex_labels.size())
+    throw Error("the most-confident tie-break needs one confidence per vertex: " + std::to_string(confidence.size()) +
+                " for " + std::to_string(vertex_labels.size()) + " vertices");
   const int nf = static_cast<int>(faces.rows());
   FaceData<int> labels(static_cast<std::size_t>(nf));
 #pragma omp parallel for schedule(static)
@@ -81,8 +76,7 @@ FaceData<int> vote_face_labels(const Triangles& faces, const VertexData<int>& ve
     } else if (b == c) {
       label = b;
     } else if (options.tie_break == VoteTieBreak::kRandom) {
-      const std::uint64_t draw =
-          splitmix64(options.seed ^ splitmix64(static_cast<std::uint64_t>(f)));
+      const std::uint64_t draw = splitmix64(options.seed ^ splitmix64(static_cast<std::uint64_t>(f)));
       const int corner = static_cast<int>(draw % 3);
       label = corner == 0 ? a : (corner == 1 ? b : c);
     } else {

@@ -9,17 +9,15 @@
 
 namespace patchseg {
 
-std::optional<PredictionFile> find_prediction_file(const std::string& dir,
-                                                   const std::string& name) {
+std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name) {
   namespace fs = std::filesystem;
   const fs::path base(dir);
   PredictionFile file;
   const fs::path confidence = base / (name + ".confidence.txt");
   std::error_code ec;
   if (fs::is_regular_file(confidence, ec)) file.confidence_path = confidence.string();
-  for (const auto& [suffix, kind] :
-       {std::pair{".vertex.txt", LabelKind::kVertex}, std::pair{".face.txt", LabelKind::kFace},
-        std::pair{".txt", LabelKind::kAuto}}) {
+  for (const auto& [suffix, kind] : {std::pair{".vertex.txt", LabelKind::kVertex},
+                                     std::pair{".face.txt", LabelKind::kFace}, std::pair{".txt", LabelKind::kAuto}}) {
     const fs::path path = base / (name + suffix);
     if (fs::is_regular_file(path, ec)) {
       file.path = path.string();
@@ -48,8 +46,7 @@ std::vector<double> read_confidence_file(const std::string& path) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || line.find_first_not_of(" \t\r", used) != std::string::npos ||
-        !std::isfinite(value))
+    if (used == 0 || line.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(value))
       throw InputError(path, "line " + std::to_string(number) + ": '" + line + "' is not a number");
     values.push_back(value);
   }
@@ -80,8 +77,7 @@ FaceData<int> triangle_labels(const std::vector<int>& labels, const std::string&
 
 }  // namespace
 
-MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMesh& truth,
-                                    LabelKind kind) {
+MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMesh& truth, LabelKind kind) {
   const bool read_face_file = kind == LabelKind::kAuto && !file.face_path.empty();
   if (kind == LabelKind::kAuto) kind = file.kind;
   const std::vector<int> labels = read_label_file(file.path);
@@ -93,9 +89,8 @@ MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMes
     const bool vertices = labels.size() == nv;
     const bool faces = labels.size() == nfaces;
     if (vertices && faces)
-      throw InputError(
-          file.path, got + " match both the vertex and the face count of " + truth.entry.mesh_path +
-                         "; name the file .vertex.txt or .face.txt, or pass --pred-kind");
+      throw InputError(file.path, got + " match both the vertex and the face count of " + truth.entry.mesh_path +
+                                      "; name the file .vertex.txt or .face.txt, or pass --pred-kind");
     if (!vertices && !faces) throw InputError(file.path, got + ", but " + counts);
     kind = vertices ? LabelKind::kVertex : LabelKind::kFace;
   }
@@ -106,8 +101,7 @@ MeshPrediction read_prediction_file(const PredictionFile& file, const LabeledMes
     if (!file.confidence_path.empty()) {
       std::vector<double> confidence = read_confidence_file(file.confidence_path);
       if (confidence.size() != nv)
-        throw InputError(file.confidence_path,
-                         std::to_string(confidence.size()) + " confidences, but " + counts);
+        throw InputError(file.confidence_path, std::to_string(confidence.size()) + " confidences, but " + counts);
       prediction.vertex_confidence = VertexData<double>(std::move(confidence));
     }
   } else if (kind == LabelKind::kFace) {

@@ -14,8 +14,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 void check_labels(const std::vector<int>& labels, const std::string& what) {
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (!is_body_part_label(labels[i]))
-      throw Error(what + " " + std::to_string(i) + " has label " + std::to_string(labels[i]) +
-                  " outside 1..8");
+      throw Error(what + " " + std::to_string(i) + " has label " + std::to_string(labels[i]) + " outside 1..8");
 }
 
 // IoU per class from an area confusion matrix (any common scale).
@@ -36,13 +35,11 @@ ClassVector iou_from_confusion(const ClassMatrix<double>& area) {
 
 }  // namespace
 
-MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth,
-                            const FaceData<int>& predicted) {
+MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth, const FaceData<int>& predicted) {
   const auto nf = static_cast<std::size_t>(mesh.num_faces());
   if (truth.size() != nf || predicted.size() != nf)
-    throw Error("face labels: " + std::to_string(truth.size()) + " true and " +
-                std::to_string(predicted.size()) + " predicted for " + std::to_string(nf) +
-                " faces");
+    throw Error("face labels: " + std::to_string(truth.size()) + " true and " + std::to_string(predicted.size()) +
+                " predicted for " + std::to_string(nf) + " faces");
   check_labels(truth.values(), "true face");
   check_labels(predicted.values(), "predicted face");
   const FaceData<double> area = face_areas(mesh);
@@ -71,8 +68,7 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
   return score;
 }
 
-MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& prediction,
-                           const FaceVoteOptions& options) {
+MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& prediction, const FaceVoteOptions& options) {
   const TriangleMesh& mesh = truth.mesh.input;
   const std::string& name = truth.entry.name;
   const bool per_vertex = !prediction.vertex_labels.empty();

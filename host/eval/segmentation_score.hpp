@@ -74,8 +74,7 @@ struct DatasetScore {
 // predicted    #F predicted labels 1..8
 // Throws patchseg::Error on a size mismatch, a label outside 1..8, or a mesh of
 // zero total area.
-MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth,
-                            const FaceData<int>& predicted);
+MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth, const FaceData<int>& predicted);
 
 // Scores `prediction` against the ground truth of `truth` on its input
 // triangles. Face labels are scored as they are; a prediction with vertex

@@ -71,26 +71,26 @@ enum class Route : unsigned char { kNone, kSource, kEdge, kWindow };
 
 struct IchGeodesicSolver::Impl {
   // ---- Static layout of the mesh ---------------------------------------------
-  struct Slot {          // face f, local edge k (corner k to k+1), opposite corner k+2
-    double cx = 0, cy = 0;   // opposite vertex in the edge frame (face on +y)
-    double length = 0;       // edge length
+  struct Slot {             // face f, local edge k (corner k to k+1), opposite corner k+2
+    double cx = 0, cy = 0;  // opposite vertex in the edge frame (face on +y)
+    double length = 0;      // edge length
     int edge = -1;
-    int opposite = -1;       // opposite vertex
-    int corner = -1;         // the opposite vertex's corner (index into corners)
-    int child_edge[2] = {-1, -1};  // [0] edge A-C, [1] edge C-B (A = edges(e,0), B = edges(e,1))
-    int child_slot[2] = {-1, -1};  // their slots in the same face
+    int opposite = -1;                         // opposite vertex
+    int corner = -1;                           // the opposite vertex's corner (index into corners)
+    int child_edge[2] = {-1, -1};              // [0] edge A-C, [1] edge C-B (A = edges(e,0), B = edges(e,1))
+    int child_slot[2] = {-1, -1};              // their slots in the same face
     bool child_from_near[2] = {false, false};  // [0]: A-C starts at A; [1]: C-B starts at C
     double child_length[2] = {0, 0};
-    bool valid = false;      // face usable (no repeated vertex) and edge long enough
+    bool valid = false;  // face usable (no repeated vertex) and edge long enough
   };
   struct Corner {  // one face at a vertex, in fan order
     int face = -1;
-    int slot_opposite = -1;  // slot of the edge opposite the vertex
+    int slot_opposite = -1;           // slot of the edge opposite the vertex
     int edge_in = -1, edge_out = -1;  // fan order enters through edge_in, leaves through edge_out
-    int vertex_in = -1;      // other end of edge_in
-    double angle = 0;        // corner angle
-    double chain_start = 0;  // start angle along the fan (from the fan's first edge)
-    double source_start = 0; // start angle in the source-angle convention
+    int vertex_in = -1;               // other end of edge_in
+    double angle = 0;                 // corner angle
+    double chain_start = 0;           // start angle along the fan (from the fan's first edge)
+    double source_start = 0;          // start angle in the source-angle convention
     int fan = -1;
   };
   struct Fan {
@@ -102,33 +102,33 @@ struct IchGeodesicSolver::Impl {
     int corner_begin = 0, corner_end = 0;
     int fan_begin = 0, fan_end = 0;
     double total_angle = 0;
-    bool pseudo = false;     // saddle, boundary, non-manifold or next to a zero-area face
-    bool emit_all = false;   // emits into every direction (no fan order to rely on)
+    bool pseudo = false;    // saddle, boundary, non-manifold or next to a zero-area face
+    bool emit_all = false;  // emits into every direction (no fan order to rely on)
   };
 
   // ---- Per-source state ----------------------------------------------------------
   struct VertexState {
     double dist = kInf;
-    double angle = 0;        // source angle when the route starts at the true source
-    double route_x = 0;      // window route: where the last segment crosses the edge
+    double angle = 0;                   // source angle when the route starts at the true source
+    double route_x = 0;                 // window route: where the last segment crosses the edge
     double route_ix = 0, route_iy = 0;  // window route: pseudo-source in the edge frame
     int stamp = 0;
-    int birth = 0;           // bumped each time the distance drops (stales old windows)
-    int pred = -1;           // edge route: previous vertex; window route: pseudo-source
-    int route_slot = -1;     // window route: into-slot of the window (C is its opposite)
-    int route_from = -1;     // window route: from-slot of the window
+    int birth = 0;        // bumped each time the distance drops (stales old windows)
+    int pred = -1;        // edge route: previous vertex; window route: pseudo-source
+    int route_slot = -1;  // window route: into-slot of the window (C is its opposite)
+    int route_from = -1;  // window route: from-slot of the window
     Route route = Route::kNone;
   };
   struct Window {
-    double b0, b1;           // interval along the edge, from edges(e, 0)
-    double sx, sy;           // pseudo-source in the edge frame (sy < 0)
-    double d0, d1;           // distances from the pseudo-source to the interval ends
-    double sigma;            // geodesic distance of the pseudo-source
-    double rx, ry;           // source-rooted windows: the source's angle-0 direction in this frame
-    double angle_base;       // source angle of (rx, ry)
+    double b0, b1;      // interval along the edge, from edges(e, 0)
+    double sx, sy;      // pseudo-source in the edge frame (sy < 0)
+    double d0, d1;      // distances from the pseudo-source to the interval ends
+    double sigma;       // geodesic distance of the pseudo-source
+    double rx, ry;      // source-rooted windows: the source's angle-0 direction in this frame
+    double angle_base;  // source angle of (rx, ry)
     int into_slot, from_slot;
     int pseudo, birth, level;
-    int parity;              // +1 when the source angle grows counter-clockwise in this frame
+    int parity;  // +1 when the source angle grows counter-clockwise in this frame
   };
   struct HeapItem {
     double key;
@@ -148,8 +148,8 @@ struct IchGeodesicSolver::Impl {
   std::vector<int> vertex_edge_offsets, vertex_edge_values;  // incident edges
 
   std::vector<VertexState> vstate;
-  std::vector<double> split_dist;   // per slot: best distance to the opposite vertex of a split
-  std::vector<double> split_x;      // per slot: where that split's ray crosses the edge
+  std::vector<double> split_dist;  // per slot: best distance to the opposite vertex of a split
+  std::vector<double> split_x;     // per slot: where that split's ray crosses the edge
   std::vector<int> split_stamp;
   std::vector<Window> pool;
   std::vector<int> free_windows;
@@ -161,9 +161,7 @@ struct IchGeodesicSolver::Impl {
   double max_distance = kInf;
   IchStatistics stats;
 
-  explicit Impl(const TriangleMesh& m) : mesh(m), own_topo(build_topology(m)), topo(*own_topo) {
-    build_layout();
-  }
+  explicit Impl(const TriangleMesh& m) : mesh(m), own_topo(build_topology(m)), topo(*own_topo) { build_layout(); }
   Impl(const TriangleMesh& m, const MeshTopology& t) : mesh(m), topo(t) { build_layout(); }
 
   Eigen::Vector3d pos(int v) const { return mesh.vertices.row(v).transpose(); }
@@ -304,7 +302,8 @@ struct IchGeodesicSolver::Impl {
         if (!face_ok[*f]) continue;
         for (int c = 0; c < 3; ++c) {
           if (mesh.faces(*f, c) != v) continue;
-          local.push_back({*f, c, topo.face_edges(*f, c), topo.face_edges(*f, (c + 2) % 3), corner_angle(*f, c), false});
+          local.push_back(
+              {*f, c, topo.face_edges(*f, c), topo.face_edges(*f, (c + 2) % 3), corner_angle(*f, c), false});
           if (face_degenerate[*f]) info.emit_all = true;
         }
       }
@@ -817,8 +816,8 @@ struct IchGeodesicSolver::Impl {
   void compute(int src, const GeodesicOptions& options, GeodesicResult& result) {
     const int nv = mesh.num_vertices();
     if (src < 0 || src >= nv)
-      throw Error("ich_geodesic: source vertex " + std::to_string(src) + " is out of range [0, " +
-                  std::to_string(nv) + ")");
+      throw Error("ich_geodesic: source vertex " + std::to_string(src) + " is out of range [0, " + std::to_string(nv) +
+                  ")");
     if (std::isnan(options.max_distance) || options.max_distance < 0)
       throw Error("ich_geodesic: max_distance must be a non-negative number");
     if (++stamp == std::numeric_limits<int>::max()) {
@@ -853,7 +852,7 @@ struct IchGeodesicSolver::Impl {
       const Window w = pool[item.id];
       free_windows.push_back(item.id);
       if (w.pseudo != source && vstate[w.pseudo].birth != w.birth) continue;  // stale pseudo-source
-      if (w.level > 4 * mesh.num_faces() + 16) continue;  // only degenerate input gets here
+      if (w.level > 4 * mesh.num_faces() + 16) continue;                      // only degenerate input gets here
       const int edge = slots[w.into_slot].edge;
       if (exceeds(w.sigma + w.d1, dist(topo.edges(edge, 0)) + w.b1)) continue;
       if (exceeds(w.sigma + w.d0, dist(topo.edges(edge, 1)) + (edge_length[edge] - w.b0))) continue;

@@ -70,7 +70,6 @@ class IchGeodesicSolver {
 };
 
 // One-call form of IchGeodesicSolver::compute.
-GeodesicResult ich_geodesic(const TriangleMesh& mesh, int source,
-                            const GeodesicOptions& options = {});
+GeodesicResult ich_geodesic(const TriangleMesh& mesh, int source, const GeodesicOptions& options = {});
 
 }  // namespace patchseg

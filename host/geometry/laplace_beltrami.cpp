@@ -15,8 +15,7 @@ LaplaceBeltrami laplace_beltrami(const TriangleMesh& mesh, const TriangleCornerG
                 " faces for a mesh of " + std::to_string(mesh.num_faces()));
 
   FaceData<Eigen::Vector3d> half_cotangents(geometry.cotangent.size());
-  for (std::size_t f = 0; f < geometry.cotangent.size(); ++f)
-    half_cotangents[f] = 0.5 * geometry.cotangent[f];
+  for (std::size_t f = 0; f < geometry.cotangent.size(); ++f) half_cotangents[f] = 0.5 * geometry.cotangent[f];
   LaplaceBeltrami lb;
   lb.stiffness = cotangent_laplacian(nv, mesh.faces, half_cotangents, geometry.degenerate);
   lb.stiffness.makeCompressed();

@@ -14,8 +14,7 @@ const TriangleCornerGeometry& SurfaceGeometry::corners(const CornerGeometryOptio
   const std::lock_guard lock(mutex_);
   for (const auto& [key, value] : corners_)
     if (key == options) return *value;
-  corners_.emplace_back(options,
-                        std::make_unique<TriangleCornerGeometry>(compute_corner_geometry(mesh_, options)));
+  corners_.emplace_back(options, std::make_unique<TriangleCornerGeometry>(compute_corner_geometry(mesh_, options)));
   return *corners_.back().second;
 }
 
@@ -24,8 +23,8 @@ const LaplaceBeltrami& SurfaceGeometry::laplace_beltrami(const LaplaceBeltramiOp
   for (const auto& [key, value] : operators_)
     if (key == options) return *value;
   const TriangleCornerGeometry& geometry = corners(options.corners);
-  operators_.emplace_back(
-      options, std::make_unique<LaplaceBeltrami>(patchseg::laplace_beltrami(mesh_, geometry, options)));
+  operators_.emplace_back(options,
+                          std::make_unique<LaplaceBeltrami>(patchseg::laplace_beltrami(mesh_, geometry, options)));
   return *operators_.back().second;
 }
 

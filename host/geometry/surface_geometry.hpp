@@ -42,10 +42,8 @@ class SurfaceGeometry {
   const TriangleMesh& mesh_;
   mutable std::recursive_mutex mutex_;
   mutable std::unique_ptr<MeshTopology> topology_;
-  mutable std::vector<std::pair<CornerGeometryOptions, std::unique_ptr<TriangleCornerGeometry>>>
-      corners_;
-  mutable std::vector<std::pair<LaplaceBeltramiOptions, std::unique_ptr<LaplaceBeltrami>>>
-      operators_;
+  mutable std::vector<std::pair<CornerGeometryOptions, std::unique_ptr<TriangleCornerGeometry>>> corners_;
+  mutable std::vector<std::pair<LaplaceBeltramiOptions, std::unique_ptr<LaplaceBeltrami>>> operators_;
 };
 
 }  // namespace patchseg

@@ -7,8 +7,7 @@
 
 namespace patchseg {
 
-TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh,
-                                               const CornerGeometryOptions& options) {
+TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh, const CornerGeometryOptions& options) {
   record_build(BuildKind::kCornerGeometry);
   const int nf = mesh.num_faces();
   TriangleCornerGeometry g;
@@ -35,8 +34,8 @@ TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh,
       g.angle[f][k] = std::atan2(a.cross(b).norm(), a.dot(b));
     }
     const double longest2 = std::max({len2[0], len2[1], len2[2]});
-    const bool degenerate = !(longest2 > 0.0) || !std::isfinite(double_area) ||
-                            double_area < options.degenerate_shape_ratio * longest2;
+    const bool degenerate =
+        !(longest2 > 0.0) || !std::isfinite(double_area) || double_area < options.degenerate_shape_ratio * longest2;
     if (degenerate) {
       g.degenerate[f] = 1;
       ++g.num_degenerate;
@@ -66,16 +65,14 @@ TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh,
   return g;
 }
 
-VertexData<double> vertex_mixed_areas(const TriangleMesh& mesh,
-                                      const TriangleCornerGeometry& geometry) {
+VertexData<double> vertex_mixed_areas(const TriangleMesh& mesh, const TriangleCornerGeometry& geometry) {
   VertexData<double> area(mesh.num_vertices(), 0.0);
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) area[mesh.faces(f, k)] += geometry.mixed_area[f][k];
   return area;
 }
 
-VertexData<double> vertex_barycentric_areas(const TriangleMesh& mesh,
-                                            const TriangleCornerGeometry& geometry) {
+VertexData<double> vertex_barycentric_areas(const TriangleMesh& mesh, const TriangleCornerGeometry& geometry) {
   VertexData<double> area(mesh.num_vertices(), 0.0);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     if (geometry.degenerate[f]) continue;

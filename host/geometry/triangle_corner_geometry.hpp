@@ -37,17 +37,14 @@ struct TriangleCornerGeometry {
   int num_degenerate = 0;
 };
 
-TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh,
-                                               const CornerGeometryOptions& options = {});
+TriangleCornerGeometry compute_corner_geometry(const TriangleMesh& mesh, const CornerGeometryOptions& options = {});
 
 // Sum of the corner mixed areas around each vertex (Meyer's A_mixed), squared
 // mesh units; 0 for a vertex with no non-degenerate incident face.
-VertexData<double> vertex_mixed_areas(const TriangleMesh& mesh,
-                                      const TriangleCornerGeometry& geometry);
+VertexData<double> vertex_mixed_areas(const TriangleMesh& mesh, const TriangleCornerGeometry& geometry);
 
 // One third of the area of each non-degenerate incident face (lumped
 // barycentric mass), squared mesh units.
-VertexData<double> vertex_barycentric_areas(const TriangleMesh& mesh,
-                                            const TriangleCornerGeometry& geometry);
+VertexData<double> vertex_barycentric_areas(const TriangleMesh& mesh, const TriangleCornerGeometry& geometry);
 
 }  // namespace patchseg

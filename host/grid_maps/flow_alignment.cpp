@@ -19,8 +19,8 @@ double wrap(double angle, double period) {
 
 }  // namespace
 
-constexpr NamedValue<FlowAngleReference> kAngleReferenceNames[] = {
-    {FlowAngleReference::kWedgeCentre, "wedge-centre"}, {FlowAngleReference::kFirstEdge, "first-edge"}};
+constexpr NamedValue<FlowAngleReference> kAngleReferenceNames[] = {{FlowAngleReference::kWedgeCentre, "wedge-centre"},
+                                                                   {FlowAngleReference::kFirstEdge, "first-edge"}};
 
 const char* to_string(FlowAngleReference reference) { return name_of(kAngleReferenceNames, reference); }
 
@@ -28,8 +28,8 @@ FlowAngleReference parse_flow_angle_reference(const std::string& name) {
   return value_named(kAngleReferenceNames, name, "flow angle reference");
 }
 
-FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan,
-                                       const FlowField& flow, const FlowAlignmentOptions& options) {
+FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan, const FlowField& flow,
+                                       const FlowAlignmentOptions& options) {
   FlowDirection result;
   if (fan.wedges.empty() || !(fan.total_angle > 0.0)) return result;
   const double total = fan.total_angle;
@@ -104,18 +104,16 @@ double map_angle_of_direction(const CenterFan& fan, const LocalPatch& patch, con
   const Eigen::Vector2d& o = map.uv[0];
   const Eigen::Vector2d& ma = map.uv[wedge->first];
   const Eigen::Vector2d& mb = map.uv[wedge->second];
-  if (!(la > 0.0) || !(lb > 0.0) || !o.allFinite() || !ma.allFinite() || !mb.allFinite())
-    return nan;
+  if (!(la > 0.0) || !(lb > 0.0) || !o.allFinite() || !ma.allFinite() || !mb.allFinite()) return nan;
   // Law of sines: the unit direction at angle beta inside the corner is
   // (sin(alpha - beta) a_hat + sin(beta) b_hat) / sin(alpha).
-  const Eigen::Vector2d d =
-      std::sin(alpha - beta) / la * (ma - o) + std::sin(beta) / lb * (mb - o);
+  const Eigen::Vector2d d = std::sin(alpha - beta) / la * (ma - o) + std::sin(beta) / lb * (mb - o);
   if (!(d.norm() > 0.0)) return nan;
   return std::atan2(d.y(), d.x());
 }
 
-FlowAlignment align_to_flow(const LocalPatch& patch, const FlowField& flow,
-                            const FlowAlignmentOptions& options, PlanarMap& map) {
+FlowAlignment align_to_flow(const LocalPatch& patch, const FlowField& flow, const FlowAlignmentOptions& options,
+                            PlanarMap& map) {
   FlowAlignment alignment;
   const CenterFan fan = center_fan(patch);
   alignment.direction = flow_direction_at_center(patch, fan, flow, options);

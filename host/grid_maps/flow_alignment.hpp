@@ -58,16 +58,15 @@ struct FlowDirection {
 // fan, each expressed in the unfolded tangent plane (angle per
 // options.angle_reference), rescaled to a full turn
 // (angles times 2 pi / total_angle) and averaged with face-area weights.
-FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan,
-                                       const FlowField& flow,
+FlowDirection flow_direction_at_center(const LocalPatch& patch, const CenterFan& fan, const FlowField& flow,
                                        const FlowAlignmentOptions& options = {});
 
 // Angle in the map (radians, atan2 convention) of the tangent direction at
 // `tangent_angle`: the direction is written in the fan wedge containing it as
 // a combination of the wedge's two edges, and the same combination of the
 // mapped edges is taken. NaN when the wedge's corners are unmapped.
-double map_angle_of_direction(const CenterFan& fan, const LocalPatch& patch,
-                              const PlanarMap& map, double tangent_angle);
+double map_angle_of_direction(const CenterFan& fan, const LocalPatch& patch, const PlanarMap& map,
+                              double tangent_angle);
 
 struct FlowAlignment {
   FlowDirection direction;
@@ -76,7 +75,7 @@ struct FlowAlignment {
 
 // Rotates `map` so that the flow direction at the centre maps to +x. Where the
 // mapped direction is undefined the map is left unrotated (rotation 0).
-FlowAlignment align_to_flow(const LocalPatch& patch, const FlowField& flow,
-                            const FlowAlignmentOptions& options, PlanarMap& map);
+FlowAlignment align_to_flow(const LocalPatch& patch, const FlowField& flow, const FlowAlignmentOptions& options,
+                            PlanarMap& map);
 
 }  // namespace patchseg

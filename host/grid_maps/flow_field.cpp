@@ -1,20 +1,19 @@
 #include "host/grid_maps/flow_field.hpp"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <limits>
 
 #include "host/core/error.hpp"
+#include "host/geometry/dirichlet_solve.hpp"
 
 namespace patchseg {
 
 VertexData<FlowRole> flow_sources_and_sinks(const TriangleMesh& mesh, const MeshTopology& topology,
-                                            const VertexData<double>& scalar,
-                                            const FlowSourceSinkOptions& options) {
+                                            const VertexData<double>& scalar, const FlowSourceSinkOptions& options) {
   const int n = mesh.num_vertices();
   if (static_cast<int>(scalar.size()) != n)
-    throw Error("flow_sources_and_sinks: scalar field has " + std::to_string(scalar.size()) +
-                " values for " + std::to_string(n) + " vertices");
+    throw Error("flow_sources_and_sinks: scalar field has " + std::to_string(scalar.size()) + " values for " +
+                std::to_string(n) + " vertices");
   const int nc = topology.num_components;
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> lo(nc, inf), hi(nc, -inf);
@@ -58,8 +57,7 @@ FaceData<Eigen::Vector3d> face_gradients(const TriangleMesh& mesh, const VertexD
     if (!(twice_area_sq > 0.0)) continue;
     // grad u = sum_i u_i (N x e_i) / (2A), e_i the edge opposite i (counter-clockwise),
     // with N the unit normal: here N * 2A = area_normal.
-    const Eigen::Vector3d g = values[i] * area_normal.cross(pk - pj) +
-                              values[j] * area_normal.cross(pi - pk) +
+    const Eigen::Vector3d g = values[i] * area_normal.cross(pk - pj) + values[j] * area_normal.cross(pi - pk) +
                               values[k] * area_normal.cross(pj - pi);
     gradient[f] = g / twice_area_sq;
   }
@@ -67,16 +65,13 @@ FaceData<Eigen::Vector3d> face_gradients(const TriangleMesh& mesh, const VertexD
 }
 
 FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const Eigen::SparseMatrix<double>& laplacian,
-                           const VertexData<FlowRole>& role) {
+                           const Eigen::SparseMatrix<double>& laplacian, const VertexData<FlowRole>& role) {
   const int n = mesh.num_vertices();
   if (static_cast<int>(role.size()) != n)
-    throw Error("solve_flow_field: " + std::to_string(role.size()) + " roles for " +
-                std::to_string(n) + " vertices");
+    throw Error("solve_flow_field: " + std::to_string(role.size()) + " roles for " + std::to_string(n) + " vertices");
   if (laplacian.rows() != n || laplacian.cols() != n)
-    throw Error("solve_flow_field: a " + std::to_string(laplacian.rows()) + " by " +
-                std::to_string(laplacian.cols()) + " stiffness for " + std::to_string(n) +
-                " vertices");
+    throw Error("solve_flow_field: a " + std::to_string(laplacian.rows()) + " by " + std::to_string(laplacian.cols()) +
+                " stiffness for " + std::to_string(n) + " vertices");
   const int nc = topology.num_components;
   std::vector<char> has_source(nc, 0), has_sink(nc, 0);
   for (int v = 0; v < n; ++v) {
@@ -94,36 +89,21 @@ FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topolog
     const int c = topology.vertex_component[v];
     const bool active = c >= 0 && has_source[c] && has_sink[c];
     if (!active) continue;
-    if (role[v] == FlowRole::kSink) field.potential[v] = 1.0;
-    else if (role[v] == FlowRole::kFree) unknown[v] = num_unknowns++;
+    if (role[v] == FlowRole::kSink)
+      field.potential[v] = 1.0;
+    else if (role[v] == FlowRole::kFree)
+      unknown[v] = num_unknowns++;
   }
-  if (num_unknowns > 0) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_unknowns);
-    for (int col = 0; col < n; ++col)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, col); it; ++it) {
-        const int row = static_cast<int>(it.row());
-        if (unknown[row] < 0) continue;
-        if (unknown[col] >= 0) triplets.emplace_back(unknown[row], unknown[col], it.value());
-        else rhs(unknown[row]) -= it.value() * field.potential[col];
-      }
-    Eigen::SparseMatrix<double> system(num_unknowns, num_unknowns);
-    system.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-    if (solver.info() != Eigen::Success) throw Error("solve_flow_field: factorization failed");
-    const Eigen::VectorXd x = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !x.allFinite())
-      throw Error("solve_flow_field: solve failed");
-    for (int v = 0; v < n; ++v)
-      if (unknown[v] >= 0) field.potential[v] = x(unknown[v]);
-  }
+  Eigen::MatrixXd potential = Eigen::Map<const Eigen::VectorXd>(field.potential.data(), n);
+  if (!solve_dirichlet(laplacian, unknown, num_unknowns, potential))
+    throw Error("solve_flow_field: the potential's linear system could not be solved");
+  for (int v = 0; v < n; ++v) field.potential[v] = potential(v, 0);
   field.gradient = face_gradients(mesh, field.potential);
   return field;
 }
 
 FlowField compute_flow_field(const SurfaceGeometry& geometry, const VertexData<double>& scalar,
-                             const FlowSourceSinkOptions& options,
-                             const LaplaceBeltramiOptions& laplacian) {
+                             const FlowSourceSinkOptions& options, const LaplaceBeltramiOptions& laplacian) {
   const TriangleMesh& mesh = geometry.mesh();
   const MeshTopology& topology = geometry.topology();
   return solve_flow_field(mesh, topology, geometry.laplace_beltrami(laplacian).stiffness,

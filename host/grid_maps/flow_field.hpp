@@ -14,8 +14,8 @@ namespace patchseg {
 enum class FlowRole : std::uint8_t { kFree, kSource, kSink };
 
 struct FlowField {
-  VertexData<double> potential;         // u: 0 at sources, 1 at sinks
-  FaceData<Eigen::Vector3d> gradient;   // grad u per face, in the face plane, 1 / mesh unit
+  VertexData<double> potential;        // u: 0 at sources, 1 at sinks
+  FaceData<Eigen::Vector3d> gradient;  // grad u per face, in the face plane, 1 / mesh unit
   VertexData<FlowRole> role;
 };
 
@@ -45,15 +45,13 @@ VertexData<FlowRole> flow_sources_and_sinks(const TriangleMesh& mesh, const Mesh
 // both a source and a sink u is 0 (and the gradient zero). Throws
 // patchseg::Error when the sizes disagree or the solve fails.
 FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const Eigen::SparseMatrix<double>& stiffness,
-                           const VertexData<FlowRole>& role);
+                           const Eigen::SparseMatrix<double>& stiffness, const VertexData<FlowRole>& role);
 
 // flow_sources_and_sinks followed by solve_flow_field, with the topology and
 // the stiffness of geometry.laplace_beltrami(laplacian) (only its corner
 // options matter to the stiffness).
 FlowField compute_flow_field(const SurfaceGeometry& geometry, const VertexData<double>& scalar,
-                             const FlowSourceSinkOptions& options = {},
-                             const LaplaceBeltramiOptions& laplacian = {});
+                             const FlowSourceSinkOptions& options = {}, const LaplaceBeltramiOptions& laplacian = {});
 
 // Gradient of the piecewise-linear function `values` on each face (zero on a
 // degenerate face).

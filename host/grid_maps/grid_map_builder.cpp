@@ -33,9 +33,8 @@ GridMaps make_empty_grid_maps(int num_grids, int resolution) {
   return maps;
 }
 
-int rasterize_grid_cells(const PlanarMap& map, const VertexData<int>& mesh_vertex,
-                         const GridOptions& options, std::span<std::int32_t> cell_vertices,
-                         std::span<float> cell_weights) {
+int rasterize_grid_cells(const PlanarMap& map, const VertexData<int>& mesh_vertex, const GridOptions& options,
+                         std::span<std::int32_t> cell_vertices, std::span<float> cell_weights) {
   const int r = options.resolution;
   const std::size_t expected = static_cast<std::size_t>(r) * r * 3;
   if (cell_vertices.size() != expected || cell_weights.size() != expected)

@@ -33,8 +33,7 @@ GridMaps make_empty_grid_maps(int num_grids, int resolution);
 // an undefined corner or zero mapped area are skipped; cells outside every
 // triangle are left empty (-1, 0). `mesh_vertex` maps the map's vertex
 // indices to the mesh's. Returns the number of covered cells.
-int rasterize_grid_cells(const PlanarMap& map, const VertexData<int>& mesh_vertex,
-                         const GridOptions& options, std::span<std::int32_t> cell_vertices,
-                         std::span<float> cell_weights);
+int rasterize_grid_cells(const PlanarMap& map, const VertexData<int>& mesh_vertex, const GridOptions& options,
+                         std::span<std::int32_t> cell_vertices, std::span<float> cell_weights);
 
 }  // namespace patchseg

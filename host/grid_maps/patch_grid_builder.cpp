@@ -10,8 +10,8 @@
 
 namespace patchseg {
 
-PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology& topology,
-                                   const FlowField& flow, const PatchGridOptions& options)
+PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                                   const PatchGridOptions& options)
     : mesh_(mesh), topology_(topology), flow_(flow), options_(options) {
   if (static_cast<int>(flow.potential.size()) != mesh.num_vertices() ||
       static_cast<int>(flow.gradient.size()) != mesh.num_faces())
@@ -26,7 +26,8 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
                                         std::span<float> cell_weights) {
   PatchGridRecord record;
   double longest = 0.0;
-  for (const int* w = topology_.vertex_neighbors.row_begin(vertex); w != topology_.vertex_neighbors.row_end(vertex); ++w)
+  for (const int* w = topology_.vertex_neighbors.row_begin(vertex); w != topology_.vertex_neighbors.row_end(vertex);
+       ++w)
     longest = std::max(longest, (mesh_.vertex(*w) - mesh_.vertex(vertex)).norm());
   GeodesicOptions geodesic_options;
   geodesic_options.max_distance = std::min(full_reach_, radius_ + options_.first_reach_edges * longest);
@@ -62,24 +63,20 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
     record.direction = align_to_flow(patch_, flow_, options_.alignment, map_).direction.source;
   }
   record.kind = map_.kind;
-  record.covered_cells =
-      rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
+  record.covered_cells = rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
   return record;
 }
 
-GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const FlowField& flow, const PatchGridOptions& options,
-                           PatchGridReport* report) {
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, PatchGridReport* report) {
   return compute_grid_maps(mesh, topology, flow, options, 0, mesh.num_vertices(), report);
 }
 
-GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const FlowField& flow, const PatchGridOptions& options, int first,
-                           int count, PatchGridReport* report) {
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, int first, int count, PatchGridReport* report) {
   if (first < 0 || count < 0 || first > mesh.num_vertices() - count) {
-    throw Error("compute_grid_maps: vertex range [" + std::to_string(first) + ", " +
-                std::to_string(first) + " + " + std::to_string(count) + ") outside the mesh's " +
-                std::to_string(mesh.num_vertices()) + " vertices");
+    throw Error("compute_grid_maps: vertex range [" + std::to_string(first) + ", " + std::to_string(first) + " + " +
+                std::to_string(count) + ") outside the mesh's " + std::to_string(mesh.num_vertices()) + " vertices");
   }
   GridMaps maps = make_empty_grid_maps(count, options.grid.resolution);
   const std::size_t stride = maps.cells_per_grid() * 3;
@@ -102,9 +99,8 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
       maps.center_vertex[g] = v;
       if (topology.vertex_faces.row_size(v) == 0) continue;  // isolated: empty grid
       try {
-        records[g] = builder->build(
-            v, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
-            std::span<float>(maps.cell_weights.data() + g * stride, stride));
+        records[g] = builder->build(v, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
+                                    std::span<float>(maps.cell_weights.data() + g * stride, stride));
       } catch (...) {
 #pragma omp critical(patchseg_grid_failure)
         if (!failure) failure = std::current_exception();

@@ -16,8 +16,8 @@
 namespace patchseg {
 
 struct PatchGridOptions {
-  PatchOptions patch;             // radius r_p = sqrt(area / m)
-  HarmonicMapOptions harmonic;    // Laplacian weights of the harmonic map
+  PatchOptions patch;           // radius r_p = sqrt(area / m)
+  HarmonicMapOptions harmonic;  // Laplacian weights of the harmonic map
   // A harmonic map with more than this many folded triangles is replaced by
   // the polar map (0: the map must be one-to-one).
   int max_harmonic_flips = 0;
@@ -25,7 +25,7 @@ struct PatchGridOptions {
   // the harmonic map; off by default as in the paper).
   bool force_polar = false;
   FlowAlignmentOptions alignment;
-  GridOptions grid;               // resolution R
+  GridOptions grid;  // resolution R
   // The geodesics of a patch must reach its outer ring. They are first
   // solved up to r_p + first_reach_edges * (longest edge at the centre); if
   // a patch vertex is then unreached they are solved again up to the bound
@@ -36,13 +36,13 @@ struct PatchGridOptions {
 // What happened to one vertex's patch.
 struct PatchGridRecord {
   PatchMapKind kind = PatchMapKind::kNone;
-  bool disk = false;              // the patch is a topological disk
-  int harmonic_flips = -1;        // folded triangles of the harmonic map; -1 if not tried
-  bool harmonic_failed = false;   // the harmonic solve failed (then polar)
-  int inside_vertices = 0;        // vertices with d < r_p
+  bool disk = false;             // the patch is a topological disk
+  int harmonic_flips = -1;       // folded triangles of the harmonic map; -1 if not tried
+  bool harmonic_failed = false;  // the harmonic solve failed (then polar)
+  int inside_vertices = 0;       // vertices with d < r_p
   int patch_faces = 0;
-  int covered_cells = 0;          // of R x R
-  bool geodesics_retried = false; // the first geodesic reach was too short
+  int covered_cells = 0;           // of R x R
+  bool geodesics_retried = false;  // the first geodesic reach was too short
   FlowDirectionSource direction = FlowDirectionSource::kFirstEdge;
 };
 
@@ -58,8 +58,7 @@ class PatchGridBuilder {
   // Builds the grid of `vertex` into the R x R x 3 slices (see
   // rasterize_grid_cells). The patch and the aligned map stay available
   // through patch() and map() until the next call.
-  PatchGridRecord build(int vertex, std::span<std::int32_t> cell_vertices,
-                        std::span<float> cell_weights);
+  PatchGridRecord build(int vertex, std::span<std::int32_t> cell_vertices, std::span<float> cell_weights);
 
   double radius() const { return radius_; }
   const LocalPatch& patch() const { return patch_; }
@@ -90,14 +89,12 @@ struct PatchGridReport {
 // Grids of every vertex of `mesh` (grid i is centred on vertex i), in
 // parallel over vertices with OpenMP, one builder per thread; the result does
 // not depend on the number of threads. Isolated vertices get empty grids.
-GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const FlowField& flow, const PatchGridOptions& options = {},
-                           PatchGridReport* report = nullptr);
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options = {}, PatchGridReport* report = nullptr);
 // The grids of vertices first .. first + count - 1 only (grid g centred on
 // vertex first + g; report records likewise), for meshes whose grids do not
 // fit in memory at once. Throws patchseg::Error on a range outside the mesh.
-GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology,
-                           const FlowField& flow, const PatchGridOptions& options, int first,
-                           int count, PatchGridReport* report = nullptr);
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, int first, int count, PatchGridReport* report = nullptr);
 
 }  // namespace patchseg

@@ -11,10 +11,10 @@
 namespace patchseg {
 
 struct MannequinOptions {
-  unsigned seed = 0;          // 0: the rest pose; otherwise joint angles drawn from this seed
+  unsigned seed = 0;             // 0: the rest pose; otherwise joint angles drawn from this seed
   double pose_variation = 0.35;  // largest random change of a joint angle, in radians
-  double cell_size = 0.035;   // marching grid spacing, in mesh units (the figure is about 1.8 tall)
-  double blend = 0.03;        // smooth-union radius where parts meet, in mesh units
+  double cell_size = 0.035;      // marching grid spacing, in mesh units (the figure is about 1.8 tall)
+  double blend = 0.03;           // smooth-union radius where parts meet, in mesh units
 };
 
 struct Mannequin {

@@ -60,11 +60,11 @@ enum class PlyScalar { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32
 // A type by its old or its sized name; nullopt for an unknown name.
 std::optional<PlyScalar> ply_scalar(const std::string& name) {
   static const std::map<std::string, PlyScalar> kNames = {
-      {"char", PlyScalar::kInt8},     {"int8", PlyScalar::kInt8},       {"uchar", PlyScalar::kUint8},
-      {"uint8", PlyScalar::kUint8},   {"short", PlyScalar::kInt16},     {"int16", PlyScalar::kInt16},
-      {"ushort", PlyScalar::kUint16}, {"uint16", PlyScalar::kUint16},   {"int", PlyScalar::kInt32},
-      {"int32", PlyScalar::kInt32},   {"uint", PlyScalar::kUint32},     {"uint32", PlyScalar::kUint32},
-      {"float", PlyScalar::kFloat32}, {"float32", PlyScalar::kFloat32}, {"double", PlyScalar::kFloat64},
+      {"char", PlyScalar::kInt8},      {"int8", PlyScalar::kInt8},       {"uchar", PlyScalar::kUint8},
+      {"uint8", PlyScalar::kUint8},    {"short", PlyScalar::kInt16},     {"int16", PlyScalar::kInt16},
+      {"ushort", PlyScalar::kUint16},  {"uint16", PlyScalar::kUint16},   {"int", PlyScalar::kInt32},
+      {"int32", PlyScalar::kInt32},    {"uint", PlyScalar::kUint32},     {"uint32", PlyScalar::kUint32},
+      {"float", PlyScalar::kFloat32},  {"float32", PlyScalar::kFloat32}, {"double", PlyScalar::kFloat64},
       {"float64", PlyScalar::kFloat64}};
   const auto it = kNames.find(name);
   if (it == kNames.end()) return std::nullopt;
@@ -73,10 +73,18 @@ std::optional<PlyScalar> ply_scalar(const std::string& name) {
 
 std::size_t ply_bytes(PlyScalar type) {
   switch (type) {
-    case PlyScalar::kInt8: case PlyScalar::kUint8: return 1;
-    case PlyScalar::kInt16: case PlyScalar::kUint16: return 2;
-    case PlyScalar::kInt32: case PlyScalar::kUint32: case PlyScalar::kFloat32: return 4;
-    case PlyScalar::kFloat64: return 8;
+    case PlyScalar::kInt8:
+    case PlyScalar::kUint8:
+      return 1;
+    case PlyScalar::kInt16:
+    case PlyScalar::kUint16:
+      return 2;
+    case PlyScalar::kInt32:
+    case PlyScalar::kUint32:
+    case PlyScalar::kFloat32:
+      return 4;
+    case PlyScalar::kFloat64:
+      return 8;
   }
   return 0;
 }
@@ -85,19 +93,26 @@ bool is_float(PlyScalar type) { return type == PlyScalar::kFloat32 || type == Pl
 
 bool fits(PlyScalar type, long long value) {
   switch (type) {
-    case PlyScalar::kInt8: return value >= INT8_MIN && value <= INT8_MAX;
-    case PlyScalar::kUint8: return value >= 0 && value <= UINT8_MAX;
-    case PlyScalar::kInt16: return value >= INT16_MIN && value <= INT16_MAX;
-    case PlyScalar::kUint16: return value >= 0 && value <= UINT16_MAX;
-    case PlyScalar::kInt32: return value >= INT32_MIN && value <= INT32_MAX;
-    case PlyScalar::kUint32: return value >= 0 && value <= UINT32_MAX;
-    default: return true;
+    case PlyScalar::kInt8:
+      return value >= INT8_MIN && value <= INT8_MAX;
+    case PlyScalar::kUint8:
+      return value >= 0 && value <= UINT8_MAX;
+    case PlyScalar::kInt16:
+      return value >= INT16_MIN && value <= INT16_MAX;
+    case PlyScalar::kUint16:
+      return value >= 0 && value <= UINT16_MAX;
+    case PlyScalar::kInt32:
+      return value >= INT32_MIN && value <= INT32_MAX;
+    case PlyScalar::kUint32:
+      return value >= 0 && value <= UINT32_MAX;
+    default:
+      return true;
   }
 }
 
 struct PlyProperty {
   std::string name;
-  PlyScalar type = PlyScalar::kFloat32;   // of the value, or of a list's entries
+  PlyScalar type = PlyScalar::kFloat32;  // of the value, or of a list's entries
   std::optional<PlyScalar> length_type;  // set for a list
 };
 
@@ -196,8 +211,7 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, std::uintma
         const std::uintmax_t row_bytes = element.min_row_bytes(header.format == PlyFormat::kAscii);
         if (element.count > file_size / row_bytes || (min_bytes += element.count * row_bytes) > file_size)
           throw InputError(path, "the PLY header declares " + std::to_string(element.count) + " " + element.name +
-                                     " elements, more than a file of " + std::to_string(file_size) +
-                                     " bytes can hold");
+                                     " elements, more than a file of " + std::to_string(file_size) + " bytes can hold");
       }
       return header;
     } else {
@@ -211,8 +225,7 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, std::uintma
 // whatever goes wrong.
 class PlyBodyReader {
  public:
-  PlyBodyReader(std::istream& in, const std::string& path, PlyFormat format)
-      : in_(in), path_(path), format_(format) {}
+  PlyBodyReader(std::istream& in, const std::string& path, PlyFormat format) : in_(in), path_(path), format_(format) {}
 
   void locate(const PlyElement& element, std::uintmax_t row) {
     element_ = &element;
@@ -227,14 +240,22 @@ class PlyBodyReader {
     if ((format_ == PlyFormat::kBinaryBigEndian) != (std::endian::native == std::endian::big))
       std::reverse(raw, raw + bytes);
     switch (type) {
-      case PlyScalar::kInt8: return decode<std::int8_t>(raw);
-      case PlyScalar::kUint8: return decode<std::uint8_t>(raw);
-      case PlyScalar::kInt16: return decode<std::int16_t>(raw);
-      case PlyScalar::kUint16: return decode<std::uint16_t>(raw);
-      case PlyScalar::kInt32: return decode<std::int32_t>(raw);
-      case PlyScalar::kUint32: return decode<std::uint32_t>(raw);
-      case PlyScalar::kFloat32: return decode<float>(raw);
-      case PlyScalar::kFloat64: return decode<double>(raw);
+      case PlyScalar::kInt8:
+        return decode<std::int8_t>(raw);
+      case PlyScalar::kUint8:
+        return decode<std::uint8_t>(raw);
+      case PlyScalar::kInt16:
+        return decode<std::int16_t>(raw);
+      case PlyScalar::kUint16:
+        return decode<std::uint16_t>(raw);
+      case PlyScalar::kInt32:
+        return decode<std::int32_t>(raw);
+      case PlyScalar::kUint32:
+        return decode<std::uint32_t>(raw);
+      case PlyScalar::kFloat32:
+        return decode<float>(raw);
+      case PlyScalar::kFloat64:
+        return decode<double>(raw);
     }
     return 0;
   }
@@ -342,8 +363,9 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
   // Divisions first: a count near the long long limit must not overflow the product.
   const auto size = static_cast<long long>(file_size);
   if (nv > size / 6 || nf > size / 8 || nv * 6 + nf * 8 > size)
-    fail(path, line, "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                         " faces, more than a file of " + std::to_string(file_size) + " bytes can hold");
+    fail(path, line,
+         "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+             " faces, more than a file of " + std::to_string(file_size) + " bytes can hold");
 
   PolygonSoup soup;
   soup.points.reserve(static_cast<std::size_t>(nv));
@@ -351,8 +373,8 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
     Eigen::Vector3d p;
     for (int k = 0; k < 3; ++k) {
       std::string token;
-      if (!next_token(token)) fail(path, line, "the file ends after " + std::to_string(v) + " of " +
-                                                   std::to_string(nv) + " vertices");
+      if (!next_token(token))
+        fail(path, line, "the file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices");
       if (!parse_double(token, p[k])) fail(path, line, "'" + token + "' is not a number");
     }
     soup.points.push_back(p);
@@ -363,10 +385,9 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
   for (long long f = 0; f < nf; ++f) {
     std::string token;
     long long corners = 0;
-    if (!next_token(token)) fail(path, line, "the file ends after " + std::to_string(f) + " of " +
-                                                 std::to_string(nf) + " faces");
-    if (!parse_int(token, corners) || corners < 1 || corners > 1000)
-      fail(path, line, "bad face size '" + token + "'");
+    if (!next_token(token))
+      fail(path, line, "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    if (!parse_int(token, corners) || corners < 1 || corners > 1000) fail(path, line, "bad face size '" + token + "'");
     std::vector<int> polygon;
     for (long long k = 0; k < corners; ++k) {
       long long index = 0;
@@ -427,8 +448,8 @@ PolygonSoup parse_ply(std::istream& in, const std::string& path, std::uintmax_t 
         const double length = body.read(*property.length_type);
         if (length < 0) body.fail("a list of negative length");
         if (length > static_cast<double>(file_size))
-          body.fail("a list of length " + std::to_string(static_cast<long long>(length)) +
-                    ", more than a file of " + std::to_string(file_size) + " bytes can hold");
+          body.fail("a list of length " + std::to_string(static_cast<long long>(length)) + ", more than a file of " +
+                    std::to_string(file_size) + " bytes can hold");
         const bool keep = is_face && corners == static_cast<int>(k);
         // Entries are appended as read, so a file that ends early cannot
         // make the list take more memory than it holds.

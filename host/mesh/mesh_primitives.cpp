@@ -22,8 +22,7 @@ void add_quad(std::vector<std::array<int, 3>>& faces, int a, int b, int c, int d
   faces.push_back({a, c, d});
 }
 
-TriangleMesh to_mesh(const std::vector<Eigen::Vector3d>& points,
-                     const std::vector<std::array<int, 3>>& faces) {
+TriangleMesh to_mesh(const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 3>>& faces) {
   TriangleMesh mesh;
   mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t i = 0; i < points.size(); ++i) mesh.vertices.row(i) = points[i].transpose();
@@ -35,8 +34,7 @@ TriangleMesh to_mesh(const std::vector<Eigen::Vector3d>& points,
 
 }  // namespace
 
-TriangleMesh make_plane_grid(int nx, int ny, double width, double height, double jitter,
-                             unsigned seed) {
+TriangleMesh make_plane_grid(int nx, int ny, double width, double height, double jitter, unsigned seed) {
   require(nx >= 1 && ny >= 1 && width > 0 && height > 0, "plane grid needs nx, ny >= 1 and sizes > 0");
   require(jitter >= 0.0 && jitter <= 0.45, "plane jitter must lie in [0, 0.45]");
   const double dx = width / nx;
@@ -85,8 +83,8 @@ TriangleMesh make_cone(double half_angle, double slant, int around, int rings) {
     const double t = slant * k / rings;
     for (int a = 0; a < around; ++a) {
       const double theta = 2.0 * std::numbers::pi * a / around;
-      points.emplace_back(t * std::sin(half_angle) * std::cos(theta),
-                          t * std::sin(half_angle) * std::sin(theta), t * std::cos(half_angle));
+      points.emplace_back(t * std::sin(half_angle) * std::cos(theta), t * std::sin(half_angle) * std::sin(theta),
+                          t * std::cos(half_angle));
     }
   }
   const auto id = [around](int a, int k) { return 1 + (k - 1) * around + (a % around); };
@@ -101,13 +99,12 @@ TriangleMesh make_cone(double half_angle, double slant, int around, int rings) {
 TriangleMesh make_icosphere(double radius, int levels) {
   require(radius > 0 && levels >= 0 && levels <= 8, "icosphere needs radius > 0 and 0 <= levels <= 8");
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> points = {
-      {-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-      {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> faces = {
-      {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-      {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<Eigen::Vector3d> points = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                           {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                           {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                           {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> midpoint;
     const auto middle = [&](int a, int b) {

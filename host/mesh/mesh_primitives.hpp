@@ -9,8 +9,7 @@ namespace patchseg {
 // each cell split by its diagonal; `jitter` in [0, 0.45] moves interior vertices by up to
 // that fraction of a cell (seeded), giving irregular, partly obtuse triangles;
 // up to 0.25 no triangle folds over, above it neighbours can cross and some do.
-TriangleMesh make_plane_grid(int nx, int ny, double width, double height, double jitter = 0.0,
-                             unsigned seed = 1);
+TriangleMesh make_plane_grid(int nx, int ny, double width, double height, double jitter = 0.0, unsigned seed = 1);
 // Open cylinder of `radius` around the z axis from z = 0 to z = height, with
 // `around` vertices per ring and `rings` + 1 rings.
 TriangleMesh make_cylinder(double radius, double height, int around, int rings);

@@ -121,8 +121,7 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a mesh file");
   if (!is_mesh_file(path))
-    throw InputError(path, "unknown mesh format '" + lowercase_extension(path) +
-                               "' (supported: .obj .off .ply .stl)");
+    throw InputError(path, "unknown mesh format '" + lowercase_extension(path) + "' (supported: .obj .off .ply .stl)");
   if (!std::ifstream(path)) throw InputError(path, "cannot open the file for reading");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
 

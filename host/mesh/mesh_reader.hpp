@@ -10,7 +10,7 @@
 namespace patchseg {
 
 struct PolygonSoup {
-  std::vector<Eigen::Vector3d> points;    // positions as read
+  std::vector<Eigen::Vector3d> points;     // positions as read
   std::vector<std::vector<int>> polygons;  // vertex indices as read (may be out of range)
 };
 

@@ -25,8 +25,7 @@ class ModCollapseRecorderT : public OpenMesh::Decimater::ModBaseT<MeshT> {
  public:
   DECIMATING_MODULE(ModCollapseRecorderT, MeshT, CollapseRecorder);
 
-  explicit ModCollapseRecorderT(MeshT& mesh)
-      : Base(mesh, true), collapsed_into(mesh.n_vertices(), -1) {}
+  explicit ModCollapseRecorderT(MeshT& mesh) : Base(mesh, true), collapsed_into(mesh.n_vertices(), -1) {}
 
   float collapse_priority(const CollapseInfo& /*collapse*/) override { return Base::LEGAL_COLLAPSE; }
   void postprocess_collapse(const CollapseInfo& collapse) override {

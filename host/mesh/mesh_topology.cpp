@@ -14,8 +14,7 @@ namespace {
 
 std::uint64_t edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
 // Rows from (row, value) pairs, each row sorted and free of repeats.

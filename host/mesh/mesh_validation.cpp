@@ -23,14 +23,13 @@ constexpr int kNamedElements = 5;
 
 class IssueCollector {
  public:
-  void add(MeshProblem problem, Severity severity, const std::vector<int>& elements,
-           const std::string& element_kind, const std::string& note = "") {
+  void add(MeshProblem problem, Severity severity, const std::vector<int>& elements, const std::string& element_kind,
+           const std::string& note = "") {
     if (elements.empty()) return;
     std::ostringstream detail;
     detail << elements.size() << " " << element_kind << (elements.size() == 1 ? "" : "s");
     detail << " (";
-    for (std::size_t i = 0; i < elements.size() && i < kNamedElements; ++i)
-      detail << (i ? ", " : "") << elements[i];
+    for (std::size_t i = 0; i < elements.size() && i < kNamedElements; ++i) detail << (i ? ", " : "") << elements[i];
     if (elements.size() > kNamedElements) detail << ", ...";
     detail << ")";
     if (!note.empty()) detail << ": " << note;
@@ -76,8 +75,7 @@ void flip(TriangleMesh& mesh, int f) { std::swap(mesh.faces(f, 1), mesh.faces(f,
 // Makes neighbouring faces agree through every manifold edge, breadth first
 // from the lowest face of each component; returns the faces it flipped
 // (the smaller side of each component, so the count says how many disagreed).
-std::vector<int> make_orientation_consistent(TriangleMesh& mesh, const MeshTopology& topo,
-                                             bool& orientable) {
+std::vector<int> make_orientation_consistent(TriangleMesh& mesh, const MeshTopology& topo, bool& orientable) {
   const int nf = mesh.num_faces();
   std::vector<int> side(nf, -1);  // 0: kept, 1: flipped relative to the seed
   std::vector<std::vector<int>> component_faces(topo.num_components);
@@ -187,29 +185,46 @@ std::string describe(const MeshIssue& issue) {
 
 std::string to_string(MeshProblem problem) {
   switch (problem) {
-    case MeshProblem::kEmpty: return "empty mesh";
-    case MeshProblem::kNonFiniteCoordinate: return "NaN or Inf coordinates";
-    case MeshProblem::kIndexOutOfRange: return "face index out of range";
-    case MeshProblem::kPolygonTriangulated: return "polygons triangulated";
-    case MeshProblem::kRepeatedVertexInFace: return "faces with a repeated vertex";
-    case MeshProblem::kZeroAreaFace: return "zero-area faces";
-    case MeshProblem::kDuplicateFace: return "duplicate faces";
-    case MeshProblem::kNonManifoldEdge: return "non-manifold edges";
-    case MeshProblem::kNonManifoldVertex: return "non-manifold vertices";
-    case MeshProblem::kIsolatedVertex: return "isolated vertices";
-    case MeshProblem::kSeveralComponents: return "several connected components";
-    case MeshProblem::kOpenBoundary: return "open boundary";
-    case MeshProblem::kInconsistentOrientation: return "inconsistent face orientation";
-    case MeshProblem::kInvertedOrientation: return "inverted orientation";
+    case MeshProblem::kEmpty:
+      return "empty mesh";
+    case MeshProblem::kNonFiniteCoordinate:
+      return "NaN or Inf coordinates";
+    case MeshProblem::kIndexOutOfRange:
+      return "face index out of range";
+    case MeshProblem::kPolygonTriangulated:
+      return "polygons triangulated";
+    case MeshProblem::kRepeatedVertexInFace:
+      return "faces with a repeated vertex";
+    case MeshProblem::kZeroAreaFace:
+      return "zero-area faces";
+    case MeshProblem::kDuplicateFace:
+      return "duplicate faces";
+    case MeshProblem::kNonManifoldEdge:
+      return "non-manifold edges";
+    case MeshProblem::kNonManifoldVertex:
+      return "non-manifold vertices";
+    case MeshProblem::kIsolatedVertex:
+      return "isolated vertices";
+    case MeshProblem::kSeveralComponents:
+      return "several connected components";
+    case MeshProblem::kOpenBoundary:
+      return "open boundary";
+    case MeshProblem::kInconsistentOrientation:
+      return "inconsistent face orientation";
+    case MeshProblem::kInvertedOrientation:
+      return "inverted orientation";
   }
   return "unknown problem";
 }
 
 std::string to_string(Severity severity) {
   switch (severity) {
-    case Severity::kFatal: return "fatal";
-    case Severity::kRepaired: return "repaired";
-    case Severity::kWarning: return "warning";
+    case Severity::kFatal:
+      return "fatal";
+    case Severity::kRepaired:
+      return "repaired";
+    case Severity::kWarning:
+      return "warning";
   }
   return "unknown";
 }
@@ -329,14 +344,15 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
   bool orientable = true;
   std::vector<int> flipped = make_orientation_consistent(out.working, topo, orientable);
   for (int& f : flipped) f = out.working_to_input_face[f];
-  issues.add(MeshProblem::kInconsistentOrientation, Severity::kRepaired, flipped, "face",
-             orientable ? "flipped to agree with their neighbours" : "the surface is not orientable; flipped where possible");
+  issues.add(
+      MeshProblem::kInconsistentOrientation, Severity::kRepaired, flipped, "face",
+      orientable ? "flipped to agree with their neighbours" : "the surface is not orientable; flipped where possible");
   std::vector<int> inverted = orient_outward(out.working, topo);
   issues.add(MeshProblem::kInvertedOrientation, Severity::kRepaired, inverted, "component",
              "faced inward; flipped to face outward");
 
-  issues.add(MeshProblem::kNonManifoldVertex, Severity::kWarning, non_manifold_vertices(out.working, topo),
-             "vertex", "faces meet in several fans");
+  issues.add(MeshProblem::kNonManifoldVertex, Severity::kWarning, non_manifold_vertices(out.working, topo), "vertex",
+             "faces meet in several fans");
   std::vector<int> isolated;
   for (int v = 0; v < nv; ++v)
     if (topo.vertex_faces.row_size(v) == 0) isolated.push_back(v);
@@ -348,9 +364,9 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
   int boundary_edges = 0;
   for (int e = 0; e < topo.num_edges(); ++e) boundary_edges += topo.is_boundary_edge(e);
   if (boundary_edges > 0)
-    issues.add_count(MeshProblem::kOpenBoundary, Severity::kWarning, boundary_edges,
-                     std::to_string(boundary_edges) + " boundary edges in " +
-                         std::to_string(topo.boundary_loops.size()) + " loops");
+    issues.add_count(
+        MeshProblem::kOpenBoundary, Severity::kWarning, boundary_edges,
+        std::to_string(boundary_edges) + " boundary edges in " + std::to_string(topo.boundary_loops.size()) + " loops");
   out.issues = std::move(issues.issues());
   return out;
 }

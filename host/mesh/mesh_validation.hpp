@@ -11,20 +11,20 @@
 namespace patchseg {
 
 enum class MeshProblem {
-  kEmpty,                   // fatal: no vertices or no faces
-  kNonFiniteCoordinate,     // fatal: NaN or Inf
-  kIndexOutOfRange,         // fatal: a face names a vertex that does not exist
-  kPolygonTriangulated,     // repaired: a face of more than 3 vertices was fan-split
-  kRepeatedVertexInFace,    // repaired: face dropped from the working mesh
-  kZeroAreaFace,            // warning: kept, geometry code guards against it
-  kDuplicateFace,           // repaired: later copies dropped from the working mesh
-  kNonManifoldEdge,         // repaired: faces past the first two on the edge dropped
-  kNonManifoldVertex,       // warning
-  kIsolatedVertex,          // warning: gets no patch, labelled from its nearest vertex
-  kSeveralComponents,       // warning
-  kOpenBoundary,            // warning
-  kInconsistentOrientation, // repaired: faces flipped to agree with their neighbours
-  kInvertedOrientation,     // repaired: component flipped so its normals face outward
+  kEmpty,                    // fatal: no vertices or no faces
+  kNonFiniteCoordinate,      // fatal: NaN or Inf
+  kIndexOutOfRange,          // fatal: a face names a vertex that does not exist
+  kPolygonTriangulated,      // repaired: a face of more than 3 vertices was fan-split
+  kRepeatedVertexInFace,     // repaired: face dropped from the working mesh
+  kZeroAreaFace,             // warning: kept, geometry code guards against it
+  kDuplicateFace,            // repaired: later copies dropped from the working mesh
+  kNonManifoldEdge,          // repaired: faces past the first two on the edge dropped
+  kNonManifoldVertex,        // warning
+  kIsolatedVertex,           // warning: gets no patch, labelled from its nearest vertex
+  kSeveralComponents,        // warning
+  kOpenBoundary,             // warning
+  kInconsistentOrientation,  // repaired: faces flipped to agree with their neighbours
+  kInvertedOrientation,      // repaired: component flipped so its normals face outward
 };
 
 enum class Severity { kFatal, kRepaired, kWarning };
@@ -32,8 +32,8 @@ enum class Severity { kFatal, kRepaired, kWarning };
 struct MeshIssue {
   MeshProblem problem;
   Severity severity;
-  int count = 0;        // number of affected elements
-  std::string detail;   // human-readable, names the first few elements
+  int count = 0;       // number of affected elements
+  std::string detail;  // human-readable, names the first few elements
 };
 
 struct ValidatedMesh {

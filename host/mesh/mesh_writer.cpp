@@ -31,7 +31,8 @@ void write_ply(std::ostream& out, const TriangleMesh& mesh, const MeshAttributes
     if (!a.vertex_colors.empty())
       for (int k = 0; k < 3; ++k) out << ' ' << int(a.vertex_colors[v][k]);
     if (!a.vertex_labels.empty()) out << ' ' << a.vertex_labels[v];
-    if (!a.vertex_confidence.empty()) out << ' ' << std::setprecision(6) << a.vertex_confidence[v] << std::setprecision(17);
+    if (!a.vertex_confidence.empty())
+      out << ' ' << std::setprecision(6) << a.vertex_confidence[v] << std::setprecision(17);
     out << '\n';
   }
   for (int f = 0; f < mesh.num_faces(); ++f) {

@@ -13,9 +13,9 @@ namespace patchseg {
 struct MeshAttributes {
   VertexData<std::array<std::uint8_t, 3>> vertex_colors;  // empty or #V
   FaceData<std::array<std::uint8_t, 3>> face_colors;      // empty or #F
-  VertexData<int> vertex_labels;                           // empty or #V, written as property "label"
-  FaceData<int> face_labels;                               // empty or #F, written as property "label"
-  VertexData<float> vertex_confidence;                     // empty or #V, property "confidence"
+  VertexData<int> vertex_labels;                          // empty or #V, written as property "label"
+  FaceData<int> face_labels;                              // empty or #F, written as property "label"
+  VertexData<float> vertex_confidence;                    // empty or #V, property "confidence"
 };
 
 // The format follows the extension: .ply (ASCII, with every attribute given),

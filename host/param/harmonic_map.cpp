@@ -1,12 +1,12 @@
 #include "host/param/harmonic_map.hpp"
 
-#include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
+#include "host/geometry/dirichlet_solve.hpp"
 #include "host/param/intrinsic_delaunay.hpp"
 #include "host/param/mobius_centering.hpp"
 
@@ -25,27 +25,13 @@ bool harmonic_extension(int num_vertices, const Triangles& faces, const FaceEdge
     if (u == 0) u = num_unknowns++;
   if (num_unknowns == 0) return true;
 
-  const Eigen::SparseMatrix<double> laplacian = cotangent_laplacian(n, faces, lengths);
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(laplacian.nonZeros()));
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_unknowns, 2);
-  for (int col = 0; col < n; ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, col); it; ++it) {
-      const int row = static_cast<int>(it.row());
-      if (unknown[row] < 0) continue;
-      if (unknown[col] >= 0)
-        triplets.emplace_back(unknown[row], unknown[col], it.value());
-      else if (unknown[col] == -2)
-        rhs.row(unknown[row]) -= it.value() * values[col].transpose();
-    }
-  Eigen::SparseMatrix<double> system(num_unknowns, num_unknowns);
-  system.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success) return false;
-  const Eigen::MatrixX2d x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !x.allFinite()) return false;
+  // Vertices in no face have no edge, so their rows of `held` are never read.
+  Eigen::MatrixXd held = Eigen::MatrixXd::Zero(n, 2);
   for (int v = 0; v < n; ++v)
-    if (unknown[v] >= 0) values[v] = x.row(unknown[v]).transpose();
+    if (unknown[v] == -2) held.row(v) = values[v].transpose();
+  if (!solve_dirichlet(cotangent_laplacian(n, faces, lengths), unknown, num_unknowns, held)) return false;
+  for (int v = 0; v < n; ++v)
+    if (unknown[v] >= 0) values[v] = held.row(v).transpose();
   return true;
 }
 

@@ -71,8 +71,7 @@ struct Flipper {
 
 }  // namespace
 
-IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh,
-                                          const IntrinsicDelaunayOptions& options) {
+IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh, const IntrinsicDelaunayOptions& options) {
   IntrinsicTriangulation result;
   result.faces = mesh.faces;
   result.lengths = face_edge_lengths(mesh);
@@ -93,14 +92,12 @@ IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh,
       const int a = mesh.faces(f, k), b = mesh.faces(f, (k + 1) % 3);
       keys.push_back({std::int64_t(std::min(a, b)) * n + std::max(a, b), f, k});
     }
-  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key& x, const Key& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
   for (std::size_t i = 0; i < keys.size();) {
     std::size_t j = i;
     while (j < keys.size() && keys[j].key == keys[i].key) ++j;
-    if (j - i > 2)
-      throw Error("intrinsic_delaunay: non-manifold edge in face " + std::to_string(keys[i].face));
+    if (j - i > 2) throw Error("intrinsic_delaunay: non-manifold edge in face " + std::to_string(keys[i].face));
     if (j - i == 2) {
       flipper.adj(keys[i].face, keys[i].edge) = {keys[i + 1].face, keys[i + 1].edge};
       flipper.adj(keys[i + 1].face, keys[i + 1].edge) = {keys[i].face, keys[i].edge};

@@ -27,7 +27,6 @@ struct IntrinsicDelaunayOptions {
 // Flips the triangulation of `mesh` (which must be manifold and consistently
 // oriented, as a disk patch is) to an intrinsic Delaunay one. Edges on the
 // boundary are never flipped. Throws patchseg::Error on a non-manifold edge.
-IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh,
-                                          const IntrinsicDelaunayOptions& options = {});
+IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh, const IntrinsicDelaunayOptions& options = {});
 
 }  // namespace patchseg

@@ -6,9 +6,12 @@ namespace patchseg {
 
 const char* to_string(PatchMapKind kind) {
   switch (kind) {
-    case PatchMapKind::kNone: return "none";
-    case PatchMapKind::kHarmonic: return "harmonic";
-    case PatchMapKind::kPolar: return "polar";
+    case PatchMapKind::kNone:
+      return "none";
+    case PatchMapKind::kHarmonic:
+      return "harmonic";
+    case PatchMapKind::kPolar:
+      return "polar";
   }
   return "unknown";
 }

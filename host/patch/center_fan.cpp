@@ -21,8 +21,7 @@ CenterFan center_fan(const LocalPatch& patch) {
       }
   if (incident.empty()) return fan;
   auto find_by_first = [&](int first) {
-    return std::find_if(incident.begin(), incident.end(),
-                        [&](const CenterFan::Wedge& w) { return w.first == first; });
+    return std::find_if(incident.begin(), incident.end(), [&](const CenterFan::Wedge& w) { return w.first == first; });
   };
   auto find_by_second = [&](int second) {
     return std::find_if(incident.begin(), incident.end(),

@@ -9,8 +9,7 @@ namespace patchseg {
 
 double patch_radius(double mesh_area, const PatchOptions& options) {
   if (!(mesh_area > 0.0) || !std::isfinite(mesh_area))
-    throw Error("patch_radius: mesh area must be positive and finite, got " +
-                std::to_string(mesh_area));
+    throw Error("patch_radius: mesh area must be positive and finite, got " + std::to_string(mesh_area));
   if (!(options.area_divisor > 0.0) || !std::isfinite(options.area_divisor))
     throw Error("patch_radius: area divisor m must be positive and finite, got " +
                 std::to_string(options.area_divisor));
@@ -24,19 +23,16 @@ int LocalPatch::num_inside() const {
   return count;
 }
 
-double patch_geodesic_reach(const TriangleMesh& mesh, const MeshTopology& topology,
-                            double radius) {
+double patch_geodesic_reach(const TriangleMesh& mesh, const MeshTopology& topology, double radius) {
   double longest = 0.0;
   for (int e = 0; e < topology.num_edges(); ++e)
-    longest = std::max(longest,
-                       (mesh.vertex(topology.edges(e, 0)) - mesh.vertex(topology.edges(e, 1))).norm());
+    longest = std::max(longest, (mesh.vertex(topology.edges(e, 0)) - mesh.vertex(topology.edges(e, 1))).norm());
   // A vertex of a face with an inside vertex u is at most |edge| beyond d(u).
   return radius + longest * (1.0 + 1e-9);
 }
 
-void extract_patch(const TriangleMesh& mesh, const MeshTopology& topology,
-                   const GeodesicResult& geodesics, double radius, LocalPatch& patch,
-                   std::vector<int>& scratch) {
+void extract_patch(const TriangleMesh& mesh, const MeshTopology& topology, const GeodesicResult& geodesics,
+                   double radius, LocalPatch& patch, std::vector<int>& scratch) {
   const int num_vertices = mesh.num_vertices();
   const int center = geodesics.source;
   if (center < 0 || center >= num_vertices)

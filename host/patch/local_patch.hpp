@@ -46,13 +46,11 @@ struct LocalPatch {
 // max_distance reaches that ring (see patch_geodesic_reach). `patch` is
 // reused: its buffers keep their capacity. `scratch` is a per-thread buffer
 // of #V ints that must be all -1 on entry and is left so.
-void extract_patch(const TriangleMesh& mesh, const MeshTopology& topology,
-                   const GeodesicResult& geodesics, double radius, LocalPatch& patch,
-                   std::vector<int>& scratch);
+void extract_patch(const TriangleMesh& mesh, const MeshTopology& topology, const GeodesicResult& geodesics,
+                   double radius, LocalPatch& patch, std::vector<int>& scratch);
 
 // Geodesic distance the solver must reach so that every vertex of every
 // patch of radius `radius` has a distance: radius plus the longest mesh edge.
-double patch_geodesic_reach(const TriangleMesh& mesh, const MeshTopology& topology,
-                            double radius);
+double patch_geodesic_reach(const TriangleMesh& mesh, const MeshTopology& topology, double radius);
 
 }  // namespace patchseg

@@ -37,9 +37,8 @@ PatchTopology analyze_patch_topology(const TriangleMesh& patch) {
       half_edges.push_back({key, a, b, f});
     }
   topo.vertices = std::accumulate(used.begin(), used.end(), 0);
-  std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  std::sort(half_edges.begin(), half_edges.end(),
+            [](const HalfEdge& x, const HalfEdge& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
 
   DisjointSets face_sets(num_faces);
   std::vector<int> vertex_faces(n, 0), vertex_interior_edges(n, 0), vertex_boundary_edges(n, 0);

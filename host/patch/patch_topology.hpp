@@ -9,13 +9,13 @@
 namespace patchseg {
 
 struct PatchTopology {
-  int vertices = 0;            // vertices used by at least one face
+  int vertices = 0;  // vertices used by at least one face
   int edges = 0;
   int faces = 0;
-  int components = 0;          // face components joined through shared edges
+  int components = 0;  // face components joined through shared edges
   int boundary_loops = 0;
-  bool manifold = false;       // every edge in <= 2 consistently oriented faces,
-                               // every vertex a single fan
+  bool manifold = false;  // every edge in <= 2 consistently oriented faces,
+                          // every vertex a single fan
   // With a manifold patch: each boundary loop as local vertices, traversed
   // with the patch on the left seen from the side its normals point to
   // (counter-clockwise seen from outside the mesh).
@@ -23,9 +23,7 @@ struct PatchTopology {
 
   int euler_characteristic() const { return vertices - edges + faces; }
   // Connected, manifold, one boundary loop, Euler characteristic 1.
-  bool is_disk() const {
-    return manifold && components == 1 && boundary_loops == 1 && euler_characteristic() == 1;
-  }
+  bool is_disk() const { return manifold && components == 1 && boundary_loops == 1 && euler_characteristic() == 1; }
 };
 
 // Topology of a small mesh (a patch); faces index its vertices. Cost

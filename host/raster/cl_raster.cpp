@@ -15,8 +15,8 @@ void validate_grid_maps(const GridMaps& maps, int num_vertices) {
   if (maps.num_grids < 0) throw Error("grid maps: negative number of grids");
   const std::size_t expected = static_cast<std::size_t>(maps.num_grids) * maps.cells_per_grid() * 3;
   if (maps.cell_vertices.size() != expected || maps.cell_weights.size() != expected) {
-    throw Error("grid maps: cell_vertices has " + std::to_string(maps.cell_vertices.size()) +
-                " and cell_weights " + std::to_string(maps.cell_weights.size()) +
+    throw Error("grid maps: cell_vertices has " + std::to_string(maps.cell_vertices.size()) + " and cell_weights " +
+                std::to_string(maps.cell_weights.size()) +
                 " entries, expected N x R x R x 3 = " + std::to_string(expected));
   }
   for (std::size_t corner = 0; corner < expected; corner += 3) {
@@ -27,22 +27,18 @@ void validate_grid_maps(const GridMaps& maps, int num_vertices) {
       if (bad) {
         const std::size_t cell = corner / 3;
         throw Error("grid maps: grid " + std::to_string(cell / maps.cells_per_grid()) + " cell " +
-                    std::to_string(cell % maps.cells_per_grid()) + " has vertex index " +
-                    std::to_string(v[k]) + " (mesh has " + std::to_string(num_vertices) +
-                    " vertices; empty cells are -1 -1 -1)");
+                    std::to_string(cell % maps.cells_per_grid()) + " has vertex index " + std::to_string(v[k]) +
+                    " (mesh has " + std::to_string(num_vertices) + " vertices; empty cells are -1 -1 -1)");
       }
     }
   }
 }
 
 ClRasterizer::ClRasterizer(cl::DeviceContext& context, ClRasterOptions options)
-    : context_(&context),
-      options_(options),
-      kernel_(context.kernel("raster/raster_grid.cl", "raster_grid")) {}
+    : context_(&context), options_(options), kernel_(context.kernel("raster/raster_grid.cl", "raster_grid")) {}
 
 bool ClRasterizer::exact() const {
-  const std::string extensions =
-      PATCHSEG_CL_CHECK(context_->device().getInfo<CL_DEVICE_EXTENSIONS>());
+  const std::string extensions = PATCHSEG_CL_CHECK(context_->device().getInfo<CL_DEVICE_EXTENSIONS>());
   return extensions.find("cl_khr_fp64") != std::string::npos;
 }
 
@@ -60,33 +56,31 @@ int ClRasterizer::grids_per_chunk(int resolution, int channels, std::size_t desc
   // Each buffer of the chunk must also fit one allocation, and indices fit an int.
   std::size_t grids = limit / (output_bytes + map_bytes);
   grids = std::min<std::size_t>(grids, context_->info().max_alloc_bytes / output_bytes);
-  grids = std::min<std::size_t>(grids, static_cast<std::size_t>(std::numeric_limits<int>::max()) /
-                                           (cells * std::max(channels, 3)));
+  grids = std::min<std::size_t>(
+      grids, static_cast<std::size_t>(std::numeric_limits<int>::max()) / (cells * std::max(channels, 3)));
   if (grids == 0) {
     throw DeviceError("one grid of " + std::to_string(output_bytes + map_bytes) +
-                      " bytes does not fit the chunk limit of " + std::to_string(limit) +
-                      " bytes on device \"" + context_->info().name + "\"");
+                      " bytes does not fit the chunk limit of " + std::to_string(limit) + " bytes on device \"" +
+                      context_->info().name + "\"");
   }
   return static_cast<int>(grids);
 }
 
-void ClRasterizer::rasterize(const GridMaps& maps,
-                             const Eigen::Ref<const RasterDescriptors>& descriptors,
+void ClRasterizer::rasterize(const GridMaps& maps, const Eigen::Ref<const RasterDescriptors>& descriptors,
                              std::vector<float>& out) {
   if (descriptors.outerStride() != descriptors.cols()) {  // a strided view: make it dense
     const RasterDescriptors dense = descriptors;
-    rasterize(maps, std::span<const float>(dense.data(), dense.size()),
-              static_cast<int>(dense.cols()), out);
+    rasterize(maps, std::span<const float>(dense.data(), dense.size()), static_cast<int>(dense.cols()), out);
     return;
   }
-  rasterize(maps, std::span<const float>(descriptors.data(), descriptors.size()),
-            static_cast<int>(descriptors.cols()), out);
+  rasterize(maps, std::span<const float>(descriptors.data(), descriptors.size()), static_cast<int>(descriptors.cols()),
+            out);
 }
 
 void ClRasterizer::set_descriptors(std::span<const float> descriptors, int channels) {
   if (channels <= 0 || descriptors.size() % static_cast<std::size_t>(channels) != 0) {
-    throw Error("rasterize: descriptor matrix of " + std::to_string(descriptors.size()) +
-                " values is not #V x " + std::to_string(channels));
+    throw Error("rasterize: descriptor matrix of " + std::to_string(descriptors.size()) + " values is not #V x " +
+                std::to_string(channels));
   }
   channels_ = channels;
   num_vertices_ = static_cast<int>(descriptors.size() / channels);
@@ -106,14 +100,12 @@ int ClRasterizer::prepare_chunks(const GridMaps& maps) {
   validate_grid_maps(maps, num_vertices_);
   last_chunks_ = 0;
   if (maps.num_grids == 0) return 0;
-  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels_,
-                                                             d_descriptors_.bytes()));
+  const int chunk = std::min(maps.num_grids, grids_per_chunk(maps.resolution, channels_, d_descriptors_.bytes()));
   reserve_maps(chunk, maps.cells_per_grid());
   return chunk;
 }
 
-void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out,
-                          std::size_t out_offset) {
+void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out, std::size_t out_offset) {
   const std::size_t cells = maps.cells_per_grid();
   const std::size_t map_offset = static_cast<std::size_t>(first) * cells * 3;
   d_vertices_.write(maps.cell_vertices.data() + map_offset, count * cells * 3);
@@ -125,8 +117,8 @@ void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer
   PATCHSEG_CL_CHECK(kernel_.setArg(4, static_cast<int>(cells)));
   PATCHSEG_CL_CHECK(kernel_.setArg(5, out.handle()));
   PATCHSEG_CL_CHECK(kernel_.setArg(6, static_cast<cl_ulong>(out_offset)));
-  PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
-      kernel_, ::cl::NullRange, ::cl::NDRange(cells, count), ::cl::NullRange));
+  PATCHSEG_CL_CHECK(
+      context_->queue().enqueueNDRangeKernel(kernel_, ::cl::NullRange, ::cl::NDRange(cells, count), ::cl::NullRange));
   ++last_chunks_;
 }
 
@@ -141,8 +133,8 @@ void ClRasterizer::rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out)
   }
 }
 
-void ClRasterizer::rasterize(const GridMaps& maps, std::span<const float> descriptors,
-                             int channels, std::vector<float>& out) {
+void ClRasterizer::rasterize(const GridMaps& maps, std::span<const float> descriptors, int channels,
+                             std::vector<float>& out) {
   set_descriptors(descriptors, channels);
   const std::size_t per_grid = static_cast<std::size_t>(channels) * maps.cells_per_grid();
   out.assign(static_cast<std::size_t>(maps.num_grids) * per_grid, 0.0f);

@@ -43,12 +43,9 @@ class ClRasterizer {
   // when the descriptor matrix alone exceeds the device's allocation limit.
   // descriptors: #V x C floats, row-major (vertex, channel), as for
   // reference_raster.
-  void rasterize(const GridMaps& maps, std::span<const float> descriptors, int channels,
-                 std::vector<float>& out);
-  void rasterize(const GridMaps& maps, const Eigen::Ref<const RasterDescriptors>& descriptors,
-                 std::vector<float>& out);
-  std::vector<float> rasterize(const GridMaps& maps,
-                               const Eigen::Ref<const RasterDescriptors>& descriptors);
+  void rasterize(const GridMaps& maps, std::span<const float> descriptors, int channels, std::vector<float>& out);
+  void rasterize(const GridMaps& maps, const Eigen::Ref<const RasterDescriptors>& descriptors, std::vector<float>& out);
+  std::vector<float> rasterize(const GridMaps& maps, const Eigen::Ref<const RasterDescriptors>& descriptors);
 
   // Batch use (the trainer's sample sources): the descriptor matrix stays on
   // the device and each batch of grids is rasterized straight into a device
@@ -72,8 +69,7 @@ class ClRasterizer {
   int prepare_chunks(const GridMaps& maps);
   // Uploads the maps of grids first .. first + count - 1 and launches the
   // kernel over them, writing from element `out_offset` of `out`.
-  void launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out,
-              std::size_t out_offset);
+  void launch(const GridMaps& maps, int first, int count, cl::Buffer<float>& out, std::size_t out_offset);
   // Grows the map buffers to hold `grids` grids.
   void reserve_maps(std::size_t grids, std::size_t cells);
 

@@ -19,9 +19,7 @@ struct GridMaps {
   // N: the vertex each grid is centred on.
   std::vector<std::int32_t> center_vertex;
 
-  std::size_t cells_per_grid() const {
-    return static_cast<std::size_t>(resolution) * resolution;
-  }
+  std::size_t cells_per_grid() const { return static_cast<std::size_t>(resolution) * resolution; }
 };
 
 // Grid row r, column c has its centre at x = -s + (c + 0.5) * 2s / R,

@@ -7,8 +7,7 @@
 
 namespace patchseg {
 
-std::vector<float> reference_raster(const GridMaps& maps, std::span<const float> descriptors,
-                                    int channels) {
+std::vector<float> reference_raster(const GridMaps& maps, std::span<const float> descriptors, int channels) {
   if (channels <= 0 || descriptors.size() % static_cast<std::size_t>(channels) != 0)
     throw Error("reference_raster: descriptor matrix of " + std::to_string(descriptors.size()) +
                 " values is not #V x " + std::to_string(channels));
@@ -18,24 +17,23 @@ std::vector<float> reference_raster(const GridMaps& maps, std::span<const float>
   if (maps.cell_vertices.size() != n * cells * 3 || maps.cell_weights.size() != n * cells * 3)
     throw Error("reference_raster: GridMaps arrays do not hold N x R x R x 3 entries");
   std::vector<float> out(static_cast<std::size_t>(n) * c_count * cells, 0.0f);
-  for (int g = 0; g < n; ++g) {          // grid
-    for (int row = 0; row < r; ++row) {  // cell row
+  for (int g = 0; g < n; ++g) {            // grid
+    for (int row = 0; row < r; ++row) {    // cell row
       for (int col = 0; col < r; ++col) {  // cell column
         const std::size_t cell = (static_cast<std::size_t>(g) * cells + row * r + col) * 3;
         if (maps.cell_vertices[cell] < 0) continue;  // empty cell stays 0
         for (int k = 0; k < 3; ++k) {
           const long long v = maps.cell_vertices[cell + k];
           if (v < 0 || v >= num_vertices)
-            throw Error("reference_raster: grid " + std::to_string(g) + " names vertex " +
-                        std::to_string(v) + " of " + std::to_string(num_vertices));
+            throw Error("reference_raster: grid " + std::to_string(g) + " names vertex " + std::to_string(v) + " of " +
+                        std::to_string(num_vertices));
         }
         for (int ch = 0; ch < c_count; ++ch) {  // channel
           double value = 0.0;
           for (int k = 0; k < 3; ++k)  // triangle corner
             value += static_cast<double>(maps.cell_weights[cell + k]) *
                      descriptors[static_cast<std::size_t>(maps.cell_vertices[cell + k]) * c_count + ch];
-          out[((static_cast<std::size_t>(g) * c_count + ch) * r + row) * r + col] =
-              static_cast<float>(value);
+          out[((static_cast<std::size_t>(g) * c_count + ch) * r + row) * r + col] = static_cast<float>(value);
         }
       }
     }
@@ -43,8 +41,7 @@ std::vector<float> reference_raster(const GridMaps& maps, std::span<const float>
   return out;
 }
 
-void mirror_raster_rows(std::span<float> values, int channels, int resolution,
-                        const std::vector<std::int32_t>& flags) {
+void mirror_raster_rows(std::span<float> values, int channels, int resolution, const std::vector<std::int32_t>& flags) {
   const std::size_t size = static_cast<std::size_t>(resolution);
   const std::size_t plane = size * size;
   if (values.size() != flags.size() * static_cast<std::size_t>(channels) * plane) {

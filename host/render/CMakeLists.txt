@@ -1,8 +1,9 @@
-# Sources of host/render: PNG output and a small software mesh renderer.
-target_sources(patchseg_host PRIVATE
-  rgb_image.cpp
-  png_writer.cpp
-  mesh_renderer.cpp
-  curve_plot.cpp
-  colormap.cpp
-)
+# host/render: PNG output, a small software mesh renderer, colour maps, curve plots.
+patchseg_host_module(render
+  SOURCES
+    rgb_image.cpp
+    png_writer.cpp
+    mesh_renderer.cpp
+    curve_plot.cpp
+    colormap.cpp
+  LINK PUBLIC PatchSeg::host_mesh PRIVATE PNG::PNG)

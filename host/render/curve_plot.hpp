@@ -22,7 +22,6 @@ struct CurvePanel {
 };
 
 // Width x height pixels per panel, panels left to right.
-RgbImage plot_curves(const std::vector<CurvePanel>& panels, int panel_width = 480,
-                     int panel_height = 320);
+RgbImage plot_curves(const std::vector<CurvePanel>& panels, int panel_width = 480, int panel_height = 320);
 
 }  // namespace patchseg

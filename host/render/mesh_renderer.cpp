@@ -21,8 +21,7 @@ namespace {
 MeshView upright_view(const TriangleMesh& mesh, double toward) {
   MeshView view;
   if (mesh.num_vertices() == 0) return view;
-  const Eigen::Vector3d extent =
-      (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).transpose();
+  const Eigen::Vector3d extent = (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).transpose();
   int up = 0, depth = 0;
   extent.maxCoeff(&up);
   extent.minCoeff(&depth);
@@ -64,8 +63,8 @@ RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
   std::vector<Eigen::Vector3d> screen(n);  // x, y in pixels, depth along forward
   for (int v = 0; v < n; ++v) {
     const Eigen::Vector3d d = mesh.vertex(v) - center;
-    screen[v] = Eigen::Vector3d(0.5 * options.width + scale * d.dot(right),
-                                0.5 * options.height - scale * d.dot(up), d.dot(forward));
+    screen[v] = Eigen::Vector3d(0.5 * options.width + scale * d.dot(right), 0.5 * options.height - scale * d.dot(up),
+                                d.dot(forward));
   }
   std::vector<double> depth(static_cast<std::size_t>(options.width) * options.height,
                             std::numeric_limits<double>::infinity());
@@ -75,10 +74,9 @@ RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
     const Eigen::Vector3d& c = screen[mesh.faces(f, 2)];
     const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (det == 0.0) continue;
-    const Eigen::Vector3d normal =
-        (mesh.vertex(mesh.faces(f, 1)) - mesh.vertex(mesh.faces(f, 0)))
-            .cross(mesh.vertex(mesh.faces(f, 2)) - mesh.vertex(mesh.faces(f, 0)))
-            .normalized();
+    const Eigen::Vector3d normal = (mesh.vertex(mesh.faces(f, 1)) - mesh.vertex(mesh.faces(f, 0)))
+                                       .cross(mesh.vertex(mesh.faces(f, 2)) - mesh.vertex(mesh.faces(f, 0)))
+                                       .normalized();
     const double shade = options.ambient + (1.0 - options.ambient) * std::abs(normal.dot(forward));
     Rgb color = face_colors[f];
     for (auto& channel : color) channel = static_cast<std::uint8_t>(std::clamp(channel * shade, 0.0, 255.0));

@@ -38,8 +38,8 @@ MeshView upright_front_view(const TriangleMesh& mesh);
 MeshView upright_back_view(const TriangleMesh& mesh);
 
 // Renders `mesh` with one colour per face (#F entries).
-RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors,
-                     const MeshView& view = {}, const MeshRenderOptions& options = {});
+RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& view = {},
+                     const MeshRenderOptions& options = {});
 
 // Two renders side by side, `left` then `right` (front and back, say).
 RgbImage render_side_by_side(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& left,

@@ -27,8 +27,7 @@ struct RgbImage {
 
 // Lines and shapes in pixel coordinates (x right, y down), clipped to the image.
 void draw_line(RgbImage& image, Eigen::Vector2d a, Eigen::Vector2d b, Rgb color);
-void fill_triangle(RgbImage& image, Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d c,
-                   Rgb color);
+void fill_triangle(RgbImage& image, Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d c, Rgb color);
 void draw_circle(RgbImage& image, Eigen::Vector2d center, double radius, Rgb color);
 
 // Copies `source` into `target` with its top-left corner at (x, y).

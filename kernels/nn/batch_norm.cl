@@ -40,11 +40,10 @@ __kernel void batch_norm_plane_moments(__global const float* x, const int planes
 // plane * sum (plane mean - mean)^2 (Chan et al.), var = M2 / M the biased
 // variance. Then the running statistics: running = (1 - momentum) running +
 // momentum batch, the running variance from the unbiased var * M / (M - 1).
-__kernel void batch_norm_merge_moments(__global const float* partial_mean,
-                                       __global const float* partial_m2, const int batch,
-                                       const int channels, const int plane, const float momentum,
-                                       __global float* mean, __global float* var,
-                                       __global float* running_mean, __global float* running_var) {
+__kernel void batch_norm_merge_moments(__global const float* partial_mean, __global const float* partial_m2,
+                                       const int batch, const int channels, const int plane, const float momentum,
+                                       __global float* mean, __global float* var, __global float* running_mean,
+                                       __global float* running_var) {
   const int c = get_global_id(0);
   if (c >= channels) return;
   float sum = 0.0f;
@@ -67,10 +66,9 @@ __kernel void batch_norm_merge_moments(__global const float* partial_mean,
 
 // y = gamma * (x - mean) * inv_std + beta with inv_std = 1 / sqrt(var + eps),
 // then max(y, 0) if relu. One work-item per plane.
-__kernel void batch_norm_forward(__global const float* x, __global const float* mean,
-                                 __global const float* var, __global const float* gamma,
-                                 __global const float* beta, const float eps, const int channels,
-                                 const int planes, const int plane, const int relu,
+__kernel void batch_norm_forward(__global const float* x, __global const float* mean, __global const float* var,
+                                 __global const float* gamma, __global const float* beta, const float eps,
+                                 const int channels, const int planes, const int plane, const int relu,
                                  __global float* y) {
   const int p = get_global_id(0);
   if (p >= planes) return;
@@ -88,15 +86,14 @@ __kernel void batch_norm_forward(__global const float* x, __global const float* 
 
 // The gradient reaching the batch norm: dy, or with relu dy where the output
 // y is positive.
-#define MASKED_GRAD4(i) (relu ? select((float4)0.0f, vload4(0, dy + (i)), vload4(0, y + (i)) > 0.0f) : vload4(0, dy + (i)))
+#define MASKED_GRAD4(i) \
+  (relu ? select((float4)0.0f, vload4(0, dy + (i)), vload4(0, y + (i)) > 0.0f) : vload4(0, dy + (i)))
 #define MASKED_GRAD(i) (relu ? (y[i] > 0.0f ? dy[i] : 0.0f) : dy[i])
 
 // Per plane: the sums of the gradient g and of g * (x - mean).
-__kernel void batch_norm_plane_grads(__global const float* x, __global const float* y,
-                                     __global const float* dy, __global const float* mean,
-                                     const int channels, const int planes, const int plane,
-                                     const int relu, __global float* partial_g,
-                                     __global float* partial_g_centered) {
+__kernel void batch_norm_plane_grads(__global const float* x, __global const float* y, __global const float* dy,
+                                     __global const float* mean, const int channels, const int planes, const int plane,
+                                     const int relu, __global float* partial_g, __global float* partial_g_centered) {
   const int p = get_global_id(0);
   if (p >= planes) return;
   const float mu = mean[p % channels];
@@ -121,11 +118,9 @@ __kernel void batch_norm_plane_grads(__global const float* x, __global const flo
 
 // Parameter gradients of channel c from its planes' sums, in sample order:
 // beta_grad = sum g, gamma_grad = sum g * xhat = inv_std * sum g * (x - mean).
-__kernel void batch_norm_merge_grads(__global const float* partial_g,
-                                     __global const float* partial_g_centered,
-                                     __global const float* var, const float eps, const int batch,
-                                     const int channels, __global float* gamma_grad,
-                                     __global float* beta_grad) {
+__kernel void batch_norm_merge_grads(__global const float* partial_g, __global const float* partial_g_centered,
+                                     __global const float* var, const float eps, const int batch, const int channels,
+                                     __global float* gamma_grad, __global float* beta_grad) {
   const int c = get_global_id(0);
   if (c >= channels) return;
   float g = 0.0f, gc = 0.0f;
@@ -141,14 +136,12 @@ __kernel void batch_norm_merge_grads(__global const float* partial_g,
 //   dx = gamma * inv_std * (g - (beta_grad + xhat * gamma_grad) / M)
 // Evaluation mode (fixed statistics): dx = gamma * inv_std * g.
 // One work-item per plane.
-__kernel void batch_norm_backward_input(__global const float* x, __global const float* y,
-                                        __global const float* dy, __global const float* mean,
-                                        __global const float* var, __global const float* gamma,
-                                        __global const float* gamma_grad,
-                                        __global const float* beta_grad, const float eps,
-                                        const int batch, const int channels, const int planes,
-                                        const int plane, const int relu, const int training,
-                                        __global float* dx) {
+__kernel void batch_norm_backward_input(__global const float* x, __global const float* y, __global const float* dy,
+                                        __global const float* mean, __global const float* var,
+                                        __global const float* gamma, __global const float* gamma_grad,
+                                        __global const float* beta_grad, const float eps, const int batch,
+                                        const int channels, const int planes, const int plane, const int relu,
+                                        const int training, __global float* dx) {
   const int p = get_global_id(0);
   if (p >= planes) return;
   const int c = p % channels;

@@ -5,8 +5,7 @@
 #endif
 
 // y[r][c] += bias[c] for a rows x cols matrix (fully connected layers).
-__kernel void bias_add_rows(__global float* y, __global const float* bias, const int rows,
-                            const int cols) {
+__kernel void bias_add_rows(__global float* y, __global const float* bias, const int rows, const int cols) {
   const int i = get_global_id(0);
   if (i >= rows * cols) return;
   y[i] += bias[i % cols];
@@ -14,8 +13,7 @@ __kernel void bias_add_rows(__global float* y, __global const float* bias, const
 
 // grad[c] = sum over r of dy[r][c] (fully connected bias gradient), one
 // work-item per column summing the rows in order.
-__kernel void column_sums(__global const float* dy, const int rows, const int cols,
-                          __global float* grad) {
+__kernel void column_sums(__global const float* dy, const int rows, const int cols, __global float* grad) {
   const int c = get_global_id(0);
   if (c >= cols) return;
   float sum = 0.0f;
@@ -28,8 +26,8 @@ __kernel void column_sums(__global const float* dy, const int rows, const int co
 // of Winograd's 16 slices).
 // One work-group of REDUCE_WG items per row: item l sums columns l,
 // l + REDUCE_WG, ... in order, then a fixed tree in local memory.
-__kernel __attribute__((reqd_work_group_size(REDUCE_WG, 1, 1)))
-void row_sums(__global const float* m, const int offset, const int cols, __global float* grad) {
+__kernel __attribute__((reqd_work_group_size(REDUCE_WG, 1, 1))) void row_sums(__global const float* m, const int offset,
+                                                                              const int cols, __global float* grad) {
   __local float partial[REDUCE_WG];
   const int l = get_local_id(0);
   const int r = get_group_id(0);

@@ -3,8 +3,8 @@
 // (k, n) plane of P = H*W contiguous values, looped.
 
 // t[k][n*P + p] = y[n][k][p]
-__kernel void conv_nkp_to_knp(__global const float* y, const int channels, const int plane,
-                              const int batch, __global float* t) {
+__kernel void conv_nkp_to_knp(__global const float* y, const int channels, const int plane, const int batch,
+                              __global float* t) {
   const int k = get_global_id(0);
   const int n = get_global_id(1);
   if (k >= channels) return;
@@ -18,10 +18,9 @@ __kernel void conv_nkp_to_knp(__global const float* y, const int channels, const
 // (running statistics) and the bias folded into one,
 //   scale[k] = gamma[k] / sqrt(var[k] + eps),
 //   offset[k] = beta[k] + scale[k] * (bias[k] - mean[k]).
-__kernel void conv_bn_eval_affine(__global const float* gamma, __global const float* beta,
-                                  __global const float* mean, __global const float* var,
-                                  const float eps, __global const float* bias, const int channels,
-                                  __global float* scale, __global float* offset) {
+__kernel void conv_bn_eval_affine(__global const float* gamma, __global const float* beta, __global const float* mean,
+                                  __global const float* var, const float eps, __global const float* bias,
+                                  const int channels, __global float* scale, __global float* offset) {
   const int k = get_global_id(0);
   if (k >= channels) return;
   const float s = gamma[k] / sqrt(var[k] + eps);
@@ -31,9 +30,8 @@ __kernel void conv_bn_eval_affine(__global const float* gamma, __global const fl
 
 // y[n][k][p] = f(scale[k] * t[k][n*P + p] + offset[k]), f the ReLU when
 // `relu` is non-zero, else the identity.
-__kernel void conv_knp_to_nkp_affine(__global const float* t, __global const float* scale,
-                                     __global const float* offset, const int relu,
-                                     const int channels, const int plane, const int batch,
+__kernel void conv_knp_to_nkp_affine(__global const float* t, __global const float* scale, __global const float* offset,
+                                     const int relu, const int channels, const int plane, const int batch,
                                      __global float* y) {
   const int k = get_global_id(0);
   const int n = get_global_id(1);

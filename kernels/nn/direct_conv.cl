@@ -25,9 +25,8 @@
 #endif
 
 // xp[n][c][i][j] = x[n][c][i-1][j-1] inside the image, 0 on the border.
-__kernel void direct_conv_pad_input(__global const float* x, const int height, const int width,
-                                    __global float* xp) {
-  const int i = get_global_id(0);  // padded row, 0 .. H+1
+__kernel void direct_conv_pad_input(__global const float* x, const int height, const int width, __global float* xp) {
+  const int i = get_global_id(0);      // padded row, 0 .. H+1
   const int plane = get_global_id(1);  // n * C + c
   const int padded_width = width + 2;
   __global float* dst = xp + ((size_t)plane * (height + 2) + i) * padded_width;
@@ -47,39 +46,36 @@ __kernel void direct_conv_pad_input(__global const float* x, const int height, c
 //   forward  wt[(c*9 + t)*Kp + k] = w[k][c][t]      (0 for k >= K), Kp = `padded`
 //   adjoint  wt[(k*9 + t)*Cp + c] = w[k][c][8 - t]  (0 for c >= C), Cp = `padded`
 // Work-item (lane = output channel of the convolution run, row = its input channel).
-__kernel void direct_conv_weights(__global const float* w, const int out_channels,
-                                  const int in_channels, const int padded, const int adjoint,
-                                  __global float* wt) {
+__kernel void direct_conv_weights(__global const float* w, const int out_channels, const int in_channels,
+                                  const int padded, const int adjoint, __global float* wt) {
   const int lane = get_global_id(0);
   const int row = get_global_id(1);
   const int lanes = adjoint ? in_channels : out_channels;
   for (int t = 0; t < 9; ++t) {
     float v = 0.0f;
     if (lane < lanes) {
-      v = adjoint ? w[((size_t)row * in_channels + lane) * 9 + 8 - t]
-                  : w[((size_t)lane * in_channels + row) * 9 + t];
+      v = adjoint ? w[((size_t)row * in_channels + lane) * 9 + 8 - t] : w[((size_t)lane * in_channels + row) * 9 + t];
     }
     wt[((size_t)row * 9 + t) * padded + lane] = v;
   }
 }
 
 // The 8 multiply-adds of one weight vector w with the 8 pixel values in v.
-#define DIRECT_FMA8(v)                                       \
-  a0 = fma((float16)((v).s0), w, a0);                        \
-  a1 = fma((float16)((v).s1), w, a1);                        \
-  a2 = fma((float16)((v).s2), w, a2);                        \
-  a3 = fma((float16)((v).s3), w, a3);                        \
-  a4 = fma((float16)((v).s4), w, a4);                        \
-  a5 = fma((float16)((v).s5), w, a5);                        \
-  a6 = fma((float16)((v).s6), w, a6);                        \
+#define DIRECT_FMA8(v)                \
+  a0 = fma((float16)((v).s0), w, a0); \
+  a1 = fma((float16)((v).s1), w, a1); \
+  a2 = fma((float16)((v).s2), w, a2); \
+  a3 = fma((float16)((v).s3), w, a3); \
+  a4 = fma((float16)((v).s4), w, a4); \
+  a5 = fma((float16)((v).s5), w, a5); \
+  a6 = fma((float16)((v).s6), w, a6); \
   a7 = fma((float16)((v).s7), w, a7);
 
 // y[n][k][p] = f(scale[k] * conv(x)[n][k][p] + offset[k]), f the ReLU when
 // `relu` is non-zero. Work-item (pixel group of 8, block of 16 channels).
-__kernel void direct_conv_forward(__global const float* xp, __global const float* wt,
-                                  __global const float* scale, __global const float* offset,
-                                  const int relu, const int in_channels, const int out_channels,
-                                  const int padded_out, const int height, const int width,
+__kernel void direct_conv_forward(__global const float* xp, __global const float* wt, __global const float* scale,
+                                  __global const float* offset, const int relu, const int in_channels,
+                                  const int out_channels, const int padded_out, const int height, const int width,
                                   const int pixels,  // N*H*W
                                   __global float* y) {
   const int group = get_global_id(0);
@@ -104,9 +100,8 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
     for (int t = 0; t < 9; ++t) {
       const float16 w = vload16(0, wc + t * padded_out);
       const int shift = channel + (t / 3) * padded_width + t % 3;
-      const float8 v = (float8)(xp[base[0] + shift], xp[base[1] + shift], xp[base[2] + shift],
-                                xp[base[3] + shift], xp[base[4] + shift], xp[base[5] + shift],
-                                xp[base[6] + shift], xp[base[7] + shift]);
+      const float8 v = (float8)(xp[base[0] + shift], xp[base[1] + shift], xp[base[2] + shift], xp[base[3] + shift],
+                                xp[base[4] + shift], xp[base[5] + shift], xp[base[6] + shift], xp[base[7] + shift]);
       DIRECT_FMA8(v)
     }
   }
@@ -129,22 +124,22 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
 // ROW_CHANNELS of 16 output channels, scalars broadcast to the lanes: wv(l)
 // the weight of channel l. The conditions are constants: the channels beyond
 // ROW_CHANNELS and their accumulators compile away.
-#define ROWS_FMA16(v, wv)                                               \
-  if (0 < ROW_CHANNELS) a0 = fma(v, (float16)(wv(0)), a0);              \
-  if (1 < ROW_CHANNELS) a1 = fma(v, (float16)(wv(1)), a1);              \
-  if (2 < ROW_CHANNELS) a2 = fma(v, (float16)(wv(2)), a2);              \
-  if (3 < ROW_CHANNELS) a3 = fma(v, (float16)(wv(3)), a3);              \
-  if (4 < ROW_CHANNELS) a4 = fma(v, (float16)(wv(4)), a4);              \
-  if (5 < ROW_CHANNELS) a5 = fma(v, (float16)(wv(5)), a5);              \
-  if (6 < ROW_CHANNELS) a6 = fma(v, (float16)(wv(6)), a6);              \
-  if (7 < ROW_CHANNELS) a7 = fma(v, (float16)(wv(7)), a7);              \
-  if (8 < ROW_CHANNELS) a8 = fma(v, (float16)(wv(8)), a8);              \
-  if (9 < ROW_CHANNELS) a9 = fma(v, (float16)(wv(9)), a9);              \
-  if (10 < ROW_CHANNELS) a10 = fma(v, (float16)(wv(10)), a10);          \
-  if (11 < ROW_CHANNELS) a11 = fma(v, (float16)(wv(11)), a11);          \
-  if (12 < ROW_CHANNELS) a12 = fma(v, (float16)(wv(12)), a12);          \
-  if (13 < ROW_CHANNELS) a13 = fma(v, (float16)(wv(13)), a13);          \
-  if (14 < ROW_CHANNELS) a14 = fma(v, (float16)(wv(14)), a14);          \
+#define ROWS_FMA16(v, wv)                                      \
+  if (0 < ROW_CHANNELS) a0 = fma(v, (float16)(wv(0)), a0);     \
+  if (1 < ROW_CHANNELS) a1 = fma(v, (float16)(wv(1)), a1);     \
+  if (2 < ROW_CHANNELS) a2 = fma(v, (float16)(wv(2)), a2);     \
+  if (3 < ROW_CHANNELS) a3 = fma(v, (float16)(wv(3)), a3);     \
+  if (4 < ROW_CHANNELS) a4 = fma(v, (float16)(wv(4)), a4);     \
+  if (5 < ROW_CHANNELS) a5 = fma(v, (float16)(wv(5)), a5);     \
+  if (6 < ROW_CHANNELS) a6 = fma(v, (float16)(wv(6)), a6);     \
+  if (7 < ROW_CHANNELS) a7 = fma(v, (float16)(wv(7)), a7);     \
+  if (8 < ROW_CHANNELS) a8 = fma(v, (float16)(wv(8)), a8);     \
+  if (9 < ROW_CHANNELS) a9 = fma(v, (float16)(wv(9)), a9);     \
+  if (10 < ROW_CHANNELS) a10 = fma(v, (float16)(wv(10)), a10); \
+  if (11 < ROW_CHANNELS) a11 = fma(v, (float16)(wv(11)), a11); \
+  if (12 < ROW_CHANNELS) a12 = fma(v, (float16)(wv(12)), a12); \
+  if (13 < ROW_CHANNELS) a13 = fma(v, (float16)(wv(13)), a13); \
+  if (14 < ROW_CHANNELS) a14 = fma(v, (float16)(wv(14)), a14); \
   if (15 < ROW_CHANNELS) a15 = fma(v, (float16)(wv(15)), a15);
 
 // The same convolution as direct_conv_forward with pixels in the vector
@@ -159,10 +154,9 @@ __kernel void direct_conv_forward(__global const float* xp, __global const float
 // keeps the compiler from merging the 16 adjacent scalars into a vector load
 // that it would then have to shuffle apart. The outputs are whole vectors of
 // a channel row. For width % 16 == 0, or width 8 with an even height.
-__kernel void direct_conv_forward_rows(__global const float* xp, __global const float* wt,
-                                       __global const float* scale, __global const float* offset,
-                                       const int relu, const int in_channels, const int out_channels,
-                                       const int padded_out, const int height, const int width,
+__kernel void direct_conv_forward_rows(__global const float* xp, __global const float* wt, __global const float* scale,
+                                       __global const float* offset, const int relu, const int in_channels,
+                                       const int out_channels, const int padded_out, const int height, const int width,
                                        const int pixels,  // N*H*W
                                        __global float* y) {
   const int first = get_global_id(0) * 16;
@@ -190,14 +184,15 @@ __kernel void direct_conv_forward_rows(__global const float* xp, __global const 
   }
   const int k0 = block * ROW_CHANNELS;
   __global float* dst = y + ((size_t)n * out_channels + k0) * plane + r;
-#define ROWS_STORE(l)                                                            \
-  if ((l) < ROW_CHANNELS && k0 + (l) < out_channels) {                            \
+#define ROWS_STORE(l)                                                               \
+  if ((l) < ROW_CHANNELS && k0 + (l) < out_channels) {                              \
     float16 o = fma(a##l, (float16)(scale[k0 + (l)]), (float16)(offset[k0 + (l)])); \
-    vstore16(relu ? fmax(o, 0.0f) : o, 0, dst + (size_t)(l) * plane);              \
+    vstore16(relu ? fmax(o, 0.0f) : o, 0, dst + (size_t)(l)*plane);                 \
   }
-  ROWS_STORE(0) ROWS_STORE(1) ROWS_STORE(2) ROWS_STORE(3) ROWS_STORE(4) ROWS_STORE(5) ROWS_STORE(6)
-  ROWS_STORE(7) ROWS_STORE(8) ROWS_STORE(9) ROWS_STORE(10) ROWS_STORE(11) ROWS_STORE(12)
-  ROWS_STORE(13) ROWS_STORE(14) ROWS_STORE(15)
+  // clang-format off
+  ROWS_STORE(0) ROWS_STORE(1) ROWS_STORE(2) ROWS_STORE(3) ROWS_STORE(4) ROWS_STORE(5) ROWS_STORE(6) ROWS_STORE(7)
+  ROWS_STORE(8) ROWS_STORE(9) ROWS_STORE(10) ROWS_STORE(11) ROWS_STORE(12) ROWS_STORE(13) ROWS_STORE(14) ROWS_STORE(15)
+  // clang-format on
 #undef ROWS_STORE
 }
 
@@ -205,8 +200,8 @@ __kernel void direct_conv_forward_rows(__global const float* xp, __global const 
 // summation order. dY is first laid out pixel-major, dyt[p][k] (p over N*H*W,
 // k padded to Kp with zeros), so that the 16 channels of a pixel are one
 // vector load.
-__kernel void direct_conv_grad_layout(__global const float* dy, const int channels, const int plane,
-                                      const int padded, __global float* dyt) {
+__kernel void direct_conv_grad_layout(__global const float* dy, const int channels, const int plane, const int padded,
+                                      __global float* dyt) {
   const int p = get_global_id(0);  // n * plane + r
   const int n = p / plane, r = p - n * plane;
   __global const float* src = dy + (size_t)n * channels * plane + r;
@@ -237,19 +232,17 @@ typedef float8 grad_vector;
 //   partial[chunk][c][t][k] = sum_{n in chunk, p} dY[n][k][p] xp[n][c][p + tap t],
 // and for c = 0 the bias sums partial_bias[chunk][k] = sum_{n in chunk, p} dY[n][k][p].
 // Work-item (c, chunk * blocks + block).
-__kernel void direct_conv_weight_partials(__global const float* xp, __global const float* dyt,
-                                          const int in_channels, const int padded,
-                                          const int height, const int width, const int batch,
-                                          const int images, __global float* partial,
-                                          __global float* partial_bias) {
+__kernel void direct_conv_weight_partials(__global const float* xp, __global const float* dyt, const int in_channels,
+                                          const int padded, const int height, const int width, const int batch,
+                                          const int images, __global float* partial, __global float* partial_bias) {
   const int c = get_global_id(0);
   const int blocks = padded / GRAD_LANES;
   const int chunk = get_global_id(1) / blocks, block = get_global_id(1) - chunk * blocks;
   const int first = chunk * images, last = min(first + images, batch);
   const int padded_width = width + 2;
   const int padded_plane = (height + 2) * padded_width;
-  grad_vector g0 = 0.0f, g1 = 0.0f, g2 = 0.0f, g3 = 0.0f, g4 = 0.0f, g5 = 0.0f, g6 = 0.0f, g7 = 0.0f,
-          g8 = 0.0f, gb = 0.0f;
+  grad_vector g0 = 0.0f, g1 = 0.0f, g2 = 0.0f, g3 = 0.0f, g4 = 0.0f, g5 = 0.0f, g6 = 0.0f, g7 = 0.0f, g8 = 0.0f,
+              gb = 0.0f;
   __global const float* d = dyt + (size_t)first * height * width * padded + block * GRAD_LANES;
   for (int n = first; n < last; ++n) {
     for (int i = 0; i < height; ++i) {
@@ -305,11 +298,9 @@ __kernel void direct_conv_weight_partials(__global const float* xp, __global con
 
 // dW[k][c][t] = sum_chunk partial[chunk][c][t][k] and db[k] = sum_chunk
 // partial_bias[chunk][k], chunks in order. Work-item (k, c).
-__kernel void direct_conv_weight_gradient(__global const float* partial,
-                                          __global const float* partial_bias,
-                                          const int out_channels, const int in_channels,
-                                          const int padded, const int chunks,
-                                          __global float* weight_grad, __global float* bias_grad) {
+__kernel void direct_conv_weight_gradient(__global const float* partial, __global const float* partial_bias,
+                                          const int out_channels, const int in_channels, const int padded,
+                                          const int chunks, __global float* weight_grad, __global float* bias_grad) {
   const int k = get_global_id(0);
   const int c = get_global_id(1);
   if (k >= out_channels) return;

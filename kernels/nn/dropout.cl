@@ -14,9 +14,8 @@ uint dropout_hash(uint x) {  // a 32-bit integer bijection (xor-shift-multiply)
   return x;
 }
 
-__kernel void dropout_forward(__global const float* x, const int n, const uint key,
-                              const float p, const float scale, __global float* mask,
-                              __global float* y) {
+__kernel void dropout_forward(__global const float* x, const int n, const uint key, const float p, const float scale,
+                              __global float* mask, __global float* y) {
   const int i = get_global_id(0);
   if (i >= n) return;
   const uint h = dropout_hash((uint)i ^ key);

@@ -11,8 +11,8 @@
 
 __kernel void im2col_3x3(__global const float* input,  // N x C x H x W
                          const int channels, const int height, const int width,
-                         const int columns,             // N*H*W
-                         __global float* col) {         // (C*9) x (N*H*W)
+                         const int columns,      // N*H*W
+                         __global float* col) {  // (C*9) x (N*H*W)
   const int y = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);
@@ -36,10 +36,10 @@ __kernel void im2col_3x3(__global const float* input,  // N x C x H x W
 // The adjoint of im2col_3x3: every input element gathers the (up to) 9 column
 // entries it was copied to, in the fixed order ky, kx, so no atomics are
 // needed and the result is deterministic. One work-item per row (y, c, n).
-__kernel void col2im_3x3(__global const float* col,   // (C*9) x (N*H*W)
+__kernel void col2im_3x3(__global const float* col,  // (C*9) x (N*H*W)
                          const int channels, const int height, const int width,
-                         const int columns,            // N*H*W
-                         __global float* input_grad) { // N x C x H x W
+                         const int columns,             // N*H*W
+                         __global float* input_grad) {  // N x C x H x W
   const int y = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);

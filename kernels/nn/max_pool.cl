@@ -4,8 +4,7 @@
 // One work-item per output row (oy, plane) with a loop along it.
 
 __kernel void max_pool_2x2_forward(__global const float* x, const int planes,  // N*C
-                                   const int height, const int width,
-                                   __global float* y, __global int* argmax) {
+                                   const int height, const int width, __global float* y, __global int* argmax) {
   const int oy = get_global_id(0);
   const int plane = get_global_id(1);
   const int ho = height / 2;
@@ -32,9 +31,8 @@ __kernel void max_pool_2x2_forward(__global const float* x, const int planes,  /
 // dx[j] = dy[o] when j is the argmax of output o's window, else 0. Windows do
 // not overlap, so every input element has at most one window: no atomics.
 // One work-item per input row (y, plane).
-__kernel void max_pool_2x2_backward(__global const float* dy, __global const int* argmax,
-                                    const int planes, const int height, const int width,
-                                    __global float* dx) {
+__kernel void max_pool_2x2_backward(__global const float* dy, __global const int* argmax, const int planes,
+                                    const int height, const int width, __global float* dx) {
   const int y = get_global_id(0);
   const int plane = get_global_id(1);
   if (y >= height || plane >= planes) return;

@@ -2,8 +2,8 @@
 // in every channel of sample n with flags[n] != 0, row r swaps with row
 // R - 1 - r. One work item per swapped pair; a middle row (odd R) stays.
 
-__kernel void mirror_rows(__global float* x, __global const int* flags, const int channels,
-                          const int size, const int pairs) {
+__kernel void mirror_rows(__global float* x, __global const int* flags, const int channels, const int size,
+                          const int pairs) {
   const int i = get_global_id(0);
   if (i >= pairs) return;
   const int pair_rows = size / 2;

@@ -3,9 +3,8 @@
 //   v = momentum * v + (g + weight_decay * w)
 //   w = w - learning_rate * v
 
-__kernel void sgd_momentum_step(__global float* w, __global const float* g, __global float* v,
-                                const int n, const float learning_rate, const float momentum,
-                                const float weight_decay) {
+__kernel void sgd_momentum_step(__global float* w, __global const float* g, __global float* v, const int n,
+                                const float learning_rate, const float momentum, const float weight_decay) {
   const int i = get_global_id(0);
   if (i >= n) return;
   const float d = g[i] + weight_decay * w[i];

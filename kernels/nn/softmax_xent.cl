@@ -2,8 +2,8 @@
 // Numerically stable: the row maximum is subtracted before exponentiation and
 // the loss is log(sum exp(z - max)) - (z_label - max).
 
-__kernel void softmax_xent_forward(__global const float* logits, __global const int* labels,
-                                   const int rows, const int classes,
+__kernel void softmax_xent_forward(__global const float* logits, __global const int* labels, const int rows,
+                                   const int classes,
                                    __global float* probabilities,  // rows x classes
                                    __global float* row_loss) {     // rows
   const int r = get_global_id(0);
@@ -24,8 +24,7 @@ __kernel void softmax_xent_forward(__global const float* logits, __global const 
 }
 
 // Mean of the row losses, summed in row order by one work-item.
-__kernel void softmax_xent_mean(__global const float* row_loss, const int rows,
-                                __global float* loss) {
+__kernel void softmax_xent_mean(__global const float* row_loss, const int rows, __global float* loss) {
   if (get_global_id(0) != 0) return;
   float sum = 0.0f;
   for (int r = 0; r < rows; ++r) sum += row_loss[r];
@@ -33,8 +32,7 @@ __kernel void softmax_xent_mean(__global const float* row_loss, const int rows,
 }
 
 // d(mean loss)/dz = (p - onehot(label)) / rows.
-__kernel void softmax_xent_backward(__global const float* probabilities,
-                                    __global const int* labels, const int rows,
+__kernel void softmax_xent_backward(__global const float* probabilities, __global const int* labels, const int rows,
                                     const int classes, __global float* dz) {
   const int i = get_global_id(0);
   if (i >= rows * classes) return;

@@ -27,9 +27,8 @@
 
 // U[xi][k][c] = (G g G^T)[xi], G = [1 0 0; 1/2 1/2 1/2; 1/2 -1/2 1/2; 0 0 1].
 __kernel void winograd_weight_transform(__global const float* weight,  // K x C x 3 x 3
-                                        const int out_channels, const int in_channels,
-                                        const int slice,
-                                        __global float* u) {            // 16 x K x C
+                                        const int out_channels, const int in_channels, const int slice,
+                                        __global float* u) {  // 16 x K x C
   const int c = get_global_id(0);
   const int k = get_global_id(1);
   if (c >= in_channels) return;
@@ -54,8 +53,7 @@ __kernel void winograd_weight_transform(__global const float* weight,  // K x C 
 
 // dW[k][c] = G^T dU[.][k][c] G, the adjoint of winograd_weight_transform.
 __kernel void winograd_weight_gradient(__global const float* du,  // 16 x K x C
-                                       const int out_channels, const int in_channels,
-                                       const int slice,
+                                       const int out_channels, const int in_channels, const int slice,
                                        __global float* weight_grad) {  // K x C x 3 x 3
   const int c = get_global_id(0);
   const int k = get_global_id(1);
@@ -83,9 +81,9 @@ __kernel void winograd_weight_gradient(__global const float* du,  // 16 x K x C
 // the two it shares with the tile before.
 __kernel void winograd_input_transform(__global const float* input,  // N x C x H x W
                                        const int channels, const int height, const int width,
-                                       const int columns,              // N*T
+                                       const int columns,  // N*T
                                        const int slice,
-                                       __global float* v) {            // 16 x C x (N*T)
+                                       __global float* v) {  // 16 x C x (N*T)
   const int ty = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);
@@ -137,16 +135,22 @@ __kernel void winograd_input_transform(__global const float* input,  // N x C x 
     out[13 * (size_t)slice] = b3 + e3;
     out[14 * (size_t)slice] = e3 - b3;
     out[15 * (size_t)slice] = b3 - f3;
-    a0 = e0; a1 = e1; a2 = e2; a3 = e3;
-    b0 = f0; b1 = f1; b2 = f2; b3 = f3;
+    a0 = e0;
+    a1 = e1;
+    a2 = e2;
+    a3 = e3;
+    b0 = f0;
+    b1 = f1;
+    b2 = f2;
+    b3 = f3;
   }
 }
 
 // In place, per tile: dV[.][c][col] -> dd = B dV B^T (the 4 x 4 input-tile
 // gradient, still in the 16 x C x (N*T) layout), for winograd_input_gradient.
 __kernel void winograd_tile_gradient(__global float* v,  // 16 x C x (N*T)
-                                     const int channels, const int tiles_h, const int tiles_w,
-                                     const int columns, const int slice) {
+                                     const int channels, const int tiles_h, const int tiles_w, const int columns,
+                                     const int slice) {
   const int ty = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);
@@ -176,9 +180,8 @@ __kernel void winograd_tile_gradient(__global float* v,  // 16 x C x (N*T)
 // increasing order, of their dd at the pixel's place in the tile. One
 // work-item per image row (y, c, n).
 __kernel void winograd_input_gradient(__global const float* dd,  // 16 x C x (N*T)
-                                      const int channels, const int height, const int width,
-                                      const int columns, const int slice,
-                                      __global float* input_grad) {
+                                      const int channels, const int height, const int width, const int columns,
+                                      const int slice, __global float* input_grad) {
   const int y = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);
@@ -208,9 +211,9 @@ __kernel void winograd_input_gradient(__global const float* dd,  // 16 x C x (N*
 // identity: the bias (scale 1, offset b) or an evaluation-mode batch norm and
 // ReLU folded in (conv_bn_eval_affine in conv_layout.cl).
 __kernel void winograd_output_transform(__global const float* m,  // 16 x K x (N*T)
-                                        __global const float* scale, __global const float* offset,
-                                        const int relu, const int channels, const int height,
-                                        const int width, const int columns, const int slice,
+                                        __global const float* scale, __global const float* offset, const int relu,
+                                        const int channels, const int height, const int width, const int columns,
+                                        const int slice,
                                         __global float* output) {  // N x K x H x W
   const int ty = get_global_id(0);
   const int k = get_global_id(1);
@@ -245,8 +248,8 @@ __kernel void winograd_output_transform(__global const float* m,  // 16 x K x (N
 // dM[.][k][n*T + t] = A dY_tile A^T, the adjoint of the output transform
 // (scale 1, no ReLU: the training-mode convolution).
 __kernel void winograd_output_gradient(__global const float* output_grad,  // N x K x H x W
-                                       const int channels, const int height, const int width,
-                                       const int columns, const int slice,
+                                       const int channels, const int height, const int width, const int columns,
+                                       const int slice,
                                        __global float* dm) {  // 16 x K x (N*T)
   const int ty = get_global_id(0);
   const int k = get_global_id(1);

@@ -55,9 +55,8 @@ inline void winograd4_at(const float* m, float* y) {
 
 // U[xi][k][c] = (G g G^T)[xi].
 __kernel void winograd4_weight_transform(__global const float* weight,  // K x C x 3 x 3
-                                         const int out_channels, const int in_channels,
-                                         const int slice,
-                                         __global float* u) {            // 36 x K x C
+                                         const int out_channels, const int in_channels, const int slice,
+                                         __global float* u) {  // 36 x K x C
   const int c = get_global_id(0);
   const int k = get_global_id(1);
   if (c >= in_channels || k >= out_channels) return;
@@ -83,9 +82,9 @@ __kernel void winograd4_weight_transform(__global const float* weight,  // K x C
 // tile row can lie outside the image (H and W are multiples of 4).
 __kernel void winograd4_input_transform(__global const float* input,  // N x C x H x W
                                         const int channels, const int height, const int width,
-                                        const int columns,              // N*T
+                                        const int columns,  // N*T
                                         const int slice,
-                                        __global float* v) {            // 36 x C x (N*T)
+                                        __global float* v) {  // 36 x C x (N*T)
   const int ty = get_global_id(0);
   const int c = get_global_id(1);
   const int n = get_global_id(2);
@@ -143,9 +142,9 @@ __kernel void winograd4_input_transform(__global const float* input,  // N x C x
 // ReLU when `relu` is non-zero, else the identity (winograd_output_transform's
 // affine map: the bias, or an evaluation-mode batch norm folded in).
 __kernel void winograd4_output_transform(__global const float* m,  // 36 x K x (N*T)
-                                         __global const float* scale, __global const float* offset,
-                                         const int relu, const int channels, const int height,
-                                         const int width, const int columns, const int slice,
+                                         __global const float* scale, __global const float* offset, const int relu,
+                                         const int channels, const int height, const int width, const int columns,
+                                         const int slice,
                                          __global float* output) {  // N x K x H x W
   const int ty = get_global_id(0);
   const int k = get_global_id(1);

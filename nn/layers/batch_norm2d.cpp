@@ -11,10 +11,8 @@ BatchNorm2d::BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOpti
     : context_(&context), channels_(channels), options_(options), relu_(relu) {
   if (channels <= 0) throw Error("batch_norm2d: channel count must be positive");
   const Shape c_shape{channels, 1, 1, 1};
-  gamma_ = {"gamma", Tensor(context, c_shape, std::vector<float>(channels, 1.0f)),
-            Tensor(context, c_shape)};
-  beta_ = {"beta", Tensor(context, c_shape, std::vector<float>(channels, 0.0f)),
-           Tensor(context, c_shape)};
+  gamma_ = {"gamma", Tensor(context, c_shape, std::vector<float>(channels, 1.0f)), Tensor(context, c_shape)};
+  beta_ = {"beta", Tensor(context, c_shape, std::vector<float>(channels, 0.0f)), Tensor(context, c_shape)};
   running_mean_ = Tensor(context, c_shape, std::vector<float>(channels, 0.0f));
   running_var_ = Tensor(context, c_shape, std::vector<float>(channels, 1.0f));
   batch_mean_ = Tensor(context, c_shape, std::vector<float>(channels, 0.0f));
@@ -29,8 +27,8 @@ BatchNorm2d::BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOpti
 
 Shape BatchNorm2d::output_shape(const Shape& input) const {
   if (input.c != channels_) {
-    throw Error("batch_norm2d: input has " + std::to_string(input.c) +
-                " channels, layer expects " + std::to_string(channels_));
+    throw Error("batch_norm2d: input has " + std::to_string(input.c) + " channels, layer expects " +
+                std::to_string(channels_));
   }
   return input;
 }
@@ -77,15 +75,15 @@ const Tensor& BatchNorm2d::backward(const Tensor& output_grad) {
   const Tensor& mean = mode_ == Mode::kTrain ? batch_mean_ : running_mean_;
   const Tensor& var = mode_ == Mode::kTrain ? batch_var_ : running_var_;
   const int relu = relu_ ? 1 : 0;
-  set_args(plane_grads_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), s.c, planes,
-           plane, relu, partial_a_.handle(), partial_b_.handle());
+  set_args(plane_grads_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), s.c, planes, plane,
+           relu, partial_a_.handle(), partial_b_.handle());
   context_->enqueue_1d(plane_grads_, planes);
   set_args(merge_grads_, partial_a_.handle(), partial_b_.handle(), var.handle(), options_.eps, s.n, s.c,
            gamma_.grad.handle(), beta_.grad.handle());
   context_->enqueue_1d(merge_grads_, channels_);
-  set_args(backward_input_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(),
-           var.handle(), gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, s.n,
-           s.c, planes, plane, relu, mode_ == Mode::kTrain ? 1 : 0, input_grad_.handle());
+  set_args(backward_input_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), var.handle(),
+           gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, s.n, s.c, planes, plane,
+           relu, mode_ == Mode::kTrain ? 1 : 0, input_grad_.handle());
   context_->enqueue_1d(backward_input_, planes);
   return input_grad_;
 }

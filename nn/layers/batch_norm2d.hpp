@@ -26,8 +26,7 @@ struct BatchNormOptions {
 class BatchNorm2d final : public Layer {
  public:
   // gamma 1, beta 0, running mean 0, running variance 1.
-  BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options = {},
-              bool relu = false);
+  BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options = {}, bool relu = false);
 
   std::string name() const override { return relu_ ? "batch_norm2d_relu" : "batch_norm2d"; }
   Shape output_shape(const Shape& input) const override;

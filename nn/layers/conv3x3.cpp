@@ -41,7 +41,7 @@ bool direct_wins(const cl::DeviceInfo& device, int in_channels, int out_channels
 
 using cl::set_args;
 
-constexpr int kTileSlots = 16;      // the 4 x 4 tile of Winograd F(2x2, 3x3)
+constexpr int kTileSlots = 16;     // the 4 x 4 tile of Winograd F(2x2, 3x3)
 constexpr int kTileSlots4x4 = 36;  // the 6 x 6 tile of F(4x4, 3x3)
 // The slot whose row of dM sums to the bias gradient: with A^T = [1 1 1 0;
 // 0 1 -1 -1], A^T e_1 = (1, 1), so the sum of a 2 x 2 output tile of dY is
@@ -88,9 +88,11 @@ GemmBatch batch_of_slices(int a, int b, int c, int slices = kTileSlots) {
 
 }  // namespace
 
-constexpr NamedValue<ConvAlgorithm> kAlgorithmNames[] = {
-    {ConvAlgorithm::kAuto, "auto"}, {ConvAlgorithm::kIm2col, "im2col"}, {ConvAlgorithm::kWinograd, "winograd"},
-    {ConvAlgorithm::kWinograd2x2, "winograd2x2"}, {ConvAlgorithm::kDirect, "direct"}};
+constexpr NamedValue<ConvAlgorithm> kAlgorithmNames[] = {{ConvAlgorithm::kAuto, "auto"},
+                                                         {ConvAlgorithm::kIm2col, "im2col"},
+                                                         {ConvAlgorithm::kWinograd, "winograd"},
+                                                         {ConvAlgorithm::kWinograd2x2, "winograd2x2"},
+                                                         {ConvAlgorithm::kDirect, "direct"}};
 
 ConvAlgorithm parse_conv_algorithm(const std::string& name) {
   return value_named(kAlgorithmNames, name, "convolution algorithm");
@@ -102,19 +104,17 @@ ConvAlgorithm conv_algorithm() { return algorithm_choice(); }
 
 void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice() = algorithm; }
 
-Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels,
-                 std::uint64_t seed)
+Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels, std::uint64_t seed)
     : context_(&context), in_channels_(in_channels), out_channels_(out_channels) {
   if (in_channels <= 0 || out_channels <= 0) {
-    throw Error("conv3x3: channel counts must be positive, got " + std::to_string(in_channels) +
-                " -> " + std::to_string(out_channels));
+    throw Error("conv3x3: channel counts must be positive, got " + std::to_string(in_channels) + " -> " +
+                std::to_string(out_channels));
   }
   const Shape w_shape{out_channels, in_channels, 3, 3};
   weight_ = {"weight", Tensor(context, w_shape, he_normal(w_shape.count(), in_channels * 9, seed)),
              Tensor(context, w_shape)};
   const Shape b_shape{out_channels, 1, 1, 1};
-  bias_ = {"bias", Tensor(context, b_shape, std::vector<float>(out_channels, 0.0f)),
-           Tensor(context, b_shape)};
+  bias_ = {"bias", Tensor(context, b_shape, std::vector<float>(out_channels, 0.0f)), Tensor(context, b_shape)};
   im2col_ = context.kernel("nn/im2col.cl", "im2col_3x3");
   col2im_ = context.kernel("nn/im2col.cl", "col2im_3x3");
   to_knp_ = context.kernel("nn/conv_layout.cl", "conv_nkp_to_knp");
@@ -156,9 +156,9 @@ void Conv3x3::set_affine(BatchNorm2d* bn) {
     offset_.buffer().copy_from(bias_.value.buffer());
     return;
   }
-  set_args(eval_affine_, bn->gamma().value.handle(), bn->beta().value.handle(),
-           bn->running_mean().handle(), bn->running_var().handle(), bn->options().eps,
-           bias_.value.handle(), out_channels_, scale_.handle(), offset_.handle());
+  set_args(eval_affine_, bn->gamma().value.handle(), bn->beta().value.handle(), bn->running_mean().handle(),
+           bn->running_var().handle(), bn->options().eps, bias_.value.handle(), out_channels_, scale_.handle(),
+           offset_.handle());
   context_->enqueue_1d(eval_affine_, out_channels_);
 }
 
@@ -167,9 +167,9 @@ void Conv3x3::convolve(const Tensor& input, bool relu, bool inference) {
   const ConvAlgorithm algorithm = conv_algorithm();
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
-  const bool direct = algorithm == ConvAlgorithm::kDirect ||
-                      (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
-                       direct_wins(context_->info(), in_channels_, out_channels_, s.h, s.w));
+  const bool direct =
+      algorithm == ConvAlgorithm::kDirect || (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
+                                              direct_wins(context_->info(), in_channels_, out_channels_, s.h, s.w));
   direct_ = direct;
   if (direct) {
     run_direct(input, false, scale_, offset_, relu_flag, output_);
@@ -189,10 +189,10 @@ void Conv3x3::convolve(const Tensor& input, bool relu, bool inference) {
   reserve(product_, *context_, static_cast<std::size_t>(out_channels_) * columns);
   set_args(im2col_, input.handle(), s.c, s.h, s.w, columns, lowered_.handle());
   context_->enqueue_3d(im2col_, s.h, s.c, s.n);
-  gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f,
-       weight_.value.buffer(), rows, lowered_, columns, 0.0f, product_, columns);
-  set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
-           out_channels_, s.h * s.w, s.n, output_.handle());
+  gemm(Transpose::kNo, Transpose::kNo, out_channels_, columns, rows, 1.0f, weight_.value.buffer(), rows, lowered_,
+       columns, 0.0f, product_, columns);
+  set_args(to_nkp_affine_, product_.handle(), scale_.handle(), offset_.handle(), relu_flag, out_channels_, s.h * s.w,
+           s.n, output_.handle());
   context_->enqueue_2d(to_nkp_affine_, out_channels_, s.n);
 }
 
@@ -209,16 +209,14 @@ void Conv3x3::winograd_forward(const Tensor& input, int tile, int relu_flag) {
   reserve(lowered_, *context_, static_cast<std::size_t>(slots) * v_slice);
   reserve(product_, *context_, static_cast<std::size_t>(slots) * m_slice);
   reserve(weights, *context_, static_cast<std::size_t>(slots) * weight_slice_);
-  set_args(weight_transform, weight_.value.handle(), out_channels_, in_channels_, weight_slice_,
-           weights.handle());
+  set_args(weight_transform, weight_.value.handle(), out_channels_, in_channels_, weight_slice_, weights.handle());
   context_->enqueue_2d(weight_transform, in_channels_, out_channels_);
   set_args(input_transform, input.handle(), s.c, s.h, s.w, columns, v_slice, lowered_.handle());
   context_->enqueue_3d(input_transform, s.h / tile, s.c, s.n);
-  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f, weights,
-               in_channels_, lowered_, columns, 0.0f, product_, columns,
-               batch_of_slices(weight_slice_, v_slice, m_slice, slots));
-  set_args(output_transform, product_.handle(), scale_.handle(), offset_.handle(), relu_flag,
-           out_channels_, s.h, s.w, columns, m_slice, output_.handle());
+  gemm_batched(Transpose::kNo, Transpose::kNo, out_channels_, columns, in_channels_, 1.0f, weights, in_channels_,
+               lowered_, columns, 0.0f, product_, columns, batch_of_slices(weight_slice_, v_slice, m_slice, slots));
+  set_args(output_transform, product_.handle(), scale_.handle(), offset_.handle(), relu_flag, out_channels_, s.h, s.w,
+           columns, m_slice, output_.handle());
   context_->enqueue_3d(output_transform, s.h / tile, out_channels_, s.n);
 }
 
@@ -232,11 +230,9 @@ void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
   direct_shape_ = shape;
   // Every kernel from the one program built with these options, so the file
   // is compiled once per shape.
-  const std::string options = "-DROW_CHANNELS=" + std::to_string(shape.row_channels) +
-                              " -DGRAD_LANES=" + std::to_string(shape.gradient_lanes);
-  const auto direct_kernel = [&](const char* name) {
-    return context_->kernel("nn/direct_conv.cl", name, options);
-  };
+  const std::string options =
+      "-DROW_CHANNELS=" + std::to_string(shape.row_channels) + " -DGRAD_LANES=" + std::to_string(shape.gradient_lanes);
+  const auto direct_kernel = [&](const char* name) { return context_->kernel("nn/direct_conv.cl", name, options); };
   direct_pad_ = direct_kernel("direct_conv_pad_input");
   direct_weight_layout_ = direct_kernel("direct_conv_weights");
   direct_forward_ = direct_kernel("direct_conv_forward");
@@ -246,12 +242,10 @@ void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
   direct_weight_grad_ = direct_kernel("direct_conv_weight_gradient");
 }
 
-int Conv3x3::padded_channels(int channels) {
-  return (channels + kDirectBlock - 1) / kDirectBlock * kDirectBlock;
-}
+int Conv3x3::padded_channels(int channels) { return (channels + kDirectBlock - 1) / kDirectBlock * kDirectBlock; }
 
-void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
-                         int relu_flag, Tensor& output) {
+void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset, int relu_flag,
+                         Tensor& output) {
   constexpr int kPixels = 8;  // direct_conv.cl's DIRECT_PIXELS
   // Work-groups of a few pixel groups: PoCL's own choice vectorizes across
   // work-items and runs the kernel's vector code 1.5-2 times slower.
@@ -269,8 +263,8 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
   reserve(direct_weight_, *context_, static_cast<std::size_t>(from) * 9 * padded_to + kDirectBlock);
   set_args(direct_pad_, input.handle(), s.h, s.w, padded_.handle());
   context_->enqueue_2d(direct_pad_, s.h + 2, static_cast<std::size_t>(s.n) * from);
-  set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_to,
-           adjoint ? 1 : 0, direct_weight_.handle());
+  set_args(direct_weight_layout_, weight_.value.handle(), out_channels_, in_channels_, padded_to, adjoint ? 1 : 0,
+           direct_weight_.handle());
   context_->enqueue_2d(direct_weight_layout_, padded_to, from);
   const int pixels = s.n * s.h * s.w;
   const bool rows = s.w % 16 == 0 || (s.w == 8 && s.h % 2 == 0);
@@ -278,10 +272,9 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
   const std::size_t group_pixels = rows ? 16 : kPixels;
   const int channel_block = rows ? direct_shape_.row_channels : kDirectBlock;
   const std::size_t groups = (static_cast<std::size_t>(pixels) + group_pixels - 1) / group_pixels;
-  set_args(kernel, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(),
-           relu_flag, from, to, padded_to, s.h, s.w, pixels, output.handle());
-  context_->enqueue_2d(kernel,
-                       (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
+  set_args(kernel, padded_.handle(), direct_weight_.handle(), scale.handle(), offset.handle(), relu_flag, from, to,
+           padded_to, s.h, s.w, pixels, output.handle());
+  context_->enqueue_2d(kernel, (groups + kGroupsPerWorkGroup - 1) / kGroupsPerWorkGroup * kGroupsPerWorkGroup,
                        (padded_to + channel_block - 1) / channel_block, kGroupsPerWorkGroup, 1);
 }
 
@@ -333,8 +326,8 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
 void Conv3x3::sum_bias_gradient(int offset, int columns) {
   const std::size_t group = reduction_work_group(*context_);
   set_args(row_sums_, product_.handle(), offset, columns, bias_.grad.handle());
-  PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
-      row_sums_, ::cl::NullRange, ::cl::NDRange(group * out_channels_), ::cl::NDRange(group)));
+  PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(row_sums_, ::cl::NullRange,
+                                                           ::cl::NDRange(group * out_channels_), ::cl::NDRange(group)));
 }
 
 void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
@@ -345,12 +338,12 @@ void Conv3x3::backward_im2col(const Tensor& output_grad, const Shape& s) {
   context_->enqueue_2d(to_knp_, out_channels_, s.n);
   sum_bias_gradient(0, columns);
   // dW (K x C*9) = dY' (K x NHW) * col^T
-  gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, product_, columns,
-       lowered_, columns, 0.0f, weight_.grad.buffer(), rows);
+  gemm(Transpose::kNo, Transpose::kYes, out_channels_, rows, columns, 1.0f, product_, columns, lowered_, columns, 0.0f,
+       weight_.grad.buffer(), rows);
   if (!input_gradient_) return;
   // dcol (C*9 x NHW) = W^T * dY', written over col
-  gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f,
-       weight_.value.buffer(), rows, product_, columns, 0.0f, lowered_, columns);
+  gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f, weight_.value.buffer(), rows, product_,
+       columns, 0.0f, lowered_, columns);
   set_args(col2im_, lowered_.handle(), s.c, s.h, s.w, columns, input_grad_.handle());
   context_->enqueue_3d(col2im_, s.h, s.c, s.n);
 }
@@ -367,15 +360,14 @@ void Conv3x3::backward_direct(const Tensor& output_grad, const Shape& s) {
   const int chunks = (s.n + images - 1) / images;
   reserve(weight_partials_, *context_, static_cast<std::size_t>(chunks) * in_channels_ * 9 * padded_out);
   reserve(bias_partials_, *context_, static_cast<std::size_t>(chunks) * padded_out);
-  set_args(direct_grad_layout_, output_grad.handle(), out_channels_, plane, padded_out,
-           output_grad_by_pixel_.handle());
+  set_args(direct_grad_layout_, output_grad.handle(), out_channels_, plane, padded_out, output_grad_by_pixel_.handle());
   context_->enqueue_1d(direct_grad_layout_, pixels);
   // padded_ still holds the forward's zero-bordered input.
-  set_args(direct_weight_partials_, padded_.handle(), output_grad_by_pixel_.handle(), in_channels_,
-           padded_out, s.h, s.w, s.n, images, weight_partials_.handle(), bias_partials_.handle());
+  set_args(direct_weight_partials_, padded_.handle(), output_grad_by_pixel_.handle(), in_channels_, padded_out, s.h,
+           s.w, s.n, images, weight_partials_.handle(), bias_partials_.handle());
   context_->enqueue_2d(direct_weight_partials_, in_channels_, static_cast<std::size_t>(chunks) * blocks, 1, 1);
-  set_args(direct_weight_grad_, weight_partials_.handle(), bias_partials_.handle(), out_channels_,
-           in_channels_, padded_out, chunks, weight_.grad.handle(), bias_.grad.handle());
+  set_args(direct_weight_grad_, weight_partials_.handle(), bias_partials_.handle(), out_channels_, in_channels_,
+           padded_out, chunks, weight_.grad.handle(), bias_.grad.handle());
   context_->enqueue_2d(direct_weight_grad_, out_channels_, in_channels_);
   // Last: the adjoint overwrites padded_ with the zero-bordered dY.
   if (input_gradient_) run_direct(output_grad, true, unit_scale_, zero_offset_, 0, input_grad_);
@@ -385,26 +377,23 @@ void Conv3x3::backward_winograd(const Tensor& output_grad, const Shape& s) {
   const int columns = s.n * (s.h / 2) * (s.w / 2);
   const int v_slice = tile_slice(in_channels_, columns), m_slice = tile_slice(out_channels_, columns);
   // dM = A dY A^T per tile
-  set_args(wino_output_grad_, output_grad.handle(), out_channels_, s.h, s.w, columns, m_slice,
-           product_.handle());
+  set_args(wino_output_grad_, output_grad.handle(), out_channels_, s.h, s.w, columns, m_slice, product_.handle());
   context_->enqueue_3d(wino_output_grad_, s.h / 2, out_channels_, s.n);
   sum_bias_gradient(kBiasSlot * m_slice, columns);
   // dU[xi] (K x C) = dM[xi] (K x NT) * V[xi]^T, then dW = G^T dU G
-  gemm_batched(Transpose::kNo, Transpose::kYes, out_channels_, in_channels_, columns, 1.0f,
-               product_, columns, lowered_, columns, 0.0f, winograd_weight_grad_, in_channels_,
-               batch_of_slices(m_slice, v_slice, weight_slice_));
-  set_args(wino_weight_grad_, winograd_weight_grad_.handle(), out_channels_, in_channels_,
-           weight_slice_, weight_.grad.handle());
+  gemm_batched(Transpose::kNo, Transpose::kYes, out_channels_, in_channels_, columns, 1.0f, product_, columns, lowered_,
+               columns, 0.0f, winograd_weight_grad_, in_channels_, batch_of_slices(m_slice, v_slice, weight_slice_));
+  set_args(wino_weight_grad_, winograd_weight_grad_.handle(), out_channels_, in_channels_, weight_slice_,
+           weight_.grad.handle());
   context_->enqueue_2d(wino_weight_grad_, in_channels_, out_channels_);
   if (!input_gradient_) return;
   // dV[xi] (C x NT) = U[xi]^T dM[xi], over V; then B dV B^T per tile, gathered per pixel
-  gemm_batched(Transpose::kYes, Transpose::kNo, in_channels_, columns, out_channels_, 1.0f,
-               winograd_weight_, in_channels_, product_, columns, 0.0f, lowered_, columns,
+  gemm_batched(Transpose::kYes, Transpose::kNo, in_channels_, columns, out_channels_, 1.0f, winograd_weight_,
+               in_channels_, product_, columns, 0.0f, lowered_, columns,
                batch_of_slices(weight_slice_, m_slice, v_slice));
   set_args(wino_tile_grad_, lowered_.handle(), in_channels_, s.h / 2, s.w / 2, columns, v_slice);
   context_->enqueue_3d(wino_tile_grad_, s.h / 2, in_channels_, s.n);
-  set_args(wino_input_grad_, lowered_.handle(), in_channels_, s.h, s.w, columns, v_slice,
-           input_grad_.handle());
+  set_args(wino_input_grad_, lowered_.handle(), in_channels_, s.h, s.w, columns, v_slice, input_grad_.handle());
   context_->enqueue_3d(wino_input_grad_, s.h, in_channels_, s.n);
 }
 

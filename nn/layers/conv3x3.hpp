@@ -48,7 +48,7 @@ enum class ConvAlgorithm {
   // in inference F(4x4) wherever H and W are multiples of 4.
   kWinograd,
   kWinograd2x2,  // kWinograd with F(2x2) in inference too
-  kDirect,  // direct everywhere
+  kDirect,       // direct everywhere
 };
 
 // "auto", "im2col", "winograd", "winograd2x2" or "direct"; throws patchseg::Error on another name.
@@ -110,13 +110,13 @@ class Conv3x3 final : public Layer {
   void winograd_forward(const Tensor& input, int tile, int relu_flag);
   // The direct kernel on `input` (N x C x H x W, or dY for `adjoint`, the
   // input gradient): output = f(scale * conv + offset) per output channel.
-  void run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset,
-                  int relu_flag, Tensor& output);
+  void run_direct(const Tensor& input, bool adjoint, const Tensor& scale, const Tensor& offset, int relu_flag,
+                  Tensor& output);
   void backward_im2col(const Tensor& output_grad, const Shape& s);
   void backward_winograd(const Tensor& output_grad, const Shape& s);
   // dW and db by the direct kernels (no lowering), then dx by the adjoint.
   void backward_direct(const Tensor& output_grad, const Shape& s);
-  static constexpr int kDirectBlock = 16;  // output channels a work-item holds (a float16)
+  static constexpr int kDirectBlock = 16;    // output channels a work-item holds (a float16)
   static int padded_channels(int channels);  // rounded up to kDirectBlock
   void sum_bias_gradient(int offset, int columns);
 
@@ -124,7 +124,7 @@ class Conv3x3 final : public Layer {
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
   bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
-  bool direct_ = false;  // whether the last forward was direct (its backward is then too)
+  bool direct_ = false;    // whether the last forward was direct (its backward is then too)
   DirectKernelShape direct_shape_;
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
@@ -144,11 +144,11 @@ class Conv3x3 final : public Layer {
   // Backward of a direct layer: dY pixel-major (N*H*W x Kp) and the per-image
   // sums of the weight (N x C x 9 x Kp) and bias (N x Kp) gradients.
   cl::Buffer<float> output_grad_by_pixel_, weight_partials_, bias_partials_;
-  int weight_slice_ = 0;  // elements between their slices
+  int weight_slice_ = 0;   // elements between their slices
   Tensor scale_, offset_;  // K
   ::cl::Kernel im2col_, col2im_, to_knp_, row_sums_, eval_affine_, to_nkp_affine_;
-  ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_,
-      wino_output_, wino_output_grad_;
+  ::cl::Kernel wino_weight_, wino_weight_grad_, wino_input_, wino_tile_grad_, wino_input_grad_, wino_output_,
+      wino_output_grad_;
   ::cl::Kernel wino4_weight_, wino4_input_, wino4_output_;
   ::cl::Kernel direct_pad_, direct_weight_layout_, direct_forward_, direct_forward_rows_, direct_grad_layout_,
       direct_weight_partials_, direct_weight_grad_;

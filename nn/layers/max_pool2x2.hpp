@@ -12,9 +12,7 @@ class MaxPool2x2 final : public Layer {
  public:
   explicit MaxPool2x2(cl::DeviceContext& context);
   std::string name() const override { return "max_pool2x2"; }
-  Shape output_shape(const Shape& input) const override {
-    return {input.n, input.c, input.h / 2, input.w / 2};
-  }
+  Shape output_shape(const Shape& input) const override { return {input.n, input.c, input.h / 2, input.w / 2}; }
   const Tensor& forward(const Tensor& input, Mode mode) override;
   const Tensor& backward(const Tensor& output_grad) override;
   // Flat input index of each output's maximum (N x C x H/2 x W/2), after forward.

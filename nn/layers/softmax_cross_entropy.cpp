@@ -19,13 +19,13 @@ float SoftmaxCrossEntropy::forward(const Tensor& logits, const std::vector<int>&
   const int classes = static_cast<int>(s.sample_size());
   if (rows <= 0 || classes <= 0) throw Error("softmax_cross_entropy: empty logits " + s.str());
   if (labels.size() != static_cast<std::size_t>(rows)) {
-    throw Error("softmax_cross_entropy: " + std::to_string(labels.size()) + " labels for " +
-                std::to_string(rows) + " samples");
+    throw Error("softmax_cross_entropy: " + std::to_string(labels.size()) + " labels for " + std::to_string(rows) +
+                " samples");
   }
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (labels[i] < 0 || labels[i] >= classes) {
-      throw Error("softmax_cross_entropy: label " + std::to_string(labels[i]) + " of sample " +
-                  std::to_string(i) + " is outside [0, " + std::to_string(classes) + ")");
+      throw Error("softmax_cross_entropy: label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
+                  " is outside [0, " + std::to_string(classes) + ")");
     }
   }
   logits_shape_ = s;

@@ -22,9 +22,7 @@ constexpr int kBlockWidth[kBlocks] = {64, 128, 256, 512, 512};
 constexpr int kHeadWidth = 512;  // fc6/fc7 width at multiplier 1 (see the header)
 constexpr int kMinChannels = 8;
 
-int scaled(int base, double width) {
-  return std::max(kMinChannels, static_cast<int>(std::lround(base * width)));
-}
+int scaled(int base, double width) { return std::max(kMinChannels, static_cast<int>(std::lround(base * width))); }
 
 // SplitMix64 of (seed, layer index): independent, reproducible per-layer seeds.
 std::uint64_t layer_seed(std::uint64_t seed, std::uint64_t index) {
@@ -54,8 +52,8 @@ void validate(const Vgg16Options& o) {
   if (!(o.width > 0.0) || !std::isfinite(o.width)) fail("width must be positive, got " + std::to_string(o.width));
   if (o.pools < 0 || o.pools > kBlocks) fail("pools must be in [0, 5], got " + std::to_string(o.pools));
   if (o.input_size <= 0 || o.input_size % (1 << o.pools) != 0) {
-    fail("input_size " + std::to_string(o.input_size) + " is not divisible by 2^pools = " +
-         std::to_string(1 << o.pools) + " (use fewer pools for this grid size)");
+    fail("input_size " + std::to_string(o.input_size) +
+         " is not divisible by 2^pools = " + std::to_string(1 << o.pools) + " (use fewer pools for this grid size)");
   }
   if (o.head_hidden < 0) fail("head_hidden must be >= 0, got " + std::to_string(o.head_hidden));
   if (!(o.dropout >= 0.0f && o.dropout < 1.0f)) fail("dropout must be in [0, 1), got " + std::to_string(o.dropout));
@@ -63,14 +61,13 @@ void validate(const Vgg16Options& o) {
 
 std::string describe(const Vgg16Options& o) {
   std::ostringstream s;
-  s << "vgg16 width " << o.width << (o.batch_norm ? " bn" : " no-bn") << " input " << o.input_channels
-    << "x" << o.input_size << "x" << o.input_size << " pools " << o.pools << " head "
-    << vgg16_head_hidden(o) << " classes " << o.classes;
+  s << "vgg16 width " << o.width << (o.batch_norm ? " bn" : " no-bn") << " input " << o.input_channels << "x"
+    << o.input_size << "x" << o.input_size << " pools " << o.pools << " head " << vgg16_head_hidden(o) << " classes "
+    << o.classes;
   return s.str();
 }
 
-Vgg16::Vgg16(cl::DeviceContext& context, Vgg16Options options)
-    : context_(&context), options_(options) {
+Vgg16::Vgg16(cl::DeviceContext& context, Vgg16Options options) : context_(&context), options_(options) {
   validate(options_);
   const std::vector<int> channels = vgg16_conv_channels(options_);
   std::uint64_t index = 0;  // layer index for seeds
@@ -101,8 +98,7 @@ Vgg16::Vgg16(cl::DeviceContext& context, Vgg16Options options)
     add("fc" + n, std::make_unique<Linear>(context, f, hidden, layer_seed(options_.seed, index++)));
     add("relu" + n, std::make_unique<Relu>(context));
     if (options_.dropout > 0.0f) {
-      add("drop" + n, std::make_unique<Dropout>(context, options_.dropout,
-                                                layer_seed(options_.seed, index++)));
+      add("drop" + n, std::make_unique<Dropout>(context, options_.dropout, layer_seed(options_.seed, index++)));
     }
     f = hidden;
   }
@@ -121,10 +117,8 @@ Shape Vgg16::input_shape(int batch) const {
 
 const Tensor& Vgg16::forward(const Tensor& input) {
   const Shape& s = input.shape();
-  if (s.n < 1 || s.c != options_.input_channels || s.h != options_.input_size ||
-      s.w != options_.input_size) {
-    throw Error("vgg16: input is " + s.str() + ", the model expects N x " +
-                input_shape(1).str().substr(2));
+  if (s.n < 1 || s.c != options_.input_channels || s.h != options_.input_size || s.w != options_.input_size) {
+    throw Error("vgg16: input is " + s.str() + ", the model expects N x " + input_shape(1).str().substr(2));
   }
   const Tensor* x = &input;
   for (std::size_t i = 0; i < named_layers_.size(); ++i) {

@@ -53,7 +53,7 @@ struct Vgg16Options {
   int pools = 5;
   // Hidden width H of fc6 and fc7; 0 means max(8, round(512 * width)).
   int head_hidden = 0;
-  float dropout = 0.5f;  // drop probability after fc6 and fc7 (VGG's); 0 removes them
+  float dropout = 0.5f;    // drop probability after fc6 and fc7 (VGG's); 0 removes them
   std::uint64_t seed = 1;  // He initialization and dropout masks
 };
 

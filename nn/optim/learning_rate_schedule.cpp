@@ -19,15 +19,15 @@ ScheduleKind parse_schedule_kind(const std::string& name) {
 
 double LearningRateSchedule::rate(int epoch, int epochs) const {
   if (epochs <= 0 || epoch < 0 || epoch >= epochs) {
-    throw Error("learning rate schedule: epoch " + std::to_string(epoch) + " is outside [0, " +
-                std::to_string(epochs) + ")");
+    throw Error("learning rate schedule: epoch " + std::to_string(epoch) + " is outside [0, " + std::to_string(epochs) +
+                ")");
   }
   if (epochs == 1 || kind == ScheduleKind::kConstant) return start;
   const double t = static_cast<double>(epoch) / static_cast<double>(epochs - 1);
   if (kind == ScheduleKind::kLinear) return start + (end - start) * t;
   if (!(start > 0.0 && end > 0.0)) {
-    throw Error("learning rate schedule: exponential decay needs positive rates, got " +
-                std::to_string(start) + " -> " + std::to_string(end));
+    throw Error("learning rate schedule: exponential decay needs positive rates, got " + std::to_string(start) +
+                " -> " + std::to_string(end));
   }
   // The last epoch gets exactly `end`.
   if (epoch == epochs - 1) return end;

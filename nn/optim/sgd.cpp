@@ -6,9 +6,7 @@
 namespace patchseg::nn {
 
 Sgd::Sgd(cl::DeviceContext& context, SgdOptions options)
-    : context_(&context),
-      options_(options),
-      step_(context.kernel("nn/sgd.cl", "sgd_momentum_step")) {}
+    : context_(&context), options_(options), step_(context.kernel("nn/sgd.cl", "sgd_momentum_step")) {}
 
 void Sgd::step(const std::vector<Parameter*>& parameters) {
   for (Parameter* p : parameters) {
@@ -38,9 +36,8 @@ const Tensor& Sgd::velocity(const Parameter& parameter) const {
 
 void Sgd::set_velocity(const Parameter& parameter, const std::vector<float>& values) {
   if (values.size() != parameter.value.size()) {
-    throw Error("sgd: velocity of " + parameter.name + " needs " +
-                std::to_string(parameter.value.size()) + " values, got " +
-                std::to_string(values.size()));
+    throw Error("sgd: velocity of " + parameter.name + " needs " + std::to_string(parameter.value.size()) +
+                " values, got " + std::to_string(values.size()));
   }
   auto it = velocity_.find(&parameter);
   if (it == velocity_.end()) {

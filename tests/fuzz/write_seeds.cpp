@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "pipeline/preprocess_cache.hpp"
 #include "nn/checkpoint.hpp"
+#include "pipeline/preprocess_cache.hpp"
 
 namespace {
 

@@ -24,13 +24,19 @@ allowed() {
 
 allowed nn host/core/ host/cl/ nn/
 allowed pipeline host/ nn/ pipeline/
+# host/, as linked in host/*/CMakeLists.txt.
 allowed host/core host/core/
-allowed host/cl host/core/ host/cl/
 allowed host/mesh host/core/ host/mesh/
+allowed host/cl host/core/ host/cl/
+allowed host/geodesic host/core/ host/mesh/ host/geodesic/
+allowed host/geometry host/core/ host/mesh/ host/geometry/
+allowed host/patch host/core/ host/mesh/ host/geodesic/ host/patch/
+allowed host/param host/core/ host/mesh/ host/geodesic/ host/geometry/ host/patch/ host/param/
+allowed host/raster host/core/ host/cl/ host/raster/
+allowed host/grid_maps host/core/ host/mesh/ host/cl/ host/geodesic/ host/geometry/ host/patch/ host/param/ \
+  host/raster/ host/grid_maps/
+allowed host/descriptors host/core/ host/mesh/ host/geodesic/ host/geometry/ host/descriptors/
 allowed host/dataset host/core/ host/mesh/ host/dataset/
 allowed host/eval host/core/ host/mesh/ host/dataset/ host/eval/
-allowed host/geodesic host/core/ host/mesh/ host/geodesic/
 allowed host/render host/core/ host/mesh/ host/render/
-allowed host/patch host/core/ host/mesh/ host/geodesic/ host/patch/
-allowed host/descriptors host/core/ host/mesh/ host/geodesic/ host/descriptors/
 exit "$status"

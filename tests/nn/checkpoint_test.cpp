@@ -5,11 +5,11 @@
 
 #include <cstdio>
 #include <cstring>
-#include <random>
-#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -102,8 +102,7 @@ void check_load_fails(const fs::path& p, const std::string& message_part) {
 
 }  // namespace
 
-TEST_CASE("checkpoint round trip restores model, momentum and training state bit for bit",
-          "[nn][checkpoint]") {
+TEST_CASE("checkpoint round trip restores model, momentum and training state bit for bit", "[nn][checkpoint]") {
   Vgg16 a(device(), tiny_vgg16());
   Sgd sgd_a(device());
   train_one_step(a, sgd_a);
@@ -199,8 +198,8 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
     check_load_fails(p, "checksum mismatch");
   }
   SECTION("truncated in the payload, the header and the preamble, and empty") {
-    for (const std::size_t size : {bytes.size() - 1, bytes.size() / 2, std::size_t{100},
-                                   std::size_t{39}, std::size_t{4}, std::size_t{0}}) {
+    for (const std::size_t size :
+         {bytes.size() - 1, bytes.size() / 2, std::size_t{100}, std::size_t{39}, std::size_t{4}, std::size_t{0}}) {
       const fs::path p = checkpoint_temp_path("truncated_" + std::to_string(size) + ".ckpt");
       write_bytes(p, bytes.substr(0, size));
       check_load_fails(p, "truncated checkpoint");

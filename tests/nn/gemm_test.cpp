@@ -13,9 +13,8 @@ using namespace patchseg::nn::testing;
 namespace {
 
 // C = alpha op(A) op(B) + beta C in double, row-major with leading dimensions.
-std::vector<double> reference_gemm(bool ta, bool tb, int m, int n, int k, double alpha,
-                                   const std::vector<float>& a, int lda,
-                                   const std::vector<float>& b, int ldb, double beta,
+std::vector<double> reference_gemm(bool ta, bool tb, int m, int n, int k, double alpha, const std::vector<float>& a,
+                                   int lda, const std::vector<float>& b, int ldb, double beta,
                                    const std::vector<float>& c, int ldc) {
   std::vector<double> out(c.begin(), c.end());
   for (int i = 0; i < m; ++i) {
@@ -38,9 +37,12 @@ std::vector<double> reference_gemm(bool ta, bool tb, int m, int n, int k, double
 TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
-  struct Case { int m, n, k, pad; float alpha, beta; };
-  const Case cases[] = {{1, 1, 1, 0, 1.0f, 0.0f}, {7, 5, 3, 2, 0.5f, 0.0f},
-                        {33, 17, 65, 0, 1.0f, 0.75f}, {64, 129, 31, 3, -1.0f, 1.0f}};
+  struct Case {
+    int m, n, k, pad;
+    float alpha, beta;
+  };
+  const Case cases[] = {
+      {1, 1, 1, 0, 1.0f, 0.0f}, {7, 5, 3, 2, 0.5f, 0.0f}, {33, 17, 65, 0, 1.0f, 0.75f}, {64, 129, 31, 3, -1.0f, 1.0f}};
   std::uint64_t seed = 900;
   for (const Case& t : cases) {
     for (const bool ta : {false, true}) {
@@ -51,20 +53,18 @@ TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
         const auto b = random_values(static_cast<std::size_t>(b_rows) * ldb, -1.0f, 1.0f, ++seed);
         const auto c = random_values(static_cast<std::size_t>(t.m) * ldc, -1.0f, 1.0f, ++seed);
         patchseg::cl::Buffer<float> da(device(), a), db(device(), b), dc(device(), c);
-        gemm(ta ? Transpose::kYes : Transpose::kNo, tb ? Transpose::kYes : Transpose::kNo, t.m,
-             t.n, t.k, t.alpha, da, lda, db, ldb, t.beta, dc, ldc);
+        gemm(ta ? Transpose::kYes : Transpose::kNo, tb ? Transpose::kYes : Transpose::kNo, t.m, t.n, t.k, t.alpha, da,
+             lda, db, ldb, t.beta, dc, ldc);
         const auto want = reference_gemm(ta, tb, t.m, t.n, t.k, t.alpha, a, lda, b, ldb, t.beta, c, ldc);
         check_close(std::string(gemm_backend_name(backend)) + " gemm " + std::to_string(t.m) + "x" +
-                        std::to_string(t.n) + "x" + std::to_string(t.k) + (ta ? " At" : "") +
-                        (tb ? " Bt" : ""),
+                        std::to_string(t.n) + "x" + std::to_string(t.k) + (ta ? " At" : "") + (tb ? " Bt" : ""),
                     dc.read(), want, Tolerance{1e-5, 1e-5});
       }
     }
   }
 }
 
-TEST_CASE("OpenBLAS kernels: only the Prescott fallback is replaced, never the user's choice",
-          "[nn][gemm]") {
+TEST_CASE("OpenBLAS kernels: only the Prescott fallback is replaced, never the user's choice", "[nn][gemm]") {
   CHECK(openblas_kernels_to_switch_to("Prescott", "", "SkylakeX") == "SkylakeX");
   CHECK(openblas_kernels_to_switch_to("Prescott", "", "Haswell") == "Haswell");
   CHECK(openblas_kernels_to_switch_to("Prescott", "Prescott", "Haswell").empty());
@@ -74,8 +74,7 @@ TEST_CASE("OpenBLAS kernels: only the Prescott fallback is replaced, never the u
 }
 
 // Also run with OPENBLAS_CORETYPE=Haswell set (tests/nn/CMakeLists.txt).
-TEST_CASE("host GEMMs run the user's OpenBLAS kernels, else never the Prescott fallback on a newer CPU",
-          "[nn][gemm]") {
+TEST_CASE("host GEMMs run the user's OpenBLAS kernels, else never the Prescott fallback on a newer CPU", "[nn][gemm]") {
   // The test main selected the kernels with the user's choice; later calls change nothing.
   const std::string asked = patchseg::testing::test_settings().openblas_coretype;
   const std::string kernels = openblas_kernels_in_use();
@@ -118,8 +117,7 @@ TEST_CASE("gemm rejects buffers smaller than the shapes", "[nn][gemm]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
   patchseg::cl::Buffer<float> a(device(), 6), b(device(), 6), c(device(), 3);
-  CHECK_THROWS_AS(gemm(Transpose::kNo, Transpose::kNo, 2, 2, 3, 1.0f, a, 3, b, 2, 0.0f, c, 2),
-                  patchseg::Error);
+  CHECK_THROWS_AS(gemm(Transpose::kNo, Transpose::kNo, 2, 2, 3, 1.0f, a, 3, b, 2, 0.0f, c, 2), patchseg::Error);
 }
 
 TEST_CASE("batched gemm equals one gemm per matrix on both backends", "[nn][gemm]") {
@@ -143,13 +141,13 @@ TEST_CASE("batched gemm equals one gemm per matrix on both backends", "[nn][gemm
     };
     const auto want = reference_gemm(true, false, m, n, k, 1.0, part(a, i * stride_a, k * m), m,
                                      part(b, i * stride_b, k * n), n, 0.5, part(c, i * stride_c, m * n), n);
-    check_close(std::string(gemm_backend_name(backend)) + " batch " + std::to_string(i),
-                part(got, i * stride_c, m * n), want, Tolerance{1e-5, 1e-5});
+    check_close(std::string(gemm_backend_name(backend)) + " batch " + std::to_string(i), part(got, i * stride_c, m * n),
+                want, Tolerance{1e-5, 1e-5});
     // The padding between matrices is left as it was.
     for (std::size_t p = i * stride_c + m * n; p < (i + 1) * stride_c; ++p) CHECK(got[p] == c[p]);
   }
   patchseg::cl::Buffer<float> short_c(device(), 2 * stride_c);
-  CHECK_THROWS_AS(gemm_batched(Transpose::kYes, Transpose::kNo, m, n, k, 1.0f, da, m, db, n, 0.0f, short_c,
-                               n, GemmBatch{count, stride_a, stride_b, stride_c}),
+  CHECK_THROWS_AS(gemm_batched(Transpose::kYes, Transpose::kNo, m, n, k, 1.0f, da, m, db, n, 0.0f, short_c, n,
+                               GemmBatch{count, stride_a, stride_b, stride_c}),
                   patchseg::Error);
 }

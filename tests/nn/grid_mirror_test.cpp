@@ -1,8 +1,8 @@
 // The device mirror of input grids against the host reference
 // (mirror_raster_rows), for even and odd resolutions and mixed flags.
 
-#include "host/raster/reference_raster.hpp"
 #include "nn/grid_mirror.hpp"
+#include "host/raster/reference_raster.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg::nn;

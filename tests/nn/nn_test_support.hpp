@@ -14,9 +14,9 @@
 
 #include "nn/gemm.hpp"
 #include "nn/layers/conv3x3.hpp"
-#include "tests/support/op_description.hpp"
 #include "nn/tensor.hpp"
 #include "tests/support/cl_test_device.hpp"
+#include "tests/support/op_description.hpp"
 
 namespace patchseg::nn::testing {
 
@@ -30,8 +30,7 @@ inline std::vector<float> random_values(std::size_t count, float lo, float hi, s
   return v;
 }
 
-inline std::vector<double> random_doubles(std::size_t count, double lo, double hi,
-                                          std::uint64_t seed) {
+inline std::vector<double> random_doubles(std::size_t count, double lo, double hi, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> value(lo, hi);
   std::vector<double> v(count);
@@ -56,18 +55,13 @@ class ScopedChoice {
 using ScopedGemmBackend = ScopedChoice<GemmBackend, gemm_backend, set_gemm_backend>;
 using ScopedConvAlgorithm = ScopedChoice<ConvAlgorithm, conv_algorithm, set_conv_algorithm>;
 
-inline std::vector<double> to_double(const std::vector<float>& v) {
-  return std::vector<double>(v.begin(), v.end());
-}
+inline std::vector<double> to_double(const std::vector<float>& v) { return std::vector<double>(v.begin(), v.end()); }
 
-inline Tensor make_tensor(Shape shape, const std::vector<float>& values) {
-  return Tensor(device(), shape, values);
-}
+inline Tensor make_tensor(Shape shape, const std::vector<float>& values) { return Tensor(device(), shape, values); }
 
 // Counts the elements outside `tol`; reports the first few with the label.
 template <typename T>
-void check_close(const std::string& label, const std::vector<float>& got, const std::vector<T>& want,
-                 Tolerance tol) {
+void check_close(const std::string& label, const std::vector<float>& got, const std::vector<T>& want, Tolerance tol) {
   INFO(label);
   REQUIRE(got.size() == want.size());
   std::size_t bad = 0;
@@ -83,8 +77,8 @@ void check_close(const std::string& label, const std::vector<float>& got, const 
 // d f / d x_i by central differences at `x` for every i, compared with
 // `analytic` under tolerances::kFiniteDifference.
 inline void check_finite_differences(const std::string& label,
-                                     const std::function<double(const std::vector<double>&)>& f,
-                                     std::vector<double> x, const std::vector<double>& analytic) {
+                                     const std::function<double(const std::vector<double>&)>& f, std::vector<double> x,
+                                     const std::vector<double>& analytic) {
   INFO(label);
   REQUIRE(x.size() == analytic.size());
   const double h = tolerances::kFiniteDifferenceStep;
@@ -98,8 +92,7 @@ inline void check_finite_differences(const std::string& label,
     x[i] = saved;
     const double numeric = (up - down) / (2 * h);
     if (!tolerances::kFiniteDifference.accepts(analytic[i], numeric) && bad++ < 5) {
-      UNSCOPED_INFO(label << ": element " << i << " analytic " << analytic[i] << " numeric "
-                          << numeric);
+      UNSCOPED_INFO(label << ": element " << i << " analytic " << analytic[i] << " numeric " << numeric);
     }
   }
   CHECK(bad == 0);

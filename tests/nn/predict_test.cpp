@@ -19,7 +19,7 @@ TEST_CASE("softmax_rows and argmax_rows on known values", "[nn][predict]") {
   const std::vector<float> p = softmax_rows(z, 2);
   CHECK(p[0] == Approx(0.25));
   CHECK(p[1] == Approx(0.75));
-  CHECK(p[2] == Approx(0.5));  // no overflow
+  CHECK(p[2] == Approx(0.5));                          // no overflow
   CHECK(argmax_rows(z, 2) == std::vector<int>{1, 0});  // first of a tie
 }
 

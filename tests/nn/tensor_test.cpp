@@ -29,7 +29,9 @@ TEST_CASE("Tensor shapes, uploads, reshape and ensure", "[nn][tensor]") {
 }
 
 TEST_CASE("gemm matches a double loop for every transpose combination", "[nn][gemm]") {
-  struct Dims { int m, n, k; };
+  struct Dims {
+    int m, n, k;
+  };
   std::uint64_t seed = 900;
   for (const Dims d : {Dims{1, 1, 1}, Dims{7, 13, 5}, Dims{65, 3, 67}, Dims{2, 129, 31}}) {
     for (Transpose ta : {Transpose::kNo, Transpose::kYes}) {
@@ -52,9 +54,8 @@ TEST_CASE("gemm matches a double loop for every transpose combination", "[nn][ge
             }
             want[i * d.n + j] = 0.5 * sum + 2.0 * c0[i * d.n + j];
           }
-        check_close("gemm m=" + std::to_string(d.m) + " n=" + std::to_string(d.n) +
-                        " k=" + std::to_string(d.k) + " ta=" + std::to_string(int(ta)) +
-                        " tb=" + std::to_string(int(tb)),
+        check_close("gemm m=" + std::to_string(d.m) + " n=" + std::to_string(d.n) + " k=" + std::to_string(d.k) +
+                        " ta=" + std::to_string(int(ta)) + " tb=" + std::to_string(int(tb)),
                     dc.read(), want, tolerances::kDeviceFloat);
       }
     }

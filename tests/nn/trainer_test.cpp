@@ -110,15 +110,15 @@ TEST_CASE("a tiny vgg16 learns a separable pattern data set", "[nn][trainer]") {
   const std::vector<EpochRecord> records = trainer.fit(train, &validation);
   REQUIRE(records.size() == 4u);
   for (const EpochRecord& r : records) {
-    INFO("epoch " << r.epoch << " lr " << r.learning_rate << " loss " << r.loss << " acc "
-                  << r.accuracy << " val " << r.validation_loss << " / " << r.validation_accuracy);
+    INFO("epoch " << r.epoch << " lr " << r.learning_rate << " loss " << r.loss << " acc " << r.accuracy << " val "
+                  << r.validation_loss << " / " << r.validation_accuracy);
     CHECK(r.samples == 192u);
     CHECK(r.validated);
     UNSCOPED_INFO("epoch " << r.epoch << " loss " << r.loss << " acc " << r.accuracy << " val acc "
                            << r.validation_accuracy);
   }
   CHECK(records.back().loss < 0.5 * records.front().loss);
-  CHECK(records.back().accuracy >= 0.6);            // chance is 0.125
+  CHECK(records.back().accuracy >= 0.6);  // chance is 0.125
   CHECK(records.back().validation_accuracy >= 0.6);
   CHECK(reports == 4 * 3);
   CHECK(trainer.state().epoch == 4);
@@ -155,9 +155,10 @@ TEST_CASE("the training log is read by its column names", "[nn][trainer]") {
     out << text;
   };
   // Columns in another order, and an epoch without validation.
-  write("loss,epoch,accuracy,samples,learning_rate,seconds,validation_accuracy,validation_loss\n"
-        "1.5,0,0.25,64,0.01,2.5,0.5,1.25\n"
-        "1.0,1,0.5,64,0.005,2.0,,\n");
+  write(
+      "loss,epoch,accuracy,samples,learning_rate,seconds,validation_accuracy,validation_loss\n"
+      "1.5,0,0.25,64,0.01,2.5,0.5,1.25\n"
+      "1.0,1,0.5,64,0.005,2.0,,\n");
   const std::vector<EpochRecord> r = read_training_log(path);
   REQUIRE(r.size() == 2);
   CHECK(r[0].loss == 1.5);
@@ -263,9 +264,9 @@ TEST_CASE("resume rejects a checkpoint of other training options", "[nn][trainer
   TrainerOptions changed = o;
   changed.batch_size = 16;
   Trainer t(model, quiet(changed));
-  CHECK_THROWS_WITH(t.resume(o.checkpoint_path),
-                    Catch::Contains(o.checkpoint_path) &&
-                        Catch::Contains("batch_size 8 in the checkpoint, 16 in the options"));
+  CHECK_THROWS_WITH(
+      t.resume(o.checkpoint_path),
+      Catch::Contains(o.checkpoint_path) && Catch::Contains("batch_size 8 in the checkpoint, 16 in the options"));
   TrainerOptions mirrored = o;
   mirrored.mirror_probability = 0.5;
   Trainer t_mirrored(model, quiet(mirrored));
@@ -290,6 +291,5 @@ TEST_CASE("trainer option checks and the progress line", "[nn][trainer]") {
   p.accuracy = 0.567;
   p.samples_per_second = 1234.5;
   p.eta_seconds = 3725;
-  CHECK(format_progress(p) ==
-        "epoch 3/200 batch 120/625 lr 9.30e-04 loss 1.2345 acc 0.567 1234.5 samples/s ETA 1h02m");
+  CHECK(format_progress(p) == "epoch 3/200 batch 120/625 lr 9.30e-04 loss 1.2345 acc 0.567 1234.5 samples/s ETA 1h02m");
 }

@@ -26,8 +26,7 @@ inline Vgg16Options tiny_vgg16(int channels = 8, bool batch_norm = true, std::ui
 // of class `label` also carries +1 on the cells of a checkerboard of period
 // 2 (label < C) or 4 (label >= C), so the class is visible in the channel
 // pattern and nowhere else. Sample order interleaves the classes.
-inline MemorySampleSource pattern_dataset(int classes, int per_class, int channels, int size,
-                                          std::uint64_t seed) {
+inline MemorySampleSource pattern_dataset(int classes, int per_class, int channels, int size, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<float> noise(-1.0f, 1.0f);
   const std::size_t plane = static_cast<std::size_t>(size) * size;

@@ -2,8 +2,8 @@
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
-#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/reference_raster.hpp"
+#include "pipeline/mesh_inputs.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg;
@@ -23,15 +23,8 @@ CacheEntry mannequin_entry(std::uint64_t seed, const std::string& name) {
   options.grids.patch.area_divisor = 50;
   options.grids.grid.resolution = 8;
   const MeshInputs inputs = compute_mesh_inputs(figure.mesh, options);
-  CacheEntry e;
+  CacheEntry e = make_cache_entry(inputs, preprocess_fingerprint(options), figure.vertex_labels);
   e.name = name;
-  e.fingerprint = preprocess_fingerprint(options);
-  e.num_vertices = figure.mesh.num_vertices();
-  e.channel_names = inputs.descriptors.channel_names;
-  e.descriptors.assign(inputs.descriptors.values.data(),
-                       inputs.descriptors.values.data() + inputs.descriptors.values.size());
-  e.grids = inputs.grids;
-  e.vertex_labels.assign(figure.vertex_labels.begin(), figure.vertex_labels.end());
   return e;
 }
 
@@ -46,8 +39,7 @@ TEST_CASE("cache sample source batches equal the reference rasterizer across mes
   CHECK(source.sample_shape() == Shape{1, copies[0].num_channels(), 8, 8});
 
   // Samples from both meshes, out of order, one repeated.
-  const std::vector<std::size_t> ids = {static_cast<std::size_t>(va + 5), 3, 0,
-                                        static_cast<std::size_t>(va), 3};
+  const std::vector<std::size_t> ids = {static_cast<std::size_t>(va + 5), 3, 0, static_cast<std::size_t>(va), 3};
   Tensor inputs;
   std::vector<int> labels;
   source.batch(device(), ids, inputs, labels);

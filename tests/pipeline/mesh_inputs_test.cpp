@@ -29,8 +29,7 @@ Builds count_builds(Run&& run) {
   const Builds before{build_count(BuildKind::kTopology), build_count(BuildKind::kCornerGeometry),
                       build_count(BuildKind::kLaplaceBeltrami)};
   run();
-  return {build_count(BuildKind::kTopology) - before.topology,
-          build_count(BuildKind::kCornerGeometry) - before.corners,
+  return {build_count(BuildKind::kTopology) - before.topology, build_count(BuildKind::kCornerGeometry) - before.corners,
           build_count(BuildKind::kLaplaceBeltrami) - before.laplace_beltrami};
 }
 
@@ -40,15 +39,12 @@ Builds count_builds(Run&& run) {
 // maps of one mesh share one topology, one corner geometry and one
 // Laplace-Beltrami operator (a step that built its own, or a geodesic solver
 // per thread that built its own topology, would show here as a count above 1).
-TEST_CASE("a mesh's inputs build its topology, corner geometry and operator once",
-          "[pipeline][geometry]") {
+TEST_CASE("a mesh's inputs build its topology, corner geometry and operator once", "[pipeline][geometry]") {
   const Mannequin figure = make_mannequin({.seed = 3, .cell_size = 0.07});
   MeshInputOptions options;
   SECTION("the default feature set, WCA") {}
   SECTION("every descriptor kind, SWCA") { options.descriptors.feature_set = "SWCA"; }
-  SECTION("no AGD channel: the flow field computes the AGD") {
-    options.descriptors.feature_set = "WC";
-  }
+  SECTION("no AGD channel: the flow field computes the AGD") { options.descriptors.feature_set = "WC"; }
   SECTION("smoothed curvatures, which solve with the operator") {
     options.descriptors.curvature.smoothing_length = 0.05;
   }

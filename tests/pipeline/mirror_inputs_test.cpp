@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "host/mesh/mannequin.hpp"
-#include "pipeline/mesh_inputs.hpp"
 #include "host/raster/reference_raster.hpp"
+#include "pipeline/mesh_inputs.hpp"
 
 using namespace patchseg;
 using namespace patchseg::pipeline;

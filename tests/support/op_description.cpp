@@ -4,13 +4,11 @@
 
 namespace patchseg::nn {
 
-bool Tolerance::accepts(double got, double want) const {
-  return std::abs(got - want) <= abs + rel * std::abs(want);
-}
+bool Tolerance::accepts(double got, double want) const { return std::abs(got - want) <= abs + rel * std::abs(want); }
 
 std::string OpCase::str() const {
-  return "n=" + std::to_string(n) + " c=" + std::to_string(c) + " h=" + std::to_string(h) +
-         " w=" + std::to_string(w) + " k=" + std::to_string(k);
+  return "n=" + std::to_string(n) + " c=" + std::to_string(c) + " h=" + std::to_string(h) + " w=" + std::to_string(w) +
+         " k=" + std::to_string(k);
 }
 
 namespace {
@@ -30,9 +28,9 @@ const OpDescription& conv3x3_description() {
     // pixels in lanes for rows of 16 ({2, 4, 3, 16, 20}, with a partial second
     // block of 16 channels) and pairs of rows of 8 ({2, 31, 8, 8, 16}), channels
     // in lanes for the others (a row of 8 with an odd height too).
-    op.cases = {{1, 1, 1, 1, 1}, {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5},
-                {2, 31, 8, 8, 16}, {1, 1, 2, 2, 1}, {2, 3, 4, 6, 5}, {3, 6, 10, 4, 7},
-                {2, 4, 3, 16, 20}, {1, 3, 3, 8, 5}, {2, 5, 4, 4, 3}, {1, 3, 12, 8, 6}};
+    op.cases = {{1, 1, 1, 1, 1},   {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5},
+                {2, 31, 8, 8, 16}, {1, 1, 2, 2, 1}, {2, 3, 4, 6, 5},  {3, 6, 10, 4, 7},
+                {2, 4, 3, 16, 20}, {1, 3, 3, 8, 5}, {2, 5, 4, 4, 3},  {1, 3, 12, 8, 6}};
     op.gradient_cases = {{2, 3, 4, 5, 2}, {1, 2, 3, 3, 3}};
     op.benchmark_case = {64, 64, 32, 32, 64};
     op.flops = [](const OpCase& s) { return 2.0 * s.n * s.k * s.h * s.w * s.c * 9.0; };
@@ -81,8 +79,7 @@ const OpDescription& linear_description() {
     OpDescription op;
     op.name = "linear";
     // c x h x w is the flattened input size; k the output features.
-    op.cases = {{1, 1, 1, 1, 1}, {1, 7, 1, 1, 3}, {5, 3, 2, 2, 11}, {13, 67, 1, 1, 8},
-                {4, 32, 2, 2, 65}};
+    op.cases = {{1, 1, 1, 1, 1}, {1, 7, 1, 1, 3}, {5, 3, 2, 2, 11}, {13, 67, 1, 1, 8}, {4, 32, 2, 2, 65}};
     op.gradient_cases = {{3, 2, 2, 2, 4}};
     op.benchmark_case = {64, 512, 1, 1, 4096};
     op.flops = [](const OpCase& s) { return 2.0 * s.n * s.c * s.h * s.w * s.k; };
@@ -113,8 +110,7 @@ const OpDescription& softmax_cross_entropy_description() {
     OpDescription op;
     op.name = "softmax_cross_entropy";
     // n rows, k classes.
-    op.cases = {{1, 1, 1, 1, 1}, {1, 1, 1, 1, 8}, {7, 1, 1, 1, 8}, {13, 1, 1, 1, 3},
-                {67, 1, 1, 1, 8}};
+    op.cases = {{1, 1, 1, 1, 1}, {1, 1, 1, 1, 8}, {7, 1, 1, 1, 8}, {13, 1, 1, 1, 3}, {67, 1, 1, 1, 8}};
     op.gradient_cases = {{5, 1, 1, 1, 8}};
     op.benchmark_case = {64, 1, 1, 1, 8};
     op.input_min = -5.0f;

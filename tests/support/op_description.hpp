@@ -44,14 +44,14 @@ struct OpCase {
 
 struct OpDescription {
   std::string name;
-  std::vector<OpCase> cases;      // test shapes, edge sizes first
-  std::vector<OpCase> gradient_cases;  // smaller shapes for finite differences
-  OpCase benchmark_case;          // a VGG16-sized shape for benchmarks
-  float input_min = -1.0f, input_max = 1.0f;  // uniform random inputs
+  std::vector<OpCase> cases;                      // test shapes, edge sizes first
+  std::vector<OpCase> gradient_cases;             // smaller shapes for finite differences
+  OpCase benchmark_case;                          // a VGG16-sized shape for benchmarks
+  float input_min = -1.0f, input_max = 1.0f;      // uniform random inputs
   Tolerance forward = tolerances::kDeviceFloat;   // device vs reference
   Tolerance backward = tolerances::kDeviceFloat;  // device vs reference
-  double (*flops)(const OpCase&) = nullptr;  // forward pass
-  double (*bytes)(const OpCase&) = nullptr;  // forward pass, minimum traffic
+  double (*flops)(const OpCase&) = nullptr;       // forward pass
+  double (*bytes)(const OpCase&) = nullptr;       // forward pass, minimum traffic
 };
 
 const OpDescription& conv3x3_description();

@@ -71,23 +71,19 @@ TEST_CASE("runtime settings: every variable is read", "[tools][settings]") {
   CHECK(s.model == "/models/m.psm");
   CHECK(s.openblas_coretype == "Haswell");
   // XDG_DATA_HOME, when set, holds the per-user store instead of ~/.local/share.
-  const RuntimeSettings xdg =
-      read_runtime_settings(environment({{"HOME", "/home/u"}, {"XDG_DATA_HOME", "/xdg"}}));
+  const RuntimeSettings xdg = read_runtime_settings(environment({{"HOME", "/home/u"}, {"XDG_DATA_HOME", "/xdg"}}));
   CHECK(xdg.tuning.per_user_dir == "/xdg/patchseg/tuning");
   for (const char* name : {"auto", "clblast", "host"}) {
-    CHECK(patchseg::nn::gemm_backend_name(
-              read_runtime_settings(environment({{"PATCHSEG_GEMM", name}})).gemm_backend) ==
+    CHECK(patchseg::nn::gemm_backend_name(read_runtime_settings(environment({{"PATCHSEG_GEMM", name}})).gemm_backend) ==
           std::string(name));
   }
   for (const char* name : {"auto", "im2col", "winograd", "winograd2x2", "direct"}) {
     CHECK(patchseg::nn::conv_algorithm_name(
-              read_runtime_settings(environment({{"PATCHSEG_CONV", name}})).conv_algorithm) ==
-          std::string(name));
+              read_runtime_settings(environment({{"PATCHSEG_CONV", name}})).conv_algorithm) == std::string(name));
   }
 }
 
-TEST_CASE("runtime settings: an unknown value names the variable and the accepted values",
-          "[tools][settings]") {
+TEST_CASE("runtime settings: an unknown value names the variable and the accepted values", "[tools][settings]") {
   const std::string gemm = error_of({{"PATCHSEG_GEMM", "cublas"}});
   CHECK(gemm.find("PATCHSEG_GEMM=cublas") != std::string::npos);
   CHECK(gemm.find("auto, clblast or host") != std::string::npos);
@@ -98,8 +94,8 @@ TEST_CASE("runtime settings: an unknown value names the variable and the accepte
 }
 
 TEST_CASE("runtime settings: --device wins over PATCHSEG_DEVICE", "[tools][settings]") {
-  const RuntimeSettings s = read_runtime_settings(
-      environment({{"PATCHSEG_DEVICE", " from-env "}, {"OCL_ICD_VENDORS", "/v"}}));
+  const RuntimeSettings s =
+      read_runtime_settings(environment({{"PATCHSEG_DEVICE", " from-env "}, {"OCL_ICD_VENDORS", "/v"}}));
   CHECK(s.device_options().spec == "from-env");
   CHECK(s.device_options("  ").spec == "from-env");
   CHECK(s.device_options(" 1 ").spec == "1");

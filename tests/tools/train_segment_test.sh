@@ -145,6 +145,18 @@ cp -r "$work/cache" "$work/odd 'cache'"
 "$patchseg" train --cache "$work/odd 'cache'" --out "$work/odd run" --width 0.125 --samples-per-class 8 \
   --epochs 1 --validation-fraction 0 > /dev/null 2>&1
 expect_exit 0 "trained 2 epochs" train --out "$work/odd run" --epochs 2 --resume
+# A run.json of an earlier release holds no options record: given again, the options resume the run,
+# and one that differs from the checkpoint's is refused.
+python3 - "$work/odd run/run.json" <<'PY'
+import json, sys
+record = json.load(open(sys.argv[1]))
+del record["options"]
+json.dump(record, open(sys.argv[1], "w"))
+PY
+expect_exit 3 "cannot resume" train --cache "$work/odd 'cache'" --out "$work/odd run" --width 0.125 \
+  --samples-per-class 8 --epochs 3 --validation-fraction 0 --seed 9 --resume
+expect_exit 0 "trained 3 epochs" train --cache "$work/odd 'cache'" --out "$work/odd run" --width 0.125 \
+  --samples-per-class 8 --epochs 3 --validation-fraction 0 --resume
 expect_exit 3 "no_cache/train" train --cache "$work/no_cache" --out "$work/none"
 # Pooled caches: the same options train on both; other options are refused.
 "$patchseg" preprocess --dataset "$work/data" --out "$work/cache_m40" --m 40 > /dev/null 2>&1

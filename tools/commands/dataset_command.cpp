@@ -11,6 +11,7 @@
 #include "host/core/error.hpp"
 #include "pipeline/dataset_report.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/commands/dataset_options.hpp"
 
 namespace patchseg::tools {
 namespace {
@@ -26,28 +27,27 @@ void print_text(const pipeline::DatasetReportOptions& args, const pipeline::Data
   const DatasetCheck& check = report.check;
   const std::vector<MeshScore> all_scores = report.ceiling.all();
   std::cout << "dataset  " << index.root << "\nlayout   " << to_string(index.layout) << "\n\n";
-  std::cout << std::left << std::setw(7) << "split" << std::setw(16) << "subset" << std::right
-            << std::setw(7) << "meshes"
+  std::cout << std::left << std::setw(7) << "split" << std::setw(16) << "subset" << std::right << std::setw(7)
+            << "meshes"
             << "\n";
   for (const auto& [split, total] : report.meshes_per_split) {
     for (const auto& [key, n] : report.meshes_per_subset)
       if (key.first == split)
-        std::cout << std::left << std::setw(7) << to_string(split) << std::setw(16) << key.second
-                  << std::right << std::setw(7) << n << "\n";
-    std::cout << std::left << std::setw(7) << to_string(split) << std::setw(16) << "(all)"
-              << std::right << std::setw(7) << total << "\n";
+        std::cout << std::left << std::setw(7) << to_string(split) << std::setw(16) << key.second << std::right
+                  << std::setw(7) << n << "\n";
+    std::cout << std::left << std::setw(7) << to_string(split) << std::setw(16) << "(all)" << std::right << std::setw(7)
+              << total << "\n";
   }
   if (list) {
     std::cout << "\n";
     for (const auto& e : index.entries)
-      std::cout << to_string(e.split) << "  " << e.subset << "  " << e.name << "  " << e.mesh_path
-                << "  " << e.labels.path << " (" << to_string(e.labels.kind)
-                << (e.labels.shared ? ", shared" : "") << ")\n";
+      std::cout << to_string(e.split) << "  " << e.subset << "  " << e.name << "  " << e.mesh_path << "  "
+                << e.labels.path << " (" << to_string(e.labels.kind) << (e.labels.shared ? ", shared" : "") << ")\n";
   }
   std::cout << "\n";
   if (!args.quick)
-    std::cout << "read     " << check.entries_read << " meshes with their labels, "
-              << check.entries_failed << " failed\n";
+    std::cout << "read     " << check.entries_read << " meshes with their labels, " << check.entries_failed
+              << " failed\n";
   if (check.problems.empty()) {
     std::cout << "problems none\n";
   } else {
@@ -55,12 +55,11 @@ void print_text(const pipeline::DatasetReportOptions& args, const pipeline::Data
     for (const auto& p : check.problems) std::cout << "  " << p.path << ": " << p.problem << "\n";
   }
   if (args.ceiling && !all_scores.empty()) {
-    std::cout << "\nvertex-label ceiling (vertex rule " << args.vertex_rule << ", vote seed "
-              << args.seed << "): " << percent(summarize_scores(all_scores).mean_area_accuracy)
+    std::cout << "\nvertex-label ceiling (vertex rule " << args.vertex_rule << ", vote seed " << args.seed
+              << "): " << percent(summarize_scores(all_scores).mean_area_accuracy)
               << " area-weighted face accuracy, mean over " << all_scores.size() << " meshes";
     for (const auto& [split, scores] : report.ceiling.scores)
-      std::cout << "; " << to_string(split) << " "
-                << percent(summarize_scores(scores).mean_area_accuracy);
+      std::cout << "; " << to_string(split) << " " << percent(summarize_scores(scores).mean_area_accuracy);
     std::cout << "\n  " << report.ceiling.ties << " of " << report.ceiling.faces
               << " faces have three different vertex labels\n";
   }
@@ -70,34 +69,20 @@ void print_text(const pipeline::DatasetReportOptions& args, const pipeline::Data
 
 void add_dataset_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "dataset",
-      "Index a segmentation dataset: meshes per split and subset, missing or inconsistent files");
+      "dataset", "Index a segmentation dataset: meshes per split and subset, missing or inconsistent files");
   auto args = std::make_shared<pipeline::DatasetReportOptions>();
   auto json = std::make_shared<bool>(false), list = std::make_shared<bool>(false);
   cmd->add_option("dir", args->dir, "Dataset folder (layouts: docs/DATASETS.md)")->required();
-  cmd->add_option("--layout", args->layout, "Layout: auto, meshcnn, maron or generic")
-      ->check(CLI::IsMember({"auto", "meshcnn", "maron", "generic"}))
-      ->capture_default_str();
-  cmd->add_option("--labels", args->labels,
-                  "Generic layout: label files are per face or per vertex (auto: by line count)")
-      ->check(CLI::IsMember({"auto", "face", "vertex"}))
-      ->capture_default_str();
-  cmd->add_option("--vertex-rule", args->vertex_rule,
-                  "How edge labels become vertex labels: face-area or edge-length")
-      ->check(CLI::IsMember({"face-area", "edge-length"}))
-      ->capture_default_str();
-  auto* quick = cmd->add_flag("--quick", args->quick,
-                              "Only look at file names; do not read meshes and labels");
+  add_dataset_reading_options(*cmd, args->layout, args->labels, args->vertex_rule);
+  auto* quick = cmd->add_flag("--quick", args->quick, "Only look at file names; do not read meshes and labels");
   cmd->add_flag("--list", *list, "List every entry: name, split, subset, mesh and label file");
-  cmd->add_flag(
-         "--ceiling", args->ceiling,
-         "Measure the area-weighted face accuracy of the vertex ground truth voted back to faces")
+  cmd->add_flag("--ceiling", args->ceiling,
+                "Measure the area-weighted face accuracy of the vertex ground truth voted back to faces")
       ->excludes(quick);
   cmd->add_option("--export-labels", args->export_dir,
                   "Write each mesh's ground truth to DIR as <name>.vertex.txt and <name>.face.txt")
       ->excludes(quick);
-  cmd->add_option("--seed", args->seed, "Seed of the vote's random tie-break (--ceiling)")
-      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the vote's random tie-break (--ceiling)")->capture_default_str();
   cmd->add_flag("--json", *json, "Print JSON instead of text");
   cmd->callback([args, json, list] {
     const pipeline::DatasetReport report = pipeline::report_dataset(*args);
@@ -106,8 +91,8 @@ void add_dataset_command(CLI::App& app) {
     else
       print_text(*args, report, *list);
     if (!report.check.problems.empty())
-      throw InputError(report.index.root, std::to_string(report.check.problems.size()) +
-                                              " missing or inconsistent files (listed above)");
+      throw InputError(report.index.root,
+                       std::to_string(report.check.problems.size()) + " missing or inconsistent files (listed above)");
   });
 }
 

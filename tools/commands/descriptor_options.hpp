@@ -10,9 +10,10 @@
 namespace patchseg::tools {
 
 inline void add_normalization_options(CLI::App& command, std::string& mode, double& clip_fraction) {
-  command.add_option("--normalization", mode,
-                     "Per-kind descriptor normalization: minmax (the paper's) or robust "
-                     "(0.5 + 0.5 tanh((x - median) / IQR))")
+  command
+      .add_option("--normalization", mode,
+                  "Per-kind descriptor normalization: minmax (the paper's) or robust "
+                  "(0.5 + 0.5 tanh((x - median) / IQR))")
       ->check(CLI::IsMember({"minmax", "robust"}))
       ->capture_default_str();
   command

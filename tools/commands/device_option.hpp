@@ -10,10 +10,9 @@
 namespace patchseg::tools {
 
 inline CLI::Option* add_device_option(CLI::App& command, std::string& spec) {
-  return command.add_option(
-      "--device", spec,
-      "OpenCL device: index or name substring (default: $PATCHSEG_DEVICE, else first GPU, "
-      "else first CPU; `patchseg devices` lists them)");
+  return command.add_option("--device", spec,
+                            "OpenCL device: index or name substring (default: $PATCHSEG_DEVICE, else first GPU, "
+                            "else first CPU; `patchseg devices` lists them)");
 }
 
 }  // namespace patchseg::tools

@@ -19,8 +19,7 @@ namespace {
 
 std::string mebibytes(std::uint64_t bytes) {
   std::ostringstream text;
-  text << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / (1024.0 * 1024.0)
-       << " MiB";
+  text << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / (1024.0 * 1024.0) << " MiB";
   return text.str();
 }
 
@@ -42,8 +41,7 @@ void run_devices(const DevicesOptions& options, const RuntimeSettings& settings)
       std::cout << "platform " << d.platform_index << ": " << d.platform_name << "\n";
       last_platform = d.platform_index;
     }
-    std::cout << "  device " << d.index << ": " << d.name
-              << (d.index == default_index ? "  [default]" : "") << "\n"
+    std::cout << "  device " << d.index << ": " << d.name << (d.index == default_index ? "  [default]" : "") << "\n"
               << "    type:            " << d.type << "\n"
               << "    version:         " << d.version << " (driver " << d.driver_version << ")\n"
               << "    compute units:   " << d.compute_units << "\n"
@@ -61,8 +59,7 @@ void run_devices(const DevicesOptions& options, const RuntimeSettings& settings)
       result.passed = false;
       result.message = e.what();
     }
-    std::cout << "    smoke kernel:    " << (result.passed ? "pass" : "FAIL: " + result.message)
-              << "\n";
+    std::cout << "    smoke kernel:    " << (result.passed ? "pass" : "FAIL: " + result.message) << "\n";
     if (!result.passed) ++failures;
   }
   if (failures > 0) {
@@ -74,10 +71,8 @@ void run_devices(const DevicesOptions& options, const RuntimeSettings& settings)
 
 void add_devices_command(CLI::App& app, const RuntimeSettings& settings) {
   auto options = std::make_shared<DevicesOptions>();
-  CLI::App* command = app.add_subcommand(
-      "devices", "List OpenCL platforms and devices and run a smoke kernel on each");
-  command->add_option("--device", options->device,
-                      "Only this device: index or name substring");
+  CLI::App* command = app.add_subcommand("devices", "List OpenCL platforms and devices and run a smoke kernel on each");
+  command->add_option("--device", options->device, "Only this device: index or name substring");
   command->add_flag("--no-smoke", options->no_smoke, "List only, run no kernel");
   command->callback([options, &settings]() { run_devices(*options, settings); });
 }

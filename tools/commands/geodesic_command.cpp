@@ -55,8 +55,8 @@ void add_geodesic_command(CLI::App& app) {
     const ValidatedMesh mesh = load_mesh(args->mesh);
     const int nv = mesh.working.num_vertices();
     if (args->source < 0 || args->source >= nv)
-      throw Error("geodesic: --source " + std::to_string(args->source) + " is out of range: " + args->mesh +
-                  " has " + std::to_string(nv) + " vertices (valid sources 0.." + std::to_string(nv - 1) + ")");
+      throw Error("geodesic: --source " + std::to_string(args->source) + " is out of range: " + args->mesh + " has " +
+                  std::to_string(nv) + " vertices (valid sources 0.." + std::to_string(nv - 1) + ")");
     GeodesicOptions options;
     options.max_distance = args->radius;
     const GeodesicResult result = ich_geodesic(mesh.working, args->source, options);

@@ -2,38 +2,12 @@
 
 #include <iomanip>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
-#include "host/mesh/mesh_stats.hpp"
+#include "pipeline/mesh_report.hpp"
 #include "tools/commands/commands.hpp"
 
 namespace patchseg::tools {
 namespace {
-
-nlohmann::json to_json(const ValidatedMesh& mesh, const MeshStats& s) {
-  nlohmann::json issues = nlohmann::json::array();
-  for (const auto& issue : mesh.issues)
-    issues.push_back({{"problem", to_string(issue.problem)},
-                      {"severity", to_string(issue.severity)},
-                      {"count", issue.count},
-                      {"detail", issue.detail}});
-  return {{"file", mesh.path},
-          {"vertices", s.vertices},
-          {"faces", s.faces},
-          {"edges", s.edges},
-          {"area", s.area},
-          {"bbox_min", {s.bbox_min.x(), s.bbox_min.y(), s.bbox_min.z()}},
-          {"bbox_max", {s.bbox_max.x(), s.bbox_max.y(), s.bbox_max.z()}},
-          {"components", s.components},
-          {"boundary_loops", s.boundary_loops},
-          {"euler_characteristic", s.euler_characteristic},
-          {"manifold", s.manifold()},
-          {"non_manifold_edges", s.non_manifold_edges},
-          {"non_manifold_vertices", s.non_manifold_vertices},
-          {"degenerate_faces", s.degenerate_faces},
-          {"isolated_vertices", s.isolated_vertices},
-          {"issues", issues}};
-}
 
 void print_text(const ValidatedMesh& mesh, const MeshStats& s) {
   std::cout << "file                  " << mesh.path << "\n"
@@ -49,8 +23,7 @@ void print_text(const ValidatedMesh& mesh, const MeshStats& s) {
             << " non-manifold edges, " << s.non_manifold_vertices << " non-manifold vertices)\n"
             << "degenerate faces      " << s.degenerate_faces << "\n"
             << "isolated vertices     " << s.isolated_vertices << "\n";
-  for (const auto& issue : mesh.issues)
-    std::cout << describe(issue) << "\n";
+  for (const auto& issue : mesh.issues) std::cout << describe(issue) << "\n";
 }
 
 }  // namespace
@@ -65,7 +38,7 @@ void add_info_command(CLI::App& app) {
     const ValidatedMesh mesh = load_mesh(*mesh_path);
     const MeshStats stats = compute_mesh_stats(mesh);
     if (*json)
-      std::cout << to_json(mesh, stats).dump(2) << "\n";
+      std::cout << pipeline::to_json(mesh, stats).dump(2) << "\n";
     else
       print_text(mesh, stats);
   });

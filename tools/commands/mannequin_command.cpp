@@ -34,8 +34,8 @@ void add_mannequin_command(CLI::App& app) {
       write_file_atomically(args->labels, [&](std::ostream& out) {
         for (int label : figure.vertex_labels) out << label << '\n';
       });
-    std::cout << "wrote " << args->out << ": " << figure.mesh.num_vertices() << " vertices, "
-              << figure.mesh.num_faces() << " faces\n";
+    std::cout << "wrote " << args->out << ": " << figure.mesh.num_vertices() << " vertices, " << figure.mesh.num_faces()
+              << " faces\n";
   });
 }
 

@@ -42,15 +42,15 @@ void run_preprocess(PreprocessArgs& args) {
   callbacks.on_message = [](const std::string& line) { std::cerr << "\npatchseg: " << line << "\n"; };
   const pipeline::PreprocessSummary summary = pipeline::preprocess_dataset(options, callbacks);
   progress->finish();
-  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in "
-            << args.out << "\n";
+  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in " << args.out
+            << "\n";
 }
 
 }  // namespace
 
 void add_preprocess_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "preprocess", "Compute descriptors and grid maps of every labelled mesh of a dataset into a cache");
+  auto* cmd = app.add_subcommand("preprocess",
+                                 "Compute descriptors and grid maps of every labelled mesh of a dataset into a cache");
   auto args = std::make_shared<PreprocessArgs>();
   cmd->add_option("--dataset", args->dataset, "Dataset folder (MeshCNN, Maron et al. or generic layout)")->required();
   cmd->add_option("--out", args->out, "Cache folder (entries go to <out>/<split>/<name>.psc)")->required();

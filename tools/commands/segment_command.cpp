@@ -53,12 +53,11 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   std::array<int, kNumBodyParts> counts{};
   for (const int l : s.face_labels) ++counts[body_part_slot(l)];
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "segmented " << a.mesh << ": " << mesh.input.num_vertices() << " vertices, "
-            << mesh.input.num_faces() << " faces in " << std::fixed << std::setprecision(1) << seconds
-            << " s (" << (s.classified_vertices < mesh.working.num_vertices()
-                              ? "classified on a simplification to " + std::to_string(s.classified_vertices) +
-                                    " vertices, "
-                              : "")
+  std::cout << "segmented " << a.mesh << ": " << mesh.input.num_vertices() << " vertices, " << mesh.input.num_faces()
+            << " faces in " << std::fixed << std::setprecision(1) << seconds << " s ("
+            << (s.classified_vertices < mesh.working.num_vertices()
+                    ? "classified on a simplification to " + std::to_string(s.classified_vertices) + " vertices, "
+                    : "")
             << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << (models.size() == 1 ? ", model" : ", models");
   for (const std::string& path : models) std::cout << " " << path;
   std::cout << ")\nfaces per part:";

@@ -27,7 +27,8 @@ void run_subdivide(const pipeline::DatasetCopyOptions& a) {
 
 void add_subdivide_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "subdivide", "Loop-subdivide, remesh or stretch a dataset's labelled meshes, labels carried over (generic layout)");
+      "subdivide",
+      "Loop-subdivide, remesh or stretch a dataset's labelled meshes, labels carried over (generic layout)");
   auto a = std::make_shared<pipeline::DatasetCopyOptions>();
   cmd->add_option("--dataset", a->dataset, "Dataset folder (docs/DATASETS.md)")->required();
   cmd->add_option("--out", a->out, "Output dataset folder")->required();

@@ -68,8 +68,7 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::IsMember({"exponential", "linear", "constant"}))
       ->capture_default_str();
   cmd->add_option("--batch", a->batch, "Mini-batch size")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")
-      ->capture_default_str();
+  cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")->capture_default_str();
   cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")->capture_default_str();
   cmd->add_option("--validation-fraction", a->validation_fraction,
                   "Share of the training meshes held out for validation (by name hash)")

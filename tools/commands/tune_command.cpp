@@ -47,10 +47,8 @@ void run_show(const TuneOptions& options, const RuntimeSettings& settings) {
     return;
   }
   const auto store = cl::read_clblast_tuning(*file);
-  std::cout << file->string() << ": device \"" << store.device_name << "\", driver "
-            << store.driver_version
-            << (store.driver_version == device.driver_version ? "" : " (device has " +
-                                                                     device.driver_version + ")")
+  std::cout << file->string() << ": device \"" << store.device_name << "\", driver " << store.driver_version
+            << (store.driver_version == device.driver_version ? "" : " (device has " + device.driver_version + ")")
             << "\n";
   for (const auto& e : store.kernels) std::cout << "  " << cl::describe(e) << "\n";
 }
@@ -62,23 +60,20 @@ void run_import(const TuneOptions& options, const RuntimeSettings& settings) {
   if (!options.device.empty()) {
     device = cl::select_device(settings.device_options(options.device));
     if (!named.empty() && named != device.name) {
-      throw InputError(options.from, "results are for \"" + named + "\", not for the selected \"" +
-                                         device.name + "\"");
+      throw InputError(options.from, "results are for \"" + named + "\", not for the selected \"" + device.name + "\"");
     }
   } else if (!named.empty()) {
     device = device_named(named, settings);
   } else {
     device = cl::select_device(settings.device_options());
-    std::cerr << "patchseg tune: no tuner JSON names the device; assuming \"" << device.name
-              << "\"\n";
+    std::cerr << "patchseg tune: no tuner JSON names the device; assuming \"" << device.name << "\"\n";
   }
   const std::string output =
-      options.output.empty() ? cl::default_clblast_tuning_path(device.name, settings.tuning).string()
-                             : options.output;
-  const cl::ClblastTuningStore store = cl::update_clblast_tuning(
-      output, device.name, device.driver_version, device.platform_name, entries, options.replace);
-  std::cout << "wrote " << output << " (" << store.kernels.size() << " entries; imported "
-            << entries.size() << " from " << options.from << "):\n";
+      options.output.empty() ? cl::default_clblast_tuning_path(device.name, settings.tuning).string() : options.output;
+  const cl::ClblastTuningStore store = cl::update_clblast_tuning(output, device.name, device.driver_version,
+                                                                 device.platform_name, entries, options.replace);
+  std::cout << "wrote " << output << " (" << store.kernels.size() << " entries; imported " << entries.size() << " from "
+            << options.from << "):\n";
   for (const auto& e : entries) std::cout << "  " << cl::describe(e) << "\n";
 }
 
@@ -86,16 +81,14 @@ void run_import(const TuneOptions& options, const RuntimeSettings& settings) {
 
 void add_tune_command(CLI::App& app, const RuntimeSettings& settings) {
   auto options = std::make_shared<TuneOptions>();
-  CLI::App* command = app.add_subcommand(
-      "tune", "Import CLBlast tuner results (tools/tune_clblast.sh) into the device's tuning store");
-  command->add_option("--from", options->from,
-                      "work folder of tuner jobs (<job>/clblast_*.json, <job>/tuner.log)");
+  CLI::App* command =
+      app.add_subcommand("tune", "Import CLBlast tuner results (tools/tune_clblast.sh) into the device's tuning store");
+  command->add_option("--from", options->from, "work folder of tuner jobs (<job>/clblast_*.json, <job>/tuner.log)");
   add_device_option(*command, options->device);
   command->add_option("--output", options->output,
                       "store to write (default: $PATCHSEG_TUNING_DIR/clblast/<device>.json, "
                       "else ~/.local/share/patchseg/tuning/clblast/<device>.json)");
-  command->add_flag("--replace", options->replace,
-                    "write a new store instead of merging into the existing one");
+  command->add_flag("--replace", options->replace, "write a new store instead of merging into the existing one");
   command->add_flag("--show", options->show, "print the tuning store that applies to the device");
   command->callback([options, &settings]() {
     if (options->show) {

@@ -12,9 +12,9 @@
 // MESH defaults to the first .obj (in name order) of the shared human_seg
 // training set.
 
-#include <Spectra/SymGEigsShiftSolver.h>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
+#include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,12 +29,12 @@
 
 #include <omp.h>
 
+#include "benchmarks/bench_median.hpp"
 #include "host/core/error.hpp"
 #include "host/descriptors/shape_descriptors.hpp"
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
 
@@ -78,8 +78,8 @@ Eigen::VectorXd spectra_stock_eigenvalues(const LaplaceBeltrami& lb, int k, doub
   using BOp = Spectra::SparseSymMatProd<double>;
   Op op(lb.stiffness, mass);
   BOp bop(mass);
-  Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> solver(
-      op, bop, k, std::max(2 * k + 1, k + 20), sigma);
+  Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, k, std::max(2 * k + 1, k + 20),
+                                                                                sigma);
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
   if (solver.info() != Spectra::CompInfo::Successful) throw Error("stock Spectra did not converge");
@@ -94,10 +94,14 @@ int main(int argc, char** argv) try {
   bool accuracy = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--reps" && i + 1 < argc) reps = std::stoi(argv[++i]);
-    else if (a == "--subdivisions" && i + 1 < argc) subdivisions = std::stoi(argv[++i]);
-    else if (a == "--accuracy") accuracy = true;
-    else path = a;
+    if (a == "--reps" && i + 1 < argc)
+      reps = std::stoi(argv[++i]);
+    else if (a == "--subdivisions" && i + 1 < argc)
+      subdivisions = std::stoi(argv[++i]);
+    else if (a == "--accuracy")
+      accuracy = true;
+    else
+      path = a;
   }
   if (path.empty()) path = default_mesh();
   const TriangleMesh base = load_mesh(path).working;
@@ -122,12 +126,10 @@ int main(int argc, char** argv) try {
   for (double m : lb.mass) area += m;
   const double sigma = defaults.spectrum.shift_area_ratio / area;
   Eigen::VectorXd stock;
-  const double t_stock = time_median(std::max(1, reps / 2), [&] {
-    stock = spectra_stock_eigenvalues(lb, defaults.spectrum.num_eigenpairs, sigma);
-  });
+  const double t_stock = time_median(
+      std::max(1, reps / 2), [&] { stock = spectra_stock_eigenvalues(lb, defaults.spectrum.num_eigenpairs, sigma); });
   std::sort(stock.data(), stock.data() + stock.size());
-  const double max_difference =
-      (stock - spectrum.eigenvalues).cwiseAbs().maxCoeff() / spectrum.eigenvalues.maxCoeff();
+  const double max_difference = (stock - spectrum.eigenvalues).cwiseAbs().maxCoeff() / spectrum.eigenvalues.maxCoeff();
   line({{"part", "eigen"},
         {"k", defaults.spectrum.num_eigenpairs},
         {"median_s", t_eigen},

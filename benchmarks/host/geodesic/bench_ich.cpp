@@ -7,7 +7,6 @@
 // MESH defaults to the first file (in name order) of the shared human_seg
 // training set.
 
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,12 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/bench_median.hpp"
 #include "host/core/error.hpp"
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/loop_subdivision.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "tests/support/cgal_geodesic_peer.hpp"
-#include "benchmarks/bench_median.hpp"
 
 using namespace patchseg;
 

@@ -6,10 +6,10 @@
 //
 //   bench_patches [MESH] [--subdivisions 2] [--m 1000] [--reps 3]
 
+#include <omp.h>
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
 #include <algorithm>
 
@@ -70,8 +70,11 @@ int main(int argc, char** argv) {
     const FlowField flow = bench::agd_flow(geometry);
     const double flow_s = bench::seconds_since(start);
     const int threads = omp_get_max_threads();
-    nlohmann::json base = {{"mesh", path}, {"subdivisions", subdivisions}, {"vertices", mesh.num_vertices()},
-                           {"faces", mesh.num_faces()}, {"m", m}};
+    nlohmann::json base = {{"mesh", path},
+                           {"subdivisions", subdivisions},
+                           {"vertices", mesh.num_vertices()},
+                           {"faces", mesh.num_faces()},
+                           {"m", m}};
     {
       nlohmann::json line = base;
       line["bench"] = "agd_and_flow_field";
@@ -124,8 +127,8 @@ int main(int argc, char** argv) {
     };
 
     PatchGridReport report;
-    nlohmann::json main_line = time_it("grid_maps_default", threads,
-                                       [&] { compute_grid_maps(mesh, topology, flow, options, &report); });
+    nlohmann::json main_line =
+        time_it("grid_maps_default", threads, [&] { compute_grid_maps(mesh, topology, flow, options, &report); });
     main_line["stats"] = summarize(report, options.grid.resolution);
     std::cout << main_line.dump() << std::endl;
 
@@ -134,8 +137,8 @@ int main(int argc, char** argv) {
     PatchGridOptions cot = options;
     cot.harmonic.weights = HarmonicWeights::kCotangent;
     PatchGridReport cot_report;
-    nlohmann::json cot_line = time_it("grid_maps_cotangent", threads,
-                                      [&] { compute_grid_maps(mesh, topology, flow, cot, &cot_report); });
+    nlohmann::json cot_line =
+        time_it("grid_maps_cotangent", threads, [&] { compute_grid_maps(mesh, topology, flow, cot, &cot_report); });
     cot_line["stats"] = summarize(cot_report, cot.grid.resolution);
     std::cout << cot_line.dump() << std::endl;
 
@@ -148,9 +151,7 @@ int main(int argc, char** argv) {
     std::cout << idt_line.dump() << std::endl;
 
     if (threads > 1)
-      std::cout << time_it("grid_maps_default", 1,
-                           [&] { compute_grid_maps(mesh, topology, flow, options); })
-                       .dump()
+      std::cout << time_it("grid_maps_default", 1, [&] { compute_grid_maps(mesh, topology, flow, options); }).dump()
                 << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "bench_patches: " << e.what() << "\n";

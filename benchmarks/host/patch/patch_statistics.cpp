@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
         options.patch.area_divisor = m;
         const int n = mesh.num_vertices();
         // Per vertex: disk?, folds of each weighting (-1: not a disk), polar?, covered cells.
-        std::vector<int> disk(n, 0), cot_folds(n, -1), idt_folds(n, -1), idt_folds_orig(n, -1),
-            polar(n, 0), covered(n, 0), inside(n, 0), solved(n, 0);
+        std::vector<int> disk(n, 0), cot_folds(n, -1), idt_folds(n, -1), idt_folds_orig(n, -1), polar(n, 0),
+            covered(n, 0), inside(n, 0), solved(n, 0);
         const int r = options.grid.resolution;
 #pragma omp parallel
         {
@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
             }
           }
         }
-        long long disks = 0, polars = 0, cells = 0, cot_bad = 0, idt_bad = 0, idt_orig_bad = 0,
-                  cot_n = 0, idt_n = 0, grids = 0, inside_sum = 0;
+        long long disks = 0, polars = 0, cells = 0, cot_bad = 0, idt_bad = 0, idt_orig_bad = 0, cot_n = 0, idt_n = 0,
+                  grids = 0, inside_sum = 0;
         for (int v = 0; v < n; ++v) {
           if (topology.vertex_faces.row_size(v) == 0) continue;
           ++grids;

@@ -18,12 +18,12 @@ MaxPoolResult<T> max_pool2x2_forward(const std::vector<T>& x, int n, int c, int 
   MaxPoolResult<T> r;
   r.output.resize(static_cast<std::size_t>(n) * c * ho * wo);
   r.argmax.resize(r.output.size());
-  for (int b = 0; b < n; ++b)              // batch
-    for (int ch = 0; ch < c; ++ch)         // channel
-      for (int i = 0; i < ho; ++i)         // output row
-        for (int j = 0; j < wo; ++j) {     // output column
+  for (int b = 0; b < n; ++b)           // batch
+    for (int ch = 0; ch < c; ++ch)      // channel
+      for (int i = 0; i < ho; ++i)      // output row
+        for (int j = 0; j < wo; ++j) {  // output column
           int best = -1;
-          for (int di = 0; di < 2; ++di)   // window row
+          for (int di = 0; di < 2; ++di)      // window row
             for (int dj = 0; dj < 2; ++dj) {  // window column
               const int idx = ((b * c + ch) * h + 2 * i + di) * w + 2 * j + dj;
               if (best < 0 || x[idx] > x[best]) best = idx;
@@ -37,8 +37,7 @@ MaxPoolResult<T> max_pool2x2_forward(const std::vector<T>& x, int n, int c, int 
 
 // dx[argmax[o]] = dy[o]; every other input element 0.
 template <typename T>
-std::vector<T> max_pool2x2_backward(const std::vector<int>& argmax, const std::vector<T>& dy,
-                                    std::size_t input_size) {
+std::vector<T> max_pool2x2_backward(const std::vector<int>& argmax, const std::vector<T>& dy, std::size_t input_size) {
   std::vector<T> dx(input_size, T(0));
   for (std::size_t o = 0; o < dy.size(); ++o) dx[argmax[o]] += dy[o];  // output element
   return dx;

@@ -22,7 +22,7 @@ SoftmaxCrossEntropyResult<T> softmax_cross_entropy(const std::vector<T>& z, int 
   r.probabilities.resize(z.size());
   r.logits_grad.resize(z.size());
   double total = 0.0;
-  for (int n = 0; n < rows; ++n) {     // sample
+  for (int n = 0; n < rows; ++n) {  // sample
     const std::size_t row = static_cast<std::size_t>(n) * classes;
     double m = z[row];
     for (int k = 1; k < classes; ++k) m = std::max(m, static_cast<double>(z[row + k]));  // class

@@ -6,9 +6,8 @@
 
 namespace patchseg::nn::reference {
 
-inline void sgd_step(std::vector<double>& w, const std::vector<double>& grad,
-                     std::vector<double>& velocity, double learning_rate, double momentum,
-                     double weight_decay) {
+inline void sgd_step(std::vector<double>& w, const std::vector<double>& grad, std::vector<double>& velocity,
+                     double learning_rate, double momentum, double weight_decay) {
   for (std::size_t i = 0; i < w.size(); ++i) {  // element
     velocity[i] = momentum * velocity[i] + (grad[i] + weight_decay * w[i]);
     w[i] -= learning_rate * velocity[i];

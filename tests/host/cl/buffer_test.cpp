@@ -41,8 +41,7 @@ TEST_CASE("Buffer checks sizes and ranges", "[cl]") {
   CHECK_NOTHROW(a.read(host.data(), 0, 5));
   Buffer<float> b(ctx, 4);
   CHECK_THROWS_AS(b.copy_from(a), patchseg::Error);
-  CHECK_THROWS_AS(Buffer<float>(ctx, ctx.info().max_alloc_bytes / sizeof(float) + 1),
-                  patchseg::DeviceError);
+  CHECK_THROWS_AS(Buffer<float>(ctx, ctx.info().max_alloc_bytes / sizeof(float) + 1), patchseg::DeviceError);
   Buffer<float> empty(ctx, 0);
   CHECK(empty.empty());
   CHECK(empty.read().empty());

@@ -15,8 +15,7 @@ TEST_CASE("cl_error_name names OpenCL and CLBlast codes", "[cl]") {
   CHECK(cl_error_name(CL_OUT_OF_RESOURCES) == "CL_OUT_OF_RESOURCES");
   CHECK(cl_error_name(-54) == "CL_INVALID_WORK_GROUP_SIZE");
   CHECK(cl_error_name(-1001) == "CL_PLATFORM_NOT_FOUND_KHR");
-  CHECK(cl_error_name(static_cast<int>(clblast::StatusCode::kInvalidDimension)) ==
-        "CLBlast kInvalidDimension");
+  CHECK(cl_error_name(static_cast<int>(clblast::StatusCode::kInvalidDimension)) == "CLBlast kInvalidDimension");
   CHECK(cl_error_name(12345) == "unknown error");
 }
 
@@ -32,8 +31,7 @@ TEST_CASE("check_cl_status throws a DeviceError naming the call and the code", "
   }
 }
 
-TEST_CASE("PATCHSEG_CL_CHECK turns failing binding calls and statuses into DeviceError",
-          "[cl]") {
+TEST_CASE("PATCHSEG_CL_CHECK turns failing binding calls and statuses into DeviceError", "[cl]") {
   auto& ctx = patchseg::testing::cl_test_device();
   const ::cl::Program program = ctx.program("smoke/smoke_axpy.cl");
   try {

@@ -6,8 +6,8 @@
 
 #include <catch2/catch.hpp>
 
-#include <CL/opencl.hpp>
 #include <clblast.h>
+#include <CL/opencl.hpp>
 
 #include <cfloat>
 #include <cmath>
@@ -57,9 +57,9 @@ void write_text(const fs::path& path, const std::string& text) {
 ClblastKernelTuning test_xgemm(GemmShape shape = {}) {
   ClblastKernelTuning e;
   e.kernel = "Xgemm";
-  e.parameters = {{"GEMMK", 0}, {"KREG", 1},  {"KWG", 16}, {"KWI", 2},  {"MDIMA", 8}, {"MDIMC", 8},
+  e.parameters = {{"GEMMK", 0}, {"KREG", 1},  {"KWG", 16},  {"KWI", 2},  {"MDIMA", 8}, {"MDIMC", 8},
                   {"MWG", 32},  {"NDIMB", 8}, {"NDIMC", 8}, {"NWG", 32}, {"SA", 1},    {"SB", 1},
-                  {"STRM", 0},  {"STRN", 0},  {"VWM", 2},  {"VWN", 2}};
+                  {"STRM", 0},  {"STRN", 0},  {"VWM", 2},   {"VWN", 2}};
   e.shape = shape;
   e.time_ms = 1.5;
   e.source = "test";
@@ -69,8 +69,8 @@ ClblastKernelTuning test_xgemm(GemmShape shape = {}) {
 ClblastKernelTuning test_xgemm_direct() {
   ClblastKernelTuning e;
   e.kernel = "XgemmDirect";
-  e.parameters = {{"KWID", 2},   {"MDIMAD", 8}, {"MDIMCD", 8}, {"NDIMBD", 8}, {"NDIMCD", 8},
-                  {"PADA", 1},   {"PADB", 1},   {"VWMD", 2},   {"VWND", 2},   {"WGD", 16}};
+  e.parameters = {{"KWID", 2}, {"MDIMAD", 8}, {"MDIMCD", 8}, {"NDIMBD", 8}, {"NDIMCD", 8},
+                  {"PADA", 1}, {"PADB", 1},   {"VWMD", 2},   {"VWND", 2},   {"WGD", 16}};
   return e;
 }
 
@@ -112,8 +112,7 @@ TEST_CASE("clblast tuning store round-trips through its file", "[clblast_tuning]
   store.platform_name = "Portable Computing Language";
   store.kernels.push_back(test_xgemm({512, 512, 512}));
   store.kernels.push_back(test_xgemm({64, 4096, 576}));
-  store.kernels.push_back(entry("Copy", {{"COPY_DIMX", 8}, {"COPY_DIMY", 16}, {"COPY_VW", 4},
-                                         {"COPY_WPT", 1}}));
+  store.kernels.push_back(entry("Copy", {{"COPY_DIMX", 8}, {"COPY_DIMY", 16}, {"COPY_VW", 4}, {"COPY_WPT", 1}}));
   store.kernels.back().precision = clblast::Precision::kDouble;
   const fs::path file = temp_dir("roundtrip") / "sub" / "store.json";
   patchseg::cl::write_clblast_tuning(store, file);
@@ -132,13 +131,13 @@ TEST_CASE("clblast tuning store round-trips through its file", "[clblast_tuning]
 TEST_CASE("imported entries update a device's store, refused for another device's", "[clblast_tuning]") {
   const fs::path file = temp_dir("update") / "store.json";
   fs::remove(file);
-  const ClblastTuningStore first = patchseg::cl::update_clblast_tuning(
-      file, "device A", "1.0", "platform", {test_xgemm({512, 512, 512})}, false);
+  const ClblastTuningStore first =
+      patchseg::cl::update_clblast_tuning(file, "device A", "1.0", "platform", {test_xgemm({512, 512, 512})}, false);
   CHECK(first.kernels.size() == 1);
   auto faster = test_xgemm({512, 512, 512});
   faster.parameters["MWG"] = 64;
-  const ClblastTuningStore merged = patchseg::cl::update_clblast_tuning(
-      file, "device A", "1.1", "platform", {faster, test_xgemm({64, 64, 64})}, false);
+  const ClblastTuningStore merged = patchseg::cl::update_clblast_tuning(file, "device A", "1.1", "platform",
+                                                                        {faster, test_xgemm({64, 64, 64})}, false);
   REQUIRE(merged.kernels.size() == 2);
   CHECK(merged.driver_version == "1.1");
   CHECK(merged.kernels[0].parameters.at("MWG") == 64);
@@ -171,14 +170,10 @@ TEST_CASE("malformed clblast tuning files are rejected naming the file", "[clbla
       {"wrong_version", R"({"format": "patchseg-clblast-tuning", "version": 7})"},
       {"no_device", R"({"format": "patchseg-clblast-tuning", "version": 1, "kernels": []})"},
       {"no_kernels", head + R"("x": 1})"},
-      {"unknown_kernel",
-       head + R"("kernels": [{"kernel": "Xfoo", "precision": 32, "parameters": {"A": 1}}]})"},
-      {"negative_value",
-       head + R"("kernels": [{"kernel": "Copy", "precision": 32, "parameters": {"COPY_VW": -4}}]})"},
-      {"bad_precision",
-       head + R"("kernels": [{"kernel": "Copy", "precision": 31, "parameters": {"COPY_VW": 4}}]})"},
-      {"empty_parameters",
-       head + R"("kernels": [{"kernel": "Copy", "precision": 32, "parameters": {}}]})"},
+      {"unknown_kernel", head + R"("kernels": [{"kernel": "Xfoo", "precision": 32, "parameters": {"A": 1}}]})"},
+      {"negative_value", head + R"("kernels": [{"kernel": "Copy", "precision": 32, "parameters": {"COPY_VW": -4}}]})"},
+      {"bad_precision", head + R"("kernels": [{"kernel": "Copy", "precision": 31, "parameters": {"COPY_VW": 4}}]})"},
+      {"empty_parameters", head + R"("kernels": [{"kernel": "Copy", "precision": 32, "parameters": {}}]})"},
       {"bad_shape", head + R"("kernels": [{"kernel": "Xgemm", "precision": 32,
                                 "parameters": {"MWG": 4}, "shape": {"m": 4, "n": 0, "k": 2}}]})"},
   };
@@ -198,10 +193,8 @@ TEST_CASE("malformed clblast tuning files are rejected naming the file", "[clbla
 }
 
 TEST_CASE("clblast tuning files are found per device, user folder first", "[clblast_tuning]") {
-  CHECK(patchseg::cl::clblast_tuning_file_name("pthread-haswell-AMD EPYC") ==
-        "pthread-haswell-AMD_EPYC.json");
-  CHECK(patchseg::cl::clblast_tuning_file_name("NVIDIA GeForce RTX 3090 (TM)") ==
-        "NVIDIA_GeForce_RTX_3090_TM.json");
+  CHECK(patchseg::cl::clblast_tuning_file_name("pthread-haswell-AMD EPYC") == "pthread-haswell-AMD_EPYC.json");
+  CHECK(patchseg::cl::clblast_tuning_file_name("NVIDIA GeForce RTX 3090 (TM)") == "NVIDIA_GeForce_RTX_3090_TM.json");
   CHECK(patchseg::cl::clblast_tuning_file_name("///") == "device.json");
 
   const fs::path dir = temp_dir("search");
@@ -209,8 +202,7 @@ TEST_CASE("clblast tuning files are found per device, user folder first", "[clbl
   const std::string name = "Test Device 1";
   using patchseg::cl::ClblastTuningLocations;
   const ClblastTuningLocations both{dir, per_user};
-  REQUIRE(patchseg::cl::clblast_tuning_dirs(both) ==
-          std::vector<fs::path>{dir / "clblast", per_user / "clblast"});
+  REQUIRE(patchseg::cl::clblast_tuning_dirs(both) == std::vector<fs::path>{dir / "clblast", per_user / "clblast"});
   CHECK(patchseg::cl::default_clblast_tuning_path(name, both) == dir / "clblast" / "Test_Device_1.json");
   CHECK_FALSE(patchseg::cl::find_clblast_tuning_file(name, both));
   // The per-user store is found when the user folder has no store ...
@@ -223,8 +215,7 @@ TEST_CASE("clblast tuning files are found per device, user folder first", "[clbl
   // Without a user folder the per-user store is the only one, and where new stores go.
   const ClblastTuningLocations per_user_only{{}, per_user};
   CHECK(patchseg::cl::clblast_tuning_dirs(per_user_only) == std::vector<fs::path>{per_user / "clblast"});
-  CHECK(patchseg::cl::default_clblast_tuning_path(name, per_user_only) ==
-        per_user / "clblast" / "Test_Device_1.json");
+  CHECK(patchseg::cl::default_clblast_tuning_path(name, per_user_only) == per_user / "clblast" / "Test_Device_1.json");
   // Without any folder nothing is found and nowhere to write is an error.
   CHECK(patchseg::cl::clblast_tuning_dirs({}).empty());
   CHECK_FALSE(patchseg::cl::find_clblast_tuning_file(name, {}));
@@ -245,16 +236,19 @@ TEST_CASE("tuner output is imported: JSON files and cut-off console logs", "[clb
              "* (2/4) Tuning main GEMM kernel\n\n* Options given/available:\n    -m 512 \n"
              "    -n 256 \n    -k 128 \n* Parameters explored: GEMMK MWG NWG KWG MDIMC NDIMC "
              "MDIMA NDIMB KWI VWM VWN STRM STRN SA SB KREG \n"
-             "|  ref |     - |   - |       8       8 |  512  256 |   " + esc + "OK" + end +
-             " |  9.0 ms |      - |  " + esc + "reference OK" + end + " |\n"
-             "|    1 |  1887 |    0  128   64   16   16   32   32   32    2    2    2    1    0  "
-             "  0    0    1 |      16      32 |      16      64 |   " + esc + "OK" + end +
-             "    946 ms |      1.95 ms |    0.6 |     " + esc + "results match" + end + " |\n"
-             "|    2 |  1887 |    0   32   32   32   32    8    8   16    2    1    1    1    0  "
-             "  1    0    1 |      32       8 |     128      32 |   " + esc + "OK" + end +
-             "    944 ms |      0.90 ms |    0.3 |     " + esc + "L2 error" + end + " |\n"
-             "|    3 |  1887 |    0   64  128   16    8   32   16   32    2    1    1    0    0  "
-             " 0    1    1 |      8       32 |      16  ");  // cut off mid-row
+             "|  ref |     - |   - |       8       8 |  512  256 |   " +
+                 esc + "OK" + end + " |  9.0 ms |      - |  " + esc + "reference OK" + end +
+                 " |\n"
+                 "|    1 |  1887 |    0  128   64   16   16   32   32   32    2    2    2    1    0  "
+                 "  0    0    1 |      16      32 |      16      64 |   " +
+                 esc + "OK" + end + "    946 ms |      1.95 ms |    0.6 |     " + esc + "results match" + end +
+                 " |\n"
+                 "|    2 |  1887 |    0   32   32   32   32    8    8   16    2    1    1    1    0  "
+                 "  1    0    1 |      32       8 |     128      32 |   " +
+                 esc + "OK" + end + "    944 ms |      0.90 ms |    0.3 |     " + esc + "L2 error" + end +
+                 " |\n"
+                 "|    3 |  1887 |    0   64  128   16    8   32   16   32    2    1    1    0    0  "
+                 " 0    1    1 |      8       32 |      16  ");  // cut off mid-row
   write_text(dir / "copy" / "clblast_copy_32.json",
              R"({"kernel_family": "copy", "best_time": "0.10",
                  "best_parameters": "COPY_DIMX=16 COPY_DIMY=8 COPY_VW=4 COPY_WPT=2 PRECISION=32",
@@ -283,8 +277,7 @@ TEST_CASE("tuner output is imported: JSON files and cut-off console logs", "[clb
   CHECK(entries[1].parameters.at("MWG") == 128);
   CHECK(entries[1].shape == GemmShape{512, 256, 128});
 
-  CHECK_THROWS_AS(patchseg::cl::import_clblast_tuner_runs(temp_dir("import_empty")),
-                  patchseg::InputError);
+  CHECK_THROWS_AS(patchseg::cl::import_clblast_tuner_runs(temp_dir("import_empty")), patchseg::InputError);
 }
 
 namespace {
@@ -295,33 +288,31 @@ struct GemmProblem {
 };
 
 // C = op(A) op(B), row-major, with the device's CLBlast.
-std::vector<float> clblast_gemm(patchseg::cl::DeviceContext& context, const GemmProblem& p,
-                                const std::vector<float>& a, const std::vector<float>& b) {
+std::vector<float> clblast_gemm(patchseg::cl::DeviceContext& context, const GemmProblem& p, const std::vector<float>& a,
+                                const std::vector<float>& b) {
   auto buffer = [&](const std::vector<float>& host) {
-    return ::cl::Buffer(context.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
-                        host.size() * sizeof(float), const_cast<float*>(host.data()));
+    return ::cl::Buffer(context.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, host.size() * sizeof(float),
+                        const_cast<float*>(host.data()));
   };
   std::vector<float> c(p.m * p.n, -7.0f);
   ::cl::Buffer a_buf = buffer(a), b_buf = buffer(b), c_buf = buffer(c);
   cl_command_queue queue = context.queue()();
   PATCHSEG_CL_CHECK(clblast::Gemm<float>(
       clblast::Layout::kRowMajor, p.trans_a ? clblast::Transpose::kYes : clblast::Transpose::kNo,
-      p.trans_b ? clblast::Transpose::kYes : clblast::Transpose::kNo, p.m, p.n, p.k, 1.0f,
-      a_buf(), 0, p.trans_a ? p.m : p.k, b_buf(), 0, p.trans_b ? p.k : p.n, 0.0f, c_buf(), 0, p.n,
-      &queue, nullptr));
-  PATCHSEG_CL_CHECK(context.queue().enqueueReadBuffer(c_buf, CL_TRUE, 0, c.size() * sizeof(float),
-                                                      c.data()));
+      p.trans_b ? clblast::Transpose::kYes : clblast::Transpose::kNo, p.m, p.n, p.k, 1.0f, a_buf(), 0,
+      p.trans_a ? p.m : p.k, b_buf(), 0, p.trans_b ? p.k : p.n, 0.0f, c_buf(), 0, p.n, &queue, nullptr));
+  PATCHSEG_CL_CHECK(context.queue().enqueueReadBuffer(c_buf, CL_TRUE, 0, c.size() * sizeof(float), c.data()));
   return c;
 }
 
 // Checks `c` against the double loop nest within the float error bound.
-void require_close_to_reference(const GemmProblem& p, const std::vector<float>& a,
-                                const std::vector<float>& b, const std::vector<float>& c) {
+void require_close_to_reference(const GemmProblem& p, const std::vector<float>& a, const std::vector<float>& b,
+                                const std::vector<float>& c) {
   auto a_at = [&](std::size_t i, std::size_t l) { return p.trans_a ? a[l * p.m + i] : a[i * p.k + l]; };
   auto b_at = [&](std::size_t l, std::size_t j) { return p.trans_b ? b[j * p.k + l] : b[l * p.n + j]; };
   std::size_t bad = 0;
-  for (std::size_t i = 0; i < p.m; ++i) {      // rows of C
-    for (std::size_t j = 0; j < p.n; ++j) {    // columns of C
+  for (std::size_t i = 0; i < p.m; ++i) {    // rows of C
+    for (std::size_t j = 0; j < p.n; ++j) {  // columns of C
       double exact = 0.0, magnitude = 0.0;
       for (std::size_t l = 0; l < p.k; ++l) {  // inner dimension
         exact += double(a_at(i, l)) * double(b_at(l, j));
@@ -358,8 +349,7 @@ TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblas
   skinny.parameters["VWM"] = 1;
   skinny.parameters["MDIMA"] = 8;
   skinny.parameters["MDIMC"] = 8;
-  store.kernels = {square, skinny, test_xgemm_direct(),
-                   entry("GemmRoutine", {{"XGEMM_MIN_INDIRECT_SIZE", 32}})};
+  store.kernels = {square, skinny, test_xgemm_direct(), entry("GemmRoutine", {{"XGEMM_MIN_INDIRECT_SIZE", 32}})};
   ClblastTuning tuning(device, store, "test-store.json");
   CHECK_FALSE(tuning.driver_matches());
 
@@ -373,8 +363,7 @@ TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblas
       {40, 1000, 27, false, false}  // skinny: M small, N large
   };
   for (const auto& p : problems) {
-    INFO("m=" << p.m << " n=" << p.n << " k=" << p.k << " trans_a=" << p.trans_a
-              << " trans_b=" << p.trans_b);
+    INFO("m=" << p.m << " n=" << p.n << " k=" << p.k << " trans_a=" << p.trans_a << " trans_b=" << p.trans_b);
     std::vector<float> a(p.m * p.k), b(p.k * p.n);
     for (auto& x : a) x = dist(rng);
     for (auto& x : b) x = dist(rng);
@@ -387,8 +376,8 @@ TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblas
             clblast::StatusCode::kSuccess);
     const bool is_skinny = p.m == 40;
     CHECK(now.at("MWG") == (is_skinny ? 16u : 32u));
-    REQUIRE(clblast::RetrieveParameters(device(), "GemmRoutine", clblast::Precision::kSingle,
-                                        now) == clblast::StatusCode::kSuccess);
+    REQUIRE(clblast::RetrieveParameters(device(), "GemmRoutine", clblast::Precision::kSingle, now) ==
+            clblast::StatusCode::kSuccess);
     CHECK(now.at("XGEMM_MIN_INDIRECT_SIZE") == 32u);
     const auto tuned = clblast_gemm(*context, p, a, b);
     require_close_to_reference(p, a, b, untuned);
@@ -420,8 +409,7 @@ TEST_CASE("GEMM with tuned CLBlast parameters equals the untuned GEMM", "[clblas
   CHECK_THROWS_AS(ClblastTuning(device, other, "other.json"), patchseg::Error);
 }
 
-TEST_CASE("the stored tuning of this device applies and computes correct GEMMs",
-          "[clblast_tuning][device]") {
+TEST_CASE("the stored tuning of this device applies and computes correct GEMMs", "[clblast_tuning][device]") {
   std::optional<patchseg::cl::DeviceContext> context;
   try {
     context.emplace(patchseg::cl::DeviceContext::from_options(patchseg::testing::test_settings().device_options()));

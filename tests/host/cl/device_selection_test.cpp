@@ -27,13 +27,12 @@ TEST_CASE("list_devices numbers every device with its properties", "[cl]") {
 TEST_CASE("select_device: default prefers a GPU, else a CPU", "[cl]") {
   const auto devices = list_devices();
   const DeviceInfo chosen = select_device({});
-  const bool any_gpu = std::any_of(devices.begin(), devices.end(),
-                                   [](const DeviceInfo& d) { return d.type == "GPU"; });
+  const bool any_gpu = std::any_of(devices.begin(), devices.end(), [](const DeviceInfo& d) { return d.type == "GPU"; });
   if (any_gpu) {
     CHECK(chosen.type == "GPU");
   } else {
-    const bool any_cpu = std::any_of(devices.begin(), devices.end(),
-                                     [](const DeviceInfo& d) { return d.type == "CPU"; });
+    const bool any_cpu =
+        std::any_of(devices.begin(), devices.end(), [](const DeviceInfo& d) { return d.type == "CPU"; });
     if (any_cpu) CHECK(chosen.type == "CPU");
   }
   // The first device of the preferred type.

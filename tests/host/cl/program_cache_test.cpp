@@ -18,8 +18,7 @@ TEST_CASE("source_hash is FNV-1a 64", "[cl]") {
 TEST_CASE("ProgramCache builds once per (device, source, options)", "[cl]") {
   auto& ctx = patchseg::testing::cl_test_device();
   auto& cache = ProgramCache::instance();
-  const std::string source =
-      "__kernel void cache_probe(__global float* y) { y[get_global_id(0)] = VALUE; }";
+  const std::string source = "__kernel void cache_probe(__global float* y) { y[get_global_id(0)] = VALUE; }";
   const std::size_t before = cache.builds();
   const ::cl::Program a = cache.get(ctx.context(), ctx.device(), source, "-DVALUE=1.0f", "probe");
   CHECK(cache.builds() == before + 1);

@@ -46,9 +46,7 @@ void set_field(std::string& bytes, std::size_t offset, T value) {
 }
 
 // A kind of file for the tests: its own magic, version 3, version 1 refused.
-ContainerFormat test_format() {
-  return {{'P', 'S', 'G', 'T', 'E', 'S', 'T', '\0'}, "test file", 3, {}};
-}
+ContainerFormat test_format() { return {{'P', 'S', 'G', 'T', 'E', 'S', 'T', '\0'}, "test file", 3, {}}; }
 
 // The same kind with a version-1 reader: its header's "layout" lists
 // [name, type, count, offset] per array.
@@ -66,7 +64,7 @@ ContainerFormat test_format_with_version1() {
   return format;
 }
 
-const std::vector<float> kFloats = {0.5f, -1.25f, 3.0f, 1e-30f, 7.0f};   // 5: not a multiple of 64 bytes
+const std::vector<float> kFloats = {0.5f, -1.25f, 3.0f, 1e-30f, 7.0f};  // 5: not a multiple of 64 bytes
 const std::vector<std::int32_t> kInts = {-1, 0, 2147483647, -2147483647 - 1, 42, 9, 11};
 
 // A file with a float, an empty and an int array, in the test format.
@@ -98,9 +96,7 @@ std::string with_header(const std::string& bytes, const json& header) {
   return sealed(b);
 }
 
-json header_of(const std::string& bytes) {
-  return json::parse(bytes.substr(40, field<std::uint64_t>(bytes, 16)));
-}
+json header_of(const std::string& bytes) { return json::parse(bytes.substr(40, field<std::uint64_t>(bytes, 16))); }
 
 void expect_refused(const std::string& name, const std::string& bytes, const std::string& fragment,
                     const ContainerFormat& format = test_format()) {
@@ -171,8 +167,8 @@ TEST_CASE("the container layout: preamble, padded header, 64-byte aligned arrays
     const auto offset = a.at("offset").get<std::uint64_t>();
     INFO(a.dump());
     CHECK(offset % kContainerAlignment == 0);
-    CHECK(offset >= end);                              // in order, never overlapping
-    CHECK(offset - end < kContainerAlignment);         // no more padding than needed
+    CHECK(offset >= end);                                                               // in order, never overlapping
+    CHECK(offset - end < kContainerAlignment);                                          // no more padding than needed
     for (std::uint64_t i = end; i < offset; ++i) CHECK(bytes[payload_start + i] == 0);  // zero padding
     end = offset + a.at("count").get<std::uint64_t>() * 4;
   }
@@ -247,7 +243,9 @@ TEST_CASE("damaged containers fail naming the file and the problem", "[core][bin
                      "truncated test file: the preamble announces");
     }
   }
-  SECTION("trailing bytes") { expect_refused("trailing.bin", good + "xyz", "test file has 3 unexpected trailing bytes"); }
+  SECTION("trailing bytes") {
+    expect_refused("trailing.bin", good + "xyz", "test file has 3 unexpected trailing bytes");
+  }
   SECTION("absurd sizes") {
     std::string b = good;
     set_field<std::uint64_t>(b, 16, std::numeric_limits<std::uint64_t>::max());
@@ -286,8 +284,9 @@ TEST_CASE("damaged containers fail naming the file and the problem", "[core][bin
   SECTION("arrays out of bounds or misaligned") {
     json h = header_of(good);
     h["arrays"][2]["count"] = 8;  // one past the payload's end
-    expect_refused("one_past.bin", with_header(good, h), "array ints (8 int32 values at payload offset 64) lies "
-                                                         "outside the 92-byte payload");
+    expect_refused("one_past.bin", with_header(good, h),
+                   "array ints (8 int32 values at payload offset 64) lies "
+                   "outside the 92-byte payload");
     h = header_of(good);
     h["arrays"][2]["count"] = std::uint64_t{1} << 62;  // count x 4 wraps around 2^64
     expect_refused("wrapping_count.bin", with_header(good, h), "lies outside the 92-byte payload");

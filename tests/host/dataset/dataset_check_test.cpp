@@ -12,8 +12,7 @@ TEST_CASE("clean fixtures check without problems", "[dataset][check]") {
     INFO(name);
     const auto index = patchseg::index_dataset(fixture_dataset(name));
     int visited = 0;
-    const auto check =
-        patchseg::check_dataset(index, {}, [&](const patchseg::LabeledMesh&) { ++visited; });
+    const auto check = patchseg::check_dataset(index, {}, [&](const patchseg::LabeledMesh&) { ++visited; });
     CHECK(check.problems.empty());
     CHECK(check.entries_failed == 0);
     CHECK(check.entries_read == static_cast<int>(index.entries.size()));
@@ -23,8 +22,7 @@ TEST_CASE("clean fixtures check without problems", "[dataset][check]") {
 
 TEST_CASE("every malformed file is named with its defect", "[dataset][check]") {
   SECTION("generic") {
-    const auto check =
-        patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("generic_malformed")));
+    const auto check = patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("generic_malformed")));
     CHECK(has_problem(check.problems, "missing_labels.off", "no label file"));
     CHECK(has_problem(check.problems, "wrong_count.txt", "5 labels, but"));
     CHECK(has_problem(check.problems, "wrong_count.txt", "has 6 vertices and 8 faces"));
@@ -37,17 +35,14 @@ TEST_CASE("every malformed file is named with its defect", "[dataset][check]") {
     CHECK(check.entries_failed == 4);
   }
   SECTION("MeshCNN") {
-    const auto check =
-        patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("meshcnn_malformed")));
+    const auto check = patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("meshcnn_malformed")));
     CHECK(has_problem(check.problems, "seg/d.eseg", "5 edge labels, but"));
     CHECK(has_problem(check.problems, "seg/d.eseg", "has 6 edges"));
     CHECK(check.problems.size() == 5);
   }
   SECTION("Maron: a wrong shared file is named once") {
-    const auto check =
-        patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("maron_malformed")));
-    CHECK(
-        has_problem(check.problems, "segs/train/scape/scape_corrected.txt", "7 face labels, but"));
+    const auto check = patchseg::check_dataset(patchseg::index_dataset(fixture_dataset("maron_malformed")));
+    CHECK(has_problem(check.problems, "segs/train/scape/scape_corrected.txt", "7 face labels, but"));
     CHECK(check.problems.size() == 4);
     CHECK(check.entries_failed == 2);
   }

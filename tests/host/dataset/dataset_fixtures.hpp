@@ -14,8 +14,8 @@ inline std::string fixture_dataset(const std::string& name) {
 }
 
 inline const DatasetEntry* find_entry(const DatasetIndex& index, const std::string& name) {
-  const auto it = std::find_if(index.entries.begin(), index.entries.end(),
-                               [&](const DatasetEntry& e) { return e.name == name; });
+  const auto it =
+      std::find_if(index.entries.begin(), index.entries.end(), [&](const DatasetEntry& e) { return e.name == name; });
   return it == index.entries.end() ? nullptr : &*it;
 }
 
@@ -24,8 +24,7 @@ inline bool has_problem(const std::vector<DatasetProblem>& problems, const std::
                         const std::string& text) {
   return std::any_of(problems.begin(), problems.end(), [&](const DatasetProblem& p) {
     return p.path.size() >= path_suffix.size() &&
-           p.path.compare(p.path.size() - path_suffix.size(), path_suffix.size(), path_suffix) ==
-               0 &&
+           p.path.compare(p.path.size() - path_suffix.size(), path_suffix.size(), path_suffix) == 0 &&
            p.problem.find(text) != std::string::npos;
   });
 }

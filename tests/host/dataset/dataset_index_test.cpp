@@ -16,15 +16,12 @@ TEST_CASE("layouts are detected from their folders", "[dataset][index]") {
   CHECK(patchseg::detect_dataset_layout(fixture_dataset("meshcnn")) == DatasetLayout::kMeshCnn);
   CHECK(patchseg::detect_dataset_layout(fixture_dataset("maron")) == DatasetLayout::kMaron);
   CHECK(patchseg::detect_dataset_layout(fixture_dataset("generic")) == DatasetLayout::kGeneric);
-  CHECK(patchseg::detect_dataset_layout(fixture_dataset("generic_malformed")) ==
-        DatasetLayout::kGeneric);
-  CHECK_THROWS_AS(patchseg::detect_dataset_layout(fixture_dataset("does_not_exist")),
-                  patchseg::InputError);
+  CHECK(patchseg::detect_dataset_layout(fixture_dataset("generic_malformed")) == DatasetLayout::kGeneric);
+  CHECK_THROWS_AS(patchseg::detect_dataset_layout(fixture_dataset("does_not_exist")), patchseg::InputError);
   // An override that does not fit the folders is an error, not a silent empty index.
   patchseg::DatasetIndexOptions options;
   options.layout = DatasetLayout::kMaron;
-  CHECK_THROWS_AS(patchseg::index_dataset(fixture_dataset("meshcnn"), options),
-                  patchseg::InputError);
+  CHECK_THROWS_AS(patchseg::index_dataset(fixture_dataset("meshcnn"), options), patchseg::InputError);
   CHECK(patchseg::parse_dataset_layout("meshcnn") == DatasetLayout::kMeshCnn);
   CHECK_THROWS_AS(patchseg::parse_dataset_layout("shapenet"), patchseg::Error);
 }
@@ -78,8 +75,7 @@ TEST_CASE("Maron layout: subsets, shared label files, shrec numbering", "[datase
   const auto* squat = find_entry(index, "MIT_animation__meshes_squat1__meshes__mesh_9000");
   REQUIRE(squat != nullptr);
   CHECK(squat->subset == "mit");
-  CHECK(squat->labels.path ==
-        fixture_dataset("maron") + "/segs/train/mit/mit_squat1_corrected.txt");
+  CHECK(squat->labels.path == fixture_dataset("maron") + "/segs/train/mit/mit_squat1_corrected.txt");
   const auto* scape = find_entry(index, "scape__mesh900");
   REQUIRE(scape != nullptr);
   CHECK(scape->labels.path == fixture_dataset("maron") + "/segs/train/scape/scape_corrected.txt");
@@ -93,16 +89,14 @@ TEST_CASE("Maron layout: subsets, shared label files, shrec numbering", "[datase
 
 TEST_CASE("Maron layout: a missing shared file is named once", "[dataset][index]") {
   const auto index = patchseg::index_dataset(fixture_dataset("maron_malformed"));
-  CHECK(has_problem(index.problems, "segs/train/faust/faust_corrected.txt",
-                    "missing face label file"));
+  CHECK(has_problem(index.problems, "segs/train/faust/faust_corrected.txt", "missing face label file"));
   CHECK(has_problem(index.problems, "segs/test/shrec/shrec_18_full.txt", "missing face label file"));
   CHECK(has_problem(index.problems, "segs/test/shrec/shrec_4_full.txt", "without a mesh"));
   CHECK(index.problems.size() == 3);
   CHECK(index.entries.size() == 2);  // the two scape meshes
 }
 
-TEST_CASE("generic layout: split and subset folders, sibling or separate label files",
-          "[dataset][index]") {
+TEST_CASE("generic layout: split and subset folders, sibling or separate label files", "[dataset][index]") {
   const auto index = patchseg::index_dataset(fixture_dataset("generic"));
   CHECK(index.layout == DatasetLayout::kGeneric);
   CHECK(index.problems.empty());

@@ -44,11 +44,8 @@ TEST_CASE("read_label_file names the file and line of each defect", "[dataset][l
   TempFile word("word.txt", "head\n");
   TempFile fraction("fraction.txt", "1\n2.5\n");
   TempFile gap("gap.txt", "1\n\n2\n");
-  const auto read = [](const TempFile& f) {
-    return error_of([&] { patchseg::read_label_file(f.path.string()); });
-  };
-  CHECK_THAT(read(zero), Contains(zero.path.string()) && Contains("line 2") &&
-                             Contains("label 0 outside 1..8"));
+  const auto read = [](const TempFile& f) { return error_of([&] { patchseg::read_label_file(f.path.string()); }); };
+  CHECK_THAT(read(zero), Contains(zero.path.string()) && Contains("line 2") && Contains("label 0 outside 1..8"));
   CHECK_THAT(read(nine), Contains("line 3") && Contains("label 9 outside 1..8"));
   CHECK_THAT(read(word), Contains("line 1") && Contains("'head' is not an integer"));
   CHECK_THAT(read(fraction), Contains("line 2") && Contains("'2.5' is not an integer"));
@@ -70,10 +67,8 @@ TEST_CASE("read_soft_label_file reads eight scores per line", "[dataset][label_f
   TempFile long_line("long.seseg", "0 0 0 0 0 0 0 0 0\n");
   CHECK_THAT(error_of([&] { patchseg::read_soft_label_file(short_line.path.string()); }),
              Contains("line 2") && Contains("expected 8 scores"));
-  CHECK_THAT(error_of([&] { patchseg::read_soft_label_file(negative.path.string()); }),
-             Contains("negative score"));
-  CHECK_THAT(error_of([&] { patchseg::read_soft_label_file(long_line.path.string()); }),
-             Contains("expected 8 scores"));
+  CHECK_THAT(error_of([&] { patchseg::read_soft_label_file(negative.path.string()); }), Contains("negative score"));
+  CHECK_THAT(error_of([&] { patchseg::read_soft_label_file(long_line.path.string()); }), Contains("expected 8 scores"));
 }
 
 TEST_CASE("write_label_file round-trips", "[dataset][label_file]") {

@@ -36,8 +36,7 @@ SoftLabel score(std::initializer_list<std::pair<int, double>> entries) {
 
 }  // namespace
 
-TEST_CASE("build_topology gives the MeshCNN edge order the fixtures assume",
-          "[dataset][label_transfer]") {
+TEST_CASE("build_topology gives the MeshCNN edge order the fixtures assume", "[dataset][label_transfer]") {
   const auto topo = patchseg::build_topology(tetrahedron());
   REQUIRE(topo.num_edges() == 6);
   const int expected[6][2] = {{0, 2}, {1, 2}, {0, 1}, {1, 3}, {0, 3}, {2, 3}};
@@ -65,16 +64,14 @@ TEST_CASE("where a face's three edge labels differ, soft scores decide, then edg
   // f0 has edges e0 (label 1, length 1), e1 (label 2, length sqrt 2), e2 (label 3, length 1).
   const EdgeData<int> edges(std::vector<int>{1, 2, 3, 4, 4, 4});
   SECTION("summed soft score") {
-    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{1, 0.2}, {3, 0.3}}), score({{2, 0.5}}),
-                                                    score({{3, 0.5}}), score({{4, 0.5}}),
-                                                    score({{4, 0.5}}), score({{4, 0.5}})});
+    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{1, 0.2}, {3, 0.3}}), score({{2, 0.5}}), score({{3, 0.5}}),
+                                                    score({{4, 0.5}}), score({{4, 0.5}}), score({{4, 0.5}})});
     // Sums over f0: label 1: 0.2, label 2: 0.5, label 3: 0.8.
     CHECK(patchseg::face_labels_from_edge_labels(mesh, topo, edges, soft)[0] == 3);
   }
   SECTION("an exact soft tie falls to the longest edge") {
-    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{1, 0.5}}), score({{2, 0.5}}),
-                                                    score({{3, 0.5}}), score({{4, 0.5}}),
-                                                    score({{4, 0.5}}), score({{4, 0.5}})});
+    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{1, 0.5}}), score({{2, 0.5}}), score({{3, 0.5}}),
+                                                    score({{4, 0.5}}), score({{4, 0.5}}), score({{4, 0.5}})});
     CHECK(patchseg::face_labels_from_edge_labels(mesh, topo, edges, soft)[0] == 2);
   }
   SECTION("without soft scores, the longest edge") {
@@ -88,26 +85,24 @@ TEST_CASE("vertex labels from edges by length-weighted majority", "[dataset][lab
   SECTION("majority by length") {
     // v1 has e1 (5, sqrt 2), e2 (5, 1), e3 (1, sqrt 2): label 5 by 2.41 to 1.41.
     const EdgeData<int> edges(std::vector<int>{5, 5, 5, 1, 1, 1});
-    const auto v = patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {},
-                                                            VertexLabelRule::kEdgeLengthMajority);
+    const auto v =
+        patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {}, VertexLabelRule::kEdgeLengthMajority);
     CHECK(v.values() == std::vector<int>{5, 5, 5, 1});
   }
   SECTION("equal lengths: soft score, then the smallest label") {
     // v0 has e0, e2, e4, each of length 1, labelled 2, 3, 4.
     const EdgeData<int> edges(std::vector<int>{2, 6, 3, 6, 4, 6});
-    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{2, 0.3}}), score({{6, 0.5}}),
-                                                    score({{3, 0.3}}), score({{6, 0.5}}),
-                                                    score({{4, 0.5}}), score({{6, 0.5}})});
-    CHECK(patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, soft,
-                                                   VertexLabelRule::kEdgeLengthMajority)[0] == 4);
-    CHECK(patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {},
-                                                   VertexLabelRule::kEdgeLengthMajority)[0] == 2);
+    EdgeData<SoftLabel> soft(std::vector<SoftLabel>{score({{2, 0.3}}), score({{6, 0.5}}), score({{3, 0.3}}),
+                                                    score({{6, 0.5}}), score({{4, 0.5}}), score({{6, 0.5}})});
+    CHECK(patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, soft, VertexLabelRule::kEdgeLengthMajority)[0] ==
+          4);
+    CHECK(patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {}, VertexLabelRule::kEdgeLengthMajority)[0] ==
+          2);
   }
   SECTION("the face-area rule goes through the face labels") {
     const EdgeData<int> edges(std::vector<int>{5, 5, 5, 1, 1, 1});
     // Faces 5, 1, 1, 1: every vertex sees more area of label 1.
-    const auto v = patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {},
-                                                            VertexLabelRule::kFaceAreaMajority);
+    const auto v = patchseg::vertex_labels_from_edge_labels(mesh, topo, edges, {}, VertexLabelRule::kFaceAreaMajority);
     CHECK(v.values() == std::vector<int>{1, 1, 1, 1});
   }
 }
@@ -133,31 +128,24 @@ TEST_CASE("vertex labels from faces by area-weighted majority", "[dataset][label
     square.vertices << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
     square.faces.resize(2, 3);
     square.faces << 0, 1, 2, 0, 2, 3;
-    const auto w =
-        patchseg::vertex_labels_from_face_labels(square, FaceData<int>(std::vector<int>{7, 2}));
+    const auto w = patchseg::vertex_labels_from_face_labels(square, FaceData<int>(std::vector<int>{7, 2}));
     CHECK(w.values() == std::vector<int>{2, 7, 2, 2});
   }
-  CHECK_THROWS_AS(
-      patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2})),
-      patchseg::Error);
-  CHECK_THROWS_AS(
-      patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2, 0, 1})),
-      patchseg::Error);
+  CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2})),
+                  patchseg::Error);
+  CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2, 0, 1})),
+                  patchseg::Error);
 }
 
-TEST_CASE("face labels from vertices: majority, else the widest corner",
-          "[dataset][label_transfer]") {
+TEST_CASE("face labels from vertices: majority, else the widest corner", "[dataset][label_transfer]") {
   patchseg::TriangleMesh mesh;
   mesh.vertices.resize(3, 3);
   mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0;  // right angle at vertex 0
   mesh.faces.resize(1, 3);
   mesh.faces << 1, 2, 0;
-  CHECK(patchseg::face_labels_from_vertex_labels(
-            mesh, VertexData<int>(std::vector<int>{4, 6, 8}))[0] == 4);
-  CHECK(patchseg::face_labels_from_vertex_labels(
-            mesh, VertexData<int>(std::vector<int>{4, 6, 6}))[0] == 6);
-  CHECK(patchseg::face_labels_from_vertex_labels(
-            mesh, VertexData<int>(std::vector<int>{3, 6, 3}))[0] == 3);
+  CHECK(patchseg::face_labels_from_vertex_labels(mesh, VertexData<int>(std::vector<int>{4, 6, 8}))[0] == 4);
+  CHECK(patchseg::face_labels_from_vertex_labels(mesh, VertexData<int>(std::vector<int>{4, 6, 6}))[0] == 6);
+  CHECK(patchseg::face_labels_from_vertex_labels(mesh, VertexData<int>(std::vector<int>{3, 6, 3}))[0] == 3);
 }
 
 TEST_CASE("face labels carried to a remeshing by the nearest face", "[dataset][label_transfer]") {

@@ -21,8 +21,7 @@ TEST_CASE("MeshCNN entries: faces and vertices from edge labels", "[dataset][lab
     CHECK(labeled.vertex_labels.values() == std::vector<int>{1, 1, 1, 1});
     patchseg::LabelTransferOptions by_edges;
     by_edges.vertex_rule = patchseg::VertexLabelRule::kEdgeLengthMajority;
-    CHECK(patchseg::load_labeled_mesh(*entry, by_edges).vertex_labels.values() ==
-          std::vector<int>{5, 5, 5, 1});
+    CHECK(patchseg::load_labeled_mesh(*entry, by_edges).vertex_labels.values() == std::vector<int>{5, 5, 5, 1});
   }
   SECTION("octahedron: edges to the bottom vertex are labelled 7, the others 6") {
     const auto* entry = find_entry(index, "shrec__16");

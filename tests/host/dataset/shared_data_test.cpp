@@ -7,8 +7,7 @@
 
 #include "host/dataset/dataset_check.hpp"
 
-TEST_CASE("the MeshCNN human_seg release indexes 381 + 18 meshes without problems",
-          "[dataset][shared]") {
+TEST_CASE("the MeshCNN human_seg release indexes 381 + 18 meshes without problems", "[dataset][shared]") {
   const std::string root = std::string(PATCHSEG_SHARED_DATA) + "/human_seg";
   if (!std::filesystem::is_directory(root)) {
     WARN("skipped: " << root << " is absent");

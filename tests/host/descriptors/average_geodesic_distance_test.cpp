@@ -1,9 +1,9 @@
 #include "host/descriptors/average_geodesic_distance.hpp"
 
+#include <omp.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-#include <omp.h>
 
 #include "tests/host/descriptors/descriptor_test_support.hpp"
 
@@ -55,9 +55,9 @@ TEST_CASE("farthest-point AGD is within 1% of the exact value", "[descriptors][a
 }
 
 TEST_CASE("AGD is taken per connected component", "[descriptors][agd]") {
-  const TriangleMesh mesh = merge_meshes(
-      make_icosphere(1.0, 2),
-      transformed(make_icosphere(2.0, 2), Eigen::Matrix3d::Identity(), Eigen::Vector3d(10, 0, 0)));
+  const TriangleMesh mesh =
+      merge_meshes(make_icosphere(1.0, 2),
+                   transformed(make_icosphere(2.0, 2), Eigen::Matrix3d::Identity(), Eigen::Vector3d(10, 0, 0)));
   AgdOptions options;
   options.num_sources = 0;
   const AverageGeodesicDistance exact = average_geodesic_distance(mesh, options);

@@ -9,8 +9,8 @@ using namespace patchseg;
 
 TEST_CASE("normalization uses the min and max of the whole block", "[descriptors][normalization]") {
   DescriptorBlock block(3, 2);
-  block << 1.0, 5.0,   //
-      3.0, -1.0,       //
+  block << 1.0, 5.0,  //
+      3.0, -1.0,      //
       2.0, 2.0;
   const VertexData<unsigned char> valid(3, 1);
   const NormalizationRange r = normalization_range(block, valid);

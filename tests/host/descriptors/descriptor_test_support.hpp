@@ -59,8 +59,7 @@ inline TriangleMesh merge_meshes(const TriangleMesh& a, const TriangleMesh& b) {
 inline TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Matrix3d& linear,
                                 const Eigen::Vector3d& offset) {
   TriangleMesh m = mesh;
-  for (int v = 0; v < m.num_vertices(); ++v)
-    m.vertices.row(v) = (linear * mesh.vertex(v) + offset).transpose();
+  for (int v = 0; v < m.num_vertices(); ++v) m.vertices.row(v) = (linear * mesh.vertex(v) + offset).transpose();
   return m;
 }
 
@@ -95,8 +94,7 @@ inline Reindexed reindexed(const TriangleMesh& mesh, unsigned seed) {
   for (int f = 0; f < nf; ++f) {
     // Rotate the corners too (keeps the orientation).
     const int shift = f % 3;
-    for (int k = 0; k < 3; ++k)
-      r.mesh.faces(f, k) = new_of_old[mesh.faces(face_perm[f], (k + shift) % 3)];
+    for (int k = 0; k < 3; ++k) r.mesh.faces(f, k) = new_of_old[mesh.faces(face_perm[f], (k + shift) % 3)];
   }
   r.old_of_new = perm;
   return r;

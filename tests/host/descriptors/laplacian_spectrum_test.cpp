@@ -70,8 +70,7 @@ TEST_CASE("Lanczos shift-invert agrees with the dense generalized solver", "[des
       options.num_eigenpairs = 30;
       options.operator_options.mass = kind;
       const LaplacianSpectrum lanczos = laplacian_spectrum(c.mesh, options);
-      const LaplacianSpectrum dense =
-          dense_laplacian_spectrum(laplace_beltrami(c.mesh, options.operator_options), 30);
+      const LaplacianSpectrum dense = dense_laplacian_spectrum(laplace_beltrami(c.mesh, options.operator_options), 30);
       REQUIRE(lanczos.eigenvalues.size() == 30);
       REQUIRE(lanczos.eigenvectors.rows() == c.mesh.num_vertices());
       const double scale = dense.eigenvalues.maxCoeff();
@@ -111,10 +110,9 @@ TEST_CASE("the spectrum of a sphere is l(l+1)/R^2 with multiplicity 2l+1", "[des
 
 TEST_CASE("several components give one zero eigenvalue each", "[descriptors][laplacian]") {
   const TriangleMesh a = make_icosphere(1.0, 2);
-  const TriangleMesh b = transformed(make_icosphere(0.5, 2), Eigen::Matrix3d::Identity(),
-                                     Eigen::Vector3d(5, 0, 0));
-  const TriangleMesh c = transformed(make_plane_grid(6, 6, 1.0, 1.0, 0.2, 3),
-                                     Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 5, 0));
+  const TriangleMesh b = transformed(make_icosphere(0.5, 2), Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 0, 0));
+  const TriangleMesh c =
+      transformed(make_plane_grid(6, 6, 1.0, 1.0, 0.2, 3), Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 5, 0));
   const TriangleMesh mesh = merge_meshes(merge_meshes(a, b), c);
   SpectrumOptions options;
   options.num_eigenpairs = 12;

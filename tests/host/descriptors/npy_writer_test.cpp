@@ -22,8 +22,7 @@ TEST_CASE("the npy header is version 1.0, 64-byte aligned and describes the arra
     const std::size_t length = static_cast<unsigned char>(h[8]) | (static_cast<unsigned char>(h[9]) << 8);
     CHECK(length + 10 == h.size());
     CHECK(h.back() == '\n');
-    CHECK(h.find("{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
-                 ", 31), }") == 10);
+    CHECK(h.find("{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", 31), }") == 10);
   }
 }
 

@@ -28,8 +28,7 @@ TEST_CASE("SI-HKS frequency 0 is the log-ratio of the heat at the window's ends"
     return h;
   };
   for (int v : {0, 17, mesh.num_vertices() - 1}) {
-    const double expected = std::abs(std::log(heat(v, hks_options.tau_max)) -
-                                     std::log(heat(v, hks_options.tau_min)));
+    const double expected = std::abs(std::log(heat(v, hks_options.tau_max)) - std::log(heat(v, hks_options.tau_min)));
     CHECK(sihks(v, 0) == Approx(expected).epsilon(1e-9));
   }
   CHECK(sihks.allFinite());

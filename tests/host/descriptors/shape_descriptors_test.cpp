@@ -92,14 +92,13 @@ TEST_CASE("descriptors are invariant to rigid motion, reindexing and uniform sca
   const ShapeDescriptors base = compute_shape_descriptors(mesh, options);
 
   SECTION("rigid motion") {
-    const ShapeDescriptors moved = compute_shape_descriptors(
-        transformed(mesh, some_rotation(), Eigen::Vector3d(3.0, -1.0, 0.5)), options);
+    const ShapeDescriptors moved =
+        compute_shape_descriptors(transformed(mesh, some_rotation(), Eigen::Vector3d(3.0, -1.0, 0.5)), options);
     check_same(base, moved);
   }
   SECTION("uniform scaling (every channel, after normalization)") {
     check_same(base, compute_shape_descriptors(
-                         transformed(mesh, 3.7 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()),
-                         options));
+                         transformed(mesh, 3.7 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()), options));
   }
   SECTION("vertex and face reindexing") {
     const Reindexed r = reindexed(mesh, 11);
@@ -111,9 +110,9 @@ TEST_CASE("descriptors are invariant to rigid motion, reindexing and uniform sca
 }
 
 TEST_CASE("open meshes, several components and degenerate faces give finite channels", "[descriptors][shape]") {
-  TriangleMesh mesh = merge_meshes(
-      make_bent_ellipsoid(2),
-      transformed(make_cylinder(0.5, 2.0, 24, 8), Eigen::Matrix3d::Identity(), Eigen::Vector3d(4, 0, 0)));
+  TriangleMesh mesh =
+      merge_meshes(make_bent_ellipsoid(2),
+                   transformed(make_cylinder(0.5, 2.0, 24, 8), Eigen::Matrix3d::Identity(), Eigen::Vector3d(4, 0, 0)));
   // A sliver and an isolated vertex.
   const int nv = mesh.num_vertices();
   mesh.vertices.conservativeResize(nv + 2, 3);

@@ -19,8 +19,7 @@ TEST_CASE("WKS energies follow the variance rule with 2 sigma margins", "[descri
   REQUIRE(e.log_energy.size() == 26);
   CHECK(e.log_energy[0] == Approx(std::log(2.0) + 2.0 * e.sigma));
   CHECK(e.log_energy[25] == Approx(std::log(200.0) - 2.0 * e.sigma));
-  for (int i = 1; i < 26; ++i)
-    CHECK(e.log_energy[i] - e.log_energy[i - 1] == Approx((range - 4.0 * e.sigma) / 25.0));
+  for (int i = 1; i < 26; ++i) CHECK(e.log_energy[i] - e.log_energy[i - 1] == Approx((range - 4.0 * e.sigma) / 25.0));
   // The rule itself: sigma = 7 delta with delta = (e_max - e_min) / 100.
   CHECK(e.sigma == Approx(7.0 * (range - 4.0 * e.sigma) / 100.0));
 }

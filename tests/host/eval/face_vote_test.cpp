@@ -1,7 +1,7 @@
 #include "host/eval/face_vote.hpp"
 
-#include <catch2/catch.hpp>
 #include <omp.h>
+#include <catch2/catch.hpp>
 
 #include "host/core/error.hpp"
 
@@ -27,8 +27,7 @@ TEST_CASE("two or three equal vertex labels win the vote", "[eval][vote]") {
   CHECK(patchseg::count_three_way_ties(faces, labels) == 0);
 }
 
-TEST_CASE("three-way ties: a seeded random corner, reproducible and thread-independent",
-          "[eval][vote]") {
+TEST_CASE("three-way ties: a seeded random corner, reproducible and thread-independent", "[eval][vote]") {
   const int n = 3000;
   const auto faces = repeated_triangle(n);
   const patchseg::VertexData<int> labels(std::vector<int>{1, 2, 3});
@@ -58,8 +57,7 @@ TEST_CASE("three-way ties: a seeded random corner, reproducible and thread-indep
   options.seed = 43;
   const auto other = patchseg::vote_face_labels(faces, labels, options);
   int differing = 0;
-  for (int f = 0; f < n; ++f)
-    differing += other[static_cast<std::size_t>(f)] != first[static_cast<std::size_t>(f)];
+  for (int f = 0; f < n; ++f) differing += other[static_cast<std::size_t>(f)] != first[static_cast<std::size_t>(f)];
   CHECK(differing > n / 2);  // two independent picks differ 2/3 of the time
 }
 
@@ -68,20 +66,17 @@ TEST_CASE("three-way ties: the most confident vertex", "[eval][vote]") {
   const patchseg::VertexData<int> labels(std::vector<int>{1, 2, 3});
   patchseg::FaceVoteOptions options;
   options.tie_break = patchseg::VoteTieBreak::kMostConfident;
-  CHECK(patchseg::vote_face_labels(
-            faces, labels, options,
-            patchseg::VertexData<double>(std::vector<double>{0.2, 0.9, 0.5}))[0] == 2);
-  CHECK(patchseg::vote_face_labels(
-            faces, labels, options,
-            patchseg::VertexData<double>(std::vector<double>{0.4, 0.4, 0.4}))[0] == 1);
+  CHECK(patchseg::vote_face_labels(faces, labels, options,
+                                   patchseg::VertexData<double>(std::vector<double>{0.2, 0.9, 0.5}))[0] == 2);
+  CHECK(patchseg::vote_face_labels(faces, labels, options,
+                                   patchseg::VertexData<double>(std::vector<double>{0.4, 0.4, 0.4}))[0] == 1);
   CHECK_THROWS_AS(patchseg::vote_face_labels(faces, labels, options), patchseg::Error);
 }
 
 TEST_CASE("the vote rejects a face naming a vertex without a label", "[eval][vote]") {
   const auto faces = repeated_triangle(2);
-  CHECK_THROWS_AS(
-      patchseg::vote_face_labels(faces, patchseg::VertexData<int>(std::vector<int>{1, 2})),
-      patchseg::Error);
+  CHECK_THROWS_AS(patchseg::vote_face_labels(faces, patchseg::VertexData<int>(std::vector<int>{1, 2})),
+                  patchseg::Error);
   CHECK(patchseg::parse_vote_tie_break("confident") == patchseg::VoteTieBreak::kMostConfident);
   CHECK_THROWS_AS(patchseg::parse_vote_tie_break("coin"), patchseg::Error);
 }

@@ -21,9 +21,7 @@ struct PredictionDir {
     fs::create_directories(path);
   }
   ~PredictionDir() { fs::remove_all(path); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-  }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path / name) << text; }
 };
 
 std::string lines(const std::vector<int>& labels) {
@@ -32,8 +30,7 @@ std::string lines(const std::vector<int>& labels) {
   return text;
 }
 
-patchseg::PredictionFile file_at(const fs::path& path,
-                                 patchseg::LabelKind kind = patchseg::LabelKind::kAuto) {
+patchseg::PredictionFile file_at(const fs::path& path, patchseg::LabelKind kind = patchseg::LabelKind::kAuto) {
   patchseg::PredictionFile file;
   file.path = path.string();
   file.kind = kind;
@@ -41,8 +38,7 @@ patchseg::PredictionFile file_at(const fs::path& path,
 }
 
 patchseg::LabeledMesh load(const std::string& dataset, const std::string& name) {
-  const auto index =
-      patchseg::index_dataset(std::string(PATCHSEG_TEST_DATA) + "/datasets/" + dataset);
+  const auto index = patchseg::index_dataset(std::string(PATCHSEG_TEST_DATA) + "/datasets/" + dataset);
   for (const auto& entry : index.entries)
     if (entry.name == name) return patchseg::load_labeled_mesh(entry);
   FAIL("no entry " << name);
@@ -59,8 +55,7 @@ TEST_CASE("prediction files are found by entry name and suffix", "[eval][predict
   REQUIRE(found.has_value());
   CHECK(found->kind == patchseg::LabelKind::kAuto);
   dir.write("shrec__16.face.txt", lines({6, 6, 6, 6, 7, 7, 7, 7}));
-  CHECK(patchseg::find_prediction_file(dir.path.string(), "shrec__16")->kind ==
-        patchseg::LabelKind::kFace);
+  CHECK(patchseg::find_prediction_file(dir.path.string(), "shrec__16")->kind == patchseg::LabelKind::kFace);
   dir.write("shrec__16.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
   dir.write("shrec__16.confidence.txt", "0.9\n0.8\n0.7\n0.6\n0.5\n0.4\n");
   found = patchseg::find_prediction_file(dir.path.string(), "shrec__16");
@@ -86,16 +81,13 @@ TEST_CASE("prediction files are read per vertex or per face", "[eval][prediction
     patchseg::read_prediction_file(file_at(dir.path / "wrong.txt"), truth);
     FAIL("a wrong label count was accepted");
   } catch (const patchseg::InputError& e) {
-    CHECK_THAT(e.what(), Contains("wrong.txt") && Contains("3 predicted labels") &&
-                             Contains("6 vertices and 8 faces"));
+    CHECK_THAT(e.what(), Contains("wrong.txt") && Contains("3 predicted labels") && Contains("6 vertices and 8 faces"));
   }
   // A per-vertex name with a per-face count is an error, not a reinterpretation.
-  CHECK_THROWS_AS(patchseg::read_prediction_file(
-                      file_at(dir.path / "face.txt", patchseg::LabelKind::kVertex), truth),
+  CHECK_THROWS_AS(patchseg::read_prediction_file(file_at(dir.path / "face.txt", patchseg::LabelKind::kVertex), truth),
                   patchseg::InputError);
   dir.write("zero.txt", lines({6, 0, 6, 6, 6, 7}));
-  CHECK_THROWS_AS(patchseg::read_prediction_file(file_at(dir.path / "zero.txt"), truth),
-                  patchseg::InputError);
+  CHECK_THROWS_AS(patchseg::read_prediction_file(file_at(dir.path / "zero.txt"), truth), patchseg::InputError);
 }
 
 TEST_CASE("equal vertex and face counts need an explicit kind", "[eval][prediction]") {
@@ -109,8 +101,7 @@ TEST_CASE("equal vertex and face counts need an explicit kind", "[eval][predicti
   } catch (const patchseg::InputError& e) {
     CHECK_THAT(e.what(), Contains("match both"));
   }
-  const auto faces = patchseg::read_prediction_file(file_at(dir.path / "tet.txt"), truth,
-                                                    patchseg::LabelKind::kFace);
+  const auto faces = patchseg::read_prediction_file(file_at(dir.path / "tet.txt"), truth, patchseg::LabelKind::kFace);
   CHECK(patchseg::score_prediction(truth, faces).area_accuracy == 1.0);
 }
 
@@ -132,8 +123,8 @@ TEST_CASE("a face file beside a vertex file gives the face labels", "[eval][pred
   PredictionDir dir("both");
   const auto truth = load("maron", "shrec__16");
   dir.write("p.vertex.txt", lines({6, 6, 6, 6, 6, 7}));
-  const auto vertices_only = patchseg::read_prediction_file(*patchseg::find_prediction_file(dir.path.string(), "p"),
-                                                            truth);
+  const auto vertices_only =
+      patchseg::read_prediction_file(*patchseg::find_prediction_file(dir.path.string(), "p"), truth);
   CHECK(vertices_only.face_labels.empty());
   dir.write("p.face.txt", lines({7, 7, 7, 7, 7, 7, 7, 7}));
   const auto file = patchseg::find_prediction_file(dir.path.string(), "p");
@@ -157,8 +148,8 @@ TEST_CASE("face files of a polygon mesh: one label per polygon or per triangle",
   truth.mesh = patchseg::load_mesh(truth.entry.mesh_path);  // 6 quads, 12 triangles
   truth.num_file_faces = 6;
   dir.write("quads.face.txt", lines({1, 2, 3, 4, 5, 6}));
-  const auto per_quad = patchseg::read_prediction_file(file_at(dir.path / "quads.face.txt", patchseg::LabelKind::kFace),
-                                                       truth);
+  const auto per_quad =
+      patchseg::read_prediction_file(file_at(dir.path / "quads.face.txt", patchseg::LabelKind::kFace), truth);
   REQUIRE(per_quad.face_labels.size() == 12);
   for (int t = 0; t < 12; ++t) CHECK(per_quad.face_labels[t] == truth.mesh.input_face_polygon[t] + 1);
   // What segment writes: one label per triangle of its triangulated output.

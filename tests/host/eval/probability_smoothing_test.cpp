@@ -101,7 +101,8 @@ TEST_CASE("face smoothing weighs each neighbour by the edge it shares", "[eval][
   smooth_face_probabilities(mesh, constant, 0);
   CHECK(constant == original);
   smooth_face_probabilities(mesh, constant, 7);
-  for (std::size_t i = 0; i < constant.values().size(); ++i) CHECK(constant.values()[i] == Approx(original.values()[i]));
+  for (std::size_t i = 0; i < constant.values().size(); ++i)
+    CHECK(constant.values()[i] == Approx(original.values()[i]));
 }
 
 TEST_CASE("face smoothing: a lone wrong face is outvoted, faces around a non-manifold edge all meet",

@@ -19,9 +19,7 @@ patchseg::TriangleMesh three_triangles(double scale = 1.0) {
   return mesh;
 }
 
-patchseg::FaceData<int> faces(std::vector<int> labels) {
-  return patchseg::FaceData<int>(std::move(labels));
-}
+patchseg::FaceData<int> faces(std::vector<int> labels) { return patchseg::FaceData<int>(std::move(labels)); }
 
 // The three triangles labelled 1 2 2 (vertices 1 1 2 2 2).
 patchseg::LabeledMesh labelled_three_triangles() {
@@ -64,10 +62,8 @@ TEST_CASE("the dataset accuracy is the mean of per-mesh accuracies (Eq. 5)", "[e
   using Catch::Matchers::WithinAbs;
   // A large mesh scored perfectly and a small one at 40%: the mean is 70%
   // whatever the meshes' areas, unlike pooled area (which would give ~99%).
-  const auto large =
-      patchseg::score_face_labels(three_triangles(10.0), faces({1, 2, 2}), faces({1, 2, 2}));
-  const auto small =
-      patchseg::score_face_labels(three_triangles(), faces({1, 2, 2}), faces({1, 2, 5}));
+  const auto large = patchseg::score_face_labels(three_triangles(10.0), faces({1, 2, 2}), faces({1, 2, 2}));
+  const auto small = patchseg::score_face_labels(three_triangles(), faces({1, 2, 2}), faces({1, 2, 5}));
   const auto summary = patchseg::summarize_scores({large, small});
   CHECK(summary.num_meshes == 2);
   CHECK_THAT(summary.mean_area_accuracy, WithinAbs(0.7, kTol));
@@ -85,22 +81,18 @@ TEST_CASE("the dataset accuracy is the mean of per-mesh accuracies (Eq. 5)", "[e
 
 TEST_CASE("score_face_labels rejects sizes and labels it cannot score", "[eval][score]") {
   const auto mesh = three_triangles();
-  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({1, 2}), faces({1, 2, 2})),
-                  patchseg::Error);
-  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({1, 2, 2}), faces({1, 2, 9})),
-                  patchseg::Error);
+  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({1, 2}), faces({1, 2, 2})), patchseg::Error);
+  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({1, 2, 2}), faces({1, 2, 9})), patchseg::Error);
   patchseg::TriangleMesh flat = mesh;
   flat.vertices.col(1).setZero();
   flat.vertices.col(0).setZero();
-  CHECK_THROWS_AS(patchseg::score_face_labels(flat, faces({1, 2, 2}), faces({1, 2, 2})),
-                  patchseg::Error);
+  CHECK_THROWS_AS(patchseg::score_face_labels(flat, faces({1, 2, 2}), faces({1, 2, 2})), patchseg::Error);
 }
 
 TEST_CASE("ground truth scored as a prediction gives 100% on every fixture", "[eval][score]") {
   for (const char* name : {"meshcnn", "maron", "generic"}) {
     INFO(name);
-    const auto index =
-        patchseg::index_dataset(std::string(PATCHSEG_TEST_DATA) + "/datasets/" + name);
+    const auto index = patchseg::index_dataset(std::string(PATCHSEG_TEST_DATA) + "/datasets/" + name);
     std::vector<patchseg::MeshScore> scores;
     patchseg::check_dataset(index, {}, [&](const patchseg::LabeledMesh& truth) {
       patchseg::MeshPrediction by_face;

@@ -9,8 +9,8 @@
 
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/mesh_validation.hpp"
-#include "tests/support/cgal_geodesic_peer.hpp"
 #include "tests/host/geodesic/geodesic_test_support.hpp"
+#include "tests/support/cgal_geodesic_peer.hpp"
 
 using namespace patchseg;
 

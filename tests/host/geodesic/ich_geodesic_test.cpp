@@ -134,8 +134,7 @@ TEST_CASE("cone distances equal distances in the unrolled sector", "[geodesic]")
 
 // Does the segment p-q enter the open rectangle [x0, x1] x [y0, y1]? (Liang-Barsky
 // clipping against the rectangle shrunk by a hair, so segments along its sides pass.)
-bool crosses_open_box(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double x0, double x1, double y0,
-                      double y1) {
+bool crosses_open_box(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double x0, double x1, double y0, double y1) {
   const double h = 1e-12;
   double t0 = 0, t1 = 1;
   const Eigen::Vector2d d = q - p;
@@ -147,8 +146,10 @@ bool crosses_open_box(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double
       continue;
     }
     const double t = qs[i] / ps[i];
-    if (ps[i] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (ps[i] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 >= t1) return false;
   }
   return true;

@@ -11,8 +11,7 @@ using namespace patchseg;
 
 TEST_CASE("half cotangents of an equilateral and a right triangle", "[geometry]") {
   const Eigen::Vector3d equilateral(2.0, 2.0, 2.0);
-  for (int k = 0; k < 3; ++k)
-    CHECK(half_cotangent(equilateral, k) == Approx(0.5 / std::sqrt(3.0)).epsilon(1e-14));
+  for (int k = 0; k < 3; ++k) CHECK(half_cotangent(equilateral, k) == Approx(0.5 / std::sqrt(3.0)).epsilon(1e-14));
   // Corner 0 between edges 0 (length 3) and 2 (length 4) is the right angle.
   const Eigen::Vector3d right(3.0, 5.0, 4.0);
   CHECK(half_cotangent(right, 0) == Approx(0.0).margin(1e-15));

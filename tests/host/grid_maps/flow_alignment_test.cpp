@@ -33,8 +33,8 @@ TEST_CASE("alignment turns a planar patch's flow direction into +x (polar map)",
   const LocalPatch patch = test::planar_patch(mesh, topology, center, radius, normal);
   // s = a grid coordinate, read on the flat copy so whole sides tie exactly:
   // the rule makes one side the sources, the opposite side the sinks, and u is linear.
-  for (const Eigen::Vector3d& axis2d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
-                                        Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, -1, 0)}) {
+  for (const Eigen::Vector3d& axis2d :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, -1, 0)}) {
     VertexData<double> s(mesh.num_vertices());
     for (int v = 0; v < mesh.num_vertices(); ++v) s[v] = flat.vertex(v).dot(axis2d);
     const FlowField flow = compute_flow_field(geometry, s);

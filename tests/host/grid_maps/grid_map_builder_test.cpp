@@ -54,8 +54,8 @@ TEST_CASE("an axis-aligned square triangulation gives the known barycentrics", "
     GridOptions options;
     options.resolution = resolution;
     GridMaps maps = make_empty_grid_maps(1, resolution);
-    const int covered = rasterize_grid_cells(square.map, square.mesh_vertex, options, maps.cell_vertices,
-                                             maps.cell_weights);
+    const int covered =
+        rasterize_grid_cells(square.map, square.mesh_vertex, options, maps.cell_vertices, maps.cell_weights);
     CHECK(covered == resolution * resolution);  // the square contains the inscribed grid
     const double h = 2.0 / square.n;
     auto id = [&](int i, int j) { return 100 + j * (square.n + 1) + i; };
@@ -76,7 +76,8 @@ TEST_CASE("an axis-aligned square triangulation gives the known barycentrics", "
         // Lower triangle (i,j), (i+1,j), (i+1,j+1): weights (1-u, u-v, v);
         // upper (i,j), (i+1,j+1), (i,j+1): (1-v, u, v-u).
         const bool lower = u > v;
-        const int want[3] = {id(i, j), lower ? id(i + 1, j) : id(i + 1, j + 1), lower ? id(i + 1, j + 1) : id(i, j + 1)};
+        const int want[3] = {id(i, j), lower ? id(i + 1, j) : id(i + 1, j + 1),
+                             lower ? id(i + 1, j + 1) : id(i, j + 1)};
         const double want_w[3] = {lower ? 1 - u : 1 - v, lower ? u - v : u, lower ? v : v - u};
         for (int k = 0; k < 3; ++k) {
           CHECK(got[k] == want[k]);

@@ -41,8 +41,7 @@ void require_same(const PlanarMap& a, const PlanarMap& b) {
 
 }  // namespace
 
-TEST_CASE("the default harmonic map falls back to intrinsic Delaunay only where cotangent folds",
-          "[param][shared]") {
+TEST_CASE("the default harmonic map falls back to intrinsic Delaunay only where cotangent folds", "[param][shared]") {
   const std::string path =
       std::string(PATCHSEG_SHARED_DATA) + "/human_seg/train/MIT_animation__meshes_bouncing__meshes__mesh_0020.obj";
   if (!std::filesystem::exists(path)) {

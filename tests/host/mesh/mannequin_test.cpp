@@ -14,7 +14,8 @@ namespace {
 PolygonSoup to_soup(const TriangleMesh& mesh) {
   PolygonSoup soup;
   for (int v = 0; v < mesh.num_vertices(); ++v) soup.points.push_back(mesh.vertex(v));
-  for (int f = 0; f < mesh.num_faces(); ++f) soup.polygons.push_back({mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)});
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    soup.polygons.push_back({mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)});
   return soup;
 }
 

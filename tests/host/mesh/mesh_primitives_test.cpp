@@ -21,8 +21,8 @@ TEST_CASE("primitives have their analytic areas and face outward", "[mesh][primi
   CHECK(total_area(tube) == Approx(2.0 * std::numbers::pi * 2.0).epsilon(0.01));
   const auto normals = face_normals(tube);
   for (int f = 0; f < tube.num_faces(); ++f) {
-    const Eigen::Vector3d c = (tube.vertex(tube.faces(f, 0)) + tube.vertex(tube.faces(f, 1)) +
-                               tube.vertex(tube.faces(f, 2))) / 3.0;
+    const Eigen::Vector3d c =
+        (tube.vertex(tube.faces(f, 0)) + tube.vertex(tube.faces(f, 1)) + tube.vertex(tube.faces(f, 2))) / 3.0;
     CHECK(normals[f].dot(Eigen::Vector3d(c.x(), c.y(), 0.0)) > 0.0);
   }
 

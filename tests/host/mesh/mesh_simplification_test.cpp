@@ -1,7 +1,7 @@
 #include "host/mesh/mesh_simplification.hpp"
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <vector>
 
 #include "host/core/error.hpp"
@@ -10,8 +10,7 @@
 
 using namespace patchseg;
 
-TEST_CASE("simplification keeps the surface and sends every vertex to a nearby survivor",
-          "[mesh][simplification]") {
+TEST_CASE("simplification keeps the surface and sends every vertex to a nearby survivor", "[mesh][simplification]") {
   const Mannequin figure = make_mannequin({.seed = 4, .cell_size = 0.04});
   const TriangleMesh& mesh = figure.mesh;
   const int target = mesh.num_vertices() / 5;

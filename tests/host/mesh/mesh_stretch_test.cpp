@@ -7,8 +7,7 @@
 
 using namespace patchseg;
 
-TEST_CASE("Stretch factors lie in the range and depend on the name and the seed only",
-          "[mesh][stretch]") {
+TEST_CASE("Stretch factors lie in the range and depend on the name and the seed only", "[mesh][stretch]") {
   const Eigen::Vector3d a = stretch_factors("faust__tr_reg_000", 0.2, 7);
   CHECK(a == stretch_factors("faust__tr_reg_000", 0.2, 7));
   CHECK(a != stretch_factors("faust__tr_reg_001", 0.2, 7));

@@ -45,5 +45,5 @@ TEST_CASE("the polar map rescales a cone angle to a full turn", "[param]") {
   geodesic_polar_map(patch, map);
   CHECK(map.uv[0].norm() == 0.0);
   CHECK((map.uv[1] - Eigen::Vector2d(0.0, 0.5)).norm() < kGeometryTolerance);  // angle pi/2, rho 1/2
-  CHECK_FALSE(map.uv[2].allFinite());  // no direction: undefined
+  CHECK_FALSE(map.uv[2].allFinite());                                          // no direction: undefined
 }

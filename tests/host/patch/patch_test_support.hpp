@@ -51,10 +51,8 @@ inline TriangleMesh make_disk_mesh(int rings, int sectors, double radius) {
 }
 
 // Applies p -> rotation * p + shift to every vertex.
-inline TriangleMesh moved(TriangleMesh mesh, const Eigen::Matrix3d& rotation,
-                          const Eigen::Vector3d& shift) {
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    mesh.vertices.row(v) = (rotation * mesh.vertex(v) + shift).transpose();
+inline TriangleMesh moved(TriangleMesh mesh, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& shift) {
+  for (int v = 0; v < mesh.num_vertices(); ++v) mesh.vertices.row(v) = (rotation * mesh.vertex(v) + shift).transpose();
   return mesh;
 }
 
@@ -62,8 +60,8 @@ inline TriangleMesh moved(TriangleMesh mesh, const Eigen::Matrix3d& rotation,
 // faces are counter-clockwise from): straight-line distances, and directions
 // at the source measured counter-clockwise from the first edge of the
 // source's lowest-index face, as GeodesicResult documents.
-inline GeodesicResult planar_geodesics(const TriangleMesh& mesh, const MeshTopology& topology,
-                                       int source, const Eigen::Vector3d& normal) {
+inline GeodesicResult planar_geodesics(const TriangleMesh& mesh, const MeshTopology& topology, int source,
+                                       const Eigen::Vector3d& normal) {
   GeodesicResult result;
   result.source = source;
   const int n = mesh.num_vertices();
@@ -94,8 +92,8 @@ inline GeodesicResult planar_geodesics(const TriangleMesh& mesh, const MeshTopol
 }
 
 // The patch of `center` with radius `radius` on a convex planar mesh.
-inline LocalPatch planar_patch(const TriangleMesh& mesh, const MeshTopology& topology, int center,
-                               double radius, const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ()) {
+inline LocalPatch planar_patch(const TriangleMesh& mesh, const MeshTopology& topology, int center, double radius,
+                               const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ()) {
   LocalPatch patch;
   std::vector<int> scratch(mesh.num_vertices(), -1);
   extract_patch(mesh, topology, planar_geodesics(mesh, topology, center, normal), radius, patch, scratch);

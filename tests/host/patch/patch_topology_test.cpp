@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "tests/host/patch/patch_test_support.hpp"
 #include "host/patch/patch_topology.hpp"
+#include "tests/host/patch/patch_test_support.hpp"
 
 using namespace patchseg;
 

@@ -56,17 +56,15 @@ RasterDescriptors random_descriptors(int num_vertices, int channels, std::uint32
   return d;
 }
 
-void check_matches_reference(ClRasterizer& raster, const GridMaps& maps,
-                             const RasterDescriptors& d) {
+void check_matches_reference(ClRasterizer& raster, const GridMaps& maps, const RasterDescriptors& d) {
   const std::vector<float> got = raster.rasterize(maps, d);
-  const std::vector<float> want = patchseg::reference_raster(
-      maps, std::span<const float>(d.data(), d.size()), static_cast<int>(d.cols()));
+  const std::vector<float> want =
+      patchseg::reference_raster(maps, std::span<const float>(d.data(), d.size()), static_cast<int>(d.cols()));
   REQUIRE(got.size() == want.size());
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < got.size(); ++i) {
-    const bool ok = raster.exact()
-                        ? got[i] == want[i]
-                        : std::abs(got[i] - want[i]) <= kFloatRasterTolerance * (1 + std::abs(want[i]));
+    const bool ok = raster.exact() ? got[i] == want[i]
+                                   : std::abs(got[i] - want[i]) <= kFloatRasterTolerance * (1 + std::abs(want[i]));
     if (!ok && mismatches++ < 5) {
       UNSCOPED_INFO("element " << i << ": device " << got[i] << " reference " << want[i]);
     }
@@ -79,11 +77,12 @@ void check_matches_reference(ClRasterizer& raster, const GridMaps& maps,
 TEST_CASE("OpenCL raster equals the reference rasterizer", "[raster][cl]") {
   auto& ctx = patchseg::testing::cl_test_device();
   ClRasterizer raster(ctx);
-  struct Case { int grids, resolution, vertices, channels; };
-  for (const Case& c : {Case{1, 1, 3, 1}, Case{7, 5, 11, 31}, Case{3, 32, 97, 31},
-                        Case{13, 7, 5, 2}}) {
-    INFO("N = " << c.grids << " R = " << c.resolution << " #V = " << c.vertices
-                << " C = " << c.channels << " exact = " << raster.exact());
+  struct Case {
+    int grids, resolution, vertices, channels;
+  };
+  for (const Case& c : {Case{1, 1, 3, 1}, Case{7, 5, 11, 31}, Case{3, 32, 97, 31}, Case{13, 7, 5, 2}}) {
+    INFO("N = " << c.grids << " R = " << c.resolution << " #V = " << c.vertices << " C = " << c.channels
+                << " exact = " << raster.exact());
     const GridMaps maps = random_maps(c.grids, c.resolution, c.vertices, 17u + c.grids);
     check_matches_reference(raster, maps, random_descriptors(c.vertices, c.channels, 5u + c.channels));
     CHECK(raster.last_chunk_count() == 1);

@@ -40,8 +40,7 @@ TEST_CASE("the reference raster reproduces a linear descriptor inside covered ce
   std::vector<float> descriptors(static_cast<std::size_t>(mesh.num_vertices()) * channels);
   for (int v = 0; v < mesh.num_vertices(); ++v)
     for (int c = 0; c < channels; ++c)
-      descriptors[v * channels + c] =
-          static_cast<float>(a[c] * mesh.vertex(v).x() + b[c] * mesh.vertex(v).y() + d[c]);
+      descriptors[v * channels + c] = static_cast<float>(a[c] * mesh.vertex(v).x() + b[c] * mesh.vertex(v).y() + d[c]);
   const std::vector<float> out = reference_raster(maps, descriptors, channels);
   REQUIRE(out.size() == 2u * channels * r * r);
   int covered = 0, empty = 0;
@@ -75,7 +74,7 @@ TEST_CASE("the reference raster checks its inputs", "[raster]") {
   maps.cell_vertices[2] = 1;
   maps.cell_weights[0] = 1.0f;
   const std::vector<float> two_vertices(4, 1.0f);
-  CHECK_THROWS_AS(reference_raster(maps, two_vertices, 2), Error);  // vertex 5 of 2
+  CHECK_THROWS_AS(reference_raster(maps, two_vertices, 2), Error);                 // vertex 5 of 2
   CHECK_THROWS_AS(reference_raster(maps, std::vector<float>(5, 1.0f), 2), Error);  // not #V x C
   maps.cell_vertices[0] = 1;
   const std::vector<float> out = reference_raster(maps, two_vertices, 2);

@@ -37,9 +37,9 @@ TEST_CASE("the renderer fills faces with their shaded colour and keeps the neare
     const FaceData<Rgb> c = reversed ? FaceData<Rgb>(std::vector<Rgb>{blue, red}) : colors;
     const RgbImage image = render_mesh(mesh, c, view, options);
     // Faces face the camera: full shading.
-    CHECK(image.at(32, 31) == blue);                 // centre: the near triangle
-    CHECK(image.at(32, 14) == red);                  // upper part of the big triangle only
-    CHECK(image.at(1, 1) == options.background);     // outside both
+    CHECK(image.at(32, 31) == blue);              // centre: the near triangle
+    CHECK(image.at(32, 14) == red);               // upper part of the big triangle only
+    CHECK(image.at(1, 1) == options.background);  // outside both
   }
 }
 

@@ -31,10 +31,8 @@ void check_batch_norm(const OpCase& s, Mode mode, bool relu, std::uint64_t seed)
   bn.running_var().upload(rvar);
   const Tensor x_dev = make_tensor(in, x);
   const Tensor& y = bn.forward(x_dev, mode);
-  const auto want = reference::batch_norm2d_forward(to_double(x), s.n, s.c, s.h, s.w,
-                                                    to_double(gamma), to_double(beta),
-                                                    to_double(rmean), to_double(rvar), training,
-                                                    o.eps, o.momentum);
+  const auto want = reference::batch_norm2d_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(gamma), to_double(beta),
+                                                    to_double(rmean), to_double(rvar), training, o.eps, o.momentum);
   const std::vector<float> y_host = y.download();
   check_close(label + " forward", y_host, relu ? reference::relu_forward(want.output) : want.output, op.forward);
   check_close(label + " running mean", bn.running_mean().download(), want.running_mean, op.forward);
@@ -43,8 +41,8 @@ void check_batch_norm(const OpCase& s, Mode mode, bool relu, std::uint64_t seed)
   const Tensor dy_dev = make_tensor(in, dy);
   const Tensor& dx = bn.backward(dy_dev);
   const std::vector<double> dy_bn = relu ? reference::relu_backward(to_double(y_host), to_double(dy)) : to_double(dy);
-  const auto g = reference::batch_norm2d_backward(to_double(x), s.n, s.c, s.h, s.w,
-                                                  to_double(gamma), want, training, o.eps, dy_bn);
+  const auto g = reference::batch_norm2d_backward(to_double(x), s.n, s.c, s.h, s.w, to_double(gamma), want, training,
+                                                  o.eps, dy_bn);
   check_close(label + " input grad", dx.download(), g.input, op.backward);
   check_close(label + " gamma grad", bn.gamma().grad.download(), g.gamma, op.backward);
   check_close(label + " beta grad", bn.beta().grad.download(), g.beta, op.backward);
@@ -92,25 +90,21 @@ TEST_CASE("batch_norm2d reference backward matches finite differences", "[nn][bn
       const auto rmean = random_doubles(s.c, -0.2, 0.2, 74);
       const auto rvar = random_doubles(s.c, 0.5, 2.0, 75);
       const auto r = random_doubles(count, -1, 1, 76);
-      auto forward = [&](const std::vector<double>& xv, const std::vector<double>& gv,
-                         const std::vector<double>& bv) {
-        return reference::batch_norm2d_forward(xv, s.n, s.c, s.h, s.w, gv, bv, rmean, rvar,
-                                               training, eps, momentum);
+      auto forward = [&](const std::vector<double>& xv, const std::vector<double>& gv, const std::vector<double>& bv) {
+        return reference::batch_norm2d_forward(xv, s.n, s.c, s.h, s.w, gv, bv, rmean, rvar, training, eps, momentum);
       };
       const auto f0 = forward(x, gamma, beta);
-      const auto g = reference::batch_norm2d_backward(x, s.n, s.c, s.h, s.w, gamma, f0, training,
-                                                      eps, r);
-      const std::string label =
-          op.name + (training ? " train " : " eval ") + s.str();
-      check_finite_differences(label + " d/dx", [&](const std::vector<double>& v) {
-        return dot(r, forward(v, gamma, beta).output);
-      }, x, g.input);
-      check_finite_differences(label + " d/dgamma", [&](const std::vector<double>& v) {
-        return dot(r, forward(x, v, beta).output);
-      }, gamma, g.gamma);
-      check_finite_differences(label + " d/dbeta", [&](const std::vector<double>& v) {
-        return dot(r, forward(x, gamma, v).output);
-      }, beta, g.beta);
+      const auto g = reference::batch_norm2d_backward(x, s.n, s.c, s.h, s.w, gamma, f0, training, eps, r);
+      const std::string label = op.name + (training ? " train " : " eval ") + s.str();
+      check_finite_differences(
+          label + " d/dx", [&](const std::vector<double>& v) { return dot(r, forward(v, gamma, beta).output); }, x,
+          g.input);
+      check_finite_differences(
+          label + " d/dgamma", [&](const std::vector<double>& v) { return dot(r, forward(x, v, beta).output); }, gamma,
+          g.gamma);
+      check_finite_differences(
+          label + " d/dbeta", [&](const std::vector<double>& v) { return dot(r, forward(x, gamma, v).output); }, beta,
+          g.beta);
     }
   }
 }

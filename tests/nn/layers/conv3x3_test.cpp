@@ -29,15 +29,13 @@ void check_cases_against_reference(const DirectKernelShape* shape) {
     const Tensor x_dev = make_tensor(in, x);
     const Tensor& y = conv.forward(x_dev, Mode::kTrain);
     CHECK(y.shape() == Shape{s.n, s.k, s.h, s.w});
-    const auto want = reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
-                                                 to_double(b), s.k);
+    const auto want = reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w), to_double(b), s.k);
     check_close(label + " forward", y.download(), want, op.forward);
 
     const auto dy = random_values(y.size(), op.input_min, op.input_max, ++seed);
     const Tensor dy_dev = make_tensor(y.shape(), dy);
     const Tensor& dx = conv.backward(dy_dev);
-    const auto g = reference::conv3x3_backward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
-                                               s.k, to_double(dy));
+    const auto g = reference::conv3x3_backward(to_double(x), s.n, s.c, s.h, s.w, to_double(w), s.k, to_double(dy));
     check_close(label + " input grad", dx.download(), g.input, op.backward);
     check_close(label + " weight grad", conv.weight().grad.download(), g.weight, op.backward);
     check_close(label + " bias grad", conv.bias().grad.download(), g.bias, op.backward);
@@ -48,8 +46,7 @@ void check_cases_against_reference(const DirectKernelShape* shape) {
 
 TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm =
-      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
@@ -61,8 +58,8 @@ TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
 // each, and a rows block that divides no padded channel count, must give the
 // reference's results on any device.
 TEST_CASE("conv3x3 direct kernels give the reference in every register blocking", "[nn][conv]") {
-  const DirectKernelShape shape = GENERATE(DirectKernelShape{16, 16}, DirectKernelShape{6, 8},
-                                           DirectKernelShape{5, 16}, DirectKernelShape{16, 8});
+  const DirectKernelShape shape =
+      GENERATE(DirectKernelShape{16, 16}, DirectKernelShape{6, 8}, DirectKernelShape{5, 16}, DirectKernelShape{16, 8});
   const ScopedConvAlgorithm scoped_algorithm(ConvAlgorithm::kDirect);
   INFO("rows channels " << shape.row_channels << ", gradient lanes " << shape.gradient_lanes);
   check_cases_against_reference(&shape);
@@ -86,15 +83,24 @@ TEST_CASE("conv3x3 reference backward matches finite differences", "[nn][conv][g
     const auto r = random_doubles(static_cast<std::size_t>(s.n) * s.k * s.h * s.w, -1, 1, ++seed);
     const auto g = reference::conv3x3_backward(x, s.n, s.c, s.h, s.w, w, s.k, r);
     const std::string label = op.name + " " + s.str();
-    check_finite_differences(label + " d/dx", [&](const std::vector<double>& v) {
-      return dot(r, reference::conv3x3_forward(v, s.n, s.c, s.h, s.w, w, b, s.k));
-    }, x, g.input);
-    check_finite_differences(label + " d/dW", [&](const std::vector<double>& v) {
-      return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, v, b, s.k));
-    }, w, g.weight);
-    check_finite_differences(label + " d/db", [&](const std::vector<double>& v) {
-      return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, w, v, s.k));
-    }, b, g.bias);
+    check_finite_differences(
+        label + " d/dx",
+        [&](const std::vector<double>& v) {
+          return dot(r, reference::conv3x3_forward(v, s.n, s.c, s.h, s.w, w, b, s.k));
+        },
+        x, g.input);
+    check_finite_differences(
+        label + " d/dW",
+        [&](const std::vector<double>& v) {
+          return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, v, b, s.k));
+        },
+        w, g.weight);
+    check_finite_differences(
+        label + " d/db",
+        [&](const std::vector<double>& v) {
+          return dot(r, reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, w, v, s.k));
+        },
+        b, g.bias);
   }
 }
 
@@ -121,9 +127,8 @@ TEST_CASE("conv3x3 algorithms are chosen by name", "[nn][conv]") {
   CHECK(parse_conv_algorithm("direct") == ConvAlgorithm::kDirect);
   CHECK_THROWS_WITH(parse_conv_algorithm("fft"),
                     Catch::Contains("expected auto, im2col, winograd, winograd2x2 or direct"));
-  for (const ConvAlgorithm a :
-       {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kWinograd2x2,
-        ConvAlgorithm::kDirect})
+  for (const ConvAlgorithm a : {ConvAlgorithm::kAuto, ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd,
+                                ConvAlgorithm::kWinograd2x2, ConvAlgorithm::kDirect})
     CHECK(parse_conv_algorithm(conv_algorithm_name(a)) == a);
   const ConvAlgorithm before = conv_algorithm();
   {
@@ -141,8 +146,7 @@ TEST_CASE("conv3x3 rejects a wrong channel count", "[nn][conv]") {
 }
 
 TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "[nn][conv]") {
-  const ConvAlgorithm algorithm =
-      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO(conv_algorithm_name(algorithm));
   const Shape in{3, 5, 6, 8};
@@ -163,8 +167,7 @@ TEST_CASE("conv3x3 without input gradient gives the same parameter gradients", "
 TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]") {
   // W = 1 everywhere, x = 1, bias 0: y = C x (the 3 x 3 window's pixels inside the
   // image): 9 C inside, 6 C along an edge, 4 C at a corner; exact in float.
-  const ConvAlgorithm algorithm =
-      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
+  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO(conv_algorithm_name(algorithm));
   const int c = 3, h = 6, w = 4;
@@ -182,11 +185,10 @@ TEST_CASE("conv3x3 of ones counts the neighbours inside the image", "[nn][conv]"
       }
 }
 
-TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation",
-          "[nn][conv][bn]") {
+TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in evaluation", "[nn][conv][bn]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
-  const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd,
-                                           ConvAlgorithm::kWinograd2x2, ConvAlgorithm::kDirect);
+  const ConvAlgorithm algorithm =
+      GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kWinograd2x2, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
@@ -213,8 +215,8 @@ TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in eval
       bn.running_var().upload(var);
       const Tensor& y = conv.forward_eval_bn_relu(make_tensor(in, x), with_bn ? &bn : nullptr);
       CHECK(y.shape() == Shape{s.n, s.k, s.h, s.w});
-      std::vector<double> want = reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w),
-                                                            to_double(b), s.k);
+      std::vector<double> want =
+          reference::conv3x3_forward(to_double(x), s.n, s.c, s.h, s.w, to_double(w), to_double(b), s.k);
       if (with_bn) {
         want = reference::batch_norm2d_forward(want, s.n, s.k, s.h, s.w, to_double(gamma), to_double(beta),
                                                to_double(mean), to_double(var), false, bn.options().eps,

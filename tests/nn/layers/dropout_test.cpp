@@ -22,15 +22,14 @@ TEST_CASE("dropout draws the reference mask and applies it both ways", "[nn][dro
                   reference::dropout_apply(x, mask), op.forward);
       const auto dy = random_values(shape.count(), -1, 1, ++seed);
       const Tensor dy_dev = make_tensor(shape, dy);
-      check_close(label + " backward", dropout.backward(dy_dev).download(),
-                  reference::dropout_apply(dy, mask), op.backward);
+      check_close(label + " backward", dropout.backward(dy_dev).download(), reference::dropout_apply(dy, mask),
+                  op.backward);
     }
     CHECK(dropout.steps() == 2);
   }
 }
 
-TEST_CASE("dropout: keep rate, scale, steps differ, evaluation is the identity",
-          "[nn][dropout]") {
+TEST_CASE("dropout: keep rate, scale, steps differ, evaluation is the identity", "[nn][dropout]") {
   const std::size_t count = 100000;
   const auto mask0 = reference::dropout_mask(count, 0.25f, reference::dropout_key(7, 0));
   const auto mask1 = reference::dropout_mask(count, 0.25f, reference::dropout_key(7, 1));

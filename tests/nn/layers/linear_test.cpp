@@ -26,8 +26,7 @@ TEST_CASE("linear forward and backward match the reference", "[nn][linear]") {
     const Tensor& y = fc.forward(x_dev, Mode::kTrain);
     CHECK(y.shape() == Shape{s.n, s.k, 1, 1});
     check_close(label + " forward", y.download(),
-                reference::linear_forward(to_double(x), s.n, f, to_double(w), to_double(b), s.k),
-                op.forward);
+                reference::linear_forward(to_double(x), s.n, f, to_double(w), to_double(b), s.k), op.forward);
     const auto dy = random_values(y.size(), -1, 1, ++seed);
     const Tensor dy_dev = make_tensor(y.shape(), dy);
     const Tensor& dx = fc.backward(dy_dev);
@@ -49,15 +48,18 @@ TEST_CASE("linear reference backward matches finite differences", "[nn][linear][
     const auto r = random_doubles(static_cast<std::size_t>(s.n) * s.k, -1, 1, 54);
     const auto g = reference::linear_backward(x, s.n, f, w, s.k, r);
     const std::string label = op.name + " " + s.str();
-    check_finite_differences(label + " d/dx", [&](const std::vector<double>& v) {
-      return dot(r, reference::linear_forward(v, s.n, f, w, b, s.k));
-    }, x, g.input);
-    check_finite_differences(label + " d/dW", [&](const std::vector<double>& v) {
-      return dot(r, reference::linear_forward(x, s.n, f, v, b, s.k));
-    }, w, g.weight);
-    check_finite_differences(label + " d/db", [&](const std::vector<double>& v) {
-      return dot(r, reference::linear_forward(x, s.n, f, w, v, s.k));
-    }, b, g.bias);
+    check_finite_differences(
+        label + " d/dx",
+        [&](const std::vector<double>& v) { return dot(r, reference::linear_forward(v, s.n, f, w, b, s.k)); }, x,
+        g.input);
+    check_finite_differences(
+        label + " d/dW",
+        [&](const std::vector<double>& v) { return dot(r, reference::linear_forward(x, s.n, f, v, b, s.k)); }, w,
+        g.weight);
+    check_finite_differences(
+        label + " d/db",
+        [&](const std::vector<double>& v) { return dot(r, reference::linear_forward(x, s.n, f, w, v, s.k)); }, b,
+        g.bias);
   }
 }
 

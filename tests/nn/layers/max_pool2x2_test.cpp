@@ -51,8 +51,11 @@ TEST_CASE("max_pool2x2 reference backward matches finite differences", "[nn][poo
     for (auto& v : x) v = v * 0.01 - 0.5;
     const auto forward = reference::max_pool2x2_forward(x, s.n, s.c, s.h, s.w);
     const auto rr = random_doubles(forward.output.size(), -1, 1, 42);
-    check_finite_differences(op.name + " " + s.str(), [&](const std::vector<double>& v) {
-      return dot(rr, reference::max_pool2x2_forward(v, s.n, s.c, s.h, s.w).output);
-    }, x, reference::max_pool2x2_backward(forward.argmax, rr, count));
+    check_finite_differences(
+        op.name + " " + s.str(),
+        [&](const std::vector<double>& v) {
+          return dot(rr, reference::max_pool2x2_forward(v, s.n, s.c, s.h, s.w).output);
+        },
+        x, reference::max_pool2x2_backward(forward.argmax, rr, count));
   }
 }

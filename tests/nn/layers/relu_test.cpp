@@ -19,8 +19,7 @@ TEST_CASE("relu forward and backward match the reference", "[nn][relu]") {
     check_close(label + " forward", y.download(), reference::relu_forward(x), op.forward);
     const auto dy = random_values(shape.count(), -1, 1, ++seed);
     const Tensor dy_dev = make_tensor(shape, dy);
-    check_close(label + " backward", relu.backward(dy_dev).download(),
-                reference::relu_backward(x, dy), op.backward);
+    check_close(label + " backward", relu.backward(dy_dev).download(), reference::relu_backward(x, dy), op.backward);
   }
 }
 
@@ -31,8 +30,8 @@ TEST_CASE("relu reference backward matches finite differences", "[nn][relu][grad
     auto x = random_doubles(count, op.input_min, op.input_max, 31);
     for (auto& v : x) v = v < 0 ? v - 0.01 : v + 0.01;  // keep away from the kink at 0
     const auto r = random_doubles(count, -1, 1, 32);
-    check_finite_differences(op.name + " " + s.str(), [&](const std::vector<double>& v) {
-      return dot(r, reference::relu_forward(v));
-    }, x, reference::relu_backward(x, r));
+    check_finite_differences(
+        op.name + " " + s.str(), [&](const std::vector<double>& v) { return dot(r, reference::relu_forward(v)); }, x,
+        reference::relu_backward(x, r));
   }
 }

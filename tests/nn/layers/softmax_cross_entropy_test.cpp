@@ -32,8 +32,7 @@ TEST_CASE("softmax cross-entropy matches the reference", "[nn][softmax]") {
     const auto want = reference::softmax_cross_entropy(to_double(z), s.n, s.k, labels);
     INFO(label);
     CHECK(op.forward.accepts(value, want.loss));
-    check_close(label + " probabilities", loss.probabilities().download(), want.probabilities,
-                op.forward);
+    check_close(label + " probabilities", loss.probabilities().download(), want.probabilities, op.forward);
     check_close(label + " gradient", loss.backward().download(), want.logits_grad, op.backward);
   }
 }
@@ -57,14 +56,14 @@ TEST_CASE("softmax cross-entropy: analytic values and stability", "[nn][softmax]
   CHECK_THROWS_AS(loss.forward(z, {0, 1}), patchseg::Error);
 }
 
-TEST_CASE("softmax cross-entropy reference gradient matches finite differences",
-          "[nn][softmax][gradient]") {
+TEST_CASE("softmax cross-entropy reference gradient matches finite differences", "[nn][softmax][gradient]") {
   const OpDescription& op = softmax_cross_entropy_description();
   for (const OpCase& s : op.gradient_cases) {
     const auto z = random_doubles(static_cast<std::size_t>(s.n) * s.k, op.input_min, op.input_max, 81);
     const auto labels = random_labels(s.n, s.k, 82);
-    check_finite_differences(op.name + " " + s.str(), [&](const std::vector<double>& v) {
-      return reference::softmax_cross_entropy(v, s.n, s.k, labels).loss;
-    }, z, reference::softmax_cross_entropy(z, s.n, s.k, labels).logits_grad);
+    check_finite_differences(
+        op.name + " " + s.str(),
+        [&](const std::vector<double>& v) { return reference::softmax_cross_entropy(v, s.n, s.k, labels).loss; }, z,
+        reference::softmax_cross_entropy(z, s.n, s.k, labels).logits_grad);
   }
 }

@@ -45,12 +45,12 @@ struct RefLayer {
   Kind kind;
   std::string name;
   Shape in;
-  int out = 0;                   // output channels / features
-  std::vector<double> w, b;      // weight/bias or gamma/beta
+  int out = 0;               // output channels / features
+  std::vector<double> w, b;  // weight/bias or gamma/beta
   double eps = 0.0;
-  bool relu = false;             // a batch norm with its ReLU
-  std::vector<float> mask;       // dropout
-  std::vector<double> gw, gb;    // gradients of the last backward
+  bool relu = false;           // a batch norm with its ReLU
+  std::vector<float> mask;     // dropout
+  std::vector<double> gw, gb;  // gradients of the last backward
   Parameter* device_w = nullptr;
   Parameter* device_b = nullptr;
 };
@@ -108,9 +108,8 @@ std::vector<RefLayer> reference_of(Vgg16& model, Shape in) {
 // parameter gradients. `pattern` (if given) receives a hash of every ReLU's
 // active set and every pool's argmax: the piecewise-linear region the input
 // lies in.
-double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& input,
-                      const std::vector<int>& labels, bool backward,
-                      std::uint64_t* pattern = nullptr) {
+double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& input, const std::vector<int>& labels,
+                      bool backward, std::uint64_t* pattern = nullptr) {
   std::uint64_t hash = 14695981039346656037ull;
   auto mix = [&hash](std::uint64_t v) { hash = (hash ^ v) * 1099511628211ull; };
   std::vector<std::vector<double>> inputs;
@@ -126,15 +125,18 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
     const Shape s = l.in;
     inputs.push_back(x);
     switch (l.kind) {
-      case Kind::kConv: x = reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, l.w, l.b, l.out); break;
+      case Kind::kConv:
+        x = reference::conv3x3_forward(x, s.n, s.c, s.h, s.w, l.w, l.b, l.out);
+        break;
       case Kind::kBatchNorm: {
         const std::vector<double> zeros(s.c, 0.0), ones(s.c, 1.0);
-        bn[i] = reference::batch_norm2d_forward(x, s.n, s.c, s.h, s.w, l.w, l.b, zeros, ones, true,
-                                                l.eps, 0.1);
+        bn[i] = reference::batch_norm2d_forward(x, s.n, s.c, s.h, s.w, l.w, l.b, zeros, ones, true, l.eps, 0.1);
         x = l.relu ? relu(bn[i].output) : bn[i].output;
         break;
       }
-      case Kind::kRelu: x = relu(x); break;
+      case Kind::kRelu:
+        x = relu(x);
+        break;
       case Kind::kPool: {
         auto r = reference::max_pool2x2_forward(x, s.n, s.c, s.h, s.w);
         for (const int a : r.argmax) mix(static_cast<std::uint64_t>(a));
@@ -145,7 +147,9 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
       case Kind::kLinear:
         x = reference::linear_forward(x, s.n, static_cast<int>(s.sample_size()), l.w, l.b, l.out);
         break;
-      case Kind::kDropout: x = reference::dropout_apply(x, l.mask); break;
+      case Kind::kDropout:
+        x = reference::dropout_apply(x, l.mask);
+        break;
     }
   }
   const int classes = static_cast<int>(x.size() / labels.size());
@@ -173,8 +177,12 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
         dy = g.input;
         break;
       }
-      case Kind::kRelu: dy = reference::relu_backward(xi, dy); break;
-      case Kind::kPool: dy = reference::max_pool2x2_backward(argmax[i], dy, xi.size()); break;
+      case Kind::kRelu:
+        dy = reference::relu_backward(xi, dy);
+        break;
+      case Kind::kPool:
+        dy = reference::max_pool2x2_backward(argmax[i], dy, xi.size());
+        break;
       case Kind::kLinear: {
         auto g = reference::linear_backward(xi, s.n, static_cast<int>(s.sample_size()), l.w, l.out, dy);
         l.gw = g.weight;
@@ -182,7 +190,9 @@ double reference_loss(std::vector<RefLayer>& layers, const std::vector<double>& 
         dy = g.input;
         break;
       }
-      case Kind::kDropout: dy = reference::dropout_apply(dy, l.mask); break;
+      case Kind::kDropout:
+        dy = reference::dropout_apply(dy, l.mask);
+        break;
     }
   }
   return loss.loss;
@@ -246,8 +256,8 @@ void check_model_gradients(bool batch_norm) {
   const double h = tolerances::kFiniteDifferenceStep;
   int checked = 0, skipped = 0;
   for (RefLayer& l : ref) {
-    const bool pick = l.name == "conv1_1" || l.name == "conv3_2" || l.name == "conv5_3" ||
-                      l.name == "bn4_1" || l.kind == Kind::kLinear;
+    const bool pick = l.name == "conv1_1" || l.name == "conv3_2" || l.name == "conv5_3" || l.name == "bn4_1" ||
+                      l.kind == Kind::kLinear;
     if (!pick) continue;
     for (const bool weight : {true, false}) {
       std::vector<double>& p = weight ? l.w : l.b;
@@ -266,8 +276,7 @@ void check_model_gradients(bool batch_norm) {
           ++skipped;
         }
         const double numeric = (up - down) / (2 * h);
-        INFO(l.name << (weight ? ".w[" : ".b[") << i << "] analytic " << analytic[i] << " numeric "
-                    << numeric);
+        INFO(l.name << (weight ? ".w[" : ".b[") << i << "] analytic " << analytic[i] << " numeric " << numeric);
         CHECK(tolerances::kFiniteDifference.accepts(analytic[i], numeric));
         ++checked;
       }

@@ -99,8 +99,7 @@ void check_layer_shapes(const Vgg16Options& options, int batch) {
 
 }  // namespace
 
-TEST_CASE("vgg16 layer shapes at width 1 and 0.25, with and without batch norm",
-          "[nn][vgg16]") {
+TEST_CASE("vgg16 layer shapes at width 1 and 0.25, with and without batch norm", "[nn][vgg16]") {
   for (const double width : {1.0, 0.25}) {
     for (const bool bn : {true, false}) {
       Vgg16Options o;  // 31 x 32 x 32 inputs, 8 classes
@@ -113,13 +112,11 @@ TEST_CASE("vgg16 layer shapes at width 1 and 0.25, with and without batch norm",
 
 TEST_CASE("vgg16 at width 1 is configuration D with a 512-wide head", "[nn][vgg16]") {
   const Vgg16Options o;
-  CHECK(vgg16_conv_channels(o) ==
-        std::vector<int>{64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512});
+  CHECK(vgg16_conv_channels(o) == std::vector<int>{64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512});
   CHECK(vgg16_head_hidden(o) == 512);
   Vgg16Options quarter;
   quarter.width = 0.25;
-  CHECK(vgg16_conv_channels(quarter) ==
-        std::vector<int>{16, 16, 32, 32, 64, 64, 64, 128, 128, 128, 128, 128, 128});
+  CHECK(vgg16_conv_channels(quarter) == std::vector<int>{16, 16, 32, 32, 64, 64, 64, 128, 128, 128, 128, 128, 128});
   // Channels never drop below 8.
   Vgg16Options tiny;
   tiny.width = 0.01;
@@ -177,8 +174,7 @@ TEST_CASE("vgg16 initialization and inference are deterministic", "[nn][vgg16]")
   CHECK(first == second);
 }
 
-TEST_CASE("vgg16 inference with fused conv, batch norm and ReLU equals the layer-by-layer pass",
-          "[nn][vgg16]") {
+TEST_CASE("vgg16 inference with fused conv, batch norm and ReLU equals the layer-by-layer pass", "[nn][vgg16]") {
   for (const bool batch_norm : {true, false}) {
     Vgg16 model(device(), tiny_vgg16(8, batch_norm));
     std::uint64_t seed = 40;

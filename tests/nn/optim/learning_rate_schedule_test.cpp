@@ -34,8 +34,7 @@ TEST_CASE("linear and constant schedules", "[nn][schedule]") {
   CHECK_THROWS_AS(parse_schedule_kind("cosine"), patchseg::Error);
 }
 
-TEST_CASE("schedule rejects epochs outside the run and non-positive exponential rates",
-          "[nn][schedule]") {
+TEST_CASE("schedule rejects epochs outside the run and non-positive exponential rates", "[nn][schedule]") {
   const LearningRateSchedule s;
   CHECK_THROWS_AS(s.rate(5, 5), patchseg::Error);
   CHECK_THROWS_AS(s.rate(-1, 5), patchseg::Error);

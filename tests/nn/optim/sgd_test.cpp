@@ -26,8 +26,7 @@ TEST_CASE("sgd with momentum and weight decay matches the reference over steps",
       for (int p = 0; p < s.n; ++p) {
         const auto g = random_values(s.c, -1, 1, ++seed);
         params[p].grad.upload(g);
-        reference::sgd_step(w[p], to_double(g), v[p], options.learning_rate, options.momentum,
-                            options.weight_decay);
+        reference::sgd_step(w[p], to_double(g), v[p], options.learning_rate, options.momentum, options.weight_decay);
       }
       sgd.step(pointers);
     }
