@@ -9,12 +9,10 @@ command -v clang-format > /dev/null || { echo "check_format: clang-format is not
 mapfile -t files < <(find host nn pipeline tools tests benchmarks kernels \
   \( -path tests/data -o -path tests/fuzz/corpus -o -path tests/fuzz/regressions \) -prune -o \
   -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.cl' \) -print | sort)
-status=0
-for file in "${files[@]}"; do
-  if ! clang-format --dry-run --Werror "$file" > /dev/null 2>&1; then
-    echo "check_format: $file differs from .clang-format's layout"
-    status=1
-  fi
-done
-echo "check_format: ${#files[@]} files checked"
-exit "$status"
+echo "check_format: ${#files[@]} files"
+# One process for all: each file that differs gets "FILE:LINE:COL: error: code should be clang-formatted".
+if ! report="$(clang-format --dry-run --Werror "${files[@]}" 2>&1)"; then
+  grep -o '^[^:]*:[0-9]*:[0-9]*: error' <<< "$report" | cut -d: -f1 | sort -u |
+    sed 's/^/check_format: differs from .clang-format: /'
+  exit 1
+fi
