@@ -26,12 +26,15 @@ if ctest --test-dir "$build" --output-on-failure -j "${PATCHSEG_JOBS:-$(nproc)}"
 fi
 # LeakSanitizer's tracer can itself crash while it stops the threads at exit
 # (a runtime bug, google/sanitizers#1353): the test then passed and printed
-# "LeakSanitizer has encountered a fatal error" instead of a report. Only then
-# are the failed tests run once more, and they must all pass; a real report
-# fails again.
+# "LeakSanitizer has encountered a fatal error" instead of a report (and a
+# test that reads the program's output loses it). Only then are the failed
+# tests run once more, with PoCL on one worker thread, and they must all pass;
+# a real report fails again. The crash is in stopping PoCL's workers: `patchseg
+# devices` (which exits right after its smoke kernel) crashed the tracer in
+# every run with the default worker count and in none with one.
 if grep -q "LeakSanitizer has encountered a fatal error" "$log"; then
-  echo "sanitize: LeakSanitizer's tracer crashed; running the failed tests once more" >&2
-  ctest --test-dir "$build" --output-on-failure --timeout 1800 --rerun-failed
+  echo "sanitize: LeakSanitizer's tracer crashed; running the failed tests once more on one PoCL worker" >&2
+  POCL_MAX_PTHREAD_COUNT=1 ctest --test-dir "$build" --output-on-failure --timeout 1800 --rerun-failed
 else
   exit 1
 fi

@@ -7,4 +7,6 @@ patchseg_add_test(test_mesh SOURCES
   mesh_simplification_test.cpp
   mesh_stretch_test.cpp
   class_probabilities_test.cpp
+  mesh_parsers_test.cpp
+  mesh_writer_test.cpp
 )
