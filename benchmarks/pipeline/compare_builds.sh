@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # Two builds of patchseg side by side on the same machine in one run:
-#   compare_builds.sh BEFORE AFTER DATASET MESH MODEL WORKDIR [ROUNDS]
-# Each round times `segment MESH` and `preprocess DATASET` (every mesh, m = 50)
-# with BEFORE, then AFTER (bench_end_to_end.sh), so slow drifts of the
-# machine fall on both alike. Prints each measurement as a JSON line, then one
-# line per task with the medians over ROUNDS (default 3) and AFTER / BEFORE.
+#   compare_builds.sh BEFORE AFTER DATASET MESH MODEL WORKDIR [ROUNDS [TASKS]]
+# Times `segment MESH` and `preprocess DATASET` (every mesh, m = 50) with
+# BEFORE, then AFTER, ROUNDS times (default 3; bench_end_to_end.sh), so slow
+# drifts of the machine fall on both alike. The segment rounds run first: a
+# preprocess writes and deletes a cache of gigabytes, and its writeback slowed
+# a segment run right after it by up to 20%. TASKS (default "segment
+# preprocess") picks the tasks. Prints each measurement as a JSON line, then
+# one line per task with the medians and AFTER / BEFORE.
 set -euo pipefail
-before="$1" after="$2" dataset="$3" mesh="$4" model="$5" work="$6" rounds="${7:-3}"
+before="$1" after="$2" dataset="$3" mesh="$4" model="$5" work="$6" rounds="${7:-3}" tasks="${8:-segment preprocess}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 mkdir -p "$work"
 log="$work/compare_builds.jsonl"
 : > "$log"
-for round in $(seq "$rounds"); do
-  for build in before after; do
-    bin="$before"
-    [ "$build" = after ] && bin="$after"
-    for task in segment preprocess; do
+for task in $tasks; do
+  for round in $(seq "$rounds"); do
+    for build in before after; do
+      bin="$before"
+      [ "$build" = after ] && bin="$after"
       if [ "$task" = segment ]; then
         line="$("$here/bench_end_to_end.sh" "$bin" segment "$mesh" "$model" "$work/$build")"
       else
@@ -29,7 +32,7 @@ done
 python3 - "$log" <<'PY'
 import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
-for task in ("segment", "preprocess"):
+for task in sorted({r["bench"] for r in rows}, reverse=True):
     med = {b: statistics.median(r["wall_s"] for r in rows if r["bench"] == task and r["build"] == b)
            for b in ("before", "after")}
     rss = {b: statistics.median(r["peak_rss_mib"] for r in rows if r["bench"] == task and r["build"] == b)
