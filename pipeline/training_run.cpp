@@ -190,16 +190,21 @@ nlohmann::json read_recorded_options(const std::string& run) {
 }
 
 std::string canonical_command(const TrainingRunOptions& o) {
+  // A recorded value as one word of the command line (floats as a stream
+  // writes them: 0.1, not the float's 17 digits).
+  const auto word = [](const nlohmann::json& v) {
+    if (v.is_string()) return shell_word(v.get<std::string>());
+    if (!v.is_number_float()) return v.dump();
+    std::ostringstream text;
+    text << v.get<double>();
+    return text.str();
+  };
   std::ostringstream c;
-  c << "patchseg train";
-  for (const std::string& cache : o.caches) c << " --cache " << shell_word(cache);
-  c << " --out " << shell_word(o.out);
-  if (!o.init.empty()) c << " --init " << shell_word(o.init);
-  c << " --recipe " << o.recipe << " --width " << o.width << " --epochs " << o.epochs << " --samples-per-class "
-    << o.samples_per_class << " --lr-start " << o.lr_start << " --lr-end " << o.lr_end << " --schedule " << o.schedule
-    << " --batch " << o.batch << " --batch-norm " << (o.batch_norm ? "true" : "false") << " --dropout " << o.dropout
-    << " --validation-fraction " << o.validation_fraction << " --validation-samples " << o.validation_samples
-    << " --seed " << o.seed << " --mirror " << o.mirror;
+  c << "patchseg train --out " << shell_word(o.out);
+  const nlohmann::json recorded = recorded_options(o);
+  for (const auto& [name, value] : recorded.items())
+    for (const nlohmann::json& v : value.is_array() ? value : nlohmann::json::array({value}))
+      c << " --" << name << " " << word(v);
   return c.str();
 }
 
@@ -218,8 +223,7 @@ std::vector<std::string> held_out_meshes(const std::string& run) {
   return held_out;
 }
 
-TrainingRunResult run_training(TrainingRunOptions options, const TrainingRunCallbacks& callbacks) {
-  TrainingRunOptions& a = options;
+TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks& callbacks) {
   // Resuming, the weights come from the run's checkpoint instead.
   std::optional<nn::Checkpoint> initial;
   if (!a.init.empty() && !a.resume) initial = read_initial_model(a);
