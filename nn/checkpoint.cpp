@@ -5,11 +5,13 @@
 #include <sstream>
 #include <utility>
 
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/json_integer.hpp"
+#include "host/core/json_problem.hpp"
 
 namespace patchseg::nn {
 
@@ -228,8 +230,12 @@ Checkpoint read_checkpoint(const std::string& path) {
     }
   } catch (const InputError&) {
     throw;
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("malformed checkpoint header: ") + json_problem(e));
+  } catch (const Error& e) {
     throw InputError(path, std::string("malformed checkpoint header: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "not enough memory to read the checkpoint's tensors");
   }
   return c;
 }

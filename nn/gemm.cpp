@@ -25,13 +25,13 @@ void check_matrix(const char* name, const cl::Buffer<float>& x, Transpose t, std
   const std::size_t stored_rows = t == Transpose::kNo ? rows : cols;
   const std::size_t stored_cols = t == Transpose::kNo ? cols : rows;
   if (ld < stored_cols) {
-    throw Error(std::string("gemm: leading dimension of ") + name + " is " + std::to_string(ld) +
+    throw Error(std::string("matrix product: leading dimension of ") + name + " is " + std::to_string(ld) +
                 ", smaller than its " + std::to_string(stored_cols) + " columns");
   }
   const std::size_t one = stored_rows == 0 ? 0 : (stored_rows - 1) * ld + stored_cols;
   const std::size_t needed = one == 0 ? 0 : (count - 1) * stride + one;
   if (x.size() < needed) {
-    throw Error(std::string("gemm: matrix ") + name + " needs " + std::to_string(needed) +
+    throw Error(std::string("matrix product: matrix ") + name + " needs " + std::to_string(needed) +
                 " elements, its buffer has " + std::to_string(x.size()));
   }
 }
@@ -143,8 +143,8 @@ GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
       return GemmBackend::kClblast;
     case GemmBackend::kHostBlas:
       if (!cpu) {
-        throw Error("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name + "\" is a " +
-                    context.info().type + " (use clblast or auto)");
+        throw DeviceError("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name + "\" is a " +
+                          context.info().type + " (use clblast or auto)");
       }
       return GemmBackend::kHostBlas;
     case GemmBackend::kAuto:
@@ -165,7 +165,7 @@ void gemm_batched(Transpose trans_a, Transpose trans_b, std::size_t m, std::size
   if (m == 0 || n == 0 || batch.count == 0) return;
   check_matrix("C", c, Transpose::kNo, m, n, ldc, batch.count, batch.stride_c);
   if (k == 0) {
-    throw Error("gemm: inner dimension k is 0");
+    throw Error("matrix product: inner dimension k is 0");
   }
   check_matrix("A", a, trans_a, m, k, lda, batch.count, batch.stride_a);
   check_matrix("B", b, trans_b, k, n, ldb, batch.count, batch.stride_b);

@@ -22,7 +22,7 @@ constexpr NamedValue<TestTimeMirror> kTestTimeMirrorNames[] = {{TestTimeMirror::
 template <typename Consume>
 void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
                     Consume consume) {
-  if (chunk <= 0) throw Error("predict: chunk must be positive, got " + std::to_string(chunk));
+  if (chunk <= 0) throw Error("prediction: chunk must be positive, got " + std::to_string(chunk));
   const Mode saved = model.mode();
   model.set_mode(Mode::kEval);
   Tensor inputs;
@@ -92,7 +92,7 @@ std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector
 std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk, TestTimeMirror mirror) {
   const Shape sample = model.input_shape(1);
   if (inputs.size() % sample.sample_size() != 0) {
-    throw Error("predict: " + std::to_string(inputs.size()) + " values are not a whole number of samples of " +
+    throw Error("prediction: " + std::to_string(inputs.size()) + " values are not a whole number of samples of " +
                 sample.str());
   }
   const std::size_t n = inputs.size() / sample.sample_size();
@@ -118,7 +118,7 @@ Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t>
     const std::vector<int> best = argmax_rows(logits, classes);
     for (std::size_t i = 0; i < labels.size(); ++i) {  // sample of the chunk
       if (labels[i] < 0 || labels[i] >= classes) {
-        throw Error("evaluate: sample " + std::to_string(ids[first + i]) + " has label " + std::to_string(labels[i]));
+        throw Error("scoring: sample " + std::to_string(ids[first + i]) + " has label " + std::to_string(labels[i]));
       }
       const float* z = logits.data() + i * classes;
       double m = z[0];

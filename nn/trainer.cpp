@@ -56,12 +56,12 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
            SgdOptions{static_cast<float>(options_.schedule.start), options_.momentum, options_.weight_decay}),
       loss_(model.context()),
       rng_(options_.seed) {
-  if (options_.epochs <= 0) throw Error("trainer: epochs must be positive");
-  if (options_.batch_size <= 0) throw Error("trainer: batch_size must be positive");
-  if (options_.samples_per_class < 0) throw Error("trainer: samples_per_class must be >= 0");
-  if (options_.progress_every == 0) throw Error("trainer: progress_every must be positive");
+  if (options_.epochs <= 0) throw Error("training: epochs must be positive");
+  if (options_.batch_size <= 0) throw Error("training: batch_size must be positive");
+  if (options_.samples_per_class < 0) throw Error("training: samples_per_class must be >= 0");
+  if (options_.progress_every == 0) throw Error("training: progress_every must be positive");
   if (!(options_.mirror_probability >= 0.0 && options_.mirror_probability <= 1.0)) {
-    throw Error("trainer: mirror_probability must be in [0, 1], got " + std::to_string(options_.mirror_probability));
+    throw Error("training: mirror_probability must be in [0, 1], got " + std::to_string(options_.mirror_probability));
   }
   if (options_.mirror_probability > 0.0) mirror_.emplace(model.context());
   options_.schedule.rate(0, options_.epochs);  // validates the schedule
@@ -182,11 +182,11 @@ std::vector<std::int32_t> Trainer::draw_mirrors(std::size_t count) {
 
 EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) {
   if (state_.epoch >= options_.epochs) {
-    throw Error("trainer: all " + std::to_string(options_.epochs) + " epochs are done");
+    throw Error("training: all " + std::to_string(options_.epochs) + " epochs are done");
   }
   const Shape expected = model_->input_shape(1);
   if (!(train.sample_shape() == expected)) {
-    throw Error("trainer: samples are " + train.sample_shape().str() + ", the model takes " + expected.str());
+    throw Error("training: samples are " + train.sample_shape().str() + ", the model takes " + expected.str());
   }
   const int epoch = state_.epoch;
   EpochRecord record;
@@ -195,7 +195,7 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   sgd_.set_learning_rate(static_cast<float>(record.learning_rate));
 
   const std::vector<std::size_t> ids = draw_epoch(train);
-  if (ids.empty()) throw Error("trainer: the training source has no labelled samples");
+  if (ids.empty()) throw Error("training: the training source has no labelled samples");
   const std::vector<std::int32_t> mirrors = draw_mirrors(ids.size());
   const auto batch_size = static_cast<std::size_t>(options_.batch_size);
   const std::size_t batches = (ids.size() + batch_size - 1) / batch_size;

@@ -8,6 +8,7 @@ target_link_libraries(patchseg_pipeline PUBLIC PatchSeg::host PatchSeg::nn
                       PRIVATE nlohmann_json::nlohmann_json)
 patchseg_warnings(patchseg_pipeline)
 target_sources(patchseg_pipeline PRIVATE
+  body_mesh.cpp
   mesh_inputs.cpp
   preprocess_cache.cpp
   model_inputs.cpp

@@ -1,4 +1,5 @@
 #include "pipeline/cache_sample_source.hpp"
+#include <cmath>
 
 #include <algorithm>
 #include <cstring>
@@ -101,14 +102,21 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
   return entries;
 }
 
-void split_validation(std::vector<CacheEntry>& entries, double fraction, std::vector<CacheEntry>& validation) {
+void split_validation(std::vector<CacheEntry>& entries, double fraction, double offset,
+                      std::vector<CacheEntry>& validation) {
   if (!(fraction >= 0.0 && fraction < 1.0)) {
     throw Error("validation fraction must be in [0, 1), got " + std::to_string(fraction));
   }
-  const auto threshold = static_cast<std::uint64_t>(fraction * 10000.0);
+  if (!(offset >= 0.0 && offset + fraction <= 1.0)) {
+    throw Error("validation offset must be in [0, 1 - fraction], got " + std::to_string(offset));
+  }
+  // Rounded, so that fold bounds k/K written in decimal meet exactly.
+  const auto first = static_cast<std::uint64_t>(std::llround(offset * 10000.0));
+  const auto end = static_cast<std::uint64_t>(std::llround((offset + fraction) * 10000.0));
   std::vector<CacheEntry> kept;
   for (CacheEntry& e : entries) {
-    (fnv1a64(e.name.data(), e.name.size()) % 10000 < threshold ? validation : kept).push_back(std::move(e));
+    const std::uint64_t bucket = fnv1a64(e.name.data(), e.name.size()) % 10000;
+    (bucket >= first && bucket < end ? validation : kept).push_back(std::move(e));
   }
   entries = std::move(kept);
 }

@@ -51,8 +51,10 @@ class CacheSampleSource final : public nn::SampleSource {
 std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std::string& split);
 
 // Splits `entries` into training and validation meshes: a mesh goes to
-// validation when the FNV-1a hash of its name, mod 10000, is below
-// fraction * 10000, so the choice is stable when meshes are added.
-void split_validation(std::vector<CacheEntry>& entries, double fraction, std::vector<CacheEntry>& validation);
+// validation when the FNV-1a hash of its name, mod 10000, lies in
+// [offset, offset + fraction) * 10000, so the choice is stable when meshes
+// are added, and offsets k/K with fraction 1/K give K disjoint folds.
+void split_validation(std::vector<CacheEntry>& entries, double fraction, double offset,
+                      std::vector<CacheEntry>& validation);
 
 }  // namespace patchseg::pipeline

@@ -9,6 +9,7 @@
 
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "host/core/file_context.hpp"
 #include "host/dataset/body_part_label.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
@@ -41,7 +42,7 @@ PredictionSource segmented_by(Segmenter& segmenter, const SegmentOptions& option
                               const std::function<void(const std::string&)>& on_mesh) {
   return [&segmenter, options, on_mesh](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
     if (on_mesh) on_mesh(truth.entry.name);
-    const Segmentation s = segmenter.segment(truth.mesh.working, truth.mesh.input.faces, options);
+    const Segmentation s = naming_file(truth.mesh.path, [&] { return segmenter.segment(truth.mesh, options); });
     MeshPrediction prediction;
     prediction.vertex_labels = s.vertex_labels;
     prediction.face_labels = s.face_labels;
@@ -81,6 +82,7 @@ Evaluation evaluate(EvaluationOptions args, const std::function<void(const std::
   const DatasetIndex index = index_dataset(args.dataset, options);
   LabelTransferOptions transfer;
   transfer.vertex_rule = parse_vertex_label_rule(args.vertex_rule);
+  transfer.allow_unlabelled = true;  // debris faces of a perturbed copy (patchseg perturb): scored nowhere
   FaceVoteOptions vote;
   vote.tie_break = parse_vote_tie_break(args.tie_break);
   vote.seed = args.seed;

@@ -1,6 +1,8 @@
 #include "pipeline/mesh_inputs.hpp"
 
 #include "host/descriptors/average_geodesic_distance.hpp"
+#include "host/descriptors/position_smoothing.hpp"
+#include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg::pipeline {
 
@@ -25,10 +27,23 @@ FlowField flow_from_agd(const SurfaceGeometry& geometry, const ShapeDescriptors&
 
 }  // namespace
 
+namespace {
+
+TriangleMesh smoothed_mesh(const TriangleMesh& mesh, int taubin_steps) {
+  if (taubin_steps == 0) return mesh;
+  TaubinOptions taubin;
+  taubin.steps = taubin_steps;
+  TriangleMesh smoothed = mesh;
+  smoothed.vertices = taubin_smoothed_positions(mesh, build_topology(mesh), taubin);
+  return smoothed;
+}
+
+}  // namespace
+
 MeshInputBuilder::MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options)
-    : mesh_(mesh),
+    : mesh_(smoothed_mesh(mesh, options.taubin_steps)),
       options_(options),
-      geometry_(mesh),
+      geometry_(mesh_),
       descriptors_(compute_shape_descriptors(geometry_, options.descriptors)),
       flow_(flow_from_agd(geometry_, descriptors_, options.descriptors)) {}
 

@@ -13,6 +13,11 @@ namespace patchseg::pipeline {
 struct MeshInputOptions {
   ShapeDescriptorOptions descriptors;  // feature set "WCA" by default
   PatchGridOptions grids;              // m, map weights, alignment, resolution
+  // Taubin steps on the positions before every input (host/descriptors/
+  // position_smoothing.hpp): damps scan noise in the descriptors, the patches
+  // and the maps alike; 0 (the default) takes the mesh as given
+  // (docs/METHOD.md, "Noise, holes and debris").
+  int taubin_steps = 0;
 };
 
 struct MeshInputs {
@@ -42,7 +47,7 @@ class MeshInputBuilder {
   std::size_t grid_bytes() const;
 
  private:
-  const TriangleMesh& mesh_;
+  TriangleMesh mesh_;  // the mesh, Taubin-smoothed by options.taubin_steps
   MeshInputOptions options_;
   SurfaceGeometry geometry_;  // shared by the descriptors, the flow field and the grids
   ShapeDescriptors descriptors_;

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/core/error.hpp"
+#include "host/core/json_problem.hpp"
 #include "pipeline/preprocess_cache.hpp"
 
 namespace patchseg::pipeline {
@@ -21,7 +22,7 @@ ModelInputs model_inputs(const nn::Checkpoint& checkpoint, const std::string& pa
     inputs.options = mesh_input_options_from_fingerprint(record.at("preprocess").dump());
     inputs.channel_names = record.at("channels").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("malformed inputs record: ") + e.what());
+    throw InputError(path, std::string("malformed inputs record: ") + json_problem(e));
   } catch (const Error& e) {
     throw InputError(path, e.what());
   }

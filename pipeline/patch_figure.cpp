@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
 #include "host/geometry/surface_geometry.hpp"
 #include "host/render/mesh_renderer.hpp"
@@ -67,12 +68,13 @@ RgbImage draw_map(const PlanarMap& map, const GridMaps& grid, int size) {
 
 PatchFigure draw_patch_figure(const TriangleMesh& mesh, int vertex, const PatchGridOptions& options, int panel_size) {
   if (vertex < 0 || vertex >= mesh.num_vertices())
-    throw Error("--vertex " + std::to_string(vertex) + " is not a vertex of the mesh (" +
-                std::to_string(mesh.num_vertices()) + " vertices)");
+    throw UsageError("--vertex " + std::to_string(vertex) + " is not a vertex of the mesh, which has " +
+                     count_of(mesh.num_vertices(), "vertex", "vertices") + " (numbered 0 to " +
+                     std::to_string(mesh.num_vertices() - 1) + ")");
   const SurfaceGeometry geometry(mesh);
   const MeshTopology& topology = geometry.topology();
   if (topology.vertex_faces.row_size(vertex) == 0)
-    throw Error("vertex " + std::to_string(vertex) + " belongs to no face");
+    throw UsageError("--vertex " + std::to_string(vertex) + " belongs to no face, so it has no patch");
   const FlowField flow = compute_flow_field(geometry, average_geodesic_distance(geometry).distance);
 
   PatchGridBuilder builder(mesh, topology, flow, options);

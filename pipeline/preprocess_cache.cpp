@@ -9,6 +9,7 @@
 #include "host/core/binary_container.hpp"
 #include "host/core/error.hpp"
 #include "host/core/json_integer.hpp"
+#include "host/core/json_problem.hpp"
 #include "host/core/named_values.hpp"
 
 namespace patchseg::pipeline {
@@ -105,6 +106,8 @@ std::string preprocess_fingerprint(const MeshInputOptions& options) {
   // Recorded only when they differ from what caches and models made before
   // these options used, so those keep their fingerprint (and their meaning).
   if (d.curvature.smoothing_length > 0.0) fingerprint["curvature_smoothing"] = d.curvature.smoothing_length;
+  if (d.curvature.taubin_steps > 0) fingerprint["curvature_taubin_steps"] = d.curvature.taubin_steps;
+  if (options.taubin_steps > 0) fingerprint["taubin_steps"] = options.taubin_steps;
   if (g.alignment.angle_reference != FlowAngleReference::kFirstEdge) {
     fingerprint["flow_angles"] = to_string(g.alignment.angle_reference);
   }
@@ -126,6 +129,8 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     d.normalization.mode = parse_normalization_mode(j.value("normalization", std::string("minmax")));
     d.normalization.clip_fraction = j.value("clip", 0.0);
     d.curvature.smoothing_length = j.value("curvature_smoothing", 0.0);
+    d.curvature.taubin_steps = j.value("curvature_taubin_steps", 0);
+    options.taubin_steps = j.value("taubin_steps", 0);
     try {
       g.alignment.angle_reference =
           parse_flow_angle_reference(j.value("flow_angles", std::string(to_string(FlowAngleReference::kFirstEdge))));
@@ -138,7 +143,7 @@ MeshInputOptions mesh_input_options_from_fingerprint(const std::string& fingerpr
     g.force_polar = j.at("force_polar").get<bool>();
     g.grid.resolution = json_integer_at<int>(j, "resolution");
   } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("malformed preprocess options: ") + e.what());
+    throw Error(std::string("malformed preprocess options: ") + json_problem(e));
   } catch (const Error& e) {
     throw Error(std::string("malformed preprocess options: ") + e.what());
   }
@@ -220,7 +225,7 @@ CacheEntry read_cache_entry(const std::string& path) {
     k.descriptors();
     k.corners();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("malformed header: ") + e.what());
+    throw InputError(path, std::string("malformed header: ") + json_problem(e));
   } catch (const Error& e) {
     throw InputError(path, std::string("malformed header: ") + e.what());
   }

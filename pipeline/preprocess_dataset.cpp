@@ -3,9 +3,11 @@
 #include <filesystem>
 
 #include "host/core/error.hpp"
+#include "host/core/file_context.hpp"
 #include "host/dataset/dataset_check.hpp"
 #include "host/dataset/dataset_index.hpp"
 #include "host/dataset/labeled_mesh.hpp"
+#include "pipeline/body_mesh.hpp"
 #include "pipeline/model_inputs.hpp"
 #include "pipeline/preprocess_cache.hpp"
 
@@ -25,8 +27,14 @@ bool is_current(const std::string& path, const std::string& fingerprint, const P
 
 CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options, const std::string& fingerprint) {
   const LabeledMesh labeled = load_labeled_mesh(entry);
-  const MeshInputs inputs = compute_mesh_inputs(labeled.mesh.working, options);
-  CacheEntry cache = make_cache_entry(inputs, fingerprint, labeled.vertex_labels);
+  // The inputs of the body, as segment computes them (debris and vertices in
+  // no face left out, unit scale), with the labels of its vertices.
+  const BodyMesh body = extract_body(labeled.mesh);
+  const MeshInputs inputs = naming_file(entry.mesh_path, [&] { return compute_mesh_inputs(body.mesh, options); });
+  VertexData<int> body_labels(body.input_vertex.size());
+  for (std::size_t v = 0; v < body.input_vertex.size(); ++v)
+    body_labels[v] = labeled.vertex_labels[body.input_vertex[v]];
+  CacheEntry cache = make_cache_entry(inputs, fingerprint, body_labels);
   cache.name = entry.name;
   cache.split = to_string(entry.split);
   cache.subset = entry.subset;

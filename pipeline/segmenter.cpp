@@ -13,6 +13,23 @@
 #include "pipeline/preprocess_cache.hpp"
 
 namespace patchseg::pipeline {
+namespace {
+
+// Each vertex's most probable label and its probability; 0 and 0 for a
+// vertex without probabilities (left unlabelled).
+void take_vertex_labels(Segmentation& s) {
+  const std::size_t n = s.probabilities.rows();
+  s.vertex_labels = VertexData<int>(n);
+  s.vertex_confidence = VertexData<float>(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const int best = s.probabilities.argmax(v);
+    const float p = s.probabilities(v, best);
+    s.vertex_labels[v] = p > 0 ? best + 1 : 0;
+    s.vertex_confidence[v] = p;
+  }
+}
+
+}  // namespace
 
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
   const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
@@ -28,7 +45,7 @@ Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::
 }
 
 Segmenter::Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths) : context_(&context) {
-  if (model_paths.empty()) throw Error("segment: no model given");
+  if (model_paths.empty()) throw Error("no model given to segment with");
   for (const std::string& path : model_paths) {
     members_.push_back(read_member(context, path));
     if (members_.back().model->options().classes != classes()) {
@@ -62,8 +79,8 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
     const auto& values = builder.descriptors().values;
     for (const Member* member : group) {
       if (builder.descriptors().channel_names != member->channel_names) {
-        throw Error("segment: the descriptors computed for this mesh have other channels than the model " +
-                    member->path + " was trained on");
+        throw Error("the descriptors computed for this mesh have other channels than the model " + member->path +
+                    " was trained on");
       }
     }
     const int chunk = static_cast<int>(std::clamp<std::size_t>(options.max_grid_bytes / builder.grid_bytes(), 1,
@@ -121,13 +138,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     result.classified_vertices = n;
     result.probabilities = refined_probabilities(mesh, options, result.chunks);
   }
-  result.vertex_labels = VertexData<int>(n);
-  result.vertex_confidence = VertexData<float>(n);
-  for (int v = 0; v < n; ++v) {
-    const int best = result.probabilities.argmax(static_cast<std::size_t>(v));
-    result.vertex_labels[v] = best + 1;
-    result.vertex_confidence[v] = result.probabilities(static_cast<std::size_t>(v), best);
-  }
+  take_vertex_labels(result);
   if (options.face_vote == FaceVote::kMajority) {
     const VertexData<double> confidence(
         std::vector<double>(result.vertex_confidence.begin(), result.vertex_confidence.end()));
@@ -139,6 +150,17 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
                             options.face_smoothing_iterations);
   result.face_labels = FaceData<int>(face_probabilities.rows());
   for (std::size_t f = 0; f < face_probabilities.rows(); ++f) result.face_labels[f] = face_probabilities.argmax(f) + 1;
+  return result;
+}
+
+Segmentation Segmenter::segment(const ValidatedMesh& mesh, const SegmentOptions& options) {
+  const BodyMesh body = extract_body(mesh, options.body);
+  Segmentation result = segment(body.mesh, body.vote_faces, options);
+  InputLabels labels = carry_to_input(mesh, body, result.probabilities, result.face_labels, options.label_left_out);
+  result.probabilities = std::move(labels.probabilities);
+  result.face_labels = std::move(labels.face_labels);
+  take_vertex_labels(result);
+  result.body = body.counts;
   return result;
 }
 

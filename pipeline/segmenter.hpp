@@ -16,6 +16,7 @@
 #include "host/mesh/triangle_mesh.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/predict.hpp"
+#include "pipeline/body_mesh.hpp"
 #include "pipeline/mesh_inputs.hpp"
 
 namespace patchseg::pipeline {
@@ -55,6 +56,11 @@ struct SegmentOptions {
   FaceVote face_vote = FaceVote::kProbability;
   int face_smoothing_iterations = 4;
   FaceVoteOptions vote{};
+  // Which components are the body (pipeline/body_mesh.hpp), and whether what
+  // is left out (debris, vertices in no face) takes the labels of the nearest
+  // point of the body surface or label 0 (unlabelled).
+  BodyOptions body{};
+  bool label_left_out = true;
   // Called after each chunk with (grids classified, grids in all): one grid per
   // vertex for each distinct set of model inputs.
   std::function<void(int, int)> on_progress;
@@ -62,9 +68,10 @@ struct SegmentOptions {
 
 struct Segmentation {
   VertexProbabilities probabilities;    // per vertex, after the class prior and the smoothing
-  VertexData<int> vertex_labels;        // #V body parts 1..8
+  VertexData<int> vertex_labels;        // #V body parts 1..8 (0: left unlabelled)
   VertexData<float> vertex_confidence;  // #V probability of the chosen label
-  FaceData<int> face_labels;            // #F body parts 1..8, by face_vote
+  FaceData<int> face_labels;            // #F body parts 1..8, by face_vote (0: left unlabelled)
+  BodyCounts body;                      // the body classified, and what was left out of it
   int chunks = 0;                       // vertex chunks used (summed over the models' input sets)
   int classified_vertices = 0;          // vertices of the mesh classified (after any simplification)
 };
@@ -78,8 +85,14 @@ class Segmenter {
   // was trained on, computed once for the models that share them.
   Segmenter(cl::DeviceContext& context, const std::vector<std::string>& model_paths);
 
-  // Labels of `mesh` (a validated working mesh); `vote_faces` are the faces
-  // that receive labels (e.g. the input file's triangles over the same vertices).
+  // Labels of every vertex and input triangle of a file's mesh: its body
+  // (extract_body) is classified, and what was left out of it labelled from
+  // the body (carry_to_input). Throws InputError naming the file when it has
+  // no body.
+  Segmentation segment(const ValidatedMesh& mesh, const SegmentOptions& options = {});
+  // Labels of `mesh`, a body: a validated working mesh of significant
+  // components, at unit scale; `vote_faces` are the faces that receive labels
+  // (e.g. the input file's triangles over the same vertices).
   Segmentation segment(const TriangleMesh& mesh, const Triangles& vote_faces, const SegmentOptions& options = {});
 
   int classes() const;

@@ -14,6 +14,7 @@
 #include "host/cl/device_context.hpp"
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/core/json_problem.hpp"
 #include "host/render/curve_plot.hpp"
 #include "host/render/png_writer.hpp"
 #include "nn/checkpoint.hpp"
@@ -45,7 +46,7 @@ nlohmann::json read_run_record(const fs::path& path) {
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), std::string("malformed: ") + e.what());
+    throw InputError(path.string(), std::string("malformed: ") + json_problem(e));
   }
 }
 
@@ -97,7 +98,7 @@ BestEpoch read_best(const fs::path& path) {
     b.epoch = j.at("epoch").get<int>();
     if (j.contains("validation_accuracy")) b.accuracy = j.at("validation_accuracy").get<double>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), std::string("malformed: ") + e.what());
+    throw InputError(path.string(), std::string("malformed: ") + json_problem(e));
   }
   return b;
 }
@@ -171,6 +172,7 @@ nlohmann::json recorded_options(const TrainingRunOptions& o) {
                            {"batch-norm", o.batch_norm},
                            {"dropout", o.dropout},
                            {"validation-fraction", o.validation_fraction},
+                           {"validation-offset", o.validation_offset},
                            {"validation-samples", o.validation_samples},
                            {"seed", o.seed},
                            {"mirror", o.mirror}};
@@ -217,7 +219,7 @@ std::vector<std::string> held_out_meshes(const std::string& run) {
     if (!list.is_array()) throw InputError(path.string(), "validation_meshes is not a list of mesh names");
     held_out = list.get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), std::string("malformed: ") + e.what());
+    throw InputError(path.string(), std::string("malformed: ") + json_problem(e));
   }
   if (held_out.empty()) throw InputError(path.string(), "the run held out no validation mesh");
   return held_out;
@@ -240,7 +242,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   std::vector<CacheEntry> train_entries = pooled_training_meshes(a, initial ? &*initial : nullptr, callbacks);
   // By name: copies of a mesh in several caches (say, remeshed) all land on one side.
   std::vector<CacheEntry> validation_entries;
-  split_validation(train_entries, a.validation_fraction, validation_entries);
+  split_validation(train_entries, a.validation_fraction, a.validation_offset, validation_entries);
   if (train_entries.empty()) throw InputError(a.caches.front(), "every training mesh fell into validation");
   const std::vector<std::string> train_names = names(train_entries);
   const std::vector<std::string> validation_names = names(validation_entries);
@@ -317,6 +319,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
       {"seed", a.seed},
       {"mirror", a.mirror},
       {"validation_fraction", a.validation_fraction},
+      {"validation_offset", a.validation_offset},
       {"validation_samples", a.validation_samples},
       {"train_meshes", train_names},
       {"validation_meshes", validation_names},

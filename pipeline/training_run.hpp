@@ -48,6 +48,7 @@ struct TrainingRunOptions {
   bool batch_norm = true;
   float dropout = 0.5f;
   double validation_fraction = 0.1;  // share of the training meshes held out, by name hash
+  double validation_offset = 0;      // where the held-out share starts (folds: k/K with fraction 1/K)
   std::size_t validation_samples = 4000;
   double mirror = 0;
   std::uint64_t seed = 1;

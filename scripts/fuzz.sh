@@ -6,7 +6,7 @@
 #   scripts/fuzz.sh [SECONDS_PER_TARGET (600)] [BUILD_DIR (build-fuzz)]
 #
 # PATCHSEG_FUZZ_TARGETS picks targets (default: all, "obj off ply stl labels
-# dataset cache checkpoint"); PATCHSEG_JOBS the build's parallelism;
+# dataset body cache checkpoint"); PATCHSEG_JOBS the build's parallelism;
 # PATCHSEG_FUZZ_SEED fixes libFuzzer's random seed (default 0: a new seed
 # each run; a fixed seed makes short runs repeat the same inputs);
 # PATCHSEG_FUZZ_KEEP_GOING=1 keeps fuzzing past a crash, leak or timeout for
@@ -23,7 +23,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-600}"
 build="${2:-$root/build-fuzz}"
 jobs="${PATCHSEG_JOBS:-$(nproc)}"
-targets=(${PATCHSEG_FUZZ_TARGETS:-obj off ply stl labels dataset cache checkpoint})
+targets=(${PATCHSEG_FUZZ_TARGETS:-obj off ply stl labels dataset body cache checkpoint})
 
 # -g1 (line tables only) as in scripts/sanitize.sh: enough for the stack
 # traces; a unity build as in scripts/build.sh.

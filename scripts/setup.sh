@@ -14,6 +14,7 @@ packages=(
   libcgal-dev libopenblas-dev
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
   clang-format  # tests/layout/check_format.sh
+  python3  # tests/tools: the scan generator and JSON checks
 )
 
 missing=()

@@ -1,11 +1,15 @@
 // patchseg: segment 3D human meshes into body parts.
 //
-// Exit codes: 0 success, 2 bad command line, 3 bad input file, 4 OpenCL device
-// problem, 1 any other error.
+// Exit codes: 0 success; 2 a bad command line (an unknown option, a value out
+// of range, an unknown PATCHSEG_* value); 3 bad input: a file that cannot be
+// read, is malformed, or holds a mesh the method cannot process (too
+// degenerate, too large for the memory), the message naming the file; 4 an
+// OpenCL device problem, naming the device; 1 only for a bug.
 
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "host/core/error.hpp"
 #include "tools/commands/commands.hpp"
@@ -32,17 +36,27 @@ int main(int argc, char** argv) {
     patchseg::tools::add_train_command(app, settings);
     patchseg::tools::add_segment_command(app, settings);
     patchseg::tools::add_subdivide_command(app);
+    patchseg::tools::add_perturb_command(app);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const patchseg::UsageError& e) {
+    std::cerr << "patchseg: error: " << e.what() << "\nRun with --help for more information.\n";
+    return 2;
   } catch (const patchseg::InputError& e) {
+    std::cerr << "patchseg: error: " << e.what() << "\n";
+    return 3;
+  } catch (const patchseg::DegenerateMeshError& e) {
     std::cerr << "patchseg: error: " << e.what() << "\n";
     return 3;
   } catch (const patchseg::DeviceError& e) {
     std::cerr << "patchseg: OpenCL error: " << e.what() << "\n";
     return 4;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "patchseg: error: not enough memory for this input\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "patchseg: error: " << e.what() << "\n";
+    std::cerr << "patchseg: internal error (a bug): " << e.what() << "\n";
     return 1;
   }
   return 0;

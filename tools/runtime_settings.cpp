@@ -21,7 +21,7 @@ T choice_of(const EnvironmentLookup& lookup, const std::string& name, T fallback
   try {
     return parse(value);
   } catch (const Error& e) {
-    throw Error("environment variable " + name + "=" + value + ": " + e.what());
+    throw UsageError("environment variable " + name + "=" + value + ": " + e.what());
   }
 }
 

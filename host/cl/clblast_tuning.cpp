@@ -223,7 +223,7 @@ std::filesystem::path default_clblast_tuning_path(const std::string& device_name
                                                   const ClblastTuningLocations& locations) {
   const auto dirs = clblast_tuning_dirs(locations);
   if (dirs.empty()) {
-    throw Error(
+    throw UsageError(
         "no folder for CLBlast tuning stores: set PATCHSEG_TUNING_DIR or HOME, or name "
         "the store's file");
   }
@@ -234,8 +234,9 @@ ClblastTuning::ClblastTuning(const ::cl::Device& device, ClblastTuningStore stor
     : device_(device), store_(std::move(store)), file_(std::move(file)) {
   const std::string name = device_name_of(device_);
   if (name != store_.device_name) {
-    throw Error((file_.empty() ? std::string("CLBlast tuning") : file_.string()) + ": tuned for device \"" +
-                store_.device_name + "\", not for \"" + name + "\"");
+    const std::string problem = "tuned for device \"" + store_.device_name + "\", not for \"" + name + "\"";
+    if (file_.empty()) throw DeviceError("CLBlast tuning " + problem);
+    throw InputError(file_.string(), problem);
   }
   driver_matches_ = driver_version_of(device_) == store_.driver_version;
 }

@@ -13,6 +13,7 @@
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
 #include "host/core/json_integer.hpp"
+#include "host/core/json_problem.hpp"
 
 namespace patchseg {
 
@@ -242,7 +243,7 @@ BinaryContainer BinaryContainer::read(const std::string& path, const ContainerFo
       c.header_.erase("arrays");
     }
   } catch (const json::exception& e) {
-    throw InputError(path, "malformed " + kind + " header: " + e.what());
+    throw InputError(path, "malformed " + kind + " header: " + json_problem(e));
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {

@@ -11,6 +11,10 @@ namespace patchseg {
 
 inline constexpr int kNumBodyParts = 8;
 inline constexpr int kFirstBodyPart = 1;  // labels are kFirstBodyPart .. kNumBodyParts
+// A ground-truth face of no body part (the debris of a scan): scored nowhere.
+// Accepted in face label files only where a caller asks for it
+// (LabelTransferOptions::allow_unlabelled), so a 0 in a training set stays an error.
+inline constexpr int kUnlabelled = 0;
 
 // 1 head, 2 hand, 3 lower arm, 4 upper arm, 5 torso, 6 upper leg, 7 lower leg, 8 foot.
 // Throws patchseg::Error for a label outside 1..8.

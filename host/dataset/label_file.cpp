@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "host/core/trim.hpp"
 
 namespace patchseg {
@@ -38,17 +39,17 @@ std::string line_prefix(int number) { return "line " + std::to_string(number) + 
 
 }  // namespace
 
-std::vector<int> read_label_file(const std::string& path) {
+std::vector<int> read_label_file(const std::string& path, bool allow_unlabelled) {
   std::vector<int> labels;
   for (const auto& [number, text] : read_lines(path)) {
     int value = 0;
     const char* end = text.data() + text.size();
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
     if (ec != std::errc() || ptr != end)
-      throw InputError(path, line_prefix(number) + "'" + text + "' is not an integer label");
-    if (!is_body_part_label(value))
-      throw InputError(path, line_prefix(number) + "label " + std::to_string(value) + " outside 1.." +
-                                 std::to_string(kNumBodyParts));
+      throw InputError(path, line_prefix(number) + "'" + printable(text) + "' is not an integer label");
+    if (!is_body_part_label(value) && !(allow_unlabelled && value == kUnlabelled))
+      throw InputError(path, line_prefix(number) + "label " + std::to_string(value) + " outside " +
+                                 (allow_unlabelled ? "0.." : "1..") + std::to_string(kNumBodyParts));
     labels.push_back(value);
   }
   return labels;
@@ -74,8 +75,8 @@ std::vector<SoftLabel> read_soft_label_file(const std::string& path) {
         used = 0;
       }
       if (used != field.size() || !std::isfinite(value))
-        throw InputError(path, line_prefix(number) + "'" + field + "' is not a number");
-      if (value < 0.0) throw InputError(path, line_prefix(number) + "negative score " + field);
+        throw InputError(path, line_prefix(number) + "'" + printable(field) + "' is not a number");
+      if (value < 0.0) throw InputError(path, line_prefix(number) + "negative score " + printable(field));
       row[static_cast<std::size_t>(count++)] = value;
     }
     if (count != kNumBodyParts)

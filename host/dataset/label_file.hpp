@@ -21,9 +21,10 @@ namespace patchseg {
 
 using SoftLabel = std::array<double, kNumBodyParts>;  // score of labels 1..8, index label - 1
 
-// One integer 1..8 per line. Throws InputError on a missing file, a line that is
-// not an integer, or a label outside 1..8.
-std::vector<int> read_label_file(const std::string& path);
+// One integer 1..8 per line (0 too, kUnlabelled, when allow_unlabelled). Throws
+// InputError on a missing file, a line that is not an integer, or a label
+// outside that range.
+std::vector<int> read_label_file(const std::string& path, bool allow_unlabelled = false);
 
 // Eight numbers per line. Throws InputError on a missing file, a line without
 // exactly eight finite numbers, or a negative score.

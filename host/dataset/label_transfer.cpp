@@ -11,8 +11,6 @@
 namespace patchseg {
 namespace {
 
-constexpr int kUnlabelled = 0;
-
 using ClassWeights = std::array<double, kNumBodyParts>;
 
 // The labels with the largest weight, as a bit mask over slots; weights equal
@@ -45,15 +43,16 @@ double edge_length(const TriangleMesh& mesh, const MeshTopology& topology, int e
 }
 
 // Vertices still kUnlabelled take the label of the nearest labelled vertex
-// (smallest index on equal distance). Brute force: such vertices are isolated
-// ones, a handful per mesh at most.
-void fill_from_nearest(const TriangleMesh& mesh, VertexData<int>& labels) {
+// (smallest index on equal distance), except those marked in `keep`. Brute
+// force: such vertices are isolated ones, a handful per mesh at most.
+void fill_from_nearest(const TriangleMesh& mesh, VertexData<int>& labels, const std::vector<bool>& keep = {}) {
   std::vector<int> labelled;
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (labels[static_cast<std::size_t>(v)] != kUnlabelled) labelled.push_back(v);
   if (labelled.empty()) throw Error("cannot label vertices: the mesh has no labelled element");
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (labels[static_cast<std::size_t>(v)] != kUnlabelled) continue;
+    if (!keep.empty() && keep[static_cast<std::size_t>(v)]) continue;
     double best = std::numeric_limits<double>::infinity();
     int nearest = labelled.front();
     for (int u : labelled) {
@@ -176,8 +175,13 @@ VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh, const F
   std::vector<ClassWeights> area_sum(static_cast<std::size_t>(nv), ClassWeights{});
   std::vector<ClassWeights> count(static_cast<std::size_t>(nv), ClassWeights{});
   std::vector<unsigned> present(static_cast<std::size_t>(nv), 0u);
+  std::vector<bool> in_unlabelled_face(static_cast<std::size_t>(nv), false);
   for (int f = 0; f < nf; ++f) {
     const int label = face_labels[static_cast<std::size_t>(f)];
+    if (label == kUnlabelled) {
+      for (int k = 0; k < 3; ++k) in_unlabelled_face[static_cast<std::size_t>(mesh.faces(f, k))] = true;
+      continue;
+    }
     check_label(label, "face", f);
     for (int k = 0; k < 3; ++k) {
       const auto v = static_cast<std::size_t>(mesh.faces(f, k));
@@ -195,7 +199,8 @@ VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh, const F
     if (__builtin_popcount(mask) > 1) mask = best_mask(count[v], mask);
     labels[v] = smallest_label(mask);
   }
-  fill_from_nearest(mesh, labels);
+  // A vertex of unlabelled faces alone (debris) stays unlabelled; one in no face takes its nearest neighbour's.
+  fill_from_nearest(mesh, labels, in_unlabelled_face);
   return labels;
 }
 

@@ -44,8 +44,10 @@ VertexData<int> vertex_labels_from_edge_labels(const TriangleMesh& mesh, const M
                                                VertexLabelRule rule);
 
 // Per vertex: the label covering the largest area among its incident faces
-// (ties by the number of faces, then the smallest label). Vertices without
-// faces take the label of the nearest (Euclidean) labelled vertex.
+// (ties by the number of faces, then the smallest label). Faces labelled
+// kUnlabelled (0) do not vote, and a vertex of such faces alone stays
+// kUnlabelled. Vertices without faces take the label of the nearest
+// (Euclidean) labelled vertex.
 VertexData<int> vertex_labels_from_face_labels(const TriangleMesh& mesh, const FaceData<int>& face_labels);
 
 // Per face: the label held by two or three of its corners; where all three

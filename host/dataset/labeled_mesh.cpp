@@ -28,7 +28,7 @@ LabeledMesh load_labeled_mesh(const DatasetEntry& entry, const LabelTransferOpti
   const std::size_t npolygons = soup.polygons.size();
   out.num_file_faces = static_cast<int>(npolygons);
   const std::string& path = entry.labels.path;
-  const std::vector<int> labels = read_label_file(path);
+  const std::vector<int> labels = read_label_file(path, options.allow_unlabelled);
   const std::string mesh_counts =
       entry.mesh_path + " has " + count_text(nv, "vertices") + " and " + count_text(npolygons, "faces");
 
@@ -43,6 +43,10 @@ LabeledMesh load_labeled_mesh(const DatasetEntry& entry, const LabelTransferOpti
     kind = vertices ? LabelKind::kVertex : LabelKind::kFace;
   }
   out.source_kind = kind;
+  if (kind != LabelKind::kFace)
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] == kUnlabelled)
+        throw InputError(path, "line " + std::to_string(i + 1) + ": label 0 (unlabelled) is for face label files only");
 
   switch (kind) {
     case LabelKind::kEdge: {

@@ -12,9 +12,10 @@ struct LabeledMesh {
   DatasetEntry entry;
   ValidatedMesh mesh;
   // Labels 1..8 for every triangle of mesh.input (a file polygon's label goes to
-  // each of its fan triangles).
+  // each of its fan triangles); 0 where allow_unlabelled let the file say so.
   FaceData<int> face_labels;
-  // Labels 1..8 for every vertex (input and working meshes share vertices).
+  // Labels 1..8 for every vertex (input and working meshes share vertices);
+  // 0 for a vertex of unlabelled faces alone.
   VertexData<int> vertex_labels;
   // Faces of the file as written (polygons before fan-splitting); per-face
   // label files have this many lines.
@@ -28,6 +29,10 @@ struct LabelTransferOptions {
   // reproduces the face ground truth best through the evaluation vote
   // (docs/METHOD.md, "Datasets and ground truth").
   VertexLabelRule vertex_rule = VertexLabelRule::kFaceAreaMajority;
+  // Face label files may mark faces kUnlabelled (0: debris of a scan, scored
+  // nowhere; vertices of such faces alone are unlabelled too). Off, a 0 is an
+  // error, as it is in every other file.
+  bool allow_unlabelled = false;
 };
 
 // Reads the mesh and its labels and derives the other element's labels:

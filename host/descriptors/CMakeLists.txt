@@ -4,6 +4,7 @@ patchseg_host_module(descriptors
     laplacian_spectrum.cpp
     wave_kernel_signature.cpp
     scale_invariant_hks.cpp
+    position_smoothing.cpp
     vertex_curvatures.cpp
     average_geodesic_distance.cpp
     descriptor_normalization.cpp

@@ -14,15 +14,15 @@ namespace {
 // The valid rows' values, all channels together; throws on a non-finite one.
 std::vector<double> valid_values(const DescriptorBlock& block, const VertexData<unsigned char>& valid) {
   if (valid.size() != static_cast<std::size_t>(block.rows()))
-    throw Error("normalization: validity mask size does not match the block's rows");
+    throw Error("descriptor normalization: the validity mask and the descriptor block differ in rows");
   std::vector<double> values;
   values.reserve(static_cast<std::size_t>(block.size()));
   for (Eigen::Index v = 0; v < block.rows(); ++v)
     if (valid[v])
       for (Eigen::Index c = 0; c < block.cols(); ++c) {
         if (!std::isfinite(block(v, c)))
-          throw Error("normalization: non-finite descriptor value at vertex " + std::to_string(v) + ", channel " +
-                      std::to_string(c));
+          throw DegenerateMeshError("the descriptors of vertex " + std::to_string(v) + " (channel " +
+                                    std::to_string(c) + ") are not finite numbers; the mesh is too degenerate there");
         values.push_back(block(v, c));
       }
   return values;
@@ -56,7 +56,7 @@ NormalizationMode parse_normalization_mode(const std::string& name) {
 NormalizationRange normalization_range(const DescriptorBlock& block, const VertexData<unsigned char>& valid,
                                        const NormalizationOptions& options) {
   if (!(options.clip_fraction >= 0.0 && options.clip_fraction < 0.5))
-    throw Error("normalization: clip_fraction must be in [0, 0.5)");
+    throw Error("the normalization's clip fraction must lie in [0, 0.5)");
   std::vector<double> values = valid_values(block, valid);
   NormalizationRange range;
   if (values.empty()) return range;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 
 namespace patchseg {
 namespace {
@@ -30,8 +31,8 @@ class LdltShiftInvert {
     for (int v = 0; v < shifted.rows(); ++v) shifted.coeffRef(v, v) -= sigma * mass_[v];
     solver_.compute(shifted);
     if (solver_.info() != Eigen::Success)
-      throw Error("laplacian_spectrum: LDL^T factorization of L - sigma M failed (sigma " + std::to_string(sigma) +
-                  ")");
+      throw DegenerateMeshError("the Laplace-Beltrami operator of the mesh could not be factorized (shift " +
+                                std::to_string(sigma) + "); its geometry is too degenerate for a spectrum");
   }
   // Spectra applies (L - sigma M)^-1 to M x; with a deflation basis Z
   // (M-orthonormal eigenvectors already known) the input is first made
@@ -147,7 +148,8 @@ LaplacianSpectrum dense_laplacian_spectrum(LaplaceBeltrami laplacian, int num_ei
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, n);
   for (int v = 0; v < n; ++v) b(v, v) = laplacian.mass[v];
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(a, b);
-  if (solver.info() != Eigen::Success) throw Error("dense_laplacian_spectrum: solver failed");
+  if (solver.info() != Eigen::Success)
+    throw DegenerateMeshError("the eigenvalues of the mesh's Laplace-Beltrami operator could not be computed");
   LaplacianSpectrum s;
   s.eigenvalues = solver.eigenvalues().head(k);
   s.eigenvectors = solver.eigenvectors().leftCols(k);
@@ -158,9 +160,9 @@ LaplacianSpectrum dense_laplacian_spectrum(LaplaceBeltrami laplacian, int num_ei
 
 LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOptions& options) {
   const int n = static_cast<int>(laplacian.stiffness.rows());
-  if (n == 0) throw Error("laplacian_spectrum: empty mesh");
+  if (n == 0) throw Error("a Laplace-Beltrami spectrum of a mesh without vertices");
   if (options.num_eigenpairs < 1)
-    throw Error("laplacian_spectrum: num_eigenpairs must be positive, got " + std::to_string(options.num_eigenpairs));
+    throw Error("the number of eigenpairs must be positive, not " + std::to_string(options.num_eigenpairs));
   const int k = std::min(options.num_eigenpairs, n);
   if (n <= options.dense_max_vertices || k >= n - 1) return dense_laplacian_spectrum(std::move(laplacian), k);
 
@@ -192,9 +194,10 @@ LaplacianSpectrum laplacian_spectrum(LaplaceBeltrami laplacian, const SpectrumOp
                                                   options.tolerance, Spectra::SortRule::SmallestAlge);
     restarts += static_cast<int>(solver.num_iterations());
     if (solver.info() != Spectra::CompInfo::Successful || converged < wanted)
-      throw Error("laplacian_spectrum: Lanczos iteration converged for " + std::to_string(converged) + " of " +
-                  std::to_string(wanted) + " eigenpairs after " + std::to_string(solver.num_iterations()) +
-                  " restarts (#V " + std::to_string(n) + ", basis " + std::to_string(ncv) + ")");
+      throw DegenerateMeshError("the Laplace-Beltrami spectrum of the mesh (" + count_of(n, "vertex", "vertices") +
+                                ") did not converge: " + std::to_string(converged) + " of " + std::to_string(wanted) +
+                                " eigenpairs after " + std::to_string(solver.num_iterations()) +
+                                " restarts of a Lanczos basis of " + std::to_string(ncv) + " vectors");
     values = solver.eigenvalues();
     vectors = solver.eigenvectors();
   };

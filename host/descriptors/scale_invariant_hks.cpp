@@ -13,12 +13,12 @@ namespace patchseg {
 
 DescriptorBlock scale_invariant_hks(const LaplacianSpectrum& spectrum, const SiHksOptions& options) {
   if (!(options.tau_step > 0.0) || !(options.tau_max > options.tau_min) || !(options.alpha > 1.0))
-    throw Error("scale_invariant_hks: need alpha > 1, tau_step > 0 and tau_max > tau_min");
+    throw Error("the scale-invariant heat kernel signature needs alpha > 1, tau_step > 0 and tau_max > tau_min");
   const int num_times = static_cast<int>(std::floor((options.tau_max - options.tau_min) / options.tau_step + 1e-9)) + 1;
   const int num_diffs = num_times - 1;
   if (options.num_frequencies < 1 || options.num_frequencies > num_diffs / 2 + 1)
-    throw Error("scale_invariant_hks: num_frequencies must be in [1, " + std::to_string(num_diffs / 2 + 1) + "], got " +
-                std::to_string(options.num_frequencies));
+    throw Error("the scale-invariant heat kernel signature takes 1 to " + std::to_string(num_diffs / 2 + 1) +
+                " frequencies, not " + std::to_string(options.num_frequencies));
   const auto& mass = spectrum.laplacian.mass;
   const double area = std::accumulate(mass.begin(), mass.end(), 0.0);
   const int nk = static_cast<int>(spectrum.eigenvalues.size());

@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "host/core/error.hpp"
+#include "host/descriptors/position_smoothing.hpp"
 
 namespace patchseg {
 namespace {
@@ -26,7 +27,8 @@ void diffuse(const SurfaceGeometry& geometry, const CurvatureOptions& options, V
   for (int v = 0; v < nv; ++v) system.coeffRef(v, v) += lb.mass[v];
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
   if (solver.info() != Eigen::Success) {
-    throw Error("curvature smoothing: the diffusion system is not positive definite");
+    throw DegenerateMeshError(
+        "the curvatures cannot be smoothed: the diffusion system of the mesh is not positive definite");
   }
   for (VertexData<double>* channel : {&c.minimal, &c.maximal, &c.mean, &c.gaussian}) {
     Eigen::VectorXd rhs(nv);
@@ -44,6 +46,15 @@ VertexCurvatures vertex_curvatures(const TriangleMesh& mesh, const CurvatureOpti
 }
 
 VertexCurvatures vertex_curvatures(const SurfaceGeometry& geometry, const CurvatureOptions& options) {
+  if (options.taubin_steps > 0) {
+    TriangleMesh smoothed = geometry.mesh();
+    TaubinOptions taubin;
+    taubin.steps = options.taubin_steps;
+    smoothed.vertices = taubin_smoothed_positions(geometry.mesh(), geometry.topology(), taubin);
+    CurvatureOptions on_smoothed = options;
+    on_smoothed.taubin_steps = 0;
+    return vertex_curvatures(SurfaceGeometry(smoothed), on_smoothed);
+  }
   const TriangleMesh& mesh = geometry.mesh();
   const int nv = mesh.num_vertices();
   const TriangleCornerGeometry& g = geometry.corners(options.corners);

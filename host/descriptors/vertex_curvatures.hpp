@@ -24,6 +24,11 @@ struct CurvatureOptions {
   // so heat spreads about l sqrt(A) (a patch radius at m = 50 is 0.14). 0 keeps
   // the one-ring values.
   double smoothing_length = 0.0;
+  // Taubin lambda|mu steps applied to the positions the four are computed on
+  // (host/descriptors/position_smoothing.hpp): measurement noise, which the
+  // operators differentiate twice, is damped before it reaches them, while
+  // every other input keeps the positions as given. 0 uses the positions.
+  int taubin_steps = 0;
 };
 
 struct VertexCurvatures {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 
 namespace patchseg {
 namespace {
@@ -21,10 +22,15 @@ std::vector<int> nonzero_modes(const Eigen::VectorXd& eigenvalues, double ratio)
 
 WksEnergies wks_energies(const Eigen::VectorXd& eigenvalues, const WksOptions& options) {
   if (options.num_energies < 1 || options.variance_reference_energies < 1)
-    throw Error("wave_kernel_signature: energy counts must be positive");
+    throw Error("the wave kernel signature needs a positive number of energies");
   const std::vector<int> modes = nonzero_modes(eigenvalues, options.zero_eigenvalue_ratio);
   if (modes.size() < 2)
-    throw Error("wave_kernel_signature: needs at least two nonzero eigenvalues, got " + std::to_string(modes.size()));
+    throw DegenerateMeshError(
+        "the mesh's Laplace-Beltrami spectrum has " +
+        count_of(modes.size(), "nonzero eigenvalue", "nonzero eigenvalues") + " among its first " +
+        std::to_string(eigenvalues.size()) +
+        "; the wave kernel signature needs at least two (a mesh of very few vertices, or of as many separate pieces as "
+        "eigenpairs computed)");
   double lo = INFINITY, hi = -INFINITY;
   for (int i : modes) {
     lo = std::min(lo, std::log(eigenvalues[i]));
@@ -41,7 +47,11 @@ WksEnergies wks_energies(const Eigen::VectorXd& eigenvalues, const WksOptions& o
   for (int i = 0; i < options.num_energies; ++i)
     e.log_energy[i] =
         options.num_energies == 1 ? 0.5 * (first + last) : first + (last - first) * i / (options.num_energies - 1);
-  if (!(e.sigma > 0.0)) throw Error("wave_kernel_signature: all nonzero eigenvalues are equal");
+  if (!(e.sigma > 0.0))
+    throw DegenerateMeshError(
+        "all nonzero eigenvalues of the mesh's Laplace-Beltrami spectrum are equal, so the wave kernel signature has "
+        "no "
+        "energy range to sample");
   return e;
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "host/dataset/label_file.hpp"
 
 namespace patchseg {
@@ -47,7 +48,7 @@ std::vector<double> read_confidence_file(const std::string& path) {
       used = 0;
     }
     if (used == 0 || line.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(value))
-      throw InputError(path, "line " + std::to_string(number) + ": '" + line + "' is not a number");
+      throw InputError(path, "line " + std::to_string(number) + ": '" + printable(line) + "' is not a number");
     values.push_back(value);
   }
   return values;

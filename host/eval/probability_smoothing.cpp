@@ -12,8 +12,8 @@ namespace {
 void check_arguments(const char* what, int count, std::size_t rows, int iterations) {
   if (iterations < 0) throw Error("smoothing iterations must be >= 0, not " + std::to_string(iterations));
   if (rows != static_cast<std::size_t>(count))
-    throw Error("smoothing: " + std::to_string(rows) + " rows of probabilities for " + std::to_string(count) + " " +
-                what);
+    throw Error("probability smoothing: " + std::to_string(rows) + " rows of probabilities for " +
+                std::to_string(count) + " " + what);
 }
 
 // The iteration both smoothings share. `weights` runs parallel to

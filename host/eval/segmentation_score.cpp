@@ -11,9 +11,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void check_labels(const std::vector<int>& labels, const std::string& what) {
+// Ground truth may hold kUnlabelled (debris, scored nowhere); predictions may not.
+void check_labels(const std::vector<int>& labels, const std::string& what, bool allow_unlabelled = false) {
   for (std::size_t i = 0; i < labels.size(); ++i)
-    if (!is_body_part_label(labels[i]))
+    if (!is_body_part_label(labels[i]) && !(allow_unlabelled && labels[i] == kUnlabelled))
       throw Error(what + " " + std::to_string(i) + " has label " + std::to_string(labels[i]) + " outside 1..8");
 }
 
@@ -40,12 +41,17 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
   if (truth.size() != nf || predicted.size() != nf)
     throw Error("face labels: " + std::to_string(truth.size()) + " true and " + std::to_string(predicted.size()) +
                 " predicted for " + std::to_string(nf) + " faces");
-  check_labels(truth.values(), "true face");
+  check_labels(truth.values(), "true face", true);
   check_labels(predicted.values(), "predicted face");
   const FaceData<double> area = face_areas(mesh);
   double total = 0.0;
-  for (double a : area) total += a;
-  if (!(total > 0.0)) throw Error("cannot score a mesh of zero total area");
+  long long labelled_faces = 0;
+  for (std::size_t f = 0; f < nf; ++f)
+    if (truth[f] != kUnlabelled) {
+      total += area[f];
+      ++labelled_faces;
+    }
+  if (!(total > 0.0)) throw Error("cannot score a mesh of zero labelled area");
 
   MeshScore score;
   score.num_faces = mesh.num_faces();
@@ -53,6 +59,7 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
   double correct_area = 0.0;
   long long correct_faces = 0;
   for (std::size_t f = 0; f < nf; ++f) {
+    if (truth[f] == kUnlabelled) continue;
     const std::size_t t = body_part_slot(truth[f]);
     const std::size_t p = body_part_slot(predicted[f]);
     score.confusion.area[t][p] += area[f] / total;
@@ -63,7 +70,7 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
     }
   }
   score.area_accuracy = correct_area / total;
-  score.face_accuracy = static_cast<double>(correct_faces) / static_cast<double>(nf);
+  score.face_accuracy = static_cast<double>(correct_faces) / static_cast<double>(labelled_faces);
   score.iou = iou_from_confusion(score.confusion.area);
   return score;
 }
@@ -90,10 +97,13 @@ MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& predi
                : vote_face_labels(mesh.faces, prediction.vertex_labels, options, prediction.vertex_confidence));
   if (per_vertex) {
     const VertexData<int>& labels = prediction.vertex_labels;
-    long long correct = 0;
-    for (std::size_t v = 0; v < labels.size(); ++v)
+    long long correct = 0, labelled = 0;
+    for (std::size_t v = 0; v < labels.size(); ++v) {
+      if (truth.vertex_labels[v] == kUnlabelled) continue;
+      ++labelled;
       if (labels[v] == truth.vertex_labels[v]) ++correct;
-    score.vertex_accuracy = static_cast<double>(correct) / static_cast<double>(labels.size());
+    }
+    if (labelled > 0) score.vertex_accuracy = static_cast<double>(correct) / static_cast<double>(labelled);
     score.vote_ties = count_three_way_ties(mesh.faces, labels);
   }
   score.name = name;

@@ -70,16 +70,18 @@ struct DatasetScore {
 };
 
 // mesh         the mesh scored (#V vertices, #F triangles)
-// truth        #F true labels 1..8
+// truth        #F true labels 1..8, or kUnlabelled (0) for a face scored nowhere
+//              (debris: out of the area, the face count and the confusion)
 // predicted    #F predicted labels 1..8
-// Throws patchseg::Error on a size mismatch, a label outside 1..8, or a mesh of
-// zero total area.
+// Throws patchseg::Error on a size mismatch, a label out of range, or a mesh of
+// zero labelled area.
 MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth, const FaceData<int>& predicted);
 
 // Scores `prediction` against the ground truth of `truth` on its input
 // triangles. Face labels are scored as they are; a prediction with vertex
 // labels alone is turned into face labels by vote_face_labels(options). Vertex
-// labels, where given, also give the vertex accuracy. Throws
+// labels, where given, also give the vertex accuracy, over the vertices the
+// truth labels (kUnlabelled ones are left out). Throws
 // patchseg::Error naming the mesh when the prediction has the wrong size.
 MeshScore score_prediction(const LabeledMesh& truth, const MeshPrediction& prediction,
                            const FaceVoteOptions& options = {});

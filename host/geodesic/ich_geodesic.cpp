@@ -816,10 +816,10 @@ struct IchGeodesicSolver::Impl {
   void compute(int src, const GeodesicOptions& options, GeodesicResult& result) {
     const int nv = mesh.num_vertices();
     if (src < 0 || src >= nv)
-      throw Error("ich_geodesic: source vertex " + std::to_string(src) + " is out of range [0, " + std::to_string(nv) +
-                  ")");
+      throw Error("geodesic source vertex " + std::to_string(src) + " is outside the mesh's vertices [0, " +
+                  std::to_string(nv) + ")");
     if (std::isnan(options.max_distance) || options.max_distance < 0)
-      throw Error("ich_geodesic: max_distance must be a non-negative number");
+      throw Error("the geodesic distance limit must be a non-negative number");
     if (++stamp == std::numeric_limits<int>::max()) {
       for (auto& s : vstate) s.stamp = 0;
       std::fill(split_stamp.begin(), split_stamp.end(), 0);
@@ -986,9 +986,9 @@ struct IchGeodesicSolver::Impl {
 
   std::vector<Eigen::Vector3d> trace_path(int target) const {
     const int nv = mesh.num_vertices();
-    if (source < 0) throw Error("ich_geodesic: trace_path called before compute");
+    if (source < 0) throw Error("a geodesic path traced before any distances were computed");
     if (target < 0 || target >= nv)
-      throw Error("ich_geodesic: trace_path target " + std::to_string(target) + " is out of range [0, " +
+      throw Error("geodesic path target " + std::to_string(target) + " is outside the mesh's vertices [0, " +
                   std::to_string(nv) + ")");
     std::vector<Eigen::Vector3d> path;
     if (!(dist(target) <= max_distance)) return path;

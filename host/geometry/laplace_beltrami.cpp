@@ -11,7 +11,7 @@ LaplaceBeltrami laplace_beltrami(const TriangleMesh& mesh, const TriangleCornerG
   record_build(BuildKind::kLaplaceBeltrami);
   const int nv = mesh.num_vertices();
   if (static_cast<int>(geometry.cotangent.size()) != mesh.num_faces())
-    throw Error("laplace_beltrami: corner geometry of " + std::to_string(geometry.cotangent.size()) +
+    throw Error("the Laplace-Beltrami operator got corner geometry of " + std::to_string(geometry.cotangent.size()) +
                 " faces for a mesh of " + std::to_string(mesh.num_faces()));
 
   FaceData<Eigen::Vector3d> half_cotangents(geometry.cotangent.size());

@@ -12,8 +12,8 @@ VertexData<FlowRole> flow_sources_and_sinks(const TriangleMesh& mesh, const Mesh
                                             const VertexData<double>& scalar, const FlowSourceSinkOptions& options) {
   const int n = mesh.num_vertices();
   if (static_cast<int>(scalar.size()) != n)
-    throw Error("flow_sources_and_sinks: scalar field has " + std::to_string(scalar.size()) + " values for " +
-                std::to_string(n) + " vertices");
+    throw Error("the flow field's scalar has " + std::to_string(scalar.size()) + " values for " + std::to_string(n) +
+                " vertices");
   const int nc = topology.num_components;
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> lo(nc, inf), hi(nc, -inf);
@@ -21,7 +21,8 @@ VertexData<FlowRole> flow_sources_and_sinks(const TriangleMesh& mesh, const Mesh
     const int c = topology.vertex_component[v];
     if (c < 0) continue;
     if (!std::isfinite(scalar[v]))
-      throw Error("flow_sources_and_sinks: scalar field is not finite at vertex " + std::to_string(v));
+      throw DegenerateMeshError("the average geodesic distance of vertex " + std::to_string(v) +
+                                " is not a finite number, so the flow field has no sources and sinks");
     lo[c] = std::min(lo[c], scalar[v]);
     hi[c] = std::max(hi[c], scalar[v]);
   }
@@ -68,9 +69,10 @@ FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topolog
                            const Eigen::SparseMatrix<double>& laplacian, const VertexData<FlowRole>& role) {
   const int n = mesh.num_vertices();
   if (static_cast<int>(role.size()) != n)
-    throw Error("solve_flow_field: " + std::to_string(role.size()) + " roles for " + std::to_string(n) + " vertices");
+    throw Error("the flow field has " + std::to_string(role.size()) + " vertex roles for " + std::to_string(n) +
+                " vertices");
   if (laplacian.rows() != n || laplacian.cols() != n)
-    throw Error("solve_flow_field: a " + std::to_string(laplacian.rows()) + " by " + std::to_string(laplacian.cols()) +
+    throw Error("the flow field has a " + std::to_string(laplacian.rows()) + " by " + std::to_string(laplacian.cols()) +
                 " stiffness for " + std::to_string(n) + " vertices");
   const int nc = topology.num_components;
   std::vector<char> has_source(nc, 0), has_sink(nc, 0);
@@ -96,7 +98,7 @@ FlowField solve_flow_field(const TriangleMesh& mesh, const MeshTopology& topolog
   }
   Eigen::MatrixXd potential = Eigen::Map<const Eigen::VectorXd>(field.potential.data(), n);
   if (!solve_dirichlet(laplacian, unknown, num_unknowns, potential))
-    throw Error("solve_flow_field: the potential's linear system could not be solved");
+    throw DegenerateMeshError("the flow field's potential could not be solved for on this mesh");
   for (int v = 0; v < n; ++v) field.potential[v] = potential(v, 0);
   field.gradient = face_gradients(mesh, field.potential);
   return field;

@@ -20,9 +20,8 @@ Eigen::Vector2d grid_cell_center(int resolution, int row, int col) {
 }
 
 GridMaps make_empty_grid_maps(int num_grids, int resolution) {
-  if (resolution <= 0)
-    throw Error("make_empty_grid_maps: resolution must be positive, got " + std::to_string(resolution));
-  if (num_grids < 0) throw Error("make_empty_grid_maps: negative grid count");
+  if (resolution <= 0) throw Error("grid maps: resolution must be positive, got " + std::to_string(resolution));
+  if (num_grids < 0) throw Error("grid maps: negative grid count");
   GridMaps maps;
   maps.resolution = resolution;
   maps.num_grids = num_grids;
@@ -38,7 +37,7 @@ int rasterize_grid_cells(const PlanarMap& map, const VertexData<int>& mesh_verte
   const int r = options.resolution;
   const std::size_t expected = static_cast<std::size_t>(r) * r * 3;
   if (cell_vertices.size() != expected || cell_weights.size() != expected)
-    throw Error("rasterize_grid_cells: grid slices must hold R x R x 3 entries");
+    throw Error("grid cells: grid slices must hold R x R x 3 entries");
   std::fill(cell_vertices.begin(), cell_vertices.end(), -1);
   std::fill(cell_weights.begin(), cell_weights.end(), 0.0f);
   const double cell = 2.0 * kHalfSide / r;

@@ -15,7 +15,7 @@ PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology&
     : mesh_(mesh), topology_(topology), flow_(flow), options_(options) {
   if (static_cast<int>(flow.potential.size()) != mesh.num_vertices() ||
       static_cast<int>(flow.gradient.size()) != mesh.num_faces())
-    throw Error("PatchGridBuilder: flow field does not match the mesh");
+    throw Error("the patch grids got a flow field of another mesh");
   radius_ = patch_radius(total_area(mesh), options.patch);
   full_reach_ = patch_geodesic_reach(mesh, topology, radius_);
   solver_ = std::make_unique<IchGeodesicSolver>(mesh, topology);
@@ -75,8 +75,9 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
                            const PatchGridOptions& options, int first, int count, PatchGridReport* report) {
   if (first < 0 || count < 0 || first > mesh.num_vertices() - count) {
-    throw Error("compute_grid_maps: vertex range [" + std::to_string(first) + ", " + std::to_string(first) + " + " +
-                std::to_string(count) + ") outside the mesh's " + std::to_string(mesh.num_vertices()) + " vertices");
+    throw Error("grid maps asked for the vertex range [" + std::to_string(first) + ", " + std::to_string(first) +
+                " + " + std::to_string(count) + ") outside the mesh's " + std::to_string(mesh.num_vertices()) +
+                " vertices");
   }
   GridMaps maps = make_empty_grid_maps(count, options.grid.resolution);
   const std::size_t stride = maps.cells_per_grid() * 3;

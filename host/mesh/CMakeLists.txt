@@ -13,5 +13,7 @@ patchseg_host_module(mesh
     mesh_writer.cpp
     mannequin.cpp
     mesh_simplification.cpp
+    closest_surface_point.cpp
     mesh_stretch.cpp
+    mesh_perturbation.cpp
   LINK PUBLIC PatchSeg::host_core Eigen3::Eigen PRIVATE OpenMeshCore OpenMeshTools)

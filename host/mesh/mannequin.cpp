@@ -73,9 +73,13 @@ std::vector<Capsule> posed_capsules(const MannequinOptions& options) {
 
 }  // namespace
 
-Mannequin make_mannequin(const MannequinOptions& options) {
+void check_mannequin_options(const MannequinOptions& options) {
   if (!(options.cell_size > 0.005 && options.cell_size < 0.2))
-    throw Error("make_mannequin: cell_size must lie in (0.005, 0.2)");
+    throw Error("the cell size must lie in (0.005, 0.2), not " + std::to_string(options.cell_size));
+}
+
+Mannequin make_mannequin(const MannequinOptions& options) {
+  check_mannequin_options(options);
   const std::vector<Capsule> parts = posed_capsules(options);
   const auto field = [&](const Eigen::Vector3d& p) {
     double d = capsule_distance(parts[0], p);

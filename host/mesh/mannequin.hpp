@@ -24,6 +24,10 @@ struct Mannequin {
   VertexData<int> vertex_labels;
 };
 
+// Throws patchseg::Error, in plain words, for options make_mannequin refuses:
+// a cell size outside (0.005, 0.2) (finer takes minutes, coarser loses the fingers).
+void check_mannequin_options(const MannequinOptions& options);
+
 Mannequin make_mannequin(const MannequinOptions& options = {});
 
 }  // namespace patchseg

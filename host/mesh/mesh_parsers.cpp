@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 
 namespace patchseg {
 namespace {
@@ -40,7 +41,7 @@ Eigen::Vector3d parse_point(std::istringstream& fields, const std::string& path,
   for (int k = 0; k < 3; ++k) {
     std::string token;
     if (!(fields >> token)) fail(path, line, "a vertex needs three coordinates");
-    if (!parse_double(token, p[k])) fail(path, line, "'" + token + "' is not a number");
+    if (!parse_double(token, p[k])) fail(path, line, "'" + printable(token) + "' is not a number");
   }
   return p;
 }
@@ -181,7 +182,7 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, std::uintma
           std::from_chars(count_text.data(), count_text.data() + count_text.size(), count).ec != std::errc())
         throw malformed("not 'element <name> <count>'");
       for (const PlyElement& element : header.elements)
-        if (element.name == name) throw malformed("a second element named '" + name + "'");
+        if (element.name == name) throw malformed("a second element named '" + printable(name) + "'");
       header.elements.push_back({name, count, {}});
     } else if (word == "property") {
       if (header.elements.empty()) throw malformed("a property before any element");
@@ -194,12 +195,12 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, std::uintma
         read = static_cast<bool>(fields >> length_type >> type);
         property.length_type = ply_scalar(length_type);
         if (read && (!property.length_type || is_float(*property.length_type)))
-          throw malformed("a list length of type '" + length_type + "', not an integer PLY type");
+          throw malformed("a list length of type '" + printable(length_type) + "', not an integer PLY type");
       }
       if (read) scalar = ply_scalar(type);
       if (!read || !(fields >> property.name) || (fields >> extra))
         throw malformed("not 'property [list <integer type>] <type> <name>'");
-      if (!scalar) throw malformed("'" + type + "' is not a PLY type");
+      if (!scalar) throw malformed("'" + printable(type) + "' is not a PLY type");
       property.type = *scalar;
       header.elements.back().properties.push_back(property);
     } else if (word == "end_header") {
@@ -215,7 +216,7 @@ PlyHeader read_ply_header(std::istream& in, const std::string& path, std::uintma
       }
       return header;
     } else {
-      throw malformed("unknown keyword '" + word + "'");
+      throw malformed("unknown keyword '" + printable(word) + "'");
     }
   }
   throw InputError(path, "PLY header without end_header");
@@ -276,12 +277,12 @@ class PlyBodyReader {
     if (!(in_ >> token_)) fail_at_end();
     if (is_float(type)) {
       double value = 0;
-      if (!parse_double(token_, value)) fail("'" + token_ + "' is not a number");
+      if (!parse_double(token_, value)) fail("'" + printable(token_) + "' is not a number");
       return value;
     }
     long long value = 0;
     if (!parse_int(token_, value) || !fits(type, value))
-      fail("'" + token_ + "' is not a value of the property's integer type");
+      fail("'" + printable(token_) + "' is not a value of the property's integer type");
     return static_cast<double>(value);
   }
 
@@ -317,7 +318,7 @@ PolygonSoup parse_obj(std::istream& in, const std::string& path) {
       while (fields >> corner) {
         long long index = 0;
         if (!parse_int(corner.substr(0, corner.find('/')), index) || index == 0)
-          fail(path, line, "'" + corner + "' is not a vertex index");
+          fail(path, line, "'" + printable(corner) + "' is not a vertex index");
         // Negative indices count back from the last vertex read so far.
         if (index < 0) index += static_cast<long long>(soup.points.size()) + 1;
         polygon.push_back(clamp_index(index - 1));
@@ -349,7 +350,8 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
     std::string token;
     long long value = 0;
     if (!next_token(token)) fail(path, line, std::string("the file ends before the ") + what);
-    if (!parse_int(token, value) || value < 0) fail(path, line, std::string("bad ") + what + " '" + token + "'");
+    if (!parse_int(token, value) || value < 0)
+      fail(path, line, std::string("bad ") + what + " '" + printable(token) + "'");
     return value;
   };
 
@@ -375,7 +377,7 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
       std::string token;
       if (!next_token(token))
         fail(path, line, "the file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices");
-      if (!parse_double(token, p[k])) fail(path, line, "'" + token + "' is not a number");
+      if (!parse_double(token, p[k])) fail(path, line, "'" + printable(token) + "' is not a number");
     }
     soup.points.push_back(p);
     // Colours or normals after the coordinates end with the line.
@@ -387,12 +389,13 @@ PolygonSoup parse_off(std::istream& in, const std::string& path, std::uintmax_t 
     long long corners = 0;
     if (!next_token(token))
       fail(path, line, "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    if (!parse_int(token, corners) || corners < 1 || corners > 1000) fail(path, line, "bad face size '" + token + "'");
+    if (!parse_int(token, corners) || corners < 1 || corners > 1000)
+      fail(path, line, "bad face size '" + printable(token) + "'");
     std::vector<int> polygon;
     for (long long k = 0; k < corners; ++k) {
       long long index = 0;
       if (!next_token(token)) fail(path, line, "the file ends inside a face");
-      if (!parse_int(token, index)) fail(path, line, "'" + token + "' is not a vertex index");
+      if (!parse_int(token, index)) fail(path, line, "'" + printable(token) + "' is not a vertex index");
       polygon.push_back(clamp_index(index));
     }
     soup.polygons.push_back(std::move(polygon));

@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <vector>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "host/mesh/mesh_parsers.hpp"
 
 namespace patchseg {
@@ -109,24 +111,8 @@ void check_binary_stl_size(const std::string& path, std::uintmax_t size) {
                                std::to_string(size) + " bytes");
 }
 
-}  // namespace
-
-bool is_mesh_file(const std::string& path) {
-  const std::string ext = lowercase_extension(path);
-  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
-}
-
-PolygonSoup read_polygon_soup(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a mesh file");
-  if (!is_mesh_file(path))
-    throw InputError(path, "unknown mesh format '" + lowercase_extension(path) + "' (supported: .obj .off .ply .stl)");
-  if (!std::ifstream(path)) throw InputError(path, "cannot open the file for reading");
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
-
-  const std::string ext = lowercase_extension(path);
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+// The file, checked to exist with a mesh extension, through its format's reader.
+PolygonSoup read_checked_file(const std::string& path, const std::string& ext, std::uintmax_t size) {
   if (ext == ".obj" || ext == ".off") {
     std::ifstream in(path);
     return ext == ".obj" ? parse_obj(in, path) : parse_off(in, path, size);
@@ -142,6 +128,32 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (!om::IO::IOManager().read(path, importer, options))
     throw InputError(path, "cannot parse it as " + lowercase_extension(path).substr(1) + " (malformed file)");
   return soup;
+}
+
+}  // namespace
+
+bool is_mesh_file(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  return ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl";
+}
+
+PolygonSoup read_polygon_soup(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a mesh file");
+  if (!is_mesh_file(path))
+    throw InputError(
+        path, "unknown mesh format '" + printable(lowercase_extension(path)) + "' (supported: .obj .off .ply .stl)");
+  if (!std::ifstream(path)) throw InputError(path, "cannot open the file for reading");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
+
+  const std::string ext = lowercase_extension(path);
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  try {
+    return read_checked_file(path, ext, size);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "not enough memory to read a mesh file of " + byte_size_text(static_cast<double>(size)));
+  }
 }
 
 }  // namespace patchseg

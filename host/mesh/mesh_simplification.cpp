@@ -38,7 +38,7 @@ class ModCollapseRecorderT : public OpenMesh::Decimater::ModBaseT<MeshT> {
 }  // namespace
 
 MeshSimplification simplify_mesh(const TriangleMesh& mesh, int target_vertices) {
-  if (target_vertices < 4) throw Error("simplify_mesh: the target must be at least 4 vertices");
+  if (target_vertices < 4) throw Error("mesh simplification: the target must be at least 4 vertices");
   OmMesh om;
   std::vector<OmMesh::VertexHandle> handles(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -105,7 +105,7 @@ MeshSimplification simplify_mesh(const TriangleMesh& mesh, int target_vertices) 
     int end = v;
     while (new_index[end] < 0 && survivor[end] < 0) {
       end = collapsed_into[end];
-      if (end < 0) throw Error("simplify_mesh: a vertex was removed by no recorded collapse");
+      if (end < 0) throw Error("mesh simplification: a vertex was removed by no recorded collapse");
     }
     const int target = new_index[end] >= 0 ? end : survivor[end];
     for (int w = v; w != end && survivor[w] < 0; w = collapsed_into[w]) survivor[w] = target;

@@ -9,7 +9,7 @@ namespace patchseg {
 
 Eigen::Vector3d stretch_factors(const std::string& mesh_name, double amount, std::uint64_t seed) {
   if (!(amount >= 0.0 && amount <= 0.9)) {
-    throw Error("stretch: amount must be in [0, 0.9], got " + std::to_string(amount));
+    throw Error("the stretch amount must lie in [0, 0.9], not " + std::to_string(amount));
   }
   std::mt19937_64 engine(fnv1a64(mesh_name.data(), mesh_name.size(), fnv1a64(&seed, sizeof seed)));
   Eigen::Vector3d factors;

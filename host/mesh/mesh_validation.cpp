@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <new>
 #include <queue>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "host/core/disjoint_sets.hpp"
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/mesh/mesh_topology.hpp"
 
@@ -23,11 +27,12 @@ constexpr int kNamedElements = 5;
 
 class IssueCollector {
  public:
-  void add(MeshProblem problem, Severity severity, const std::vector<int>& elements, const std::string& element_kind,
-           const std::string& note = "") {
+  // `singular` and `plural` name the elements: "vertex", "vertices".
+  void add(MeshProblem problem, Severity severity, const std::vector<int>& elements, std::string_view singular,
+           std::string_view plural, const std::string& note = "") {
     if (elements.empty()) return;
     std::ostringstream detail;
-    detail << elements.size() << " " << element_kind << (elements.size() == 1 ? "" : "s");
+    detail << count_of(elements.size(), singular, plural);
     detail << " (";
     for (std::size_t i = 0; i < elements.size() && i < kNamedElements; ++i) detail << (i ? ", " : "") << elements[i];
     if (elements.size() > kNamedElements) detail << ", ...";
@@ -123,25 +128,22 @@ std::vector<int> make_orientation_consistent(TriangleMesh& mesh, const MeshTopol
 }
 
 // A component is inverted when the volume its faces enclose is negative by
-// more than this fraction of the cubed bounding-box diagonal; flat or nearly
-// flat open pieces have no inside and are left as they are.
+// more than this fraction of the cubed bounding-box diagonal of the mesh's
+// faces; flat or nearly flat open pieces have no inside and are left as they are.
 constexpr double kInvertedVolumeRelative = 1e-6;
 
-// Flips every component whose enclosed signed volume is clearly negative.
+// Flips every component whose enclosed signed volume is clearly negative;
+// `mesh` is measured in a unit frame (diagonal 1), which sets the threshold.
 std::vector<int> orient_outward(TriangleMesh& mesh, const MeshTopology& topo) {
-  const Eigen::Vector3d extent = mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff();
-  const double threshold = -kInvertedVolumeRelative * std::pow(extent.norm(), 3);
+  const double threshold = -kInvertedVolumeRelative;
+  // The faces of each component, gathered in one pass (time linear in the
+  // mesh for any number of components).
+  std::vector<std::vector<int>> faces(static_cast<std::size_t>(topo.num_components));
+  for (int f = 0; f < mesh.num_faces(); ++f) faces[topo.face_component[f]].push_back(f);
   std::vector<int> inverted;
   for (int c = 0; c < topo.num_components; ++c) {
-    std::vector<std::array<int, 3>> faces;
-    std::vector<int> ids;
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      if (topo.face_component[f] != c) continue;
-      faces.push_back({mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)});
-      ids.push_back(f);
-    }
-    if (signed_volume(make_mesh(mesh.vertices, faces)) >= threshold) continue;
-    for (int f : ids) flip(mesh, f);
+    if (signed_volume(mesh, faces[c]) >= threshold) continue;
+    for (int f : faces[c]) flip(mesh, f);
     inverted.push_back(c);
   }
   return inverted;
@@ -237,7 +239,7 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
 
   if (soup.points.empty() || soup.polygons.empty()) {
     issues.add_count(MeshProblem::kEmpty, Severity::kFatal, 1,
-                     std::to_string(nv) + " vertices and " + std::to_string(soup.polygons.size()) + " faces");
+                     count_of(nv, "vertex", "vertices") + " and " + count_of(soup.polygons.size(), "face", "faces"));
     throw_if_fatal(issues.issues(), path);
   }
   std::vector<int> non_finite, out_of_range, short_polygons;
@@ -248,9 +250,9 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
     if (std::any_of(polygon.begin(), polygon.end(), [nv](int i) { return i < 0 || i >= nv; }))
       out_of_range.push_back(p);
   }
-  issues.add(MeshProblem::kNonFiniteCoordinate, Severity::kFatal, non_finite, "vertex");
-  issues.add(MeshProblem::kIndexOutOfRange, Severity::kFatal, out_of_range, "face",
-             "the file has " + std::to_string(nv) + " vertices");
+  issues.add(MeshProblem::kNonFiniteCoordinate, Severity::kFatal, non_finite, "vertex", "vertices");
+  issues.add(MeshProblem::kIndexOutOfRange, Severity::kFatal, out_of_range, "face", "faces",
+             "the file has " + count_of(nv, "vertex", "vertices"));
   throw_if_fatal(issues.issues(), path);
 
   // Input triangles: polygons fan-split from their first corner.
@@ -270,7 +272,7 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
       triangle_polygon.push_back(p);
     }
   }
-  issues.add(MeshProblem::kPolygonTriangulated, Severity::kRepaired, split_polygons, "face",
+  issues.add(MeshProblem::kPolygonTriangulated, Severity::kRepaired, split_polygons, "face", "faces",
              "split into triangles from their first corner");
   if (triangles.empty()) {
     issues.add_count(MeshProblem::kEmpty, Severity::kFatal, 1, "no face has three or more corners");
@@ -279,11 +281,28 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
   out.input = make_mesh(vertices, triangles);
   out.input_face_polygon = FaceData<int>(std::move(triangle_polygon));
 
+  // Areas and volumes are measured in the unit frame of the faces' vertices:
+  // vertices in no face (stray points) cannot change a threshold, and no unit
+  // of length can overflow or underflow one.
+  std::vector<char> in_face(static_cast<std::size_t>(nv), 0);
+  for (const auto& t : triangles)
+    for (const int v : t) in_face[v] = 1;
+  std::vector<int> face_vertices;
+  for (int v = 0; v < nv; ++v)
+    if (in_face[v]) face_vertices.push_back(v);
+  const UnitFrame frame = unit_frame(vertices, face_vertices);
+  if (frame.half_diagonal == std::numeric_limits<double>::infinity()) {
+    issues.add_count(MeshProblem::kNonFiniteCoordinate, Severity::kFatal, 1,
+                     "the coordinates are too large to measure (their extent overflows)");
+    throw_if_fatal(issues.issues(), path);
+  }
+  Positions unit_vertices(nv, 3);
+  for (int v = 0; v < nv; ++v) unit_vertices.row(v) = frame.to_unit(vertices.row(v).transpose()).transpose();
+  const double zero_area = kZeroAreaRelative;
+  const FaceData<double> areas = face_areas(make_mesh(unit_vertices, triangles));
+
   // Working faces: drop repeated-vertex faces, duplicates and faces past the
   // second on any edge, in file order.
-  const Eigen::Vector3d extent = vertices.colwise().maxCoeff() - vertices.colwise().minCoeff();
-  const double zero_area = kZeroAreaRelative * extent.squaredNorm();
-  const FaceData<double> areas = face_areas(out.input);
   std::vector<int> repeated = short_polygons, duplicates, zero_area_faces, past_second;
   std::set<std::array<int, 3>> seen_faces;
   std::map<std::pair<int, int>, int> edge_use;
@@ -319,14 +338,15 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
     working.push_back(triangles[f]);
     working_to_input.push_back(f);
   }
-  issues.add(MeshProblem::kRepeatedVertexInFace, Severity::kRepaired, repeated, "face",
+  issues.add(MeshProblem::kRepeatedVertexInFace, Severity::kRepaired, repeated, "face", "faces",
              "dropped from the working mesh");
-  issues.add(MeshProblem::kDuplicateFace, Severity::kRepaired, duplicates, "face",
+  issues.add(MeshProblem::kDuplicateFace, Severity::kRepaired, duplicates, "face", "faces",
              "later copies dropped from the working mesh");
   issues.add_count(MeshProblem::kNonManifoldEdge, Severity::kRepaired, static_cast<int>(non_manifold_edges.size()),
-                   std::to_string(non_manifold_edges.size()) + " edges with more than two faces; " +
-                       std::to_string(past_second.size()) + " faces past the second dropped from the working mesh");
-  issues.add(MeshProblem::kZeroAreaFace, Severity::kWarning, zero_area_faces, "face", "kept");
+                   count_of(non_manifold_edges.size(), "edge", "edges") + " with more than two faces; " +
+                       count_of(past_second.size(), "face", "faces") +
+                       " past the second dropped from the working mesh");
+  issues.add(MeshProblem::kZeroAreaFace, Severity::kWarning, zero_area_faces, "face", "faces", "kept");
   if (working.empty()) {
     issues.add_count(MeshProblem::kEmpty, Severity::kFatal, 1, "no valid face is left");
     throw_if_fatal(issues.issues(), path);
@@ -337,40 +357,54 @@ ValidatedMesh validate_mesh(const PolygonSoup& soup, const std::string& path) {
     throw_if_fatal(issues.issues(), path);
   }
 
-  out.working = make_mesh(vertices, working);
   out.working_to_input_face = FaceData<int>(std::move(working_to_input));
-  const MeshTopology topo = build_topology(out.working);
+  TriangleMesh unit_working = make_mesh(unit_vertices, working);
+  const MeshTopology topo = build_topology(unit_working);
 
   bool orientable = true;
-  std::vector<int> flipped = make_orientation_consistent(out.working, topo, orientable);
+  std::vector<int> flipped = make_orientation_consistent(unit_working, topo, orientable);
   for (int& f : flipped) f = out.working_to_input_face[f];
   issues.add(
-      MeshProblem::kInconsistentOrientation, Severity::kRepaired, flipped, "face",
+      MeshProblem::kInconsistentOrientation, Severity::kRepaired, flipped, "face", "faces",
       orientable ? "flipped to agree with their neighbours" : "the surface is not orientable; flipped where possible");
-  std::vector<int> inverted = orient_outward(out.working, topo);
-  issues.add(MeshProblem::kInvertedOrientation, Severity::kRepaired, inverted, "component",
+  std::vector<int> inverted = orient_outward(unit_working, topo);
+  out.working = TriangleMesh{vertices, std::move(unit_working.faces)};
+  issues.add(MeshProblem::kInvertedOrientation, Severity::kRepaired, inverted, "component", "components",
              "faced inward; flipped to face outward");
 
   issues.add(MeshProblem::kNonManifoldVertex, Severity::kWarning, non_manifold_vertices(out.working, topo), "vertex",
-             "faces meet in several fans");
+             "vertices", "faces meet in several fans");
   std::vector<int> isolated;
   for (int v = 0; v < nv; ++v)
     if (topo.vertex_faces.row_size(v) == 0) isolated.push_back(v);
-  issues.add(MeshProblem::kIsolatedVertex, Severity::kWarning, isolated, "vertex",
-             "in no face; they get the label of their nearest vertex");
+  issues.add(MeshProblem::kIsolatedVertex, Severity::kWarning, isolated, "vertex", "vertices",
+             "in no face; they take the label of the nearest point of the body surface");
   if (topo.num_components > 1)
     issues.add_count(MeshProblem::kSeveralComponents, Severity::kWarning, topo.num_components,
-                     std::to_string(topo.num_components) + " connected components");
+                     count_of(topo.num_components, "connected component", "connected components"));
   int boundary_edges = 0;
   for (int e = 0; e < topo.num_edges(); ++e) boundary_edges += topo.is_boundary_edge(e);
   if (boundary_edges > 0)
-    issues.add_count(
-        MeshProblem::kOpenBoundary, Severity::kWarning, boundary_edges,
-        std::to_string(boundary_edges) + " boundary edges in " + std::to_string(topo.boundary_loops.size()) + " loops");
+    issues.add_count(MeshProblem::kOpenBoundary, Severity::kWarning, boundary_edges,
+                     count_of(boundary_edges, "boundary edge", "boundary edges") + " in " +
+                         count_of(topo.boundary_loops.size(), "loop", "loops"));
   out.issues = std::move(issues.issues());
   return out;
 }
 
-ValidatedMesh load_mesh(const std::string& path) { return validate_mesh(read_polygon_soup(path), path); }
+ValidatedMesh load_mesh(const std::string& path) {
+  const PolygonSoup soup = read_polygon_soup(path);
+  try {
+    return validate_mesh(soup, path);
+  } catch (const std::bad_alloc&) {
+    // The soup's own size: validation holds it twice over (the input and the
+    // working mesh) besides the topology.
+    std::size_t bytes = soup.points.size() * sizeof(Eigen::Vector3d);
+    for (const auto& polygon : soup.polygons) bytes += sizeof(polygon) + polygon.size() * sizeof(int);
+    throw InputError(path, "not enough memory to validate its " + count_of(soup.points.size(), "vertex", "vertices") +
+                               " and " + count_of(soup.polygons.size(), "face", "faces") + " (as read they take " +
+                               byte_size_text(static_cast<double>(bytes)) + "; validation needs several times that)");
+  }
+}
 
 }  // namespace patchseg

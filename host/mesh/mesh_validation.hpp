@@ -20,8 +20,8 @@ enum class MeshProblem {
   kDuplicateFace,            // repaired: later copies dropped from the working mesh
   kNonManifoldEdge,          // repaired: faces past the first two on the edge dropped
   kNonManifoldVertex,        // warning
-  kIsolatedVertex,           // warning: gets no patch, labelled from its nearest vertex
-  kSeveralComponents,        // warning
+  kIsolatedVertex,           // warning: left out of the body, labelled from the nearest body point
+  kSeveralComponents,        // warning: the large ones are the body, the rest debris
   kOpenBoundary,             // warning
   kInconsistentOrientation,  // repaired: faces flipped to agree with their neighbours
   kInvertedOrientation,      // repaired: component flipped so its normals face outward

@@ -12,7 +12,7 @@ namespace {
 template <typename Data>
 void check_size(const Data& data, int expected, const char* what) {
   if (!data.empty() && static_cast<int>(data.size()) != expected)
-    throw Error(std::string("write_mesh: ") + what + " has " + std::to_string(data.size()) + " entries, expected " +
+    throw Error(std::string("writing a mesh: ") + what + " has " + std::to_string(data.size()) + " entries, expected " +
                 std::to_string(expected));
 }
 
@@ -70,7 +70,7 @@ void write_mesh(const std::string& path, const TriangleMesh& mesh, const MeshAtt
   check_size(attributes.face_labels, mesh.num_faces(), "face_labels");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".ply" && ext != ".obj" && ext != ".off")
-    throw Error("write_mesh: cannot write '" + ext + "' files (use .ply, .obj or .off): " + path);
+    throw Error("writing a mesh: cannot write '" + ext + "' files (use .ply, .obj or .off): " + path);
   write_file_atomically(path, [&](std::ostream& out) {
     if (ext == ".ply")
       write_ply(out, mesh, attributes);

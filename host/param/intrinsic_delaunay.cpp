@@ -97,7 +97,8 @@ IntrinsicTriangulation intrinsic_delaunay(const TriangleMesh& mesh, const Intrin
   for (std::size_t i = 0; i < keys.size();) {
     std::size_t j = i;
     while (j < keys.size() && keys[j].key == keys[i].key) ++j;
-    if (j - i > 2) throw Error("intrinsic_delaunay: non-manifold edge in face " + std::to_string(keys[i].face));
+    if (j - i > 2)
+      throw Error("the intrinsic Delaunay flips met a non-manifold edge in face " + std::to_string(keys[i].face));
     if (j - i == 2) {
       flipper.adj(keys[i].face, keys[i].edge) = {keys[i + 1].face, keys[i + 1].edge};
       flipper.adj(keys[i + 1].face, keys[i + 1].edge) = {keys[i].face, keys[i].edge};

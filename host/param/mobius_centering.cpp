@@ -15,7 +15,8 @@ Eigen::Vector2d mobius_disk_map(const Eigen::Vector2d& z, const Eigen::Vector2d&
 void mobius_center(PlanarMap& map, int center) {
   const Eigen::Vector2d a = map.uv[center];
   if (!(a.squaredNorm() < 1.0))
-    throw Error("mobius_center: centre vertex " + std::to_string(center) + " is not inside the unit disk");
+    throw DegenerateMeshError("the planar map of the patch around vertex " + std::to_string(center) +
+                              " puts its centre outside the unit disk");
   for (Eigen::Vector2d& z : map.uv)
     if (z.allFinite()) z = mobius_disk_map(z, a);
   map.uv[center] = Eigen::Vector2d::Zero();  // exact, not 1e-17

@@ -9,10 +9,10 @@ namespace patchseg {
 
 double patch_radius(double mesh_area, const PatchOptions& options) {
   if (!(mesh_area > 0.0) || !std::isfinite(mesh_area))
-    throw Error("patch_radius: mesh area must be positive and finite, got " + std::to_string(mesh_area));
+    throw DegenerateMeshError("the mesh's surface area is " + std::to_string(mesh_area) +
+                              ", so it has no patch radius (it must be positive and finite)");
   if (!(options.area_divisor > 0.0) || !std::isfinite(options.area_divisor))
-    throw Error("patch_radius: area divisor m must be positive and finite, got " +
-                std::to_string(options.area_divisor));
+    throw Error("the patch radius divisor m must be positive and finite, not " + std::to_string(options.area_divisor));
   return std::sqrt(mesh_area / options.area_divisor);
 }
 
@@ -36,10 +36,10 @@ void extract_patch(const TriangleMesh& mesh, const MeshTopology& topology, const
   const int num_vertices = mesh.num_vertices();
   const int center = geodesics.source;
   if (center < 0 || center >= num_vertices)
-    throw Error("extract_patch: geodesic source " + std::to_string(center) + " out of range");
+    throw Error("a patch centred on vertex " + std::to_string(center) + ", which is not in the mesh");
   if (static_cast<int>(geodesics.distance.size()) != num_vertices)
-    throw Error("extract_patch: geodesic result has " + std::to_string(geodesics.distance.size()) +
-                " distances for a mesh of " + std::to_string(num_vertices) + " vertices");
+    throw Error("a patch from geodesics of " + std::to_string(geodesics.distance.size()) + " distances for a mesh of " +
+                std::to_string(num_vertices) + " vertices");
   if (static_cast<int>(scratch.size()) != num_vertices) scratch.assign(num_vertices, -1);
 
   patch.center_vertex = center;

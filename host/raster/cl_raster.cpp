@@ -79,7 +79,7 @@ void ClRasterizer::rasterize(const GridMaps& maps, const Eigen::Ref<const Raster
 
 void ClRasterizer::set_descriptors(std::span<const float> descriptors, int channels) {
   if (channels <= 0 || descriptors.size() % static_cast<std::size_t>(channels) != 0) {
-    throw Error("rasterize: descriptor matrix of " + std::to_string(descriptors.size()) + " values is not #V x " +
+    throw Error("rasterizing: descriptor matrix of " + std::to_string(descriptors.size()) + " values is not #V x " +
                 std::to_string(channels));
   }
   channels_ = channels;
@@ -123,7 +123,7 @@ void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer
 }
 
 void ClRasterizer::rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out) {
-  if (channels_ == 0) throw Error("rasterize_batch: no descriptors set");
+  if (channels_ == 0) throw Error("a batch rasterized before any descriptors were set");
   const std::size_t per_grid = static_cast<std::size_t>(channels_) * maps.cells_per_grid();
   const std::size_t total = static_cast<std::size_t>(maps.num_grids) * per_grid;
   if (out.size() < total) out = cl::Buffer<float>(*context_, total);

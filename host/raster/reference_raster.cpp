@@ -9,13 +9,13 @@ namespace patchseg {
 
 std::vector<float> reference_raster(const GridMaps& maps, std::span<const float> descriptors, int channels) {
   if (channels <= 0 || descriptors.size() % static_cast<std::size_t>(channels) != 0)
-    throw Error("reference_raster: descriptor matrix of " + std::to_string(descriptors.size()) +
+    throw Error("reference rasterizer: descriptor matrix of " + std::to_string(descriptors.size()) +
                 " values is not #V x " + std::to_string(channels));
   const long long num_vertices = static_cast<long long>(descriptors.size() / channels);
   const int n = maps.num_grids, r = maps.resolution, c_count = channels;
   const std::size_t cells = maps.cells_per_grid();
   if (maps.cell_vertices.size() != n * cells * 3 || maps.cell_weights.size() != n * cells * 3)
-    throw Error("reference_raster: GridMaps arrays do not hold N x R x R x 3 entries");
+    throw Error("reference rasterizer: GridMaps arrays do not hold N x R x R x 3 entries");
   std::vector<float> out(static_cast<std::size_t>(n) * c_count * cells, 0.0f);
   for (int g = 0; g < n; ++g) {            // grid
     for (int row = 0; row < r; ++row) {    // cell row
@@ -25,8 +25,8 @@ std::vector<float> reference_raster(const GridMaps& maps, std::span<const float>
         for (int k = 0; k < 3; ++k) {
           const long long v = maps.cell_vertices[cell + k];
           if (v < 0 || v >= num_vertices)
-            throw Error("reference_raster: grid " + std::to_string(g) + " names vertex " + std::to_string(v) + " of " +
-                        std::to_string(num_vertices));
+            throw Error("reference rasterizer: grid " + std::to_string(g) + " names vertex " + std::to_string(v) +
+                        " of " + std::to_string(num_vertices));
         }
         for (int ch = 0; ch < c_count; ++ch) {  // channel
           double value = 0.0;
@@ -45,7 +45,7 @@ void mirror_raster_rows(std::span<float> values, int channels, int resolution, c
   const std::size_t size = static_cast<std::size_t>(resolution);
   const std::size_t plane = size * size;
   if (values.size() != flags.size() * static_cast<std::size_t>(channels) * plane) {
-    throw Error("mirror: " + std::to_string(values.size()) + " values are not " + std::to_string(flags.size()) +
+    throw Error("grid mirroring: " + std::to_string(values.size()) + " values are not " + std::to_string(flags.size()) +
                 " grids of " + std::to_string(channels) + " x " + std::to_string(resolution) + " x " +
                 std::to_string(resolution));
   }

@@ -39,9 +39,9 @@ MeshView upright_back_view(const TriangleMesh& mesh) { return upright_view(mesh,
 RgbImage render_mesh(const TriangleMesh& mesh, const FaceData<Rgb>& face_colors, const MeshView& view,
                      const MeshRenderOptions& options) {
   if (static_cast<int>(face_colors.size()) != mesh.num_faces())
-    throw Error("render_mesh: " + std::to_string(face_colors.size()) + " face colours for " +
+    throw Error("rendering: " + std::to_string(face_colors.size()) + " face colours for " +
                 std::to_string(mesh.num_faces()) + " faces");
-  if (!(view.direction.norm() > 0.0)) throw Error("render_mesh: zero view direction");
+  if (!(view.direction.norm() > 0.0)) throw Error("rendering: zero view direction");
   RgbImage image(options.width, options.height, options.background);
   if (mesh.num_vertices() == 0) return image;
 

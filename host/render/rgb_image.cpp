@@ -9,7 +9,7 @@
 namespace patchseg {
 
 RgbImage::RgbImage(int w, int h, Rgb fill) : width(w), height(h) {
-  if (w <= 0 || h <= 0) throw Error("RgbImage: size must be positive");
+  if (w <= 0 || h <= 0) throw Error("an image's size must be positive");
   pixels.resize(static_cast<std::size_t>(w) * h * 3);
   for (std::size_t i = 0; i < pixels.size(); i += 3) std::copy(fill.begin(), fill.end(), pixels.begin() + i);
 }

@@ -9,7 +9,7 @@ using cl::set_args;
 
 BatchNorm2d::BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOptions options, bool relu)
     : context_(&context), channels_(channels), options_(options), relu_(relu) {
-  if (channels <= 0) throw Error("batch_norm2d: channel count must be positive");
+  if (channels <= 0) throw Error("batch normalization: channel count must be positive");
   const Shape c_shape{channels, 1, 1, 1};
   gamma_ = {"gamma", Tensor(context, c_shape, std::vector<float>(channels, 1.0f)), Tensor(context, c_shape)};
   beta_ = {"beta", Tensor(context, c_shape, std::vector<float>(channels, 0.0f)), Tensor(context, c_shape)};
@@ -27,7 +27,7 @@ BatchNorm2d::BatchNorm2d(cl::DeviceContext& context, int channels, BatchNormOpti
 
 Shape BatchNorm2d::output_shape(const Shape& input) const {
   if (input.c != channels_) {
-    throw Error("batch_norm2d: input has " + std::to_string(input.c) + " channels, layer expects " +
+    throw Error("batch normalization: input has " + std::to_string(input.c) + " channels, layer expects " +
                 std::to_string(channels_));
   }
   return input;
@@ -38,7 +38,7 @@ const Tensor& BatchNorm2d::forward(const Tensor& input, Mode mode) {
   const int plane = s.h * s.w;
   const int planes = s.n * s.c;
   if (mode == Mode::kTrain && s.n * plane == 0) {
-    throw Error("batch_norm2d: training needs at least one value per channel");
+    throw Error("batch normalization: training needs at least one value per channel");
   }
   input_ = &input;
   mode_ = mode;
@@ -61,7 +61,7 @@ const Tensor& BatchNorm2d::forward(const Tensor& input, Mode mode) {
 }
 
 const Tensor& BatchNorm2d::backward(const Tensor& output_grad) {
-  if (input_ == nullptr) throw Error("batch_norm2d: backward before forward");
+  if (input_ == nullptr) throw Error("batch normalization: backward before forward");
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), s, "batch_norm2d backward");
   const int plane = s.h * s.w;

@@ -55,7 +55,7 @@ int tile_slice(std::size_t rows, std::size_t columns) {
   constexpr std::size_t kPage = 1024, kOffset = 32;  // floats
   const std::size_t slice = (rows * columns + kPage - 1) / kPage * kPage + kOffset;
   if (slice * kTileSlots > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw Error("conv3x3: Winograd buffers of " + std::to_string(slice * kTileSlots) +
+    throw Error("3x3 convolution: Winograd buffers of " + std::to_string(slice * kTileSlots) +
                 " floats exceed the kernels' int indexing; use a smaller batch");
   return static_cast<int>(slice);
 }
@@ -107,7 +107,7 @@ void set_conv_algorithm(ConvAlgorithm algorithm) { algorithm_choice() = algorith
 Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels, std::uint64_t seed)
     : context_(&context), in_channels_(in_channels), out_channels_(out_channels) {
   if (in_channels <= 0 || out_channels <= 0) {
-    throw Error("conv3x3: channel counts must be positive, got " + std::to_string(in_channels) + " -> " +
+    throw Error("3x3 convolution: channel counts must be positive, got " + std::to_string(in_channels) + " -> " +
                 std::to_string(out_channels));
   }
   const Shape w_shape{out_channels, in_channels, 3, 3};
@@ -144,7 +144,7 @@ Conv3x3::Conv3x3(cl::DeviceContext& context, int in_channels, int out_channels, 
 
 Shape Conv3x3::output_shape(const Shape& input) const {
   if (input.c != in_channels_) {
-    throw Error("conv3x3: input has " + std::to_string(input.c) + " channels, layer expects " +
+    throw Error("3x3 convolution: input has " + std::to_string(input.c) + " channels, layer expects " +
                 std::to_string(in_channels_));
   }
   return {input.n, out_channels_, input.h, input.w};
@@ -222,10 +222,10 @@ void Conv3x3::winograd_forward(const Tensor& input, int tile, int relu_flag) {
 
 void Conv3x3::set_direct_kernel_shape(const DirectKernelShape& shape) {
   if (shape.row_channels < 1 || shape.row_channels > kDirectBlock)
-    throw Error("conv3x3: a direct rows work-item holds 1 to 16 output channels, not " +
+    throw Error("3x3 convolution: a direct rows work-item holds 1 to 16 output channels, not " +
                 std::to_string(shape.row_channels));
   if (shape.gradient_lanes != 8 && shape.gradient_lanes != 16)
-    throw Error("conv3x3: the direct weight gradient runs on 8 or 16 lanes, not " +
+    throw Error("3x3 convolution: the direct weight gradient runs on 8 or 16 lanes, not " +
                 std::to_string(shape.gradient_lanes));
   direct_shape_ = shape;
   // Every kernel from the one program built with these options, so the file
@@ -254,7 +254,7 @@ void Conv3x3::run_direct(const Tensor& input, bool adjoint, const Tensor& scale,
   const int from = adjoint ? out_channels_ : in_channels_, to = adjoint ? in_channels_ : out_channels_;
   const std::size_t padded_count = static_cast<std::size_t>(s.n) * from * (s.h + 2) * (s.w + 2);
   if (padded_count > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw Error("conv3x3: a padded input of " + std::to_string(padded_count) +
+    throw Error("3x3 convolution: a padded input of " + std::to_string(padded_count) +
                 " floats exceeds the direct kernel's int indexing; use a smaller batch");
   const int padded_to = padded_channels(to);
   reserve(padded_, *context_, padded_count);
@@ -292,7 +292,7 @@ const Tensor& Conv3x3::forward(const Tensor& input, Mode) {
 const Tensor& Conv3x3::forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn) {
   const Shape out_shape = output_shape(input.shape());
   if (bn != nullptr && bn->channels() != out_channels_) {
-    throw Error("conv3x3: a batch norm of " + std::to_string(bn->channels()) + " channels after " +
+    throw Error("3x3 convolution: a batch norm of " + std::to_string(bn->channels()) + " channels after " +
                 std::to_string(out_channels_) + " output channels");
   }
   const Shape& s = input.shape();
@@ -305,7 +305,7 @@ const Tensor& Conv3x3::forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn
 }
 
 const Tensor& Conv3x3::backward(const Tensor& output_grad) {
-  if (input_ == nullptr) throw Error("conv3x3: backward before forward");
+  if (input_ == nullptr) throw Error("3x3 convolution: backward before forward");
   const Shape& s = input_->shape();
   require_shape(output_grad.shape(), output_shape(s), "conv3x3 backward");
   if (input_gradient_) input_grad_.ensure(*context_, s);

@@ -13,7 +13,7 @@ Dropout::Dropout(cl::DeviceContext& context, float p, std::uint64_t seed)
       forward_(context.kernel("nn/dropout.cl", "dropout_forward")),
       apply_mask_(context.kernel("nn/dropout.cl", "dropout_apply_mask")) {
   if (!(p >= 0.0f && p < 1.0f)) {
-    throw Error("dropout: probability " + std::to_string(p) + " is outside [0, 1)");
+    throw Error("dropout layer: probability " + std::to_string(p) + " is outside [0, 1)");
   }
 }
 

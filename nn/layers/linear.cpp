@@ -10,7 +10,7 @@ namespace patchseg::nn {
 Linear::Linear(cl::DeviceContext& context, int in_features, int out_features, std::uint64_t seed)
     : context_(&context), in_features_(in_features), out_features_(out_features) {
   if (in_features <= 0 || out_features <= 0) {
-    throw Error("linear: feature counts must be positive, got " + std::to_string(in_features) + " -> " +
+    throw Error("fully connected layer: feature counts must be positive, got " + std::to_string(in_features) + " -> " +
                 std::to_string(out_features));
   }
   const Shape w_shape{out_features, in_features, 1, 1};
@@ -24,7 +24,7 @@ Linear::Linear(cl::DeviceContext& context, int in_features, int out_features, st
 
 Shape Linear::output_shape(const Shape& input) const {
   if (input.sample_size() != static_cast<std::size_t>(in_features_)) {
-    throw Error("linear: input " + input.str() + " has " + std::to_string(input.sample_size()) +
+    throw Error("fully connected layer: input " + input.str() + " has " + std::to_string(input.sample_size()) +
                 " features per sample, layer expects " + std::to_string(in_features_));
   }
   return {input.n, out_features_, 1, 1};
@@ -47,7 +47,7 @@ const Tensor& Linear::forward(const Tensor& input, Mode) {
 }
 
 const Tensor& Linear::backward(const Tensor& output_grad) {
-  if (input_ == nullptr) throw Error("linear: backward before forward");
+  if (input_ == nullptr) throw Error("fully connected layer: backward before forward");
   require_shape(output_grad.shape(), output_shape(input_->shape()), "linear backward");
   input_grad_.ensure(*context_, input_->shape());
   const int rows = input_->shape().n;

@@ -29,7 +29,7 @@ const Tensor& MaxPool2x2::forward(const Tensor& input, Mode) {
 }
 
 const Tensor& MaxPool2x2::backward(const Tensor& output_grad) {
-  if (!have_forward_) throw Error("max_pool2x2: backward before forward");
+  if (!have_forward_) throw Error("max pooling: backward before forward");
   const Shape& s = input_shape_;
   require_shape(output_grad.shape(), output_shape(s), "max_pool2x2 backward");
   input_grad_.ensure(*context_, s);

@@ -22,7 +22,7 @@ const Tensor& Relu::forward(const Tensor& input, Mode) {
 }
 
 const Tensor& Relu::backward(const Tensor& output_grad) {
-  if (input_ == nullptr) throw Error("relu: backward before forward");
+  if (input_ == nullptr) throw Error("ReLU layer: backward before forward");
   require_shape(output_grad.shape(), input_->shape(), "relu backward");
   input_grad_.ensure(*context_, input_->shape());
   const int n = static_cast<int>(output_grad.size());

@@ -17,14 +17,14 @@ float SoftmaxCrossEntropy::forward(const Tensor& logits, const std::vector<int>&
   const Shape& s = logits.shape();
   const int rows = s.n;
   const int classes = static_cast<int>(s.sample_size());
-  if (rows <= 0 || classes <= 0) throw Error("softmax_cross_entropy: empty logits " + s.str());
+  if (rows <= 0 || classes <= 0) throw Error("softmax cross-entropy: empty logits " + s.str());
   if (labels.size() != static_cast<std::size_t>(rows)) {
-    throw Error("softmax_cross_entropy: " + std::to_string(labels.size()) + " labels for " + std::to_string(rows) +
+    throw Error("softmax cross-entropy: " + std::to_string(labels.size()) + " labels for " + std::to_string(rows) +
                 " samples");
   }
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (labels[i] < 0 || labels[i] >= classes) {
-      throw Error("softmax_cross_entropy: label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
+      throw Error("softmax cross-entropy: label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
                   " is outside [0, " + std::to_string(classes) + ")");
     }
   }
@@ -49,7 +49,7 @@ float SoftmaxCrossEntropy::forward(const Tensor& logits, const std::vector<int>&
 }
 
 const Tensor& SoftmaxCrossEntropy::backward() {
-  if (classes_ == 0) throw Error("softmax_cross_entropy: backward before forward");
+  if (classes_ == 0) throw Error("softmax cross-entropy: backward before forward");
   logits_grad_.ensure(*context_, logits_shape_);
   const int rows = logits_shape_.n;
   PATCHSEG_CL_CHECK(backward_.setArg(0, probabilities_.handle()));

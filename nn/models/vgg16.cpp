@@ -46,7 +46,7 @@ int vgg16_head_hidden(const Vgg16Options& options) {
 }
 
 void validate(const Vgg16Options& o) {
-  auto fail = [](const std::string& what) { throw Error("vgg16 options: " + what); };
+  auto fail = [](const std::string& what) { throw Error("VGG16 options: " + what); };
   if (o.input_channels <= 0) fail("input_channels must be positive, got " + std::to_string(o.input_channels));
   if (o.classes < 2) fail("classes must be at least 2, got " + std::to_string(o.classes));
   if (!(o.width > 0.0) || !std::isfinite(o.width)) fail("width must be positive, got " + std::to_string(o.width));
@@ -118,7 +118,7 @@ Shape Vgg16::input_shape(int batch) const {
 const Tensor& Vgg16::forward(const Tensor& input) {
   const Shape& s = input.shape();
   if (s.n < 1 || s.c != options_.input_channels || s.h != options_.input_size || s.w != options_.input_size) {
-    throw Error("vgg16: input is " + s.str() + ", the model expects N x " + input_shape(1).str().substr(2));
+    throw Error("VGG16: input is " + s.str() + ", the model expects N x " + input_shape(1).str().substr(2));
   }
   const Tensor* x = &input;
   for (std::size_t i = 0; i < named_layers_.size(); ++i) {
@@ -129,7 +129,7 @@ const Tensor& Vgg16::forward(const Tensor& input) {
       Layer* next = named_layers_.at(i + 1).layer;
       auto* bn = dynamic_cast<BatchNorm2d*>(next);
       if (bn != nullptr ? !bn->relu() : dynamic_cast<Relu*>(next) == nullptr) {
-        throw Error("vgg16: " + named_layers_[i].name + " is not followed by a ReLU");
+        throw Error("VGG16: " + named_layers_[i].name + " is not followed by a ReLU");
       }
       x = &conv->forward_eval_bn_relu(*x, bn);
       outputs_[i] = outputs_[i + 1] = x;
@@ -144,7 +144,7 @@ const Tensor& Vgg16::forward(const Tensor& input) {
 }
 
 void Vgg16::backward(const Tensor& logits_grad) {
-  if (outputs_.empty() || outputs_.back() == nullptr) throw Error("vgg16: backward before forward");
+  if (outputs_.empty() || outputs_.back() == nullptr) throw Error("VGG16: backward before forward");
   const Tensor* g = &logits_grad;
   for (std::size_t i = named_layers_.size(); i-- > 0;) g = &named_layers_[i].layer->backward(*g);
 }

@@ -30,13 +30,13 @@ void Sgd::step(const std::vector<Parameter*>& parameters) {
 
 const Tensor& Sgd::velocity(const Parameter& parameter) const {
   const auto it = velocity_.find(&parameter);
-  if (it == velocity_.end()) throw Error("sgd: no velocity yet for " + parameter.name);
+  if (it == velocity_.end()) throw Error("SGD optimizer: no velocity yet for " + parameter.name);
   return it->second;
 }
 
 void Sgd::set_velocity(const Parameter& parameter, const std::vector<float>& values) {
   if (values.size() != parameter.value.size()) {
-    throw Error("sgd: velocity of " + parameter.name + " needs " + std::to_string(parameter.value.size()) +
+    throw Error("SGD optimizer: velocity of " + parameter.name + " needs " + std::to_string(parameter.value.size()) +
                 " values, got " + std::to_string(values.size()));
   }
   auto it = velocity_.find(&parameter);

@@ -28,6 +28,7 @@ foreach(name obj off ply stl labels dataset)
   patchseg_add_fuzz_target(${name} LIBS PatchSeg::host)
 endforeach()
 patchseg_add_fuzz_target(cache LIBS PatchSeg::pipeline)
+patchseg_add_fuzz_target(body LIBS PatchSeg::pipeline)
 patchseg_add_fuzz_target(checkpoint LIBS PatchSeg::nn)
 
 # Regenerates the binary seeds (cache entries, checkpoint) with the library's

@@ -1,9 +1,11 @@
 patchseg_add_test(test_pipeline SOURCES
+  body_mesh_test.cpp
   mesh_inputs_test.cpp
   preprocess_cache_test.cpp
   mirror_inputs_test.cpp
   cache_sample_source_test.cpp
   model_inputs_test.cpp
   segmenter_test.cpp
+  dataset_copies_test.cpp
   LIBS PatchSeg::pipeline
 )

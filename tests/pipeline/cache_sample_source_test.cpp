@@ -1,4 +1,6 @@
 #include "pipeline/cache_sample_source.hpp"
+#include <algorithm>
+#include <set>
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
@@ -67,7 +69,7 @@ TEST_CASE("the validation split is stable and by name", "[pipeline][cache]") {
   std::vector<CacheEntry> entries(200);
   for (int i = 0; i < 200; ++i) entries[i].name = "mesh_" + std::to_string(i);
   std::vector<CacheEntry> validation;
-  split_validation(entries, 0.1, validation);
+  split_validation(entries, 0.1, 0.0, validation);
   CHECK(entries.size() + validation.size() == 200);
   CHECK(validation.size() > 5);
   CHECK(validation.size() < 40);
@@ -75,7 +77,7 @@ TEST_CASE("the validation split is stable and by name", "[pipeline][cache]") {
   std::vector<CacheEntry> reversed(200);
   for (int i = 0; i < 200; ++i) reversed[i].name = "mesh_" + std::to_string(199 - i);
   std::vector<CacheEntry> validation2;
-  split_validation(reversed, 0.1, validation2);
+  split_validation(reversed, 0.1, 0.0, validation2);
   REQUIRE(validation2.size() == validation.size());
   std::vector<std::string> a, b;
   for (const auto& e : validation) a.push_back(e.name);
@@ -83,5 +85,34 @@ TEST_CASE("the validation split is stable and by name", "[pipeline][cache]") {
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
   CHECK(a == b);
-  CHECK_THROWS_AS(split_validation(entries, 1.0, validation), patchseg::Error);
+  CHECK_THROWS_AS(split_validation(entries, 1.0, 0.0, validation), patchseg::Error);
+  CHECK_THROWS_AS(split_validation(entries, 0.5, 0.6, validation), patchseg::Error);
+}
+
+TEST_CASE("validation offsets k/5 split the meshes into five disjoint folds", "[pipeline][cache]") {
+  std::vector<std::string> all;
+  for (int i = 0; i < 200; ++i) all.push_back("mesh_" + std::to_string(i));
+  std::vector<std::string> seen;
+  for (int fold = 0; fold < 5; ++fold) {
+    std::vector<CacheEntry> entries(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) entries[i].name = all[i];
+    std::vector<CacheEntry> validation;
+    split_validation(entries, 0.2, fold * 0.2, validation);
+    CHECK(entries.size() + validation.size() == all.size());
+    CHECK(validation.size() > 20);
+    for (const auto& e : validation) seen.push_back(e.name);
+  }
+  std::sort(seen.begin(), seen.end());
+  std::sort(all.begin(), all.end());
+  CHECK(seen == all);  // every mesh in exactly one fold
+  // The default split (a tenth from offset 0) lies inside fold 0 of five, so
+  // out-of-fold predictions of the usual validation meshes come from one model.
+  std::vector<CacheEntry> tenth(all.size()), fifth(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) tenth[i].name = fifth[i].name = all[i];
+  std::vector<CacheEntry> in_tenth, in_fifth;
+  split_validation(tenth, 0.1, 0.0, in_tenth);
+  split_validation(fifth, 0.2, 0.0, in_fifth);
+  std::set<std::string> fold0;
+  for (const auto& e : in_fifth) fold0.insert(e.name);
+  for (const auto& e : in_tenth) CHECK(fold0.count(e.name) == 1);
 }

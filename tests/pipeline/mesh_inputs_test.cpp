@@ -9,7 +9,9 @@
 
 #include "host/core/build_counts.hpp"
 #include "host/core/error.hpp"
+#include "host/descriptors/position_smoothing.hpp"
 #include "host/mesh/mannequin.hpp"
+#include "host/mesh/mesh_topology.hpp"
 
 using namespace patchseg;
 using namespace patchseg::pipeline;
@@ -122,4 +124,25 @@ TEST_CASE("compute_mesh_inputs is the builder's descriptors and every vertex's g
   CHECK(inputs.report.records.size() == static_cast<std::size_t>(figure.mesh.num_vertices()));
   // Cell vertices (3 x int32) and weights (3 x float) of 8 x 8 cells.
   CHECK(builder.grid_bytes() == 8 * 8 * 3 * (4 + 4));
+}
+
+TEST_CASE("Taubin steps make the inputs of the smoothed mesh", "[pipeline][mesh_inputs]") {
+  MannequinOptions m;
+  m.cell_size = 0.12;
+  const Mannequin figure = make_mannequin(m);
+  MeshInputOptions options;
+  options.grids.grid.resolution = 8;
+  options.taubin_steps = 3;
+  TriangleMesh smoothed = figure.mesh;
+  TaubinOptions taubin;
+  taubin.steps = 3;
+  smoothed.vertices = taubin_smoothed_positions(figure.mesh, build_topology(figure.mesh), taubin);
+  REQUIRE(smoothed.vertices != figure.mesh.vertices);
+  const MeshInputs inputs = compute_mesh_inputs(figure.mesh, options);
+  options.taubin_steps = 0;
+  const MeshInputs expected = compute_mesh_inputs(smoothed, options);
+  CHECK(inputs.descriptors.values == expected.descriptors.values);
+  CHECK(inputs.grids.cell_vertices == expected.grids.cell_vertices);
+  CHECK(inputs.grids.cell_weights == expected.grids.cell_weights);
+  CHECK(compute_mesh_inputs(figure.mesh, options).descriptors.values != inputs.descriptors.values);
 }

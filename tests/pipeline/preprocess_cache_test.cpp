@@ -214,6 +214,14 @@ TEST_CASE("the fingerprint changes with every option that changes the content", 
   other.descriptors.normalization.clip_fraction = 0.01;
   CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
   other = base;
+  other.taubin_steps = 5;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  CHECK(mesh_input_options_from_fingerprint(preprocess_fingerprint(other)).taubin_steps == 5);
+  other = base;
+  other.descriptors.curvature.taubin_steps = 3;
+  CHECK(preprocess_fingerprint(base) != preprocess_fingerprint(other));
+  CHECK(mesh_input_options_from_fingerprint(preprocess_fingerprint(other)).descriptors.curvature.taubin_steps == 3);
+  other = base;
   other.descriptors.feature_set = "cwa";  // the same set, spelled otherwise
   CHECK(preprocess_fingerprint(base) == preprocess_fingerprint(other));
 }

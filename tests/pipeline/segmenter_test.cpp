@@ -5,12 +5,14 @@
 
 #include "pipeline/segmenter.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
 #include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
+#include "host/mesh/mesh_validation.hpp"
 #include "nn/checkpoint.hpp"
 #include "pipeline/model_inputs.hpp"
 #include "pipeline/preprocess_cache.hpp"
@@ -117,5 +119,66 @@ TEST_CASE("segmenter: models of other class counts or without inputs are refused
     FAIL("a model without an inputs record was accepted");
   } catch (const InputError& e) {
     CHECK(e.path() == no_inputs);
+  }
+}
+
+TEST_CASE("segmenter: a file's mesh is labelled the same at every unit of length and beside debris",
+          "[pipeline][segmenter]") {
+  MannequinOptions m;
+  m.cell_size = 0.1;  // one closed component
+  const TriangleMesh figure = make_mannequin(m).mesh;
+  const auto soup_at = [&](double scale) {
+    PolygonSoup soup;
+    for (int v = 0; v < figure.num_vertices(); ++v) soup.points.push_back(scale * figure.vertex(v));
+    for (int f = 0; f < figure.num_faces(); ++f)
+      soup.polygons.push_back({figure.faces(f, 0), figure.faces(f, 1), figure.faces(f, 2)});
+    return soup;
+  };
+  Segmenter segmenter(device(), {untrained_model("a.psm")});
+  const Segmentation unit = segmenter.segment(validate_mesh(soup_at(1), "unit.obj"));
+  CHECK(unit.body.complete());
+  for (const double scale : {1e-6, 1e6, 1e30}) {
+    INFO("scale " << scale);
+    const Segmentation s = segmenter.segment(validate_mesh(soup_at(scale), "scaled.obj"));
+    // The unit frames differ in the last bits, which can move a discrete
+    // choice (a vertex at the patch radius) and so a probability by 1e-4;
+    // an untrained model's near-even probabilities then rarely flip a label.
+    REQUIRE(s.probabilities.rows() == unit.probabilities.rows());
+    double largest = 0;
+    for (std::size_t i = 0; i < s.probabilities.values().size(); ++i)
+      largest = std::max(largest, std::abs(double(s.probabilities.values()[i]) - unit.probabilities.values()[i]));
+    CHECK(largest < 2e-3);
+    int same = 0;
+    for (std::size_t f = 0; f < s.face_labels.size(); ++f) same += s.face_labels[f] == unit.face_labels[f];
+    CHECK(same >= 0.99 * static_cast<double>(s.face_labels.size()));
+  }
+  // Debris triangles and vertices in no face around the figure: the body's
+  // labels do not change, and every element gets one.
+  PolygonSoup soup = soup_at(1);
+  for (int i = 0; i < 30; ++i) {
+    const auto first = static_cast<int>(soup.points.size());
+    const Eigen::Vector3d corner(0.1 * i - 1, 2.2, 0.05 * i);
+    soup.points.insert(soup.points.end(),
+                       {corner, corner + Eigen::Vector3d(0.01, 0, 0), corner + Eigen::Vector3d(0, 0.01, 0)});
+    soup.polygons.push_back({first, first + 1, first + 2});
+  }
+  for (int i = 0; i < 100; ++i) soup.points.emplace_back(0.02 * i - 1, -0.5, 0.3);
+  const ValidatedMesh scan = validate_mesh(soup, "scan.obj");
+  const Segmentation s = segmenter.segment(scan);
+  CHECK(s.body.debris_components == 30);
+  CHECK(s.body.stray_vertices == 100);
+  REQUIRE(s.face_labels.size() == static_cast<std::size_t>(scan.input.num_faces()));
+  REQUIRE(s.vertex_labels.size() == static_cast<std::size_t>(scan.input.num_vertices()));
+  for (int f = 0; f < figure.num_faces(); ++f) REQUIRE(s.face_labels[f] == unit.face_labels[f]);
+  for (int v = 0; v < figure.num_vertices(); ++v) REQUIRE(s.vertex_labels[v] == unit.vertex_labels[v]);
+  for (const int label : s.face_labels) CHECK((label >= 1 && label <= 8));
+  for (const int label : s.vertex_labels) CHECK((label >= 1 && label <= 8));
+  SegmentOptions unlabelled;
+  unlabelled.label_left_out = false;
+  const Segmentation u = segmenter.segment(scan, unlabelled);
+  for (std::size_t f = figure.num_faces(); f < u.face_labels.size(); ++f) CHECK(u.face_labels[f] == 0);
+  for (std::size_t v = figure.num_vertices(); v < u.vertex_labels.size(); ++v) {
+    CHECK(u.vertex_labels[v] == 0);
+    CHECK(u.vertex_confidence[v] == 0);
   }
 }

@@ -28,10 +28,13 @@ patchseg_cli_test(info_reports_inverted 0 "repaired: inverted orientation" info 
 patchseg_cli_test(info_reports_non_manifold_edge 0 "non-manifold edges" info ${meshes}/non_manifold_edge.obj)
 patchseg_cli_test(info_json 0 "\"euler_characteristic\": 2" info --json ${meshes}/tetrahedron.ply)
 patchseg_cli_test(bad_usage 2 "info" info)
-patchseg_cli_test(geodesic_bad_source 1 "source" geodesic ${meshes}/tetrahedron.obj --source 9
+patchseg_cli_test(geodesic_bad_source 2 "--source 9 is not a vertex of" geodesic ${meshes}/tetrahedron.obj --source 9
                   --out ${CMAKE_CURRENT_BINARY_DIR}/never_written.txt)
-patchseg_cli_test(features_bad_set 1 "WXA" features ${meshes}/tetrahedron.obj --set WXA
+patchseg_cli_test(features_bad_set 2 "unknown letter .X." features ${meshes}/tetrahedron.obj --set WXA
                   --out ${CMAKE_CURRENT_BINARY_DIR}/never_written.npy)
+# features of a mesh with a vertex in no face: the body's, a NaN row for the vertex.
+patchseg_cli_test(features_of_the_body 0 "1 vertex in no face left without descriptors \\(NaN rows\\)"
+                  features ${meshes}/isolated_vertex.obj --out ${CMAKE_CURRENT_BINARY_DIR}/isolated_vertex.npy)
 patchseg_cli_test(devices_unknown 4 "nosuch" devices --device nosuch)
 
 # Datasets: consistent fixtures pass, every malformed one names its bad file.
@@ -56,7 +59,7 @@ set_tests_properties(cli:preprocess_fresh PROPERTIES FIXTURES_SETUP preprocess_c
 set_tests_properties(cli:preprocess_makes PROPERTIES FIXTURES_REQUIRED preprocess_cache DEPENDS cli:preprocess_fresh)
 set_tests_properties(cli:preprocess_resumes PROPERTIES DEPENDS cli:preprocess_makes)
 set_tests_properties(cli:preprocess_remakes_on_new_options PROPERTIES DEPENDS cli:preprocess_resumes)
-patchseg_cli_test(preprocess_bad_features 1 "WXA" preprocess --dataset ${datasets}/meshcnn
+patchseg_cli_test(preprocess_bad_features 2 "unknown letter .X." preprocess --dataset ${datasets}/meshcnn
                   --out ${CMAKE_CURRENT_BINARY_DIR}/never_made --features WXA)
 
 # The product end to end on generated mannequins: preprocess, train (learning,
@@ -73,10 +76,10 @@ add_test(NAME cli:bundled_model
 # An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
 add_test(NAME cli:unknown_gemm_backend
          COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_GEMM=cublas
-                 ${expect} 1 "PATCHSEG_GEMM=cublas: unknown GEMM backend" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
+                 ${expect} 2 "PATCHSEG_GEMM=cublas: unknown GEMM backend" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
 add_test(NAME cli:unknown_conv_algorithm
          COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_CONV=fft
-                 ${expect} 1 "PATCHSEG_CONV=fft: unknown convolution algorithm" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
+                 ${expect} 2 "PATCHSEG_CONV=fft: unknown convolution algorithm" $<TARGET_FILE:patchseg> info ${meshes}/tetrahedron.obj)
 
 # Every malformed input (meshes, label and prediction files, models,
 # checkpoints, caches) through every command that reads it: exit 3 naming the
@@ -85,8 +88,28 @@ add_test(NAME cli:malformed_inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/malformed_inputs_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/malformed_inputs)
 
+# Broken, hostile and odd inputs and option values, each with its exit code
+# (2 usage, 3 input, never 1) and a message naming the file or option in plain
+# words, with no library message or unprintable byte in any output; odd but
+# well-formed meshes segmented.
+add_test(NAME cli:error_messages
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/error_messages_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/error_messages)
+
 # Ten SIGKILLs at random moments into preprocess and into train, each resumed:
 # the finished cache and run equal uninterrupted ones byte for byte.
 add_test(NAME cli:kill_and_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+
+# Raw scans: debris, stray points and any unit of length segmented with one
+# warning and the clean figure's labels, meshes without a body refused
+# (the largest inputs in the plain build only).
+if(PATCHSEG_SANITIZE)
+  set(scan_sizes small)
+else()
+  set(scan_sizes all)
+endif()
+add_test(NAME cli:scan_repair
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan_repair_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/scan_repair ${scan_sizes})

@@ -297,7 +297,7 @@ vertices="$(grep -c '^v ' "$work/good.obj")"
 awk '/^f / { if (++f % 10 == 0) next } { print }' "$work/good.obj" > "$h/holes.obj"
 # A needle: one vertex pulled far out of its surface.
 awk '/^v / && ++v == 10 { printf "v %s %s %s\n", $2 * 30, $3, $4; next } { print }' "$work/good.obj" > "$h/needle.obj"
-accepts "$h/two_figures.obj" "several connected components"
+accepts "$h/two_figures.obj" "the body is [0-9]+ components"
 accepts "$h/holes.obj" "open boundary"
 accepts "$h/needle.obj" "segmented"
 for fixture in non_manifold_vertex.obj non_manifold_edge.obj zero_area_face.obj cube_quads.obj \

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "host/core/error.hpp"
+#include "host/core/message_text.hpp"
 #include "pipeline/dataset_report.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/dataset_options.hpp"
@@ -91,8 +92,9 @@ void add_dataset_command(CLI::App& app) {
     else
       print_text(*args, report, *list);
     if (!report.check.problems.empty())
-      throw InputError(report.index.root,
-                       std::to_string(report.check.problems.size()) + " missing or inconsistent files (listed above)");
+      throw InputError(report.index.root, count_of(report.check.problems.size(), "missing or inconsistent file",
+                                                   "missing or inconsistent files") +
+                                              " (listed above)");
   });
 }
 

@@ -7,7 +7,25 @@
 
 #include <string>
 
+#include "host/core/error.hpp"
+#include "host/descriptors/shape_descriptors.hpp"
+
 namespace patchseg::tools {
+
+// A descriptor set's letters (S, W, C, A), checked while the command line is
+// parsed, so a bad set is a usage error before any file is read.
+inline CLI::Validator feature_set_check() {
+  return CLI::Validator(
+      [](std::string& letters) -> std::string {
+        try {
+          FeatureSet::parse(letters);
+          return {};
+        } catch (const Error& e) {
+          return e.what();
+        }
+      },
+      "LETTERS");
+}
 
 inline void add_normalization_options(CLI::App& command, std::string& mode, double& clip_fraction) {
   command
@@ -28,6 +46,24 @@ inline void add_curvature_smoothing_option(CLI::App& command, double& smoothing_
       .add_option("--curvature-smoothing", smoothing_length,
                   "Diffuse the four curvatures over this fraction of sqrt(surface area) (0: the one-ring values)")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+}
+
+inline void add_curvature_taubin_option(CLI::App& command, int& steps) {
+  command
+      .add_option("--curvature-taubin", steps,
+                  "Taubin smoothing steps on the positions the curvatures are computed from (damps scan noise; 0: "
+                  "the positions as given)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+}
+
+inline void add_taubin_option(CLI::App& command, int& steps) {
+  command
+      .add_option("--taubin", steps,
+                  "Taubin smoothing steps on the mesh's positions before every input (damps scan noise; 0: the "
+                  "mesh as given)")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
 }
 

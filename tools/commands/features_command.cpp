@@ -1,20 +1,25 @@
 // patchseg features MESH --out FILE.npy [--set WCA] [--png FILE --channel NAME]:
-// the per-vertex shape descriptors of the validated working mesh as a float32
-// .npy matrix (#V rows, one column per channel, each kind normalized to [0, 1]),
-// written atomically; optionally one channel rendered on the mesh (front and
-// back views side by side).
+// the per-vertex shape descriptors of the mesh's body (pipeline/body_mesh.hpp:
+// debris and vertices in no face left out, unit scale) as a float32 .npy
+// matrix (a row per vertex of the file, NaN for those the body left out; one
+// column per channel, each kind normalized to [0, 1]), written atomically;
+// optionally one channel rendered on the body (front and back views side by side).
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "host/core/error.hpp"
+#include "host/core/file_context.hpp"
 #include "host/descriptors/npy_writer.hpp"
 #include "host/descriptors/shape_descriptors.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/render/colormap.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
+#include "pipeline/body_mesh.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
 
@@ -30,6 +35,7 @@ struct FeaturesArgs {
   std::string normalization = "minmax";
   double clip = NormalizationOptions{}.clip_fraction;
   double curvature_smoothing = CurvatureOptions{}.smoothing_length;
+  int curvature_taubin = CurvatureOptions{}.taubin_steps;
   std::string png;
   std::string channel;
 };
@@ -66,6 +72,7 @@ void add_features_command(CLI::App& app) {
   cmd->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
   cmd->add_option("--out", args->out, "Output .npy file: #V x C float32, row-major (written atomically)");
   cmd->add_option("--set", args->set, "Feature set: letters among S (SI-HKS), W (WKS), C (curvatures), A (AGD)")
+      ->check(feature_set_check())
       ->capture_default_str();
   cmd->add_option("--eigenpairs", args->eigenpairs, "Laplace-Beltrami eigenpairs for WKS and SI-HKS")
       ->capture_default_str()
@@ -76,11 +83,19 @@ void add_features_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   add_normalization_options(*cmd, args->normalization, args->clip);
   add_curvature_smoothing_option(*cmd, args->curvature_smoothing);
+  add_curvature_taubin_option(*cmd, args->curvature_taubin);
   auto* png = cmd->add_option("--png", args->png, "Also render one channel on the mesh to this PNG (front | back)");
   cmd->add_option("--channel", args->channel, "Channel rendered by --png, e.g. agd or wks_03")->needs(png);
   png->needs(cmd->get_option("--channel"));
   cmd->callback([args] {
-    if (args->out.empty() && args->png.empty()) throw Error("features: give --out FILE.npy and/or --png FILE");
+    if (args->out.empty() && args->png.empty()) throw UsageError("give --out FILE.npy, --png FILE or both");
+    if (!args->png.empty()) {
+      // Checked before the mesh is read, so a typo costs no computation.
+      const auto names = descriptor_channel_names(FeatureSet::parse(args->set));
+      if (std::find(names.begin(), names.end(), args->channel) == names.end())
+        throw UsageError("--channel " + args->channel + ": the set " + args->set + " has no such channel (it has " +
+                         names.front() + " .. " + names.back() + ")");
+    }
     ShapeDescriptorOptions options;
     options.feature_set = args->set;
     options.spectrum.num_eigenpairs = args->eigenpairs;
@@ -88,16 +103,27 @@ void add_features_command(CLI::App& app) {
     options.normalization.mode = parse_normalization_mode(args->normalization);
     options.normalization.clip_fraction = args->clip;
     options.curvature.smoothing_length = args->curvature_smoothing;
-    FeatureSet::parse(args->set);  // reject a bad set before loading
+    options.curvature.taubin_steps = args->curvature_taubin;
     const ValidatedMesh mesh = load_mesh(args->mesh);
-    const ShapeDescriptors d = compute_shape_descriptors(mesh.working, options);
-    if (!args->png.empty()) d.channel_index(args->channel);  // fail before writing anything
-    if (!args->out.empty())
-      write_npy_float32(args->out, d.values.data(), static_cast<std::size_t>(d.values.rows()),
-                        static_cast<std::size_t>(d.values.cols()));
-    if (!args->png.empty()) render_channel(mesh.working, d, args->channel, args->png);
-    std::cerr << "features: " << d.values.rows() << " vertices x " << d.num_channels() << " channels ("
-              << FeatureSet::parse(args->set).letters() << ")\n";
+    const pipeline::BodyMesh body = pipeline::extract_body(mesh);
+    const ShapeDescriptors d = naming_file(args->mesh, [&] { return compute_shape_descriptors(body.mesh, options); });
+    if (!body.counts.complete()) {
+      std::cerr << "patchseg: " << args->mesh
+                << ": warning: " << pipeline::describe_left_out(body.counts, "left without descriptors (NaN rows)")
+                << "\n";
+    }
+    if (!args->out.empty()) {
+      // A row per vertex of the file; NaN where the body has no vertex.
+      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows =
+          Eigen::MatrixXf::Constant(mesh.input.num_vertices(), d.values.cols(), std::nanf(""));
+      for (std::size_t v = 0; v < body.input_vertex.size(); ++v)
+        rows.row(body.input_vertex[v]) = d.values.row(static_cast<Eigen::Index>(v));
+      write_npy_float32(args->out, rows.data(), static_cast<std::size_t>(rows.rows()),
+                        static_cast<std::size_t>(rows.cols()));
+    }
+    if (!args->png.empty()) render_channel(body.mesh, d, args->channel, args->png);
+    std::cerr << "features: " << mesh.input.num_vertices() << " vertices (" << d.values.rows() << " in the body) x "
+              << d.num_channels() << " channels (" << FeatureSet::parse(args->set).letters() << ")\n";
   });
 }
 

@@ -12,6 +12,8 @@
 
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
+#include "host/core/file_context.hpp"
+#include "host/core/message_text.hpp"
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "tools/commands/commands.hpp"
@@ -55,11 +57,13 @@ void add_geodesic_command(CLI::App& app) {
     const ValidatedMesh mesh = load_mesh(args->mesh);
     const int nv = mesh.working.num_vertices();
     if (args->source < 0 || args->source >= nv)
-      throw Error("geodesic: --source " + std::to_string(args->source) + " is out of range: " + args->mesh + " has " +
-                  std::to_string(nv) + " vertices (valid sources 0.." + std::to_string(nv - 1) + ")");
+      throw UsageError("--source " + std::to_string(args->source) + " is not a vertex of " + args->mesh +
+                       ", which has " + count_of(nv, "vertex", "vertices") + " (numbered 0 to " +
+                       std::to_string(nv - 1) + ")");
     GeodesicOptions options;
     options.max_distance = args->radius;
-    const GeodesicResult result = ich_geodesic(mesh.working, args->source, options);
+    const GeodesicResult result =
+        naming_file(args->mesh, [&] { return ich_geodesic(mesh.working, args->source, options); });
     write_distances(args->out, result.distance);
   });
 }

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "host/core/file_context.hpp"
 #include "pipeline/mesh_report.hpp"
 #include "tools/commands/commands.hpp"
 
@@ -36,7 +37,7 @@ void add_info_command(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print JSON instead of text");
   cmd->callback([mesh_path, json] {
     const ValidatedMesh mesh = load_mesh(*mesh_path);
-    const MeshStats stats = compute_mesh_stats(mesh);
+    const MeshStats stats = naming_file(*mesh_path, [&] { return compute_mesh_stats(mesh); });
     if (*json)
       std::cout << pipeline::to_json(mesh, stats).dump(2) << "\n";
     else

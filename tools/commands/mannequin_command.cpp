@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "host/core/atomic_file.hpp"
+#include "host/core/error.hpp"
 #include "host/mesh/mannequin.hpp"
 #include "host/mesh/mesh_writer.hpp"
 #include "tools/commands/commands.hpp"
@@ -24,6 +25,18 @@ void add_mannequin_command(CLI::App& app) {
   cmd->add_option("--pose-variation", args->options.pose_variation, "Largest random joint change, radians")
       ->capture_default_str();
   cmd->add_option("--cell-size", args->options.cell_size, "Marching grid spacing (figure is ~1.8 tall)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            MannequinOptions o;
+            if (!CLI::detail::lexical_cast(text, o.cell_size)) return "not a number: " + text;
+            try {
+              check_mannequin_options(o);
+              return {};
+            } catch (const Error& e) {
+              return e.what();
+            }
+          },
+          "SIZE"))
       ->capture_default_str();
   cmd->callback([args] {
     const Mannequin figure = make_mannequin(args->options);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "host/core/file_context.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/render/png_writer.hpp"
 #include "pipeline/patch_figure.hpp"
@@ -30,8 +31,9 @@ void run_patch_command(const PatchCommandArgs& args) {
   options.harmonic.weights = parse_harmonic_weights(args.weights);
   options.force_polar = args.polar;
   options.grid.resolution = args.resolution;
-  const pipeline::PatchFigure figure =
-      pipeline::draw_patch_figure(load_mesh(args.mesh).working, args.vertex, options, args.size);
+  const ValidatedMesh mesh = load_mesh(args.mesh);
+  const pipeline::PatchFigure figure = naming_file(
+      args.mesh, [&] { return pipeline::draw_patch_figure(mesh.working, args.vertex, options, args.size); });
   write_png(figure.picture, args.out);
   nlohmann::json summary = {{"mesh", args.mesh}, {"vertex", args.vertex}, {"m", args.m}};
   summary.update(pipeline::describe(figure));
@@ -48,7 +50,9 @@ void add_patch_command(CLI::App& app) {
   cmd->add_option("mesh", args->mesh, "Mesh file (.obj .off .ply .stl)")->required();
   cmd->add_option("--vertex", args->vertex, "Centre vertex of the patch")->required();
   cmd->add_option("--out", args->out, "PNG to write")->capture_default_str();
-  cmd->add_option("--m", args->m, "Patch radius divisor: r_p = sqrt(area / m)")->capture_default_str();
+  cmd->add_option("--m", args->m, "Patch radius divisor: r_p = sqrt(area / m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--weights", args->weights,
                   "Harmonic map weights: cotan, intrinsic (Delaunay), auto (cotan, intrinsic where it folds)")
       ->check(CLI::IsMember({"auto", "intrinsic", "cotan"}))

@@ -58,10 +58,14 @@ void add_preprocess_command(CLI::App& app) {
       ->check(CLI::IsMember({"all", "train", "test"}))
       ->capture_default_str();
   cmd->add_option("--features", args->options.descriptors.feature_set, "Descriptor set: WCA, SWA, SWCA, ...")
+      ->check(feature_set_check())
       ->capture_default_str();
   add_normalization_options(*cmd, args->normalization, args->options.descriptors.normalization.clip_fraction);
   add_curvature_smoothing_option(*cmd, args->options.descriptors.curvature.smoothing_length);
+  add_curvature_taubin_option(*cmd, args->options.descriptors.curvature.taubin_steps);
+  add_taubin_option(*cmd, args->options.taubin_steps);
   cmd->add_option("--m", args->options.grids.patch.area_divisor, "Patch radius divisor: r_p = sqrt(area / m)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--resolution", args->options.grids.grid.resolution, "Grid cells per side")
       ->check(CLI::Range(4, 256))

@@ -9,6 +9,7 @@
 
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "host/core/file_context.hpp"
 #include "host/dataset/body_part_label.hpp"
 #include "pipeline/segmentation_files.hpp"
 #include "tools/commands/commands.hpp"
@@ -30,7 +31,11 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::check_segmentation_output(a.out);
   const ValidatedMesh mesh = load_mesh(a.mesh);
-  for (const MeshIssue& issue : mesh.issues) std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
+  // Components and vertices in no face are reported once, by what the body left out.
+  for (const MeshIssue& issue : mesh.issues) {
+    if (issue.problem != MeshProblem::kIsolatedVertex && issue.problem != MeshProblem::kSeveralComponents)
+      std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
+  }
   const std::vector<std::string> models = a.models.empty() ? std::vector{default_model_path(settings)} : a.models;
   for (const std::string& path : models) {
     if (!std::filesystem::exists(path)) {
@@ -46,7 +51,17 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   options.on_progress = [](int done, int total) {
     std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
-  const pipeline::Segmentation s = segmenter.segment(mesh.working, mesh.input.faces, options);
+  const pipeline::Segmentation s = segmenter.segment(mesh, options);
+  if (!s.body.complete()) {
+    std::cerr << "patchseg: " << a.mesh << ": warning: "
+              << pipeline::describe_left_out(s.body, options.label_left_out
+                                                         ? "took the labels of the nearest point of the body surface"
+                                                         : "left unlabelled (label 0)")
+              << "\n";
+  } else if (s.body.components > 1) {
+    std::cerr << "patchseg: " << a.mesh << ": warning: the body is " << s.body.components
+              << " components, segmented together\n";
+  }
 
   pipeline::write_segmentation_files(a.out, mesh, s, {!a.no_png, a.image_size});
 
@@ -55,7 +70,7 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "segmented " << a.mesh << ": " << mesh.input.num_vertices() << " vertices, " << mesh.input.num_faces()
             << " faces in " << std::fixed << std::setprecision(1) << seconds << " s ("
-            << (s.classified_vertices < mesh.working.num_vertices()
+            << (s.classified_vertices < s.body.vertices
                     ? "classified on a simplification to " + std::to_string(s.classified_vertices) + " vertices, "
                     : "")
             << s.chunks << (s.chunks == 1 ? " chunk" : " chunks") << (models.size() == 1 ? ", model" : ", models");
@@ -93,7 +108,15 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
-  cmd->callback([a, &settings] { run_segment(*a, settings); });
+  cmd->add_option("--min-component-share", a->classification.body.min_component_share,
+                  "Connected components of less area than this share of the largest are debris, labelled "
+                  "from the nearest point of the body (docs/METHOD.md, \"The body of a raw mesh\")")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_flag("--unlabelled-debris{false}", a->classification.label_left_out,
+                "Give debris and vertices in no face label 0 (unlabelled) instead of the label of the nearest "
+                "point of the body");
+  cmd->callback([a, &settings] { naming_file(a->mesh, [&] { run_segment(*a, settings); }); });
 }
 
 }  // namespace patchseg::tools

@@ -36,6 +36,19 @@ void take_recorded_options(CLI::App& command, const std::string& out) {
   }
 }
 
+// A share in [0, 1): a share of 1 would hold out every mesh, or drop every
+// activation.
+CLI::Validator share_below_one() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value >= 0.0 && value < 1.0))
+          return "a share in [0, 1) is needed, not " + text;
+        return {};
+      },
+      "[0, 1)");
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
@@ -57,24 +70,33 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
                   "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();
-  cmd->add_option("--width", a->width, "Channel width multiplier (recipe's if not given)");
+  cmd->add_option("--width", a->width, "Channel width multiplier (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--epochs", a->epochs, "Epochs (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--samples-per-class", a->samples_per_class,
                   "Samples drawn per label each epoch, 0 = every sample (recipe's if not given)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--lr-start", a->lr_start, "First learning rate (recipe's if not given)");
-  cmd->add_option("--lr-end", a->lr_end, "Last learning rate (recipe's if not given)");
+  cmd->add_option("--lr-start", a->lr_start, "First learning rate (recipe's if not given)")->check(CLI::PositiveNumber);
+  cmd->add_option("--lr-end", a->lr_end, "Last learning rate (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--schedule", a->schedule, "Learning-rate curve: exponential, linear, constant")
       ->check(CLI::IsMember({"exponential", "linear", "constant"}))
       ->capture_default_str();
   cmd->add_option("--batch", a->batch, "Mini-batch size")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")->capture_default_str();
-  cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")->capture_default_str();
+  cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")
+      ->check(share_below_one())
+      ->capture_default_str();
   cmd->add_option("--validation-fraction", a->validation_fraction,
                   "Share of the training meshes held out for validation (by name hash)")
+      ->check(share_below_one())
+      ->capture_default_str();
+  cmd->add_option("--validation-offset", a->validation_offset,
+                  "Where the held-out share starts in the name-hash order: fold k of K is "
+                  "--validation-fraction 1/K --validation-offset k/K")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--validation-samples", a->validation_samples,
                   "Validation samples scored each epoch (fixed subset), 0 = all")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Initialization and sampling seed")->capture_default_str();
   cmd->add_option("--mirror", a->mirror,

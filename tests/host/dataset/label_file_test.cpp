@@ -54,6 +54,16 @@ TEST_CASE("read_label_file names the file and line of each defect", "[dataset][l
              Contains("/nonexistent/labels.txt") && Contains("cannot open"));
 }
 
+TEST_CASE("read_label_file reads 0 (unlabelled) only when asked to", "[dataset][label_file]") {
+  using Catch::Matchers::Contains;
+  TempFile debris("debris.txt", "3\n0\n8\n");
+  CHECK(patchseg::read_label_file(debris.path.string(), true) == std::vector<int>{3, 0, 8});
+  CHECK_THAT(error_of([&] { patchseg::read_label_file(debris.path.string()); }), Contains("label 0 outside 1..8"));
+  TempFile negative("negative.txt", "3\n-1\n");
+  CHECK_THAT(error_of([&] { patchseg::read_label_file(negative.path.string(), true); }),
+             Contains("line 2") && Contains("label -1 outside 0..8"));
+}
+
 TEST_CASE("read_soft_label_file reads eight scores per line", "[dataset][label_file]") {
   using Catch::Matchers::Contains;
   TempFile ok("soft.seseg", "0.5 0 0 0 0 0 0 0\n0 0 0 0 0.25 0.25 0 0\n");

@@ -133,8 +133,22 @@ TEST_CASE("vertex labels from faces by area-weighted majority", "[dataset][label
   }
   CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2})),
                   patchseg::Error);
-  CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2, 0, 1})),
+  CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{1, 2, 9, 1})),
                   patchseg::Error);
+  SECTION("unlabelled faces (0) do not vote; a vertex of such faces alone stays unlabelled") {
+    // Face 0 (area 2) is debris: vertex 0 now goes to label 4 (area 1), vertex 1 to 4,
+    // vertex 2 to 2; vertex 5, in no face, takes its nearest vertex's label (1: 4).
+    const auto w = patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{0, 2, 2, 4}));
+    CHECK(w.values() == std::vector<int>{4, 4, 2, 2, 4, 4});
+    patchseg::TriangleMesh two = mesh;
+    two.faces.conservativeResize(5, 3);
+    two.faces.row(4) << 5, 1, 2;  // vertex 5 on a debris face alone
+    const auto d = patchseg::vertex_labels_from_face_labels(two, FaceData<int>(std::vector<int>{3, 2, 2, 4, 0}));
+    CHECK(d[5] == patchseg::kUnlabelled);
+    CHECK(d[1] == 3);
+    CHECK_THROWS_AS(patchseg::vertex_labels_from_face_labels(mesh, FaceData<int>(std::vector<int>{0, 0, 0, 0})),
+                    patchseg::Error);
+  }
 }
 
 TEST_CASE("face labels from vertices: majority, else the widest corner", "[dataset][label_transfer]") {

@@ -56,7 +56,7 @@ TEST_CASE("a constant block becomes zero and non-finite values are reported", "[
   normalize_block(block, valid);
   CHECK(block.cwiseAbs().maxCoeff() == 0.0);
   block(2, 1) = std::nan("");
-  CHECK_THROWS_WITH(normalize_block(block, valid), Catch::Contains("vertex 2, channel 1"));
+  CHECK_THROWS_WITH(normalize_block(block, valid), Catch::Contains("vertex 2 (channel 1)"));
   NormalizationOptions bad;
   bad.clip_fraction = 0.5;
   CHECK_THROWS_AS(normalization_range(block, valid, bad), Error);

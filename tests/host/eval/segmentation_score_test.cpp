@@ -89,6 +89,40 @@ TEST_CASE("score_face_labels rejects sizes and labels it cannot score", "[eval][
   CHECK_THROWS_AS(patchseg::score_face_labels(flat, faces({1, 2, 2}), faces({1, 2, 2})), patchseg::Error);
 }
 
+TEST_CASE("faces the truth leaves unlabelled (0) are scored nowhere", "[eval][score]") {
+  using Catch::Matchers::WithinAbs;
+  const auto mesh = three_triangles();
+  // The largest face (area 3) is debris: whatever is predicted there, the
+  // scores are those of the two labelled faces (area 0.5 + 1.5).
+  for (int debris_prediction : {2, 7}) {
+    const auto score = patchseg::score_face_labels(mesh, faces({1, 2, 0}), faces({1, 5, debris_prediction}));
+    CHECK_THAT(score.area_accuracy, WithinAbs(0.5 / 2.0, kTol));
+    CHECK_THAT(score.face_accuracy, WithinAbs(0.5, kTol));
+    double total = 0.0;
+    long long counted = 0;
+    for (std::size_t t = 0; t < score.confusion.area.size(); ++t)
+      for (std::size_t p = 0; p < score.confusion.area.size(); ++p) {
+        total += score.confusion.area[t][p];
+        counted += score.confusion.faces[t][p];
+      }
+    CHECK_THAT(total, WithinAbs(1.0, kTol));
+    CHECK(counted == 2);
+  }
+  // A prediction may not say 0, and a mesh with nothing labelled cannot be scored.
+  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({1, 2, 0}), faces({1, 2, 0})), patchseg::Error);
+  CHECK_THROWS_AS(patchseg::score_face_labels(mesh, faces({0, 0, 0}), faces({1, 2, 2})), patchseg::Error);
+  // Vertex accuracy over the labelled vertices only: vertex 4 lies on the debris face alone.
+  auto truth = labelled_three_triangles();
+  truth.face_labels = faces({1, 2, 0});
+  truth.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 0});
+  patchseg::MeshPrediction prediction;
+  prediction.vertex_labels = patchseg::VertexData<int>(std::vector<int>{1, 1, 2, 2, 6});
+  prediction.face_labels = faces({1, 2, 6});
+  const auto score = patchseg::score_prediction(truth, prediction);
+  CHECK_THAT(score.area_accuracy, WithinAbs(1.0, kTol));
+  CHECK_THAT(*score.vertex_accuracy, WithinAbs(1.0, kTol));
+}
+
 TEST_CASE("ground truth scored as a prediction gives 100% on every fixture", "[eval][score]") {
   for (const char* name : {"meshcnn", "maron", "generic"}) {
     INFO(name);
