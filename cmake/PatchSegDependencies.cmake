@@ -12,6 +12,8 @@ find_package(Threads REQUIRED)
 # OpenBLAS: the GEMMs of CPU devices (nn/gemm.hpp) and the benchmarks' peer.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PATCHSEG_OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+# Boykov-Kolmogorov minimum cuts: the part-graph labelling (host/eval/part_graph.hpp).
+pkg_check_modules(PATCHSEG_MAXFLOW REQUIRED IMPORTED_TARGET maxflow)
 
 # OpenCL C++ bindings: target OpenCL 1.2 so PoCL and every GPU driver work.
 if(NOT TARGET PatchSeg::OpenCL)

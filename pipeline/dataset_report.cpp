@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/dataset/label_file.hpp"
 
@@ -41,8 +42,11 @@ DatasetReport report_dataset(const DatasetReportOptions& args) {
   if (args.quick) {
     report.check.problems = report.index.problems;
   } else {
+    if (!args.part_boundaries.empty()) report.part_boundaries.emplace(kNumBodyParts);
     report.check = check_dataset(report.index, transfer, [&](const LabeledMesh& mesh) {
       if (!args.export_dir.empty()) export_labels(args.export_dir, mesh);
+      if (report.part_boundaries && mesh.entry.split == Split::kTrain)
+        report.part_boundaries->add(mesh.mesh.input, mesh.face_labels);
       if (!args.ceiling) return;
       MeshPrediction prediction;
       prediction.vertex_labels = mesh.vertex_labels;
@@ -55,6 +59,12 @@ DatasetReport report_dataset(const DatasetReportOptions& args) {
   for (const auto& entry : report.index.entries) {
     ++report.meshes_per_subset[{entry.split, entry.subset}];
     ++report.meshes_per_split[entry.split];
+  }
+  if (report.part_boundaries) {
+    if (report.part_boundaries->meshes() == 0)
+      throw InputError(args.dir, "no training mesh was read to learn the part boundaries from");
+    write_file_atomically(args.part_boundaries,
+                          [&](std::ostream& out) { out << report.part_boundaries->to_json().dump(1) << "\n"; });
   }
   return report;
 }
@@ -102,6 +112,10 @@ nlohmann::json to_json(const DatasetReportOptions& args, const DatasetReport& re
     c["three_way_tie_faces"] = report.ceiling.ties;
     c["faces"] = report.ceiling.faces;
     out["vertex_label_ceiling"] = c;
+  }
+  if (report.part_boundaries) {
+    out["part_boundaries"] = report.part_boundaries->to_json();
+    out["part_boundaries"]["file"] = args.part_boundaries;
   }
   return out;
 }

@@ -8,11 +8,13 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "host/dataset/dataset_check.hpp"
+#include "host/eval/part_graph.hpp"
 #include "host/eval/segmentation_score.hpp"
 
 namespace patchseg::pipeline {
@@ -26,6 +28,9 @@ struct DatasetReportOptions {
   bool quick = false;      // file names only: no mesh or label file is read
   bool ceiling = false;    // measure the vertex-label ceiling
   std::string export_dir;  // write each mesh's ground truth here as <name>.vertex.txt, <name>.face.txt
+  // Learn the costs of boundaries between parts from the training split's
+  // ground truth and write them here as JSON (host/eval/part_graph.hpp).
+  std::string part_boundaries;
 };
 
 struct VertexLabelCeiling {
@@ -40,7 +45,8 @@ struct DatasetReport {
   DatasetCheck check;  // with quick, the index's own problems only
   std::map<std::pair<Split, std::string>, int> meshes_per_subset;
   std::map<Split, int> meshes_per_split;
-  VertexLabelCeiling ceiling;  // empty unless options.ceiling
+  VertexLabelCeiling ceiling;                        // empty unless options.ceiling
+  std::optional<PartBoundaryCosts> part_boundaries;  // with options.part_boundaries
 };
 
 // Indexes (and unless quick, reads) the dataset. Problems are reported, not

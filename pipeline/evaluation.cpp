@@ -149,19 +149,22 @@ std::string to_text(const Evaluation& evaluation) {
   std::size_t width = 4;
   for (const auto& m : scores) width = std::max(width, m.name.size());
   const auto row = [&](const std::string& name, const std::string& faces, const std::string& area,
-                       const std::string& face, const std::string& vertex, const std::string& ties) {
+                       const std::string& face, const std::string& vertex, const std::string& ties,
+                       const std::string& islands) {
     text << std::left << std::setw(static_cast<int>(width) + 2) << name << std::right << std::setw(7) << faces
-         << std::setw(10) << area << std::setw(10) << face << std::setw(10) << vertex << std::setw(7) << ties << "\n";
+         << std::setw(10) << area << std::setw(10) << face << std::setw(10) << vertex << std::setw(7) << ties
+         << std::setw(11) << islands << "\n";
   };
-  row("mesh", "faces", "area %", "face %", "vertex %", "ties");
+  row("mesh", "faces", "area %", "face %", "vertex %", "ties", "islands %");
   for (const auto& m : scores)
     row(m.name, std::to_string(m.num_faces), pct(m.area_accuracy), pct(m.face_accuracy),
-        m.vertex_accuracy ? pct(*m.vertex_accuracy) : "-", std::to_string(m.vote_ties));
+        m.vertex_accuracy ? pct(*m.vertex_accuracy) : "-", std::to_string(m.vote_ties), pct(m.impossible_island_share));
   row("mean (" + std::to_string(s.num_meshes) + " meshes)", "", pct(s.mean_area_accuracy), pct(s.mean_face_accuracy),
-      s.mean_vertex_accuracy ? pct(*s.mean_vertex_accuracy) : "-", "");
+      s.mean_vertex_accuracy ? pct(*s.mean_vertex_accuracy) : "-", "", pct(s.mean_impossible_island_share));
   if (skipped > 0) text << skipped << " meshes without a prediction file were skipped\n";
   text << "\naccuracy (Eq. 5, mean over meshes of area-weighted face accuracy): " << pct(s.mean_area_accuracy)
-       << "%\n\nper-class IoU (area-weighted, %)\n";
+       << "%\nislands %: the area in predicted islands that touch no part their label may touch\n"
+       << "\nper-class IoU (area-weighted, %)\n";
   for (int c = 0; c < kNumBodyParts; ++c)
     text << "  " << c + 1 << " " << std::left << std::setw(10) << body_part_name(c + 1) << std::right << std::setw(8)
          << pct(s.iou[static_cast<std::size_t>(c)]) << "\n";
@@ -193,6 +196,7 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
          {"face_accuracy", m.face_accuracy},
          {"vertex_accuracy", m.vertex_accuracy ? nlohmann::json(*m.vertex_accuracy) : nlohmann::json(nullptr)},
          {"vote_ties", m.vote_ties},
+         {"impossible_island_share", m.impossible_island_share},
          {"iou", to_json(m.iou)}});
   nlohmann::json out = {
       {"dataset", args.dataset},
@@ -221,6 +225,7 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
         {"area_accuracy", s.mean_area_accuracy},
         {"face_accuracy", s.mean_face_accuracy},
         {"vertex_accuracy", s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy) : nlohmann::json(nullptr)},
+        {"impossible_island_share", s.mean_impossible_island_share},
         {"iou", to_json(s.iou)},
         {"mean_iou", nullable(s.mean_iou)},
         {"confusion_area", to_json(s.confusion.area)},

@@ -122,6 +122,8 @@ VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, c
 }
 
 Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces, const SegmentOptions& options) {
+  if (options.part_boundaries && options.face_vote == FaceVote::kMajority)
+    throw UsageError("the part-graph labelling needs the probability face vote, not the majority vote");
   const int n = mesh.num_vertices();
   const int classes = this->classes();
   Segmentation result;
@@ -148,6 +150,11 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   FaceProbabilities face_probabilities = mean_corner_probabilities(vote_faces, result.probabilities);
   smooth_face_probabilities(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities,
                             options.face_smoothing_iterations);
+  if (options.part_boundaries) {
+    result.face_labels = label_faces_on_part_graph(TriangleMesh{mesh.vertices, vote_faces}, face_probabilities,
+                                                   *options.part_boundaries, options.part_graph);
+    return result;
+  }
   result.face_labels = FaceData<int>(face_probabilities.rows());
   for (std::size_t f = 0; f < face_probabilities.rows(); ++f) result.face_labels[f] = face_probabilities.argmax(f) + 1;
   return result;

@@ -9,10 +9,12 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "host/eval/face_vote.hpp"
+#include "host/eval/part_graph.hpp"
 #include "host/mesh/triangle_mesh.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/predict.hpp"
@@ -56,6 +58,12 @@ struct SegmentOptions {
   FaceVote face_vote = FaceVote::kProbability;
   int face_smoothing_iterations = 4;
   FaceVoteOptions vote{};
+  // With the probability vote: the face labels of least cost on the body's
+  // part graph (host/eval/part_graph.hpp), boundaries weighed by these costs
+  // (learned by `patchseg dataset --part-boundaries`); none keeps the most
+  // probable label of each face.
+  std::optional<PartBoundaryCosts> part_boundaries;
+  PartGraphLabellingOptions part_graph{};
   // Which components are the body (pipeline/body_mesh.hpp), and whether what
   // is left out (debris, vertices in no face) takes the labels of the nearest
   // point of the body surface or label 0 (unlabelled).

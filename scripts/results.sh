@@ -8,7 +8,7 @@
 # that produced it, the machine and the date.
 #
 #   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
-#                      [--keep-throughput | --throughput-only | --render-only]
+#                      [--keep-throughput | --throughput-only | --raw-scans-only | --render-only]
 #
 # PY is a Python with torch (e.g. a venv with `pip install torch`); without
 # it the PyTorch rows say so. Work files go to build/results/.
@@ -18,6 +18,9 @@
 # --throughput-only measures the throughput again and keeps every other figure
 # of the last run (each dated in the report): after a change to the kernels
 # alone.
+# --raw-scans-only measures the raw-scan copies alone and replaces that section
+# of docs/RESULTS.md, the rest as it was: after a change to the repair of raw
+# meshes.
 # --render-only writes the report again from the files of the last run (after a
 # new record in docs/ablations/, which scripts/record_ablation.sh writes: the
 # ablation table renders every record there, with the date and machine of each).
@@ -30,6 +33,7 @@ skip_preprocess=0
 keep_throughput=0
 throughput_only=0
 render_only=0
+raw_scans_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --data) data="$2"; shift 2 ;;
@@ -38,6 +42,7 @@ while [ $# -gt 0 ]; do
     --skip-preprocess) skip_preprocess=1; shift ;;
     --keep-throughput) keep_throughput=1; shift ;;
     --throughput-only) throughput_only=1; shift ;;
+    --raw-scans-only) raw_scans_only=1; shift ;;
     --render-only) render_only=1; shift ;;
     *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -62,7 +67,7 @@ fi
 if [ "$keep_throughput" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier throughput in $work to keep" >&2; exit 2; }
   find "$work" -mindepth 1 -maxdepth 1 ! -name 'throughput.*' -exec rm -rf {} +
-elif [ "$throughput_only" -eq 0 ]; then
+elif [ "$throughput_only" -eq 0 ] && [ "$raw_scans_only" -eq 0 ]; then
   rm -rf "$work"
 fi
 mkdir -p "$work" "$POCL_CACHE_DIR"
@@ -75,6 +80,53 @@ run() {
   log "$*"
   "$@" > "$work/$name.out"
 }
+# segment_split DATASET OUT: the model's labels of every test mesh of DATASET, files in OUT.
+segment_split() {
+  mkdir -p "$2"
+  local mesh
+  for mesh in "$1"/test/*.obj; do
+    "$patchseg" segment "$mesh" --model "$model" --no-png -o "$2/$(basename "${mesh%.obj}").ply" > /dev/null
+  done
+}
+# Raw scans: copies of the test meshes with the defects of scans (patchseg perturb), each scored
+# against the ground truth and against the labels of the clean mesh (agreement: the same copy
+# carrying the clean mesh's predicted face labels).
+raw_scans() {
+  local raw="$work/raw_scans"
+  rm -rf "$raw"
+  log "segment the clean test meshes"
+  segment_split "$data" "$raw/clean_labels"
+  local debris="--debris 150 --stray-vertices 5000" name defects
+  while read -r name defects; do
+    run "raw_${name}_copy" "$patchseg" perturb --dataset "$data" --out "$raw/$name" $defects
+    run "raw_${name}_agreement_copy" "$patchseg" perturb --dataset "$data" --out "$raw/${name}_agreement" \
+      --labels-from "$raw/clean_labels" $defects
+    log "segment the $name copies"
+    segment_split "$raw/$name" "$raw/${name}_labels"
+    run "raw_$name" "$patchseg" evaluate --dataset "$raw/$name" --pred "$raw/${name}_labels" --pred-kind face --json
+    run "raw_${name}_agreement" "$patchseg" evaluate --dataset "$raw/${name}_agreement" \
+      --pred "$raw/${name}_labels" --pred-kind face --json
+  done <<CASES
+debris $debris
+noise_0.2 --noise 0.002
+noise_0.2_debris --noise 0.002 $debris
+noise_0.5 --noise 0.005
+noise_0.5_debris --noise 0.005 $debris
+holes_5 --holes 0.05
+holes_5_debris --holes 0.05 $debris
+holes_20 --holes 0.2
+holes_20_debris --holes 0.2 $debris
+CASES
+}
+
+if [ "$raw_scans_only" -eq 1 ]; then
+  raw_scans
+  python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" --root "$root" \
+    --replace-raw-scans "$root/docs/RESULTS.md" > "$root/docs/RESULTS.md.tmp"
+  mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
+  echo "results: wrote the raw-scan section of docs/RESULTS.md" >&2
+  exit 0
+fi
 
 if [ "$throughput_only" -eq 0 ]; then
   # Each evaluation beside the ceiling of its tessellation: the vertex ground truth voted back to faces.
@@ -90,6 +142,7 @@ if [ "$throughput_only" -eq 0 ]; then
   run remeshed "$patchseg" subdivide --dataset "$data" --levels 1 --remesh 1 --out "$work/remeshed"
   run evaluate_remeshed "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" --json
   run ceiling_remeshed "$patchseg" dataset "$work/remeshed" --ceiling --json
+  raw_scans
   # End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
   mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"
   run end_to_end "$root/benchmarks/pipeline/bench_end_to_end.sh" "$patchseg" segment "$mesh" "$model" "$work/e2e"

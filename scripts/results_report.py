@@ -107,6 +107,57 @@ def ablation_section(records_dir):
     return lines
 
 
+RAW_SCAN_CASES = [
+    ("debris", "150 debris triangles and 5000 stray vertices"),
+    ("noise_0.2", "noise 0.2% of the diagonal"),
+    ("noise_0.2_debris", "noise 0.2%, debris and stray vertices"),
+    ("noise_0.5", "noise 0.5% of the diagonal"),
+    ("noise_0.5_debris", "noise 0.5%, debris and stray vertices"),
+    ("holes_5", "5% of the faces removed"),
+    ("holes_5_debris", "5% of the faces removed, debris and stray vertices"),
+    ("holes_20", "20% of the faces removed"),
+    ("holes_20_debris", "20% of the faces removed, debris and stray vertices"),
+]
+
+
+def raw_scans_section(work):
+    """The raw-scan copies of the test meshes: accuracy against the ground truth and agreement with
+    the clean meshes' labels, both area-weighted over the body's faces (debris is labelled 0 in the
+    copies, which no score counts)."""
+    lines = ["## Raw scans", "",
+             "The test meshes with the defects of raw scans (`patchseg perturb`; noise along the vertex "
+             "normals, sigma a share of the bounding-box diagonal; holes: faces removed at random; debris: "
+             "small triangles scattered in the bounding box; stray vertices in no face), segmented as a user "
+             "would (`segment COPY -o OUT.ply`, the defaults: debris and stray vertices take the label of "
+             "the nearest point of the body; docs/METHOD.md, \"The body of a raw mesh\" and \"Noise, holes "
+             "and debris\"). Agreement is the area-weighted share of the body's faces labelled as on the "
+             "clean mesh (the same copy made with `--labels-from` the clean mesh's face labels); accuracy "
+             "is against the ground truth.", "",
+             "| copy | command | agreement % | accuracy % (area-weighted) | face % |",
+             "| --- | --- | --- | --- | --- |"]
+    for name, title in RAW_SCAN_CASES:
+        accuracy = json.loads(read(work, f"raw_{name}.out"))["mean"]
+        agreement = json.loads(read(work, f"raw_{name}_agreement.out"))["mean"]
+        lines.append(f"| {title} | `{command(work, f'raw_{name}_copy')}` | {pct(agreement['area_accuracy'])} | "
+                     f"{pct(accuracy['area_accuracy'])} | {pct(accuracy['face_accuracy'])} |")
+    lines += ["", f"Each copy segmented mesh by mesh and scored by `{command(work, 'raw_noise_0.5')}` "
+              f"(agreement: `{command(work, 'raw_noise_0.5_agreement')}`), and so for every row; measured "
+              f"{measured_on(work, 'raw_debris.out')}.", ""]
+    return lines
+
+
+def replace_section(document, heading, lines, before):
+    """document with the section under heading (up to the next '## ') replaced by lines, or lines
+    inserted before the heading named before where it has none."""
+    rows = document.rstrip("\n").split("\n")
+    if heading in rows:
+        start = rows.index(heading)
+        end = next((i for i in range(start + 1, len(rows)) if rows[i].startswith("## ")), len(rows))
+    else:
+        start = end = rows.index(before) if before in rows else len(rows)
+    return "\n".join(rows[:start] + lines + rows[end:])
+
+
 def measured_on(w, name):
     """The date a run's output file was written (ISO)."""
     return datetime.date.fromtimestamp(os.path.getmtime(os.path.join(w, name))).isoformat()
@@ -118,10 +169,16 @@ def main():
     ap.add_argument("--model", required=True)
     ap.add_argument("--data", required=True)
     ap.add_argument("--root", required=True)
+    ap.add_argument("--replace-raw-scans", metavar="RESULTS_MD",
+                    help="print RESULTS_MD with its raw-scan section measured again, the rest as it was")
     a = ap.parse_args()
     global ROOT
     ROOT = a.root
     w = a.work
+    if a.replace_raw_scans:
+        with open(a.replace_raw_scans) as f:
+            print(replace_section(f.read(), "## Raw scans", raw_scans_section(w), "## Ablations"))
+        return
     with open(a.model, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
     size_mb = os.path.getsize(a.model) / 2**20
@@ -165,6 +222,7 @@ def main():
             "simplification of the mesh and carry the labels back along the collapses (docs/METHOD.md, "
             "\"Large meshes\"); the 12k-vertex meshes above went that way.", ""]
 
+    out += raw_scans_section(w)
     out += ablation_section(os.path.join(ROOT, "docs", "ablations"))
     out += ["## Speed", ""]
     e2e = [json.loads(l) for l in read(w, "end_to_end.out").splitlines() if l.startswith("{")]

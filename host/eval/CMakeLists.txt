@@ -1,4 +1,4 @@
-# host/eval: class-prior adaptation, probability smoothing, the face vote, the accuracy metric.
+# host/eval: class-prior adaptation, probability smoothing, the face vote, the part graph, the accuracy metric.
 patchseg_host_module(eval
   SOURCES
     class_prior_adaptation.cpp
@@ -6,4 +6,6 @@ patchseg_host_module(eval
     segmentation_score.cpp
     prediction_file.cpp
     probability_smoothing.cpp
-  LINK PUBLIC PatchSeg::host_dataset)
+    face_neighbours.cpp
+    part_graph.cpp
+  LINK PUBLIC PatchSeg::host_dataset PRIVATE PkgConfig::PATCHSEG_MAXFLOW)

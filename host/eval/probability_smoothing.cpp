@@ -4,6 +4,7 @@
 #include <string>
 
 #include "host/core/error.hpp"
+#include "host/eval/face_neighbours.hpp"
 #include "host/mesh/mesh_topology.hpp"
 
 namespace patchseg {
@@ -60,33 +61,9 @@ void smooth_face_probabilities(const TriangleMesh& mesh, FaceProbabilities& prob
   const int nf = mesh.num_faces();
   check_arguments("faces", nf, probabilities.rows(), iterations);
   if (iterations == 0) return;
-  const MeshTopology topology = build_topology(mesh);
-  // Calls visit(g, length) for every other face g around each of f's edges.
-  const auto for_each_neighbour = [&](int f, auto&& visit) {
-    for (int k = 0; k < 3; ++k) {
-      const int e = topology.face_edges(f, k);
-      const double length = (mesh.vertex(topology.edges(e, 0)) - mesh.vertex(topology.edges(e, 1))).norm();
-      for (const int* g = topology.edge_faces.row_begin(e); g != topology.edge_faces.row_end(e); ++g)
-        if (*g != f) visit(*g, static_cast<float>(length));
-    }
-  };
-  AdjacencyList neighbours;
-  neighbours.offsets.assign(static_cast<std::size_t>(nf) + 1, 0);
-  for (int f = 0; f < nf; ++f) {
-    int count = 0;
-    for_each_neighbour(f, [&](int, float) { ++count; });
-    neighbours.offsets[static_cast<std::size_t>(f) + 1] = neighbours.offsets[static_cast<std::size_t>(f)] + count;
-  }
-  neighbours.values.resize(static_cast<std::size_t>(neighbours.offsets.back()));
-  std::vector<float> weights(neighbours.values.size());
-  for (int f = 0; f < nf; ++f) {
-    auto slot = static_cast<std::size_t>(neighbours.offsets[static_cast<std::size_t>(f)]);
-    for_each_neighbour(f, [&](int g, float length) {
-      neighbours.values[slot] = g;
-      weights[slot++] = length;
-    });
-  }
-  smooth_over_neighbours(neighbours, weights, probabilities.values(), probabilities.classes(), iterations);
+  const FaceNeighbours neighbours = face_neighbours(mesh);
+  smooth_over_neighbours(neighbours.faces, neighbours.edge_lengths, probabilities.values(), probabilities.classes(),
+                         iterations);
 }
 
 }  // namespace patchseg

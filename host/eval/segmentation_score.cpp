@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "host/core/error.hpp"
+#include "host/eval/part_graph.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 
 namespace patchseg {
@@ -72,6 +73,7 @@ MeshScore score_face_labels(const TriangleMesh& mesh, const FaceData<int>& truth
   score.area_accuracy = correct_area / total;
   score.face_accuracy = static_cast<double>(correct_faces) / static_cast<double>(labelled_faces);
   score.iou = iou_from_confusion(score.confusion.area);
+  score.impossible_island_share = impossible_island_share(mesh, predicted, PartGraph::body());
   return score;
 }
 
@@ -119,6 +121,7 @@ DatasetScore summarize_scores(const std::vector<MeshScore>& scores) {
   for (const MeshScore& s : scores) {
     summary.mean_area_accuracy += s.area_accuracy;
     summary.mean_face_accuracy += s.face_accuracy;
+    summary.mean_impossible_island_share += s.impossible_island_share;
     if (s.vertex_accuracy) {
       vertex_sum += *s.vertex_accuracy;
       ++vertex_meshes;
@@ -132,6 +135,7 @@ DatasetScore summarize_scores(const std::vector<MeshScore>& scores) {
   const double n = static_cast<double>(scores.size());
   summary.mean_area_accuracy /= n;
   summary.mean_face_accuracy /= n;
+  summary.mean_impossible_island_share /= n;
   if (vertex_meshes > 0) summary.mean_vertex_accuracy = vertex_sum / vertex_meshes;
   summary.iou = iou_from_confusion(summary.confusion.area);
   double iou_sum = 0.0;

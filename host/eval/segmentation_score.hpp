@@ -53,6 +53,9 @@ struct MeshScore {
   double face_accuracy = 0.0;             // correct faces / faces
   std::optional<double> vertex_accuracy;  // correct vertices / vertices, vertex predictions only
   int vote_ties = 0;                      // faces whose three vertex labels all differ
+  // Share of the mesh's area in predicted islands that touch no part their
+  // label may touch (host/eval/part_graph.hpp, the body's part graph).
+  double impossible_island_share = 0.0;
   ConfusionMatrix confusion;
   // Per class: intersection area / union area over faces; NaN where the class is
   // neither true nor predicted anywhere on the mesh.
@@ -64,9 +67,10 @@ struct DatasetScore {
   double mean_area_accuracy = 0.0;  // ACC of Eq. 5
   double mean_face_accuracy = 0.0;
   std::optional<double> mean_vertex_accuracy;  // over the meshes with a vertex accuracy
-  ConfusionMatrix confusion;                   // sums over meshes (area: of area fractions)
-  ClassVector iou{};                           // from the summed area fractions; NaN if absent
-  double mean_iou = 0.0;                       // over the classes whose IoU is defined
+  double mean_impossible_island_share = 0.0;
+  ConfusionMatrix confusion;  // sums over meshes (area: of area fractions)
+  ClassVector iou{};          // from the summed area fractions; NaN if absent
+  double mean_iou = 0.0;      // over the classes whose IoU is defined
 };
 
 // mesh         the mesh scored (#V vertices, #F triangles)

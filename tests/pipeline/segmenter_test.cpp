@@ -104,6 +104,17 @@ TEST_CASE("segmenter: labels and confidences follow the vertex probabilities", "
     REQUIRE(c.probabilities.rows() == n);
     for (std::size_t v = 0; v < n; ++v) CHECK(c.vertex_labels[v] == c.probabilities.argmax(v) + 1);
   }
+  SECTION("the part graph at weight 0 keeps the most probable face labels; it needs the probability vote") {
+    SegmentOptions on_graph = options;
+    on_graph.part_boundaries.emplace(8);
+    on_graph.part_graph.boundary_weight = 0.0;
+    CHECK(segmenter.segment(mesh, mesh.faces, on_graph).face_labels == s.face_labels);
+    on_graph.part_graph.boundary_weight = 1e3;  // boundaries outweigh every face: one label left
+    const FaceData<int> one = segmenter.segment(mesh, mesh.faces, on_graph).face_labels;
+    CHECK(std::all_of(one.begin(), one.end(), [&](int label) { return label == one[0]; }));
+    on_graph.face_vote = FaceVote::kMajority;
+    CHECK_THROWS_AS(segmenter.segment(mesh, mesh.faces, on_graph), UsageError);
+  }
 }
 
 TEST_CASE("segmenter: models of other class counts or without inputs are refused", "[pipeline][segmenter]") {

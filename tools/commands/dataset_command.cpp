@@ -64,6 +64,10 @@ void print_text(const pipeline::DatasetReportOptions& args, const pipeline::Data
     std::cout << "\n  " << report.ceiling.ties << " of " << report.ceiling.faces
               << " faces have three different vertex labels\n";
   }
+  if (report.part_boundaries)
+    std::cout << "\npart boundaries learned from "
+              << count_of(report.part_boundaries->meshes(), "training mesh", "training meshes") << ", written to "
+              << args.part_boundaries << "\n";
 }
 
 }  // namespace
@@ -82,6 +86,10 @@ void add_dataset_command(CLI::App& app) {
       ->excludes(quick);
   cmd->add_option("--export-labels", args->export_dir,
                   "Write each mesh's ground truth to DIR as <name>.vertex.txt and <name>.face.txt")
+      ->excludes(quick);
+  cmd->add_option("--part-boundaries", args->part_boundaries,
+                  "Learn what a boundary between two parts costs from the training split's ground truth and write "
+                  "it to FILE (JSON; segment --part-graph, docs/METHOD.md \"The part graph\")")
       ->excludes(quick);
   cmd->add_option("--seed", args->seed, "Seed of the vote's random tie-break (--ceiling)")->capture_default_str();
   cmd->add_flag("--json", *json, "Print JSON instead of text");

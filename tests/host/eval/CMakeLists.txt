@@ -4,4 +4,5 @@ patchseg_add_test(test_eval SOURCES
   segmentation_score_test.cpp
   prediction_file_test.cpp
   probability_smoothing_test.cpp
+  part_graph_test.cpp
 )

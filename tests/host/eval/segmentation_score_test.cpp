@@ -52,6 +52,14 @@ TEST_CASE("hand-computed scores on triangles of unequal area", "[eval][score]") 
   CHECK_THAT(score.iou[4], WithinAbs(0.0, kTol));        // label 5 predicted, never true
   CHECK(std::isnan(score.iou[7]));                       // label 8 nowhere
 
+  // Islands that touch no part their label may touch (head, hand and torso
+  // here: each borders only parts the body keeps it from).
+  CHECK_THAT(score.impossible_island_share, WithinAbs(1.0, kTol));
+  // Lower arm - hand is allowed, the torso touching the hand alone is not: 3 of 5.
+  CHECK_THAT(patchseg::score_face_labels(mesh, faces({1, 2, 2}), faces({3, 2, 5})).impossible_island_share,
+             WithinAbs(0.6, kTol));
+  CHECK(patchseg::score_face_labels(mesh, faces({1, 2, 2}), faces({1, 5, 5})).impossible_island_share == 0.0);
+
   // Unweighted accuracy counts the small face as much as the large one.
   const auto small_wrong = patchseg::score_face_labels(mesh, faces({1, 2, 2}), faces({3, 2, 2}));
   CHECK_THAT(small_wrong.area_accuracy, WithinAbs(4.5 / 5.0, kTol));
