@@ -22,4 +22,8 @@ target_sources(patchseg_pipeline PRIVATE
   dataset_copies.cpp
   patch_figure.cpp
   mesh_report.cpp
+  result_page.cpp
 )
+# The result page's HTML template (result_page.hpp).
+patchseg_embed_files(TARGET patchseg_pipeline BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} FILES result_page.html
+                     HEADER pipeline/page_templates.hpp NAMESPACE patchseg::pipeline FUNCTION page_templates)

@@ -327,6 +327,11 @@ DatasetIndex index_dataset(const std::string& dir, const DatasetIndexOptions& op
   return index;
 }
 
+std::optional<LabelSource> find_labels_beside(const std::string& mesh_path, LabelKind forced) {
+  const fs::path mesh(mesh_path);
+  return find_generic_labels(mesh.parent_path(), mesh, mesh.filename(), forced);
+}
+
 std::vector<DatasetEntry> split_entries(const DatasetIndex& index, const std::string& split) {
   std::vector<DatasetEntry> entries;
   for (const DatasetEntry& entry : index.entries)

@@ -88,6 +88,11 @@ DatasetLayout detect_dataset_layout(const std::string& dir);
 // layout needs; every other problem goes to DatasetIndex::problems.
 DatasetIndex index_dataset(const std::string& dir, const DatasetIndexOptions& options = {});
 
+// The label file of one mesh as the generic layout finds it: beside the mesh
+// (<stem>.face.txt, .vertex.txt, .txt, .seg, .labels, the first that exists)
+// or in a labels/, segs/ or seg/ folder beside it; nullopt when there is none.
+std::optional<LabelSource> find_labels_beside(const std::string& mesh_path, LabelKind forced = LabelKind::kAuto);
+
 // The entries of one split ("train", "test", or "all"), in index order.
 // Throws InputError naming the dataset when the split has none.
 std::vector<DatasetEntry> split_entries(const DatasetIndex& index, const std::string& split);

@@ -24,5 +24,6 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings);
 void add_segment_command(CLI::App& app, const RuntimeSettings& settings);
 void add_subdivide_command(CLI::App& app);
 void add_perturb_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace patchseg::tools

@@ -11,6 +11,7 @@
 #include "host/core/error.hpp"
 #include "host/core/file_context.hpp"
 #include "host/dataset/body_part_label.hpp"
+#include "pipeline/result_page.hpp"
 #include "pipeline/segmentation_files.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/segment_options.hpp"
@@ -25,11 +26,13 @@ struct SegmentArgs {
   pipeline::SegmentOptions classification;
   int image_size = 512;
   bool no_png = false;
+  bool html = false;
 };
 
 void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::check_segmentation_output(a.out);
+  if (a.html) pipeline::check_result_page_scripts({});
   const ValidatedMesh mesh = load_mesh(a.mesh);
   // Components and vertices in no face are reported once, by what the body left out.
   for (const MeshIssue& issue : mesh.issues) {
@@ -64,6 +67,9 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   }
 
   pipeline::write_segmentation_files(a.out, mesh, s, {!a.no_png, a.image_size});
+  if (a.html)
+    pipeline::write_result_page(pipeline::companion_path(a.out, ".html"),
+                                {pipeline::segment_result(a.mesh, a.out, mesh, s)});
 
   std::array<int, kNumBodyParts> counts{};
   for (const int l : s.face_labels) ++counts[body_part_slot(l)];
@@ -79,6 +85,7 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
     std::cout << " " << body_part_name(l) << " " << counts[body_part_slot(l)] << ";";
   std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + pipeline::companion_path(a.out, ".png"))
+            << (a.html ? ", " + pipeline::companion_path(a.out, ".html") : "")
             << " and the label files " << pipeline::companion_path(a.out, ".{vertex,face,confidence}.txt") << "\n";
 }
 
@@ -108,6 +115,7 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
+  cmd->add_flag("--html", a->html, "Also write OUT.html, a page with the mesh in 3D (patchseg report)");
   cmd->add_option("--min-component-share", a->classification.body.min_component_share,
                   "Connected components of less area than this share of the largest are debris, labelled "
                   "from the nearest point of the body (docs/METHOD.md, \"The body of a raw mesh\")")
