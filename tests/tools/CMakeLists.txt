@@ -113,3 +113,9 @@ endif()
 add_test(NAME cli:scan_repair
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan_repair_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/scan_repair ${scan_sizes})
+
+# The result page (patchseg report, segment --html) in headless Chromium:
+# drawn without an error, every part in its legend colour, bad input refused.
+add_test(NAME cli:result_page
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/result_page_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/result_page)
