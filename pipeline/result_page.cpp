@@ -41,8 +41,7 @@ std::string base64(const std::string& bytes) {
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
     const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
     std::uint32_t word = 0;
-    for (std::size_t k = 0; k < 3; ++k)
-      word = (word << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 3; ++k) word = (word << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
     for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(word >> (18 - 6 * k)) & 63] : '=';
   }
   return out;
@@ -108,11 +107,20 @@ std::string html_escaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -190,7 +198,8 @@ nlohmann::json score_json(const MeshScore& score, const std::string& truth) {
 nlohmann::json mesh_json(const SegmentResult& r) {
   const int nv = r.mesh.num_vertices();
   const int nf = r.mesh.num_faces();
-  if (r.face_labels.size() != static_cast<std::size_t>(nf) || r.vertex_confidence.size() != static_cast<std::size_t>(nv))
+  if (r.face_labels.size() != static_cast<std::size_t>(nf) ||
+      r.vertex_confidence.size() != static_cast<std::size_t>(nv))
     throw Error(r.path + ": " + std::to_string(r.face_labels.size()) + " face labels and " +
                 std::to_string(r.vertex_confidence.size()) + " confidences for " + std::to_string(nf) + " faces and " +
                 std::to_string(nv) + " vertices");
@@ -248,8 +257,8 @@ nlohmann::json mesh_json(const SegmentResult& r) {
 std::vector<int> checked_labels(const std::string& path, std::size_t count, const std::string& element) {
   std::vector<int> labels = read_label_file(path, true);
   if (labels.size() != count)
-    throw InputError(path, std::to_string(labels.size()) + " labels, but the mesh has " + std::to_string(count) + " " +
-                               element);
+    throw InputError(
+        path, std::to_string(labels.size()) + " labels, but the mesh has " + std::to_string(count) + " " + element);
   return labels;
 }
 
@@ -331,7 +340,8 @@ void read_folder(const fs::path& folder, SegmentResultSet& set) {
     if (fs::exists(companion_path(ply.string(), ".face.txt")))
       set.results.push_back(read_segment_result(ply.string()));
     else
-      set.notes.push_back(ply.string() + ": no " + fs::path(companion_path(ply.string(), ".face.txt")).filename().string() +
+      set.notes.push_back(ply.string() + ": no " +
+                          fs::path(companion_path(ply.string(), ".face.txt")).filename().string() +
                           " beside it, so no segment output; left out");
   }
   if (set.results.size() == first)
@@ -416,13 +426,13 @@ ResultPage build_result_page(const std::vector<SegmentResult>& results, const Re
   if (!scores.empty()) {
     page.summary = summarize_scores(scores);
     const DatasetScore& s = *page.summary;
-    summary = {{"meshes", s.num_meshes},
-               {"area_accuracy", s.mean_area_accuracy},
-               {"face_accuracy", s.mean_face_accuracy},
-               {"vertex_accuracy",
-                s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy) : nlohmann::json(nullptr)},
-               {"iou", iou_json(s.iou)},
-               {"mean_iou", finite_or_null(s.mean_iou)}};
+    summary = {
+        {"meshes", s.num_meshes},
+        {"area_accuracy", s.mean_area_accuracy},
+        {"face_accuracy", s.mean_face_accuracy},
+        {"vertex_accuracy", s.mean_vertex_accuracy ? nlohmann::json(*s.mean_vertex_accuracy) : nlohmann::json(nullptr)},
+        {"iou", iou_json(s.iou)},
+        {"mean_iou", finite_or_null(s.mean_iou)}};
   }
   nlohmann::json parts = nlohmann::json::array();
   for (const int label : legend_labels()) {
@@ -438,8 +448,8 @@ ResultPage build_result_page(const std::vector<SegmentResult>& results, const Re
   }
   nlohmann::json run = nlohmann::json::array();
   for (const auto& [key, value] : options.run) run.push_back({key, value});
-  const nlohmann::json data = {{"parts", parts}, {"confidence_colors", colors}, {"run", run},   {"meshes", meshes},
-                               {"summary", summary}, {"notes", page.notes}};
+  const nlohmann::json data = {{"parts", parts},   {"confidence_colors", colors}, {"run", run},
+                               {"meshes", meshes}, {"summary", summary},          {"notes", page.notes}};
 
   const auto& templates = page_templates();
   const auto found = templates.find("result_page.html");

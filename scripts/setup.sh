@@ -15,6 +15,8 @@ packages=(
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
   clang-format  # tests/layout/check_format.sh
   python3  # tests/tools: the scan generator and JSON checks
+  libjs-three  # three.js r111, inlined into the result page (patchseg report, segment --html)
+  chromium  # tests/tools/result_page_test.sh: the result page in a headless browser
 )
 
 missing=()

@@ -85,8 +85,8 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
     std::cout << " " << body_part_name(l) << " " << counts[body_part_slot(l)] << ";";
   std::cout << "\nwrote " << a.out << (a.no_png ? "" : ", " + pipeline::companion_path(a.out, ".png"))
-            << (a.html ? ", " + pipeline::companion_path(a.out, ".html") : "")
-            << " and the label files " << pipeline::companion_path(a.out, ".{vertex,face,confidence}.txt") << "\n";
+            << (a.html ? ", " + pipeline::companion_path(a.out, ".html") : "") << " and the label files "
+            << pipeline::companion_path(a.out, ".{vertex,face,confidence}.txt") << "\n";
 }
 
 }  // namespace
