@@ -458,13 +458,15 @@ ResultPage build_result_page(const std::vector<SegmentResult>& results, const Re
   // Placeholders filled in the template's order, each once, so that no
   // inserted text is searched for the next one.
   const std::string head = html_escaped(options.title);
+  // A file name that is not UTF-8 shows U+FFFD in the page rather than failing it.
+  const std::string json = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::size_t from = 0;
   for (const auto& [placeholder, value] :
        std::vector<std::pair<std::string, std::string>>{{"@@TITLE@@", head},
                                                         {"@@THREE_JS@@", inline_script(three)},
                                                         {"@@ORBIT_CONTROLS_JS@@", inline_script(orbit_controls)},
                                                         {"@@TITLE@@", head},
-                                                        {"@@DATA@@", inline_script(data.dump())}}) {
+                                                        {"@@DATA@@", inline_script(json)}}) {
     const std::size_t at = page.html.find(placeholder, from);
     if (at == std::string::npos) throw Error("the result page template lacks " + placeholder);
     page.html.replace(at, placeholder.size(), value);
