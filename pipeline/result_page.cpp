@@ -281,6 +281,17 @@ SegmentResult read_segment_result(const std::string& ply) {
   return r;
 }
 
+// File system questions answered false on an error (a folder that cannot be read) rather than thrown.
+bool exists_quietly(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
+bool regular_file_quietly(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
 bool same_file(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return fs::equivalent(a, b, ec);
@@ -307,7 +318,7 @@ void read_summary(const fs::path& file, SegmentResultSet& set, std::size_t first
   const fs::path folder = file.parent_path();
   const auto as_path = [&](const std::string& text) {
     const fs::path p(text);
-    return p.is_absolute() || fs::exists(p) ? p : folder / p;
+    return p.is_absolute() || exists_quietly(p) ? p : folder / p;
   };
   const std::function<void(const nlohmann::json&)> visit = [&](const nlohmann::json& node) {
     if (node.is_object()) {
@@ -319,8 +330,7 @@ void read_summary(const fs::path& file, SegmentResultSet& set, std::size_t first
         if (!std::any_of(strings.begin(), strings.end(), [&](const fs::path& p) { return same_file(p, r.path); }))
           continue;
         for (const fs::path& p : strings) {
-          std::error_code ec;
-          if (is_mesh_file(p.string()) && fs::is_regular_file(p, ec) && !same_file(p, r.path)) r.input = p.string();
+          if (is_mesh_file(p.string()) && regular_file_quietly(p) && !same_file(p, r.path)) r.input = p.string();
         }
       }
     }
@@ -333,11 +343,13 @@ void read_summary(const fs::path& file, SegmentResultSet& set, std::size_t first
 void read_folder(const fs::path& folder, SegmentResultSet& set) {
   const std::size_t first = set.results.size();
   std::vector<fs::path> plys;
-  for (const auto& item : fs::directory_iterator(folder))
-    if (item.is_regular_file() && item.path().extension() == ".ply") plys.push_back(item.path());
+  std::error_code ec;
+  for (fs::directory_iterator item(folder, ec), end; !ec && item != end; item.increment(ec))
+    if (item->path().extension() == ".ply" && regular_file_quietly(item->path())) plys.push_back(item->path());
+  if (ec) throw InputError(folder.string(), "cannot list the folder: " + ec.message());
   std::sort(plys.begin(), plys.end());
   for (const fs::path& ply : plys) {
-    if (fs::exists(companion_path(ply.string(), ".face.txt")))
+    if (exists_quietly(companion_path(ply.string(), ".face.txt")))
       set.results.push_back(read_segment_result(ply.string()));
     else
       set.notes.push_back(ply.string() + ": no " +
@@ -346,7 +358,7 @@ void read_folder(const fs::path& folder, SegmentResultSet& set) {
   }
   if (set.results.size() == first)
     throw InputError(folder.string(), "holds no segment output (OUT.ply with OUT.face.txt beside it)");
-  if (fs::exists(folder / "summary.json")) read_summary(folder / "summary.json", set, first);
+  if (exists_quietly(folder / "summary.json")) read_summary(folder / "summary.json", set, first);
 }
 
 }  // namespace
@@ -367,11 +379,12 @@ SegmentResult segment_result(const std::string& input, const std::string& out, c
 SegmentResultSet read_segment_results(const std::vector<std::string>& paths) {
   SegmentResultSet set;
   for (const std::string& path : paths) {
-    if (fs::is_directory(path))
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
       read_folder(path, set);
     else if (fs::path(path).extension() == ".ply")
       set.results.push_back(read_segment_result(path));
-    else if (!fs::exists(path))
+    else if (!fs::exists(path, ec))
       throw InputError(path, "no such file or folder");
     else
       throw InputError(path, "not a segment output (a .ply written by patchseg segment) nor a folder of them");
@@ -383,7 +396,7 @@ SegmentResultSet read_segment_results(const std::vector<std::string>& paths) {
 
 void check_result_page_scripts(const ResultPageOptions& options) {
   for (const fs::path& path : script_paths(options))
-    if (!fs::is_regular_file(path)) read_script(path);  // throws, naming the file
+    if (!regular_file_quietly(path)) read_script(path);  // throws, naming the file
 }
 
 ResultPage build_result_page(const std::vector<SegmentResult>& results, const ResultPageOptions& options) {
