@@ -132,16 +132,21 @@ if [ "$throughput_only" -eq 0 ]; then
   # Each evaluation beside the ceiling of its tessellation: the vertex ground truth voted back to faces.
   run evaluate_test "$patchseg" evaluate --dataset "$data" --model "$model" --json
   run evaluate_test_majority "$patchseg" evaluate --dataset "$data" --model "$model" --face-vote majority --json
+  # The paper's pipeline: the majority vote of unsmoothed per-vertex labels.
+  paper=(--face-vote majority --smoothing 0)
+  run evaluate_test_paper "$patchseg" evaluate --dataset "$data" --model "$model" "${paper[@]}" --json
   run ceiling_test "$patchseg" dataset "$data" --ceiling --json
   for levels in 1 2; do
     run "subdivide_$levels" "$patchseg" subdivide --dataset "$data" --levels "$levels" --out "$work/subdivided_$levels"
     run "evaluate_subdivided_$levels" "$patchseg" evaluate --dataset "$work/subdivided_$levels" --model "$model" --json
     run "ceiling_subdivided_$levels" "$patchseg" dataset "$work/subdivided_$levels" --ceiling --json
   done
+  run evaluate_subdivided_2_paper "$patchseg" evaluate --dataset "$work/subdivided_2" --model "$model" "${paper[@]}" --json
   # Remeshed: subdivided once, then simplified back to the input's vertex count (new connectivity).
   run remeshed "$patchseg" subdivide --dataset "$data" --levels 1 --remesh 1 --out "$work/remeshed"
   run evaluate_remeshed "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" --json
   run ceiling_remeshed "$patchseg" dataset "$work/remeshed" --ceiling --json
+  run evaluate_remeshed_paper "$patchseg" evaluate --dataset "$work/remeshed" --model "$model" "${paper[@]}" --json
   raw_scans
   # End to end on one ~12k-vertex mesh: the first test mesh after two subdivisions.
   mesh="$(ls "$work"/subdivided_2/test/*.obj | sort -V | head -n 1)"

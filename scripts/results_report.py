@@ -54,11 +54,20 @@ def accuracy_section(work, name, title):
     m = e["mean"]
     area = m["confusion_area"]
     lines = [f"### {title}", "", f"`{command(work, name)}`; ceiling: `{command(work, ceiling_name)}`", "",
-             "| meshes | area-weighted % (Eq. 5) | face % | vertex % | mean IoU % | ceiling % (area-weighted) |",
-             "| --- | --- | --- | --- | --- | --- |",
+             "| meshes | area-weighted % (Eq. 5) | face % | vertex % | mean IoU % | ceiling % (area-weighted) | "
+             "impossible islands % |",
+             "| --- | --- | --- | --- | --- | --- | --- |",
              f"| {m['meshes']} | {pct(m['area_accuracy'])} | {pct(m['face_accuracy'])} | "
-             f"{pct(m['vertex_accuracy'])} | {pct(m['mean_iou'])} | {test_split_ceiling(work, ceiling_name)} |", "",
-             "| part | IoU % | recall % (area) |", "| --- | --- | --- |"]
+             f"{pct(m['vertex_accuracy'])} | {pct(m['mean_iou'])} | {test_split_ceiling(work, ceiling_name)} | "
+             f"{pct(m['impossible_island_share'])} |", ""]
+    paper_name = name + "_paper"
+    if os.path.exists(os.path.join(work, paper_name + ".out")):
+        p = json.loads(read(work, paper_name + ".out"))["mean"]
+        lines += [f"The paper's pipeline (the majority vote of unsmoothed vertex labels, no stage after it; "
+                  f"`{command(work, paper_name)}`): {pct(p['area_accuracy'])}% area-weighted, "
+                  f"{pct(p['face_accuracy'])}% of the faces, impossible islands {pct(p['impossible_island_share'])}% "
+                  "of the area.", ""]
+    lines += ["| part | IoU % | recall % (area) |", "| --- | --- | --- |"]
     for c, part in enumerate(PARTS):
         row = sum(area[c])
         recall = area[c][c] / row if row > 0 else None
