@@ -14,6 +14,8 @@ target_sources(patchseg_pipeline PRIVATE
   model_inputs.cpp
   cache_sample_source.cpp
   segmenter.cpp
+  mesh_features.cpp
+  mesh_geodesic.cpp
   training_run.cpp
   preprocess_dataset.cpp
   evaluation.cpp

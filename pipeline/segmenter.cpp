@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <utility>
 
 #include "host/core/error.hpp"
@@ -162,6 +163,32 @@ Segmentation Segmenter::segment(const ValidatedMesh& mesh, const SegmentOptions&
   take_vertex_labels(result);
   result.body = body.counts;
   return result;
+}
+
+void check_model_files(const std::vector<std::string>& paths) {
+  for (const std::string& path : paths) {
+    if (!std::filesystem::exists(path))
+      throw InputError(path, "no such model (train one with patchseg train, or pass --model)");
+  }
+}
+
+std::vector<std::string> mesh_warnings(const ValidatedMesh& mesh) {
+  std::vector<std::string> lines;
+  for (const MeshIssue& issue : mesh.issues) {
+    if (issue.problem != MeshProblem::kIsolatedVertex && issue.problem != MeshProblem::kSeveralComponents)
+      lines.push_back(describe(issue));
+  }
+  return lines;
+}
+
+std::string body_warning(const BodyCounts& body, bool label_left_out) {
+  if (!body.complete())
+    return "warning: " + describe_left_out(body, label_left_out
+                                                     ? "took the labels of the nearest point of the body surface"
+                                                     : "left unlabelled (label 0)");
+  if (body.components > 1)
+    return "warning: the body is " + std::to_string(body.components) + " components, segmented together";
+  return {};
 }
 
 }  // namespace patchseg::pipeline

@@ -118,4 +118,16 @@ class Segmenter {
   std::vector<Member> members_;
 };
 
+// Throws InputError naming the first of `paths` that does not exist (before a
+// device is opened or a mesh read).
+void check_model_files(const std::vector<std::string>& paths);
+
+// What a segmentation warns of, one line each: the mesh's validation issues
+// (vertices in no face and several components aside: body_warning reports
+// what became of them) ...
+std::vector<std::string> mesh_warnings(const ValidatedMesh& mesh);
+// ... and the parts left out of the body and their labels, or that the body
+// is several components segmented together; empty when neither.
+std::string body_warning(const BodyCounts& body, bool label_left_out);
+
 }  // namespace patchseg::pipeline

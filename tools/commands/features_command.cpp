@@ -6,20 +6,18 @@
 // optionally one channel rendered on the body (front and back views side by side).
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "host/core/error.hpp"
-#include "host/core/file_context.hpp"
 #include "host/descriptors/npy_writer.hpp"
 #include "host/descriptors/shape_descriptors.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/render/colormap.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
-#include "pipeline/body_mesh.hpp"
+#include "pipeline/mesh_features.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
 
@@ -105,23 +103,17 @@ void add_features_command(CLI::App& app) {
     options.curvature.smoothing_length = args->curvature_smoothing;
     options.curvature.taubin_steps = args->curvature_taubin;
     const ValidatedMesh mesh = load_mesh(args->mesh);
-    const pipeline::BodyMesh body = pipeline::extract_body(mesh);
-    const ShapeDescriptors d = naming_file(args->mesh, [&] { return compute_shape_descriptors(body.mesh, options); });
-    if (!body.counts.complete()) {
-      std::cerr << "patchseg: " << args->mesh
-                << ": warning: " << pipeline::describe_left_out(body.counts, "left without descriptors (NaN rows)")
-                << "\n";
+    const pipeline::MeshFeatures features = pipeline::mesh_features(mesh, options);
+    const ShapeDescriptors& d = features.descriptors;
+    if (!features.body.counts.complete()) {
+      std::cerr << "patchseg: " << args->mesh << ": warning: "
+                << pipeline::describe_left_out(features.body.counts, "left without descriptors (NaN rows)") << "\n";
     }
     if (!args->out.empty()) {
-      // A row per vertex of the file; NaN where the body has no vertex.
-      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows =
-          Eigen::MatrixXf::Constant(mesh.input.num_vertices(), d.values.cols(), std::nanf(""));
-      for (std::size_t v = 0; v < body.input_vertex.size(); ++v)
-        rows.row(body.input_vertex[v]) = d.values.row(static_cast<Eigen::Index>(v));
-      write_npy_float32(args->out, rows.data(), static_cast<std::size_t>(rows.rows()),
-                        static_cast<std::size_t>(rows.cols()));
+      write_npy_float32(args->out, features.rows.data(), static_cast<std::size_t>(features.rows.rows()),
+                        static_cast<std::size_t>(features.rows.cols()));
     }
-    if (!args->png.empty()) render_channel(body.mesh, d, args->channel, args->png);
+    if (!args->png.empty()) render_channel(features.body.mesh, d, args->channel, args->png);
     std::cerr << "features: " << mesh.input.num_vertices() << " vertices (" << d.values.rows() << " in the body) x "
               << d.num_channels() << " channels (" << FeatureSet::parse(args->set).letters() << ")\n";
   });

@@ -4,18 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include "host/core/atomic_file.hpp"
-#include "host/core/error.hpp"
-#include "host/core/file_context.hpp"
-#include "host/core/message_text.hpp"
-#include "host/geodesic/ich_geodesic.hpp"
 #include "host/mesh/mesh_validation.hpp"
+#include "pipeline/mesh_geodesic.hpp"
 #include "tools/commands/commands.hpp"
 
 namespace patchseg::tools {
@@ -55,15 +50,9 @@ void add_geodesic_command(CLI::App& app) {
       ->required();
   cmd->callback([args] {
     const ValidatedMesh mesh = load_mesh(args->mesh);
-    const int nv = mesh.working.num_vertices();
-    if (args->source < 0 || args->source >= nv)
-      throw UsageError("--source " + std::to_string(args->source) + " is not a vertex of " + args->mesh +
-                       ", which has " + count_of(nv, "vertex", "vertices") + " (numbered 0 to " +
-                       std::to_string(nv - 1) + ")");
     GeodesicOptions options;
     options.max_distance = args->radius;
-    const GeodesicResult result =
-        naming_file(args->mesh, [&] { return ich_geodesic(mesh.working, args->source, options); });
+    const GeodesicResult result = pipeline::mesh_geodesic(mesh, args->source, options);
     write_distances(args->out, result.distance);
   });
 }

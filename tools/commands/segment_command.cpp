@@ -3,7 +3,6 @@
 // (pipeline/segmentation_files.hpp).
 
 #include <chrono>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -31,17 +30,10 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   pipeline::check_segmentation_output(a.out);
   const ValidatedMesh mesh = load_mesh(a.mesh);
-  // Components and vertices in no face are reported once, by what the body left out.
-  for (const MeshIssue& issue : mesh.issues) {
-    if (issue.problem != MeshProblem::kIsolatedVertex && issue.problem != MeshProblem::kSeveralComponents)
-      std::cerr << "patchseg: " << a.mesh << ": " << describe(issue) << "\n";
-  }
+  for (const std::string& line : pipeline::mesh_warnings(mesh))
+    std::cerr << "patchseg: " << a.mesh << ": " << line << "\n";
   const std::vector<std::string> models = a.models.empty() ? std::vector{default_model_path(settings)} : a.models;
-  for (const std::string& path : models) {
-    if (!std::filesystem::exists(path)) {
-      throw InputError(path, "no such model (train one with patchseg train, or pass --model)");
-    }
-  }
+  pipeline::check_model_files(models);
   cl::DeviceContext context = cl::DeviceContext::from_options(settings.device_options(a.device));
   pipeline::Segmenter segmenter(context, models);
 
@@ -52,16 +44,8 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
     std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
   const pipeline::Segmentation s = segmenter.segment(mesh, options);
-  if (!s.body.complete()) {
-    std::cerr << "patchseg: " << a.mesh << ": warning: "
-              << pipeline::describe_left_out(s.body, options.label_left_out
-                                                         ? "took the labels of the nearest point of the body surface"
-                                                         : "left unlabelled (label 0)")
-              << "\n";
-  } else if (s.body.components > 1) {
-    std::cerr << "patchseg: " << a.mesh << ": warning: the body is " << s.body.components
-              << " components, segmented together\n";
-  }
+  const std::string body_warning = pipeline::body_warning(s.body, options.label_left_out);
+  if (!body_warning.empty()) std::cerr << "patchseg: " << a.mesh << ": " << body_warning << "\n";
 
   pipeline::write_segmentation_files(a.out, mesh, s, {!a.no_png, a.image_size});
 
