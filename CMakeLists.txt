@@ -15,6 +15,7 @@ option(PATCHSEG_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP
 option(PATCHSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PATCHSEG_FUZZ
   "Build the libFuzzer targets of tests/fuzz (clang only; every target instrumented for fuzzing, ASan and UBSan)" OFF)
+option(PATCHSEG_BUILD_PYTHON "Build the patchseg Python module (python/; pip install . turns it on)" OFF)
 option(PATCHSEG_KERNELS_FROM_DISK
   "Read OpenCL sources from the source tree at run time instead of the embedded copies" OFF)
 
@@ -43,9 +44,12 @@ add_subdirectory(host)
 add_subdirectory(nn)
 add_subdirectory(pipeline)
 # tools/ also holds the settings library of every entry point (the tests' and
-# benchmarks' mains), built whenever any of them is.
-if(PATCHSEG_BUILD_TOOLS OR PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS)
+# benchmarks' mains, the Python module), built whenever any of them is.
+if(PATCHSEG_BUILD_TOOLS OR PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS OR PATCHSEG_BUILD_PYTHON)
   add_subdirectory(tools)
+endif()
+if(PATCHSEG_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS)
   add_subdirectory(tests/support)

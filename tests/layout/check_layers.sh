@@ -24,6 +24,8 @@ allowed() {
 
 allowed nn host/core/ host/cl/ nn/
 allowed pipeline host/ nn/ pipeline/
+# The Python module is an entry point: it reads the environment as tools/ does.
+allowed python host/ nn/ pipeline/ python/ tools/runtime_settings
 # host/, as linked in host/*/CMakeLists.txt.
 allowed host/core host/core/
 allowed host/mesh host/core/ host/mesh/
