@@ -7,5 +7,7 @@ patchseg_add_test(test_pipeline SOURCES
   model_inputs_test.cpp
   segmenter_test.cpp
   dataset_copies_test.cpp
+  mesh_features_test.cpp
+  mesh_geodesic_test.cpp
   LIBS PatchSeg::pipeline
 )
