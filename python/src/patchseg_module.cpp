@@ -138,6 +138,7 @@ ValidatedMesh mesh_of_arrays(const VertexArray& vertices, const FaceArray& faces
     }
     soup.polygons.push_back(std::move(polygon));
   }
+  nb::gil_scoped_release unlocked;
   return validate_mesh(soup, name);
 }
 
@@ -158,11 +159,11 @@ std::vector<T> values_of(const ElementArray<T>& array) {
 }
 
 void warn(const std::string& path, const std::string& line) {
-  if (PyErr_WarnEx(PyExc_UserWarning, (path + ": " + line).c_str(), 2) != 0) throw nb::python_error();
+  if (PyErr_WarnEx(PyExc_UserWarning, (path + ": " + line).c_str(), 1) != 0) throw nb::python_error();
 }
 
-// A Python callback, called from a computation running without the GIL; a
-// pending Ctrl-C stops the computation there as well.
+// Raises the exception of a pending signal (Ctrl-C): called back, with the
+// GIL, by computations that run without it, so that they can be stopped.
 void check_signals() {
   if (PyErr_CheckSignals() != 0) throw nb::python_error();
 }
