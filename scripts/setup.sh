@@ -18,6 +18,7 @@ packages=(
   python3  # tests/tools: the scan generator and JSON checks
   libjs-three  # three.js r111, inlined into the result page (patchseg report, segment --html)
   chromium  # tests/tools/result_page_test.sh: the result page in a headless browser
+  python3-venv python3-dev ccache  # scripts/test.sh: the Python module, pip install . in a venv
 )
 
 missing=()

@@ -8,5 +8,7 @@ patchseg_add_test(test_pipeline SOURCES
   segmenter_test.cpp
   dataset_copies_test.cpp
   result_page_test.cpp
+  mesh_features_test.cpp
+  mesh_geodesic_test.cpp
   LIBS PatchSeg::pipeline nlohmann_json::nlohmann_json
 )
