@@ -52,6 +52,17 @@ inline void add_classification_options(CLI::App& command, pipeline::SegmentOptio
           "direction (average: left and right limbs are mirror images; twice the inference time)")
       ->check(CLI::IsMember({"off", "average"}))
       ->default_str(nn::to_string(options.mirror));
+  command.add_option_function<std::string>(
+      "--part-graph",
+      [&options](const std::string& path) { options.part_boundaries = PartBoundaryCosts::read(path); },
+      "Label the faces on the body's part graph, boundaries weighed by the costs in FILE (patchseg dataset "
+      "--part-boundaries; docs/METHOD.md, \"The part graph\"; with --face-vote probability)");
+  command
+      .add_option("--part-graph-weight", options.part_graph.boundary_weight,
+                  "With --part-graph: the weight of the boundaries against the probabilities (0: the most "
+                  "probable labels)")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
 }
 
 }  // namespace patchseg::tools
