@@ -25,12 +25,14 @@ using PredictionSource = std::function<std::optional<MeshPrediction>(const Label
 PredictionSource files_in(const EvaluationOptions& args) {
   const LabelKind kind = parse_label_kind(args.pred_kind);
   return [kind, &args](const LabeledMesh& truth) -> std::optional<MeshPrediction> {
-    const auto file = find_prediction_file(args.pred, truth.entry.name);
+    const auto file = find_prediction_file(args.pred, truth.entry.name, kind);
     if (!file) {
       if (args.allow_missing) return std::nullopt;
       const std::string& n = truth.entry.name;
-      throw InputError(args.pred, "no prediction file for mesh " + truth.entry.mesh_path + " (looked for " + n +
-                                      ".vertex.txt, " + n + ".face.txt and " + n + ".txt; --allow-missing skips it)");
+      const std::string looked_for = kind == LabelKind::kAuto ? n + ".vertex.txt, " + n + ".face.txt and " + n + ".txt"
+                                                              : n + "." + to_string(kind) + ".txt and " + n + ".txt";
+      throw InputError(args.pred, "no prediction file for mesh " + truth.entry.mesh_path + " (looked for " +
+                                      looked_for + "; --allow-missing skips it)");
     }
     return read_prediction_file(*file, truth, kind);
   };

@@ -32,9 +32,16 @@ void check_segmentation_output(const std::string& out) {
   if (std::filesystem::path(out).extension() != ".ply") {
     throw InputError(out, "the output must be a .ply file (it carries colours and labels)");
   }
+  // The folder is made when the files are written; a file in its way fails now, before any work.
   const std::filesystem::path folder = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(folder)) {
-    throw InputError(out, "the folder " + folder.string() + " does not exist");
+  std::error_code ec;
+  for (std::filesystem::path above = folder; !above.empty(); above = above.parent_path()) {
+    if (std::filesystem::exists(above, ec)) {
+      if (!std::filesystem::is_directory(above, ec))
+        throw InputError(out, "cannot make the folder " + folder.string() + ": " + above.string() + " is a file");
+      break;
+    }
+    if (above == above.parent_path()) break;
   }
 }
 

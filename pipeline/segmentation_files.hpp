@@ -21,8 +21,9 @@ struct SegmentationFileOptions {
   int image_size = 512;  // pixels per view
 };
 
-// `out` must end in .ply and its folder exist (InputError naming `out`
-// otherwise; checked by check_segmentation_output before any work).
+// `out` must end in .ply and its folder exist or be possible to make (no file
+// in its way; InputError naming `out` otherwise, checked by
+// check_segmentation_output before any work); a missing folder is made.
 void check_segmentation_output(const std::string& out);
 void write_segmentation_files(const std::string& out, const ValidatedMesh& mesh, const Segmentation& segmentation,
                               const SegmentationFileOptions& options = {});

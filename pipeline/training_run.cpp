@@ -155,7 +155,7 @@ void apply_recipe(TrainingRunOptions& options) {
   if (options.width == 0) options.width = r.width;
   if (options.epochs == 0) options.epochs = r.epochs;
   if (options.samples_per_class < 0) options.samples_per_class = r.samples_per_class;
-  if (options.lr_start == 0) options.lr_start = r.lr_start;
+  if (options.lr_start == 0) options.lr_start = options.init.empty() ? r.lr_start : kFineTuningLrStart;
   if (options.lr_end == 0) options.lr_end = r.lr_end;
 }
 

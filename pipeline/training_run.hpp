@@ -34,6 +34,9 @@ struct Recipe {
 // paper: full width, 200 epochs of 5000 samples per label, 1e-3 -> 1e-9.
 inline constexpr Recipe kCpuRecipe{0.25, 40, 4000, 1e-2, 1e-5};
 inline constexpr Recipe kPaperRecipe{1.0, 200, 5000, 1e-3, 1e-9};
+// The first learning rate of a run started from a trained model (init) when
+// none is given: the recipe's 1e-2 would throw the trained weights far away.
+inline constexpr double kFineTuningLrStart = 1e-3;
 
 struct TrainingRunOptions {
   std::vector<std::string> caches;  // their training splits are pooled (same preprocess options)
@@ -57,8 +60,8 @@ struct TrainingRunOptions {
   std::size_t progress_every = 50;
 };
 
-// Fills the options left unset from the named recipe; throws Error on an
-// unknown recipe.
+// Fills the options left unset from the named recipe (lr_start with init:
+// kFineTuningLrStart); throws Error on an unknown recipe.
 void apply_recipe(TrainingRunOptions& options);
 
 // The options that define a run, as run.json records them: one key per

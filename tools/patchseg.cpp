@@ -4,7 +4,8 @@
 // of range, an unknown PATCHSEG_* value); 3 bad input: a file that cannot be
 // read, is malformed, or holds a mesh the method cannot process (too
 // degenerate, too large for the memory), the message naming the file; 4 an
-// OpenCL device problem, naming the device; 1 only for a bug.
+// OpenCL device problem, naming the device; 1 only for a bug. A batch of
+// `segment` exits with the code of the first mesh that failed, after the rest.
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -23,6 +24,14 @@ int main(int argc, char** argv) {
     // The environment, read once (tools/runtime_settings.hpp lists the variables).
     const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
     patchseg::tools::apply_runtime_settings(settings);
+    // Given before or after the verb; set before the verb's command runs.
+    app.fallthrough();
+    app.add_flag_callback(
+        "--verbose", [&settings] { patchseg::tools::apply_runtime_settings(settings, true); },
+        "Also print the OpenCL compiler's diagnostics of the kernels (always kept in " +
+            (settings.build_log.empty() ? std::string("no file: neither XDG_CACHE_HOME nor HOME is set")
+                                        : settings.build_log) +
+            ")");
     patchseg::tools::add_info_command(app);
     patchseg::tools::add_mannequin_command(app);
     patchseg::tools::add_geodesic_command(app);

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "host/cl/build_diagnostics.hpp"
 #include "host/core/bundled_data.hpp"
 #include "host/core/error.hpp"
 #include "host/core/trim.hpp"
@@ -38,6 +39,15 @@ cl::ClblastTuningLocations tuning_locations(const EnvironmentLookup& lookup) {
   return locations;
 }
 
+std::string build_log_path(const EnvironmentLookup& lookup) {
+  const std::string cache_home = value_of(lookup, "XDG_CACHE_HOME");
+  const std::string home = value_of(lookup, "HOME");
+  const std::filesystem::path cache =
+      !cache_home.empty() ? std::filesystem::path(cache_home)
+                          : (!home.empty() ? std::filesystem::path(home) / ".cache" : std::filesystem::path());
+  return cache.empty() ? std::string() : (cache / "patchseg" / "opencl_build.log").string();
+}
+
 }  // namespace
 
 cl::DeviceOptions RuntimeSettings::device_options(const std::string& option) const {
@@ -62,13 +72,15 @@ RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup) {
   settings.conv_algorithm = choice_of(lookup, "PATCHSEG_CONV", nn::ConvAlgorithm::kAuto, nn::parse_conv_algorithm);
   settings.model = value_of(lookup, "PATCHSEG_MODEL");
   settings.openblas_coretype = value_of(lookup, "OPENBLAS_CORETYPE");
+  settings.build_log = build_log_path(lookup);
   return settings;
 }
 
-void apply_runtime_settings(const RuntimeSettings& settings) {
+void apply_runtime_settings(const RuntimeSettings& settings, bool verbose) {
   nn::set_gemm_backend(settings.gemm_backend);
   nn::set_conv_algorithm(settings.conv_algorithm);
   nn::select_openblas_kernels(settings.openblas_coretype);
+  cl::set_build_diagnostics({settings.build_log, verbose});
 }
 
 std::string default_model_path(const RuntimeSettings& settings) {

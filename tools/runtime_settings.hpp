@@ -13,6 +13,10 @@
 //                        when PATCHSEG_TUNING_DIR is unset:
 //                        $XDG_DATA_HOME/patchseg/tuning, else
 //                        $HOME/.local/share/patchseg/tuning
+//   XDG_CACHE_HOME, HOME the log of the OpenCL compiler's diagnostics
+//                        (host/cl/build_diagnostics.hpp):
+//                        $XDG_CACHE_HOME/patchseg/opencl_build.log, else
+//                        $HOME/.cache/patchseg/opencl_build.log
 //   PATCHSEG_GEMM        GEMM backend: auto (default), clblast, host (nn/gemm.hpp)
 //   PATCHSEG_CONV        convolution algorithm: auto (default), im2col, winograd,
 //                        winograd2x2, direct (nn/layers/conv3x3.hpp)
@@ -41,6 +45,7 @@ struct RuntimeSettings {
   nn::ConvAlgorithm conv_algorithm = nn::ConvAlgorithm::kAuto;  // PATCHSEG_CONV
   std::string model;                                            // PATCHSEG_MODEL; "" = the bundled model
   std::string openblas_coretype;                                // OPENBLAS_CORETYPE; "" = unset
+  std::string build_log;  // the compiler diagnostics' log; "" = none kept (neither variable set)
 
   // The device a command uses: `option` (its --device) when not blank, else
   // PATCHSEG_DEVICE.
@@ -59,9 +64,11 @@ std::optional<std::string> process_environment(const std::string& name);
 RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup = process_environment);
 
 // The process-wide parts, once at start, before any GEMM: sets the GEMM
-// backend and the convolution algorithm and selects the OpenBLAS kernels
-// (nn::select_openblas_kernels with the user's OPENBLAS_CORETYPE).
-void apply_runtime_settings(const RuntimeSettings& settings);
+// backend and the convolution algorithm, selects the OpenBLAS kernels
+// (nn::select_openblas_kernels with the user's OPENBLAS_CORETYPE) and sends
+// the OpenCL compiler's diagnostics to the build log, echoed to stderr when
+// `verbose` (cl::set_build_diagnostics).
+void apply_runtime_settings(const RuntimeSettings& settings, bool verbose = false);
 
 // The model `segment` uses without --model: PATCHSEG_MODEL when set, else the
 // bundled share/patchseg/models/default.psm beside the executable. Throws

@@ -6,6 +6,7 @@ patchseg_host_module(cl
     device_selection.cpp
     device_context.cpp
     program_cache.cpp
+    build_diagnostics.cpp
     smoke_kernel.cpp
     clblast_tuning.cpp
     clblast_tuner_output.cpp

@@ -1,5 +1,6 @@
 #include "host/cl/program_cache.hpp"
 
+#include "host/cl/build_diagnostics.hpp"
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/fnv1a.hpp"
@@ -12,20 +13,17 @@ std::uint64_t source_hash(const std::string& text) { return fnv1a64(text.data(),
                             const std::string& options, const std::string& label) {
   ::cl::Program program = PATCHSEG_CL_CHECK(::cl::Program(context, source));
   cl_int status = CL_SUCCESS;
-  try {
-    status = program.build(std::vector<::cl::Device>{device}, options.c_str());
-  } catch (const ::cl::BuildError& e) {
-    status = e.err();
-  } catch (const ::cl::Error& e) {
-    status = e.err();
-  }
-  if (status != CL_SUCCESS) {
-    std::string log;
+  std::string log = build_with_diagnostics(program, device, options, label, [&] {
     try {
-      log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
-    } catch (const ::cl::Error&) {
-      log = "(no build log available)";
+      status = program.build(std::vector<::cl::Device>{device}, options.c_str());
+    } catch (const ::cl::BuildError& e) {
+      status = e.err();
+    } catch (const ::cl::Error& e) {
+      status = e.err();
     }
+  });
+  if (status != CL_SUCCESS) {
+    if (log.empty()) log = "(no build log available)";
     std::string device_name;
     try {
       device_name = device.getInfo<CL_DEVICE_NAME>();

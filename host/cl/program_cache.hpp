@@ -24,8 +24,9 @@ inline constexpr const char* kDefaultBuildOptions = "-cl-std=CL1.2";
 // 64-bit FNV-1a of a string.
 std::uint64_t source_hash(const std::string& text);
 
-// Builds `source` for one device; throws DeviceError carrying the device name,
-// the options and the full build log when compilation fails.
+// Builds `source` for one device, the compiler's diagnostics kept in the build
+// log file (host/cl/build_diagnostics.hpp); throws DeviceError carrying the
+// device name, the options and the full build log when compilation fails.
 // `label` names the source in messages (its kernel file path).
 ::cl::Program build_program(const ::cl::Context& context, const ::cl::Device& device, const std::string& source,
                             const std::string& options, const std::string& label);

@@ -32,8 +32,13 @@ void remove_stale_temporaries(const std::filesystem::path& target) {
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const std::filesystem::path target(path);
-  if (target.has_parent_path() && !std::filesystem::is_directory(target.parent_path()))
-    throw InputError(path, "the folder " + target.parent_path().string() + " does not exist");
+  if (target.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(target.parent_path(), ec);
+    if (ec || !std::filesystem::is_directory(target.parent_path()))
+      throw InputError(path, "cannot make the folder " + target.parent_path().string() +
+                                 (ec ? ": " + ec.message() : ": a file of that name is in the way"));
+  }
   remove_stale_temporaries(target);
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   try {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/core/message_text.hpp"
 #include "host/core/trim.hpp"
@@ -87,10 +88,9 @@ std::vector<SoftLabel> read_soft_label_file(const std::string& path) {
 }
 
 void write_label_file(const std::string& path, const std::vector<int>& labels) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "cannot write label file");
-  for (int label : labels) out << label << '\n';
-  if (!out) throw InputError(path, "write failed");
+  write_file_atomically(path, [&](std::ostream& out) {
+    for (int label : labels) out << label << '\n';
+  });
 }
 
 }  // namespace patchseg

@@ -10,7 +10,7 @@
 
 namespace patchseg {
 
-std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name) {
+std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name, LabelKind wanted) {
   namespace fs = std::filesystem;
   const fs::path base(dir);
   PredictionFile file;
@@ -19,6 +19,7 @@ std::optional<PredictionFile> find_prediction_file(const std::string& dir, const
   if (fs::is_regular_file(confidence, ec)) file.confidence_path = confidence.string();
   for (const auto& [suffix, kind] : {std::pair{".vertex.txt", LabelKind::kVertex},
                                      std::pair{".face.txt", LabelKind::kFace}, std::pair{".txt", LabelKind::kAuto}}) {
+    if (wanted != LabelKind::kAuto && kind != LabelKind::kAuto && kind != wanted) continue;
     const fs::path path = base / (name + suffix);
     if (fs::is_regular_file(path, ec)) {
       file.path = path.string();

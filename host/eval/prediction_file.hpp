@@ -12,7 +12,8 @@
 // The first of .vertex.txt, .face.txt, .txt that exists is read; a
 // .face.txt beside a .vertex.txt (as `patchseg segment` writes them) is read
 // too, unless a kind is asked for: its labels are then scored as they are,
-// and the vertex labels give the vertex accuracy.
+// and the vertex labels give the vertex accuracy. Asked for a kind, the file
+// of that kind is read (.vertex.txt or .face.txt, else .txt).
 
 #include <optional>
 #include <string>
@@ -30,8 +31,10 @@ struct PredictionFile {
   std::string face_path;              // the .face.txt beside a .vertex.txt, or empty
 };
 
-// The prediction file of entry `name` in `dir`, or nullopt when there is none.
-std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name);
+// The prediction file of entry `name` in `dir` (of `kind`, unless kAuto), or
+// nullopt when there is none.
+std::optional<PredictionFile> find_prediction_file(const std::string& dir, const std::string& name,
+                                                   LabelKind kind = LabelKind::kAuto);
 
 // Reads `file` as a prediction for `truth`'s mesh. `kind` overrides file.kind
 // (and leaves file.face_path unread) unless it is kAuto. Throws InputError

@@ -7,7 +7,8 @@
 
 namespace patchseg {
 
-// Throws InputError naming `path` when the file cannot be written.
+// Written atomically, its folder made when missing; throws InputError naming
+// `path` when the file cannot be written.
 void write_png(const RgbImage& image, const std::string& path);
 
 }  // namespace patchseg

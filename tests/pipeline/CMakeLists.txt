@@ -7,5 +7,6 @@ patchseg_add_test(test_pipeline SOURCES
   model_inputs_test.cpp
   segmenter_test.cpp
   dataset_copies_test.cpp
+  training_run_test.cpp
   LIBS PatchSeg::pipeline
 )

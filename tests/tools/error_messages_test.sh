@@ -116,10 +116,14 @@ else
 fi
 
 # --- Outputs that cannot be written: exit 3 naming the output.
-expect 3 "$work/no_folder/g.txt" "does not exist" geodesic "$work/good.obj" --source 0 --out "$work/no_folder/g.txt"
+# A missing output folder is made; a file where it must go is refused.
+expect 0 "" geodesic "$work/good.obj" --source 0 --out "$work/new_folder/g.txt"
+[ -s "$work/new_folder/g.txt" ] || fail "geodesic --out did not make its folder"
+: > "$work/a_file"
+expect 3 "$work/a_file/g.txt" "cannot make the folder" geodesic "$work/good.obj" --source 0 --out "$work/a_file/g.txt"
 expect 3 "/proc/f.npy" "cannot create" features "$work/good.obj" --set C --out /proc/f.npy
-expect 3 "$work/no_folder/s.ply" "does not exist" segment "$work/good.obj" -o "$work/no_folder/s.ply"
-expect 3 "$work/no_folder/p.png" "cannot open for writing" patch "$work/good.obj" --vertex 0 --out "$work/no_folder/p.png"
+expect 3 "$work/a_file/s.ply" "cannot make the folder .*a_file is a file" segment "$work/good.obj" -o "$work/a_file/s.ply"
+expect 3 "$work/a_file/p.png" "cannot make the folder" patch "$work/good.obj" --vertex 0 --out "$work/a_file/p.png"
 
 # --- Label and prediction files holding unprintable bytes, and wrong counts.
 d="$work/in/dataset"

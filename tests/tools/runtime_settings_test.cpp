@@ -73,6 +73,11 @@ TEST_CASE("runtime settings: every variable is read", "[tools][settings]") {
   // XDG_DATA_HOME, when set, holds the per-user store instead of ~/.local/share.
   const RuntimeSettings xdg = read_runtime_settings(environment({{"HOME", "/home/u"}, {"XDG_DATA_HOME", "/xdg"}}));
   CHECK(xdg.tuning.per_user_dir == "/xdg/patchseg/tuning");
+  // The compiler diagnostics' log: in XDG_CACHE_HOME, else ~/.cache.
+  CHECK(s.build_log == "/home/u/.cache/patchseg/opencl_build.log");
+  CHECK(read_runtime_settings(environment({{"HOME", "/home/u"}, {"XDG_CACHE_HOME", "/c"}})).build_log ==
+        "/c/patchseg/opencl_build.log");
+  CHECK(read_runtime_settings(environment({})).build_log.empty());
   for (const char* name : {"auto", "clblast", "host"}) {
     CHECK(patchseg::nn::gemm_backend_name(read_runtime_settings(environment({{"PATCHSEG_GEMM", name}})).gemm_backend) ==
           std::string(name));

@@ -64,7 +64,8 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   cmd->add_option("--init", a->init,
                   "Start from this trained model's weights (fine-tuning; its width, and caches made with its "
                   "preprocess options: preprocess --like MODEL) instead of a random initialization; the "
-                  "optimizer, learning-rate curve and epochs start afresh");
+                  "optimizer, learning-rate curve and epochs start afresh, the curve at 1e-3 unless --lr-start "
+                  "is given");
   cmd->add_option("--recipe", a->recipe,
                   "Defaults: cpu (width 0.25, 40 epochs, 4000 samples/label, lr 1e-2 -> 1e-5) or "
                   "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
@@ -75,7 +76,8 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   cmd->add_option("--samples-per-class", a->samples_per_class,
                   "Samples drawn per label each epoch, 0 = every sample (recipe's if not given)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--lr-start", a->lr_start, "First learning rate (recipe's if not given)")->check(CLI::PositiveNumber);
+  cmd->add_option("--lr-start", a->lr_start, "First learning rate (recipe's if not given; 1e-3 with --init)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--lr-end", a->lr_end, "Last learning rate (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--schedule", a->schedule, "Learning-rate curve: exponential, linear, constant")
       ->check(CLI::IsMember({"exponential", "linear", "constant"}))

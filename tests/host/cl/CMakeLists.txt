@@ -2,6 +2,7 @@ patchseg_add_test(test_host_cl SOURCES
   cl_check_test.cpp
   device_selection_test.cpp
   program_cache_test.cpp
+  build_diagnostics_test.cpp
   buffer_test.cpp
   smoke_kernel_test.cpp
 )

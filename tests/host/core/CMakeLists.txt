@@ -3,4 +3,5 @@ patchseg_add_test(test_core SOURCES
   named_values_test.cpp
   bundled_data_test.cpp
   message_text_test.cpp
+  atomic_file_test.cpp
 )

@@ -139,6 +139,30 @@ TEST_CASE("a face file beside a vertex file gives the face labels", "[eval][pred
   CHECK_THROWS_AS(patchseg::read_prediction_file(*file, truth), patchseg::InputError);
 }
 
+TEST_CASE("a kind asked for chooses the file of that kind", "[eval][prediction]") {
+  PredictionDir dir("kind");
+  const auto truth = load("maron", "shrec__16");
+  const std::vector<int> vertex_labels{6, 6, 6, 6, 6, 7};
+  const std::vector<int> face_labels(static_cast<std::size_t>(truth.mesh.input.num_faces()), 7);
+  dir.write("p.vertex.txt", lines(vertex_labels));
+  dir.write("p.face.txt", lines(face_labels));
+  const auto faces = patchseg::find_prediction_file(dir.path.string(), "p", patchseg::LabelKind::kFace);
+  REQUIRE(faces.has_value());
+  CHECK(faces->path == (dir.path / "p.face.txt").string());
+  const auto face_prediction = patchseg::read_prediction_file(*faces, truth, patchseg::LabelKind::kFace);
+  CHECK(face_prediction.face_labels.values() == face_labels);
+  CHECK(face_prediction.vertex_labels.empty());
+  const auto vertices = patchseg::find_prediction_file(dir.path.string(), "p", patchseg::LabelKind::kVertex);
+  REQUIRE(vertices.has_value());
+  CHECK(vertices->path == (dir.path / "p.vertex.txt").string());
+  // Without a file of the kind, <name>.txt is read; a file of the other kind is not.
+  fs::remove(dir.path / "p.face.txt");
+  CHECK_FALSE(patchseg::find_prediction_file(dir.path.string(), "p", patchseg::LabelKind::kFace).has_value());
+  dir.write("p.txt", lines(face_labels));
+  CHECK(patchseg::find_prediction_file(dir.path.string(), "p", patchseg::LabelKind::kFace)->path ==
+        (dir.path / "p.txt").string());
+}
+
 TEST_CASE("face files of a polygon mesh: one label per polygon or per triangle", "[eval][prediction]") {
   using Catch::Matchers::Contains;
   PredictionDir dir("polygons");

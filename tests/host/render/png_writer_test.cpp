@@ -39,6 +39,11 @@ TEST_CASE("a written PNG reads back pixel for pixel", "[render]") {
   CHECK(back.pixels == image.pixels);
 }
 
-TEST_CASE("writing a PNG to a missing folder throws InputError", "[render]") {
-  CHECK_THROWS_AS(write_png(RgbImage(2, 2), "/nonexistent-folder/x.png"), InputError);
+TEST_CASE("a PNG's missing folder is made; a file in its way throws InputError", "[render]") {
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "patchseg_png_writer_test_folder";
+  std::filesystem::remove_all(root);
+  write_png(RgbImage(2, 2), (root / "made" / "x.png").string());
+  CHECK(read_png((root / "made" / "x.png").string()).width == 2);
+  CHECK_THROWS_AS(write_png(RgbImage(2, 2), (root / "made" / "x.png" / "y.png").string()), InputError);
+  std::filesystem::remove_all(root);
 }
