@@ -7,6 +7,7 @@ find_package(Spectra REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)  # host/render: text in the pictures (libfreetype-dev)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 # OpenBLAS: the GEMMs of CPU devices (nn/gemm.hpp) and the benchmarks' peer.

@@ -19,6 +19,7 @@ target_sources(patchseg_pipeline PRIVATE
   evaluation.cpp
   dataset_report.cpp
   segmentation_files.cpp
+  segment_batch.cpp
   dataset_copies.cpp
   patch_figure.cpp
   mesh_report.cpp

@@ -1,5 +1,6 @@
 #include "pipeline/segmentation_files.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 
@@ -8,18 +9,27 @@
 #include "host/dataset/body_part_label.hpp"
 #include "host/dataset/label_file.hpp"
 #include "host/mesh/mesh_writer.hpp"
+#include "host/render/color_legend.hpp"
 #include "host/render/mesh_renderer.hpp"
 #include "host/render/png_writer.hpp"
 
 namespace patchseg::pipeline {
 namespace {
 
+// The front and the back, above a legend of the parts' colours (with
+// "unlabelled" where faces were left label 0).
 void write_pictures(const TriangleMesh& mesh, const FaceData<int>& face_labels, int size, const std::string& path) {
   FaceData<Rgb> colors(mesh.num_faces());
   for (int f = 0; f < mesh.num_faces(); ++f) colors[f] = body_part_color(face_labels[f]);
   MeshRenderOptions options;
   options.width = options.height = size;
-  write_png(render_side_by_side(mesh, colors, upright_front_view(mesh), upright_back_view(mesh), options), path);
+  std::vector<LegendEntry> legend;
+  for (int l = kFirstBodyPart; l < kFirstBodyPart + kNumBodyParts; ++l)
+    legend.push_back({body_part_name(l), body_part_color(l)});
+  if (std::any_of(face_labels.begin(), face_labels.end(), [](int l) { return !is_body_part_label(l); }))
+    legend.push_back({"unlabelled", body_part_color(0)});
+  const RgbImage views = render_side_by_side(mesh, colors, upright_front_view(mesh), upright_back_view(mesh), options);
+  write_png(with_color_legend(views, legend, std::clamp(size / 36, 10, 28)), path);
 }
 
 }  // namespace

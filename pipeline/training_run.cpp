@@ -17,6 +17,7 @@
 #include "host/core/json_problem.hpp"
 #include "host/render/curve_plot.hpp"
 #include "host/render/png_writer.hpp"
+#include "host/render/text.hpp"
 #include "nn/checkpoint.hpp"
 #include "pipeline/cache_sample_source.hpp"
 #include "pipeline/model_inputs.hpp"
@@ -60,9 +61,20 @@ void write_curves(const RunFiles& files) {
     validation_accuracy.push_back(r.validated ? r.validation_accuracy : missing);
   }
   const Rgb train{31, 119, 180}, validation{214, 39, 40};
-  const std::vector<CurvePanel> panels = {{{{loss, train}, {validation_loss, validation}}, false},
-                                          {{{accuracy, train}, {validation_accuracy, validation}}, true}};
-  write_png(plot_curves(panels), files.curves.string());
+  CurvePanel loss_panel{{{loss, train, "loss, training"}, {validation_loss, validation, "loss, validation"}},
+                        "Loss",
+                        "epoch",
+                        "cross-entropy loss (log scale)",
+                        false,
+                        true};
+  CurvePanel accuracy_panel{
+      {{accuracy, train, "accuracy, training"}, {validation_accuracy, validation, "accuracy, validation"}},
+      "Accuracy",
+      "epoch",
+      "share of samples right",
+      true,
+      false};
+  write_png(plot_curves({loss_panel, accuracy_panel}), files.curves.string());
 }
 
 // `word` as one POSIX shell word: single-quoted unless it is plain.
@@ -280,6 +292,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   t.on_progress = callbacks.on_progress;
   BestEpoch best = read_best(files.best);
   std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
+  if (!text_available() && callbacks.on_message) callbacks.on_message(std::string("curves.png: ") + kMissingFontAdvice);
   t.on_epoch = [&](const nn::EpochRecord& r) {
     write_curves(files);
     // Without validation meshes model.psm follows the latest epoch, the end of the

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libspectra-dev libopenmesh-dev
   catch2 libcli11-dev nlohmann-json3-dev
   libpng-dev
+  libfreetype-dev fonts-dejavu-core  # host/render: text in the pictures (DejaVu Sans found at run time)
   libcgal-dev libopenblas-dev
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
   clang-format  # tests/layout/check_format.sh

@@ -8,5 +8,6 @@ patchseg_add_test(test_pipeline SOURCES
   segmenter_test.cpp
   dataset_copies_test.cpp
   training_run_test.cpp
+  segment_batch_test.cpp
   LIBS PatchSeg::pipeline
 )

@@ -113,3 +113,10 @@ endif()
 add_test(NAME cli:scan_repair
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan_repair_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/scan_repair ${scan_sizes})
+
+# segment over files and folders with --out-dir: past a malformed mesh (exit 3
+# at the end), summary.json, evaluate --pred-kind face on its files, output
+# folders made, compiler diagnostics in the build log (shown with --verbose).
+add_test(NAME cli:segment_batch
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/segment_batch_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/segment_batch)
