@@ -117,7 +117,7 @@ fi
 
 # --- Outputs that cannot be written: exit 3 naming the output.
 # A missing output folder is made; a file where it must go is refused.
-expect 0 "" geodesic "$work/good.obj" --source 0 --out "$work/new_folder/g.txt"
+expect 0 "" "" geodesic "$work/good.obj" --source 0 --out "$work/new_folder/g.txt"
 [ -s "$work/new_folder/g.txt" ] || fail "geodesic --out did not make its folder"
 : > "$work/a_file"
 expect 3 "$work/a_file/g.txt" "cannot make the folder" geodesic "$work/good.obj" --source 0 --out "$work/a_file/g.txt"
