@@ -4,8 +4,8 @@
 // of range, an unknown PATCHSEG_* value); 3 bad input: a file that cannot be
 // read, is malformed, or holds a mesh the method cannot process (too
 // degenerate, too large for the memory), the message naming the file; 4 an
-// OpenCL device problem, naming the device; 1 only for a bug. A batch of
-// `segment` exits with the code of the first mesh that failed, after the rest.
+// OpenCL device problem, naming the device; 1 only for a bug. `segment
+// --out-dir` segments the other meshes past one that fails, then exits 3.
 
 #include <CLI/CLI.hpp>
 #include <exception>
