@@ -5,8 +5,6 @@
 #include <exception>
 #include <filesystem>
 #include <map>
-#include <memory>
-#include <new>
 #include <nlohmann/json.hpp>
 
 #include "host/cl/device_context.hpp"

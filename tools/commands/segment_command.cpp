@@ -4,8 +4,8 @@
 // DIR: every mesh, the model loaded once, with DIR/summary.json
 // (pipeline/segment_batch.hpp).
 
+#include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
