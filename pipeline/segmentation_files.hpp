@@ -19,10 +19,12 @@ namespace patchseg::pipeline {
 struct SegmentationFileOptions {
   bool picture = true;   // write OUT.png
   int image_size = 512;  // pixels per view
+  bool page = false;     // write OUT.html, the result page (pipeline/result_page.hpp)
 };
 
-// `out` must end in .ply and its folder exist (InputError naming `out`
-// otherwise; checked by check_segmentation_output before any work).
+// `out` must end in .ply and its folder exist or be possible to make (no file
+// in its way; InputError naming `out` otherwise, checked by
+// check_segmentation_output before any work); a missing folder is made.
 void check_segmentation_output(const std::string& out);
 void write_segmentation_files(const std::string& out, const ValidatedMesh& mesh, const Segmentation& segmentation,
                               const SegmentationFileOptions& options = {});

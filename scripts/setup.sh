@@ -12,6 +12,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev
   libpng-dev
   libmaxflow-dev  # minimum cuts of the part-graph labelling
+  libfreetype-dev fonts-dejavu-core  # host/render: text in the pictures (DejaVu Sans found at run time)
   libcgal-dev libopenblas-dev
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
   clang-format  # tests/layout/check_format.sh

@@ -10,5 +10,7 @@ patchseg_add_test(test_pipeline SOURCES
   result_page_test.cpp
   mesh_features_test.cpp
   mesh_geodesic_test.cpp
+  training_run_test.cpp
+  segment_batch_test.cpp
   LIBS PatchSeg::pipeline nlohmann_json::nlohmann_json
 )

@@ -126,3 +126,9 @@ add_test(NAME cli:scan_repair
 add_test(NAME cli:result_page
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/result_page_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/result_page)
+# segment over files and folders with --out-dir: past a malformed mesh (exit 3
+# at the end), summary.json, evaluate --pred-kind face on its files, output
+# folders made, compiler diagnostics in the build log (shown with --verbose).
+add_test(NAME cli:segment_batch
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/segment_batch_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/segment_batch)
