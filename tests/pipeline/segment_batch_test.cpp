@@ -66,5 +66,5 @@ TEST_CASE("a batch refuses inputs it cannot use, naming them", "[pipeline][segme
   CHECK_THROWS_WITH(patchseg::pipeline::batch_outputs({(in.path / "empty").string()}, out),
                     Catch::Contains("holds no mesh file"));
   CHECK_THROWS_WITH(patchseg::pipeline::batch_outputs({notes}, out), Catch::Contains("not a mesh file"));
-  CHECK_THROWS_AS(patchseg::pipeline::check_models_exist({missing}), patchseg::InputError);
+  CHECK_THROWS_AS(patchseg::pipeline::check_model_files({missing}), patchseg::InputError);
 }
