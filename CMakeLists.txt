@@ -15,6 +15,7 @@ option(PATCHSEG_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP
 option(PATCHSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PATCHSEG_FUZZ
   "Build the libFuzzer targets of tests/fuzz (clang only; every target instrumented for fuzzing, ASan and UBSan)" OFF)
+option(PATCHSEG_BUILD_API "Build libpatchseg, the public C++ API (include/patchseg/patchseg.hpp)" ON)
 option(PATCHSEG_KERNELS_FROM_DISK
   "Read OpenCL sources from the source tree at run time instead of the embedded copies" OFF)
 
@@ -34,6 +35,15 @@ if(PATCHSEG_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every library may end up in the shared libpatchseg (api/). Our symbols are
+# never interposed, so calls inside a library stay direct and inlinable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PatchSegDependencies)
 include(PatchSegEmbedKernels)
@@ -43,9 +53,12 @@ add_subdirectory(host)
 add_subdirectory(nn)
 add_subdirectory(pipeline)
 # tools/ also holds the settings library of every entry point (the tests' and
-# benchmarks' mains), built whenever any of them is.
-if(PATCHSEG_BUILD_TOOLS OR PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS)
+# benchmarks' mains, the API), built whenever any of them is.
+if(PATCHSEG_BUILD_TOOLS OR PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS OR PATCHSEG_BUILD_API)
   add_subdirectory(tools)
+endif()
+if(PATCHSEG_BUILD_API)
+  add_subdirectory(api)
 endif()
 if(PATCHSEG_BUILD_TESTS OR PATCHSEG_BUILD_BENCHMARKS)
   add_subdirectory(tests/support)
@@ -60,3 +73,19 @@ endif()
 if(PATCHSEG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# The Debian package of the install (cpack -G DEB in the build folder):
+# library dependencies from dpkg-shlibdeps, and an OpenCL driver, PoCL's CPU
+# device unless the machine has another.
+set(CPACK_PACKAGE_NAME patchseg)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Body-part segmentation of 3D human meshes (deep patch-based)")
+set(CPACK_PACKAGE_CONTACT "PatchSeg maintainers")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "pocl-opencl-icd | opencl-icd")
+include(CPack)

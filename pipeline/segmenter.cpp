@@ -31,6 +31,15 @@ void take_vertex_labels(Segmentation& s) {
 
 }  // namespace
 
+std::string body_warning(const BodyCounts& body, bool label_left_out) {
+  if (!body.complete()) {
+    return describe_left_out(body, label_left_out ? "took the labels of the nearest point of the body surface"
+                                                  : "left unlabelled (label 0)");
+  }
+  if (body.components > 1) return "the body is " + std::to_string(body.components) + " components, segmented together";
+  return "";
+}
+
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
   const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
   ModelInputs inputs = model_inputs(checkpoint, path);

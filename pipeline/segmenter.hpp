@@ -76,6 +76,11 @@ struct Segmentation {
   int classified_vertices = 0;          // vertices of the mesh classified (after any simplification)
 };
 
+// The warning about a segmentation's body: what was left out of it and what
+// became of it (SegmentOptions::label_left_out), or the pieces of a body of several
+// components; empty when there is none.
+std::string body_warning(const BodyCounts& body, bool label_left_out);
+
 class Segmenter {
  public:
   // Reads the model checkpoints (InputError naming one that is damaged, of

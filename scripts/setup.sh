@@ -15,6 +15,7 @@ packages=(
   clang libclang-rt-14-dev libomp-dev  # scripts/fuzz.sh: libFuzzer and clang's OpenMP
   clang-format  # tests/layout/check_format.sh
   python3  # tests/tools: the scan generator and JSON checks
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps for the dependencies, file to find the ELF files
 )
 
 missing=()

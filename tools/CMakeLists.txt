@@ -21,6 +21,7 @@ foreach(file default.psm default.json)
   list(APPEND bundled_models ${PATCHSEG_BUNDLED_DATA_DIR}/models/${file})
 endforeach()
 add_custom_target(patchseg_bundled_models ALL DEPENDS ${bundled_models})
+install(FILES ${bundled_models} DESTINATION share/patchseg/models)
 
 if(NOT PATCHSEG_BUILD_TOOLS)
   return()
@@ -49,3 +50,4 @@ target_link_libraries(patchseg PRIVATE PatchSeg::pipeline PatchSeg::runtime_sett
 target_include_directories(patchseg PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(patchseg)
 add_dependencies(patchseg patchseg_bundled_models)
+install(TARGETS patchseg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$1"
 command -v clang-format > /dev/null || { echo "check_format: clang-format is not installed (scripts/setup.sh)"; exit 1; }
-mapfile -t files < <(find host nn pipeline tools tests benchmarks kernels \
+mapfile -t files < <(find host nn pipeline tools api include examples tests benchmarks kernels \
   \( -path tests/data -o -path tests/fuzz/corpus -o -path tests/fuzz/regressions \) -prune -o \
   -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.cl' \) -print | sort)
 echo "check_format: ${#files[@]} files"

@@ -24,6 +24,8 @@ allowed() {
 
 allowed nn host/core/ host/cl/ nn/
 allowed pipeline host/ nn/ pipeline/
+# api/, the public API: an entry point like tools/, reading the environment through its settings.
+allowed api host/ nn/ pipeline/ tools/runtime_settings.hpp
 # host/, as linked in host/*/CMakeLists.txt.
 allowed host/core host/core/
 allowed host/mesh host/core/ host/mesh/

@@ -113,3 +113,11 @@ endif()
 add_test(NAME cli:scan_repair
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan_repair_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/scan_repair ${scan_sizes})
+
+# The install, examples/ built against it as a user's project, both programs
+# run with the source and build trees hidden, and the .deb (as root).
+# Instrumented builds are left out: the example would need the sanitizers' runtime.
+if(PATCHSEG_BUILD_API AND NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
+  add_test(NAME cli:install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli:install PROPERTIES RESOURCE_LOCK system_packages)
+endif()

@@ -52,16 +52,8 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
     std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
   const pipeline::Segmentation s = segmenter.segment(mesh, options);
-  if (!s.body.complete()) {
-    std::cerr << "patchseg: " << a.mesh << ": warning: "
-              << pipeline::describe_left_out(s.body, options.label_left_out
-                                                         ? "took the labels of the nearest point of the body surface"
-                                                         : "left unlabelled (label 0)")
-              << "\n";
-  } else if (s.body.components > 1) {
-    std::cerr << "patchseg: " << a.mesh << ": warning: the body is " << s.body.components
-              << " components, segmented together\n";
-  }
+  if (const std::string warning = pipeline::body_warning(s.body, options.label_left_out); !warning.empty())
+    std::cerr << "patchseg: " << a.mesh << ": warning: " << warning << "\n";
 
   pipeline::write_segmentation_files(a.out, mesh, s, {!a.no_png, a.image_size});
 
