@@ -77,6 +77,9 @@ endif()
 # The Debian package of the install (cpack -G DEB in the build folder):
 # library dependencies from dpkg-shlibdeps, and an OpenCL driver, PoCL's CPU
 # device unless the machine has another.
+# Installing (and cpack, which installs first) copies what is built and builds nothing more,
+# so packaging the executable and the library does not wait for the tests and benchmarks.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 set(CPACK_PACKAGE_NAME patchseg)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Body-part segmentation of 3D human meshes (deep patch-based)")
 set(CPACK_PACKAGE_CONTACT "PatchSeg maintainers")

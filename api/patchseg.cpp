@@ -46,14 +46,19 @@ decltype(auto) translating_errors(Work&& work) {
   }
 }
 
-// The file of this library (libpatchseg.so), as the dynamic loader found it.
+// The file of this library, links resolved: the loader may have found it
+// through one (/lib/libpatchseg.so.0 is /usr/lib/libpatchseg.so.0.1.0 on
+// Debian, where /lib links to /usr/lib).
 std::filesystem::path library_file() {
   static const char kAnchor = 0;
   Dl_info info{};
   if (dladdr(&kAnchor, &info) == 0 || info.dli_fname == nullptr) {
     throw patchseg::Error("cannot find the file of libpatchseg (dladdr)");
   }
-  return std::filesystem::absolute(info.dli_fname);
+  std::error_code ec;
+  const std::filesystem::path file = std::filesystem::canonical(info.dli_fname, ec);
+  if (ec) throw patchseg::Error(std::string("cannot resolve the file of libpatchseg, ") + info.dli_fname);
+  return file;
 }
 
 // The model without SegmenterOptions::models: PATCHSEG_MODEL, else the one

@@ -145,7 +145,6 @@ TEST_CASE("the API's labels are the pipeline's, and its files those segment writ
   REQUIRE(s.face_labels.size() == nf);
   REQUIRE(s.face_probabilities.size() == nf * classes);
   CHECK(s.classified_vertices <= 300);
-  CHECK(s.warnings.empty());
 
   const patchseg::ValidatedMesh validated = patchseg::load_mesh(api_test_figure());
   patchseg::pipeline::Segmenter pipeline(patchseg::testing::cl_test_device(), {model});
@@ -156,6 +155,8 @@ TEST_CASE("the API's labels are the pipeline's, and its files those segment writ
   CHECK(s.face_labels == expected.face_labels.values());
   CHECK(s.vertex_confidence == expected.vertex_confidence.values());
   CHECK(s.vertex_probabilities == expected.probabilities.values());
+  const std::string warning = patchseg::pipeline::body_warning(expected.body, pipeline_options.label_left_out);
+  CHECK(s.warnings == (warning.empty() ? std::vector<std::string>{} : std::vector{warning}));
   // Each face's row is the mean of its corners'.
   const std::vector<int> faces = mesh.faces();
   for (std::size_t f = 0; f < nf; f += 97) {

@@ -9,8 +9,9 @@
 #     mount namespace of its own, where one can be made), the installed
 #     `patchseg segment` and the example segment a generated mannequin from a
 #     folder outside both, and agree label for label;
-#  4. as root, the .deb that cpack makes installs with dpkg, segments the same
-#     mesh with /usr/bin/patchseg from that folder, and is removed again.
+#  4. as root, the .deb that cpack makes depends on the libraries and an OpenCL
+#     driver, installs with dpkg, segments the same mesh with /usr/bin/patchseg
+#     and with the example built against /usr from that folder, and is removed.
 set -euo pipefail
 unset PATCHSEG_MODEL PATCHSEG_DEVICE
 build="$(realpath "$1")"
@@ -106,6 +107,15 @@ dpkg -i "$deb" > "$work/dpkg.log" 2>&1 || { cat "$work/dpkg.log"; fail "dpkg -i"
 /usr/bin/patchseg segment figure.obj -o deb.ply > deb.log 2>&1 || { cat deb.log; fail "the packaged patchseg"; }
 grep -q "model /usr/share/patchseg/models/default.psm" deb.log || fail "the package's model: $(cat deb.log)"
 cmp -s cli.face.txt deb.face.txt || fail "the packaged patchseg gave other labels"
+# The example against the package's /usr: its library finds the model there too.
+cmake -S "$root/examples" -B "$work/example-deb" -DCMAKE_BUILD_TYPE=Release > "$work/example-deb.log" 2>&1 &&
+  cmake --build "$work/example-deb" >> "$work/example-deb.log" 2>&1 ||
+  { cat "$work/example-deb.log"; fail "examples/ did not build against the package"; }
+grep -q "PatchSeg_DIR:PATH=/usr/lib/cmake/PatchSeg" "$work/example-deb/CMakeCache.txt" ||
+  fail "examples/ did not find the package's /usr/lib/cmake/PatchSeg"
+"$work/example-deb/part_areas" figure.obj deb_api.ply > deb_api.log 2>&1 || { cat deb_api.log; fail "the example on /usr"; }
+grep -q "model /usr/share/patchseg/models/default.psm" deb_api.log || fail "the package's API model: $(cat deb_api.log)"
+cmp -s cli.face.txt deb_api.face.txt || fail "the example on the package gave other labels"
 dpkg -r patchseg > /dev/null
 [ ! -e /usr/bin/patchseg ] || fail "dpkg -r left /usr/bin/patchseg"
 echo "install test: ok ($(seconds))"
