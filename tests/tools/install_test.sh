@@ -102,7 +102,7 @@ for needed in libclblast ocl-icd-libopencl1 libopenblas 'pocl-opencl-icd | openc
   grep -qF "$needed" <<< "$depends" || fail "the .deb does not depend on $needed: $depends"
 done
 echo "deb: $(basename "$deb"), $(du -h "$deb" | cut -f1), Depends: $depends ($(seconds))"
-trap 'dpkg -r patchseg > /dev/null 2>&1 || true; rm -rf "$work"' EXIT
+trap 'dpkg -P patchseg > /dev/null 2>&1 || true; rm -rf "$work"' EXIT
 dpkg -i "$deb" > "$work/dpkg.log" 2>&1 || { cat "$work/dpkg.log"; fail "dpkg -i"; }
 /usr/bin/patchseg segment figure.obj -o deb.ply > deb.log 2>&1 || { cat deb.log; fail "the packaged patchseg"; }
 grep -q "model /usr/share/patchseg/models/default.psm" deb.log || fail "the package's model: $(cat deb.log)"
@@ -116,6 +116,6 @@ grep -q "PatchSeg_DIR:PATH=/usr/lib/cmake/PatchSeg" "$work/example-deb/CMakeCach
 "$work/example-deb/part_areas" figure.obj deb_api.ply > deb_api.log 2>&1 || { cat deb_api.log; fail "the example on /usr"; }
 grep -q "model /usr/share/patchseg/models/default.psm" deb_api.log || fail "the package's API model: $(cat deb_api.log)"
 cmp -s cli.face.txt deb_api.face.txt || fail "the example on the package gave other labels"
-dpkg -r patchseg > /dev/null
-[ ! -e /usr/bin/patchseg ] || fail "dpkg -r left /usr/bin/patchseg"
+dpkg -P patchseg > /dev/null
+[ ! -e /usr/bin/patchseg ] || fail "dpkg -P left /usr/bin/patchseg"
 echo "install test: ok ($(seconds))"
