@@ -20,6 +20,7 @@ packages=(
   libjs-three  # three.js r111, inlined into the result page (patchseg report, segment --html)
   chromium  # tests/tools/result_page_test.sh: the result page in a headless browser
   python3-venv python3-dev ccache  # scripts/test.sh: the Python module, pip install . in a venv
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps for the dependencies, file to find the ELF files
 )
 
 missing=()

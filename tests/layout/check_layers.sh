@@ -26,6 +26,8 @@ allowed nn host/core/ host/cl/ nn/
 allowed pipeline host/ nn/ pipeline/
 # The Python module is an entry point: it reads the environment as tools/ does.
 allowed python host/ nn/ pipeline/ python/ tools/runtime_settings
+# api/, the public API: an entry point like tools/, reading the environment through its settings.
+allowed api host/ nn/ pipeline/ tools/runtime_settings.hpp
 # host/, as linked in host/*/CMakeLists.txt.
 allowed host/core host/core/
 allowed host/mesh host/core/ host/mesh/
