@@ -155,7 +155,8 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
-  cmd->add_flag("--html", a->html, "Also write OUT.html beside each OUT.ply, a page with the mesh in 3D (patchseg report)");
+  cmd->add_flag("--html", a->html,
+                "Also write OUT.html beside each OUT.ply, a page with the mesh in 3D (patchseg report)");
   cmd->add_option("--min-component-share", a->classification.body.min_component_share,
                   "Connected components of less area than this share of the largest are debris, labelled "
                   "from the nearest point of the body (docs/METHOD.md, \"The body of a raw mesh\")")

@@ -53,8 +53,7 @@ inline void add_classification_options(CLI::App& command, pipeline::SegmentOptio
       ->check(CLI::IsMember({"off", "average"}))
       ->default_str(nn::to_string(options.mirror));
   command.add_option_function<std::string>(
-      "--part-graph",
-      [&options](const std::string& path) { options.part_boundaries = PartBoundaryCosts::read(path); },
+      "--part-graph", [&options](const std::string& path) { options.part_boundaries = PartBoundaryCosts::read(path); },
       "Label the faces on the body's part graph, boundaries weighed by the costs in FILE (patchseg dataset "
       "--part-boundaries; docs/METHOD.md, \"The part graph\"; with --face-vote probability)");
   command
