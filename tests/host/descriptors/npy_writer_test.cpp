@@ -43,7 +43,10 @@ TEST_CASE("write_npy_float32 writes header and data and leaves no temporary", "[
 }
 
 TEST_CASE("write_npy_float32 names the path when it cannot write", "[descriptors][npy]") {
-  const std::string path = "/nonexistent_patchseg_dir/out.npy";
+  // Its folder cannot be made: a file of that name is in the way.
+  const fs::path blocker = fs::temp_directory_path() / "patchseg_npy_writer_test_blocker";
+  std::ofstream(blocker) << "a file\n";
+  const std::string path = (blocker / "out.npy").string();
   const float x = 1.0f;
   CHECK_THROWS_WITH(write_npy_float32(path, &x, 1, 1), Catch::Contains(path));
 }

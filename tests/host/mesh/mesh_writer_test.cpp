@@ -77,5 +77,7 @@ TEST_CASE("attributes of the wrong size and unknown formats are refused, writing
   CHECK_THROWS_AS(write_mesh(path, mesh, a), Error);
   CHECK_THROWS_AS(write_mesh(written("refused.stl"), mesh), Error);
   CHECK_FALSE(std::ifstream(path).good());
-  CHECK_THROWS_AS(write_mesh(written("no_such_folder/mesh.obj"), mesh), InputError);
+  // A missing folder is made; a file standing where it would go is an input error.
+  std::ofstream(written("in_the_way")) << "a file\n";
+  CHECK_THROWS_AS(write_mesh(written("in_the_way/mesh.obj"), mesh), InputError);
 }
