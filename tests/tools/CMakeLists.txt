@@ -75,11 +75,15 @@ add_test(NAME cli:bundled_model
                  ${CMAKE_CURRENT_BINARY_DIR}/bundled_model)
 # The bundled model's accuracy on the benchmark's test meshes holds the figure
 # docs/RESULTS.md reports (within 0.3 point); skipped only without the data.
-add_test(NAME cli:bundled_model_accuracy
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_accuracy_test.sh $<TARGET_FILE:patchseg>
-                 ${PROJECT_SOURCE_DIR}/models/default.psm
-                 ${PROJECT_SOURCE_DIR}/../shared/data/human_seg ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
-set_tests_properties(cli:bundled_model_accuracy PROPERTIES SKIP_RETURN_CODE 77)
+# Instrumented builds leave it out: 18 meshes segmented under the sanitizers
+# take minutes and test no code the plain build does not.
+if(NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
+  add_test(NAME cli:bundled_model_accuracy
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundled_accuracy_test.sh $<TARGET_FILE:patchseg>
+                   ${PROJECT_SOURCE_DIR}/models/default.psm
+                   ${PROJECT_SOURCE_DIR}/../shared/data/human_seg ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
+  set_tests_properties(cli:bundled_model_accuracy PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 # An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
 add_test(NAME cli:unknown_gemm_backend
          COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_GEMM=cublas
