@@ -94,25 +94,31 @@ expect 3 equilateral.obj "nonzero eigenvalues .* are equal" features "$m/equilat
 # --- Not enough memory: a large figure read under a limit on the address
 # space just above what patchseg needs for a tiny mesh (one thread, so that
 # the thread pools' stacks do not count).
+# AddressSanitizer reserves terabytes of address space at start, so an
+# instrumented build cannot run under such a limit: the case is left out there.
 "$patchseg" mannequin -o "$m/large.obj" --cell-size 0.012 > /dev/null
 tiny="$(dirname "$0")/../data/mesh/tetrahedron.obj"
-limit=""
-for kib in 60000 80000 100000 120000 160000 200000; do
-  if (ulimit -v "$kib" && OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 "$patchseg" info "$tiny" > /dev/null 2>&1); then
-    limit=$((kib + 30000))
-    break
-  fi
-done
-if [ -z "$limit" ]; then
-  fail "patchseg info of a tetrahedron needs more than 200 MB of address space"
+if ldd "$patchseg" | grep -q libasan; then
+  echo "error messages: an instrumented build, the memory-limit case left out"
 else
-  printf '#!/usr/bin/env bash\nulimit -v %d && OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 exec %q "$@"\n' \
-    "$limit" "$patchseg" > "$work/limited.sh"
-  chmod +x "$work/limited.sh"
-  patchseg_unlimited="$patchseg"
-  patchseg="$work/limited.sh"
-  expect 3 large.obj "not enough memory to (read|validate) .*(MiB|GiB)" info "$m/large.obj"
-  patchseg="$patchseg_unlimited"
+  limit=""
+  for kib in 60000 80000 100000 120000 160000 200000; do
+    if (ulimit -v "$kib" && OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 "$patchseg" info "$tiny" > /dev/null 2>&1); then
+      limit=$((kib + 30000))
+      break
+    fi
+  done
+  if [ -z "$limit" ]; then
+    fail "patchseg info of a tetrahedron needs more than 200 MB of address space"
+  else
+    printf '#!/usr/bin/env bash\nulimit -v %d && OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 exec %q "$@"\n' \
+      "$limit" "$patchseg" > "$work/limited.sh"
+    chmod +x "$work/limited.sh"
+    patchseg_unlimited="$patchseg"
+    patchseg="$work/limited.sh"
+    expect 3 large.obj "not enough memory to (read|validate) .*(MiB|GiB)" info "$m/large.obj"
+    patchseg="$patchseg_unlimited"
+  fi
 fi
 
 # --- Outputs that cannot be written: exit 3 naming the output.

@@ -64,15 +64,17 @@ cmp "$work/one.face.txt" "$work/many.face.txt" || fail "chunked segmentation dif
 # evaluate --model scores the face labels segment writes (the probability vote
 # by default): segment's files through --pred score the same, and with
 # --face-vote majority both are the paper's vote of the vertex labels.
-accuracy_line() { "$patchseg" evaluate --dataset "$work/data" "$@" 2> /dev/null | grep "accuracy (Eq. 5"; }
+# Their diagnostics go to a log printed on a failure (under the sanitizers it
+# names a LeakSanitizer crash, which scripts/sanitize.sh then reruns).
+accuracy_line() { "$patchseg" evaluate --dataset "$work/data" "$@" 2>> "$work/evaluate.log" | grep "accuracy (Eq. 5"; }
 mkdir -p "$work/pred" "$work/pred_majority"
 cp "$work/one.vertex.txt" "$work/pred/pose9.vertex.txt"
 cp "$work/one.face.txt" "$work/pred/pose9.face.txt"
 cp "$work/one.vertex.txt" "$work/pred_majority/pose9.vertex.txt"
 [ "$(accuracy_line --model "$model")" = "$(accuracy_line --pred "$work/pred")" ] ||
-  fail "evaluate --model and segment's label files through --pred score differently"
+  { cat "$work/evaluate.log" >&2; fail "evaluate --model and segment's label files through --pred score differently"; }
 [ "$(accuracy_line --model "$model" --face-vote majority)" = "$(accuracy_line --pred "$work/pred_majority")" ] ||
-  fail "--face-vote majority is not the vote of the vertex labels"
+  { cat "$work/evaluate.log" >&2; fail "--face-vote majority is not the vote of the vertex labels"; }
 expect_exit 0 '"face_vote": "probability"' evaluate --dataset "$work/data" --model "$model" --json
 expect_exit 0 '"face_smoothing": 0' evaluate --dataset "$work/data" --model "$model" --face-smoothing 0 --json
 # Simplified: classified on 200 vertices, every vertex labelled.
