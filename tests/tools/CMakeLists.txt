@@ -67,6 +67,14 @@ patchseg_cli_test(preprocess_bad_features 2 "unknown letter .X." preprocess --da
 add_test(NAME cli:train_segment_end_to_end
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_segment_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/train_segment)
+# Under the sanitizers without leak checking: LeakSanitizer's tracer crashes
+# while it stops the threads at the exit of nearly every segment of this suite
+# (google/sanitizers#1353, with one PoCL worker too), which hides the command's
+# outcome; the other suites and the Catch2 tests keep checking for leaks.
+if(PATCHSEG_SANITIZE)
+  set_tests_properties(cli:train_segment_end_to_end PROPERTIES ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
+endif()
 
 # The bundled model beside the executable: found from any working directory,
 # a copy without share/ fails naming the path, PATCHSEG_MODEL overrides it.
