@@ -154,7 +154,11 @@ SegmentBatch segment_batch(const SegmentBatchOptions& options, const SegmentBatc
   Segmenter segmenter(context, options.models);
   const int meshes = static_cast<int>(jobs.size());
   if (callbacks.on_start) callbacks.on_start(meshes);
-  for (const auto& [path, out] : jobs) {
+  for (const auto& job : jobs) {
+    // Named references, not a structured binding: clang 14 (the fuzz build)
+    // cannot capture a binding in the lambda below.
+    const std::string& path = job.first;
+    const std::string& out = job.second;
     const auto mesh_start = std::chrono::steady_clock::now();
     MeshSegmentationReport report;
     std::exception_ptr device_failure;
