@@ -206,6 +206,8 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
       {"model", args.models.size() == 1 ? nlohmann::json(args.models.front()) : nlohmann::json(args.models)},
       {"max_vertices",
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.max_vertices)},
+      {"more_max_vertices",
+       args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.more_max_vertices)},
       {"smoothing",
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.smoothing_iterations)},
       {"prior_exponent",

@@ -30,6 +30,28 @@ void take_vertex_labels(Segmentation& s) {
   }
 }
 
+// The simplification budgets of `options` for a mesh of n vertices, each
+// once: a budget of 0 or at least n is the mesh itself (n).
+std::vector<int> distinct_budgets(const SegmentOptions& options, int n) {
+  std::vector<int> budgets{options.max_vertices};
+  budgets.insert(budgets.end(), options.more_max_vertices.begin(), options.more_max_vertices.end());
+  for (int& budget : budgets) budget = budget == 0 ? n : std::min(budget, n);
+  std::sort(budgets.begin(), budgets.end());
+  budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
+  return budgets;
+}
+
+// Adds the probabilities of a classified mesh to `sum`, row by row: vertex v
+// reads row (*representative)[v] (a simplification's), or row v without one.
+void add_probabilities(const VertexProbabilities& classified, const VertexData<int>* representative,
+                       VertexProbabilities& sum) {
+  for (std::size_t v = 0; v < sum.rows(); ++v) {
+    const float* from = classified.row(representative ? static_cast<std::size_t>((*representative)[v]) : v);
+    float* to = sum.row(v);
+    for (int c = 0; c < sum.classes(); ++c) to[c] += from[c];
+  }
+}
+
 }  // namespace
 
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
@@ -128,19 +150,21 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   const int n = mesh.num_vertices();
   const int classes = this->classes();
   Segmentation result;
-  if (options.max_vertices > 0 && n > options.max_vertices) {
-    const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
-    result.classified_vertices = simplified.mesh.num_vertices();
-    const VertexProbabilities coarse = refined_probabilities(simplified.mesh, options, result.chunks);
-    result.probabilities = VertexProbabilities(static_cast<std::size_t>(n), classes);
-    for (int v = 0; v < n; ++v) {
-      std::copy_n(coarse.row(static_cast<std::size_t>(simplified.representative[v])), classes,
-                  result.probabilities.row(static_cast<std::size_t>(v)));
+  result.probabilities = VertexProbabilities(static_cast<std::size_t>(n), classes);
+  const std::vector<int> budgets = distinct_budgets(options, n);
+  for (const int budget : budgets) {
+    if (budget == n) {
+      result.classified_vertices = n;
+      add_probabilities(refined_probabilities(mesh, options, result.chunks), nullptr, result.probabilities);
+      continue;
     }
-  } else {
-    result.classified_vertices = n;
-    result.probabilities = refined_probabilities(mesh, options, result.chunks);
+    const MeshSimplification simplified = simplify_mesh(mesh, budget);
+    result.classified_vertices = std::max(result.classified_vertices, simplified.mesh.num_vertices());
+    add_probabilities(refined_probabilities(simplified.mesh, options, result.chunks), &simplified.representative,
+                      result.probabilities);
   }
+  const float scale = 1.0f / static_cast<float>(budgets.size());
+  for (float& p : result.probabilities.values()) p *= scale;
   take_vertex_labels(result);
   if (options.face_vote == FaceVote::kMajority) {
     const VertexData<double> confidence(

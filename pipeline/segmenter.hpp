@@ -36,6 +36,11 @@ struct SegmentOptions {
   // and the time per vertex, grow with the resolution: simplification keeps
   // time and memory flat from a few thousand vertices to millions.
   int max_vertices = 5000;
+  // Further budgets, each classified like max_vertices: the vertex
+  // probabilities are the mean over all the budgets (a budget at or above the
+  // vertex count, or 0, stands for the mesh itself). Coarser budgets see more
+  // of the body in a patch's 32 x 32 cells, finer ones keep the boundaries.
+  std::vector<int> more_max_vertices;
   // Iterations of probability smoothing over the classified mesh's edges
   // before the labels are taken (host/eval/probability_smoothing.hpp); 0 is
   // the paper's plain per-vertex argmax. 2 was best on the validation split
@@ -81,7 +86,8 @@ struct Segmentation {
   FaceData<int> face_labels;            // #F body parts 1..8, by face_vote (0: left unlabelled)
   BodyCounts body;                      // the body classified, and what was left out of it
   int chunks = 0;                       // vertex chunks used (summed over the models' input sets)
-  int classified_vertices = 0;          // vertices of the mesh classified (after any simplification)
+  int classified_vertices = 0;          // vertices of the mesh classified (after any simplification;
+                                        // with several budgets, the largest)
 };
 
 class Segmenter {

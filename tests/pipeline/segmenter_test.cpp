@@ -104,6 +104,22 @@ TEST_CASE("segmenter: labels and confidences follow the vertex probabilities", "
     REQUIRE(c.probabilities.rows() == n);
     for (std::size_t v = 0; v < n; ++v) CHECK(c.vertex_labels[v] == c.probabilities.argmax(v) + 1);
   }
+  SECTION("several budgets average the probabilities of each one alone") {
+    SegmentOptions coarse = options;
+    coarse.max_vertices = mesh.num_vertices() / 2;
+    const Segmentation half = segmenter.segment(mesh, mesh.faces, coarse);
+    SegmentOptions both = coarse;
+    both.more_max_vertices = {0, mesh.num_vertices() + 10, coarse.max_vertices};  // the mesh itself, twice; repeated
+    const Segmentation mean = segmenter.segment(mesh, mesh.faces, both);
+    CHECK(mean.classified_vertices == mesh.num_vertices());
+    REQUIRE(mean.probabilities.rows() == n);
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int c = 0; c < mean.probabilities.classes(); ++c) {
+        CHECK(mean.probabilities(v, c) ==
+              Catch::Approx(0.5 * (half.probabilities(v, c) + s.probabilities(v, c))).margin(1e-6));
+      }
+    }
+  }
   SECTION("the part graph at weight 0 keeps the most probable face labels; it needs the probability vote") {
     SegmentOptions on_graph = options;
     on_graph.part_boundaries.emplace(8);

@@ -3,19 +3,59 @@
 // (pipeline::SegmentOptions).
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "pipeline/segmenter.hpp"
 
 namespace patchseg::tools {
 
+// "1500" or "1500,3000": simplification budgets, each 0 (never simplify) or
+// at least 4 vertices; throws std::invalid_argument naming a bad one.
+inline std::vector<int> parse_budget_list(const std::string& list) {
+  std::vector<int> budgets;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string item = list.substr(begin, end - begin);
+    int budget = -1;
+    const auto [rest, error] = std::from_chars(item.data(), item.data() + item.size(), budget);
+    if (item.empty() || error != std::errc() || rest != item.data() + item.size() || budget < 0 ||
+        (budget > 0 && budget < 4))
+      throw std::invalid_argument("'" + item + "' is not a vertex budget (0, or a whole number of at least 4)");
+    budgets.push_back(budget);
+    if (end == list.size()) return budgets;
+    begin = end + 1;
+  }
+}
+
 inline void add_classification_options(CLI::App& command, pipeline::SegmentOptions& options) {
   command
-      .add_option("--max-vertices", options.max_vertices,
-                  "Classify larger meshes on a simplification to this many vertices, every vertex taking the "
-                  "labels of the one it collapsed into (0: never simplify; time and memory then grow with "
-                  "the square of the vertex count)")
-      ->check(CLI::Range(0, 1 << 30) & !CLI::Range(1, 3))
-      ->capture_default_str();
+      .add_option_function<std::string>(
+          "--max-vertices",
+          [&options](const std::string& list) {
+            const std::vector<int> budgets = parse_budget_list(list);
+            options.max_vertices = budgets.front();
+            options.more_max_vertices.assign(budgets.begin() + 1, budgets.end());
+          },
+          "Classify larger meshes on a simplification to this many vertices, every vertex taking the "
+          "probabilities of the one it collapsed into (0: never simplify; time and memory then grow with "
+          "the square of the vertex count); several budgets, comma-separated (1500,3000), average their "
+          "probabilities")
+      ->check(CLI::Validator(
+          [](std::string& list) {
+            try {
+              parse_budget_list(list);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "N[,N...]"))
+      ->default_str(std::to_string(options.max_vertices));
   command
       .add_option("--smoothing", options.smoothing_iterations,
                   "Iterations of smoothing the vertex probabilities over the mesh's edges before taking labels "
