@@ -121,7 +121,10 @@ std::vector<std::pair<std::string, std::string>> batch_outputs(const std::vector
     if (fs::is_directory(input, ec)) {
       const std::vector<fs::path> files = mesh_files_in(input);
       if (files.empty()) throw InputError(input, "holds no mesh file (.obj .off .ply .stl)");
-      for (const fs::path& file : files) found.push_back({file, fs::relative(file, input).replace_extension()});
+      // Lexically, not fs::relative: that follows links, and a linked mesh
+      // would put its outputs beside the link's target, outside out_dir.
+      for (const fs::path& file : files)
+        found.push_back({file, file.lexically_relative(input).replace_extension()});
     } else if (fs::exists(input, ec)) {
       if (!is_mesh_file(input)) throw InputError(input, "not a mesh file segment reads (.obj .off .ply .stl)");
       found.push_back({input, fs::path(input).stem()});

@@ -62,6 +62,15 @@ PY
   fail "evaluate --pred-kind face: $(cat "$work/face.out")"
 grep -q "accuracy (Eq. 5" "$work/face.out" || fail "evaluate --pred-kind face: $(cat "$work/face.out")"
 
+# A folder of links to meshes elsewhere: the outputs go under --out-dir, none beside the targets.
+mkdir -p "$work/links" "$work/targets"
+cp "$work/data/test/pose9.obj" "$work/targets/linked.obj"
+ln -s "$work/targets/linked.obj" "$work/links/linked.obj"
+"$patchseg" segment "$work/links" --out-dir "$work/out/links" --no-png > "$work/links.out" 2>&1 ||
+  fail "segment of a folder of links: $(cat "$work/links.out")"
+[ -s "$work/out/links/linked.face.txt" ] || fail "a linked mesh's outputs are not under --out-dir: $(ls -R "$work/out/links")"
+[ "$(ls "$work/targets")" = "linked.obj" ] || fail "outputs were written beside a link's target: $(ls "$work/targets")"
+
 # One mesh with -o: as ever, into a folder made for it; --verbose shows the compiler's diagnostics.
 POCL_CACHE_DIR="$work/pocl_single" "$patchseg" --verbose segment "$work/data/test/pose9.obj" \
   -o "$work/out/made/here/one.ply" > "$work/one.out" 2> "$work/one.err" || fail "segment -o: $(cat "$work/one.err")"
