@@ -16,6 +16,8 @@ set(PATCHSEG_KERNEL_FILES
   nn/batch_norm.cl
   nn/dropout.cl
   nn/mirror_rows.cl
+  nn/spectral_diffusion.cl
+  nn/adam.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

@@ -19,8 +19,10 @@ target_sources(patchseg_nn PRIVATE
   layers/batch_norm2d.cpp
   layers/softmax_cross_entropy.cpp
   layers/dropout.cpp
+  layers/spectral_diffusion.cpp
   grid_mirror.cpp
   optim/sgd.cpp
+  optim/adam.cpp
 )
 # VGG16, checkpoints, the in-memory sample source, inference and the trainer.
 target_sources(patchseg_nn PRIVATE

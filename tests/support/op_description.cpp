@@ -153,4 +153,37 @@ const OpDescription& sgd_description() {
   return d;
 }
 
+const OpDescription& adam_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "adam";
+    // n parameters of c elements each.
+    op.cases = {{1, 1}, {3, 65}, {2, 1031}};
+    op.benchmark_case = {1, 14'000'000};
+    op.forward = tolerances::kDeviceFloat;
+    op.flops = [](const OpCase& s) { return 11.0 * s.n * s.c; };
+    op.bytes = [](const OpCase& s) { return 7 * kFloat * s.n * s.c; };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& spectral_diffusion_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "spectral_diffusion";
+    // n vertices, c channels, k eigenpairs (h = w = 1).
+    op.cases = {{1, 1, 1, 1, 1}, {7, 3, 1, 1, 5}, {67, 5, 1, 1, 13}, {131, 9, 1, 1, 31}, {300, 64, 1, 1, 64}};
+    op.gradient_cases = {{6, 3, 1, 1, 4}, {5, 2, 1, 1, 5}};
+    op.benchmark_case = {12'000, 64, 1, 1, 128};
+    // Two V x K x C GEMMs, the mass and the decay.
+    op.flops = [](const OpCase& s) { return 4.0 * s.n * s.k * s.c + s.n * s.c + 2.0 * s.k * s.c; };
+    op.bytes = [](const OpCase& s) {
+      return kFloat * (2.0 * s.n * s.c + static_cast<double>(s.n) * s.k + s.n + s.k + s.c);
+    };
+    return op;
+  }();
+  return d;
+}
+
 }  // namespace patchseg::nn

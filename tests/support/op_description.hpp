@@ -62,5 +62,7 @@ const OpDescription& batch_norm2d_description();
 const OpDescription& softmax_cross_entropy_description();
 const OpDescription& dropout_description();
 const OpDescription& sgd_description();
+const OpDescription& adam_description();
+const OpDescription& spectral_diffusion_description();
 
 }  // namespace patchseg::nn

@@ -8,5 +8,6 @@ patchseg_add_test(test_nn_layers SOURCES
   batch_norm2d_test.cpp
   softmax_cross_entropy_test.cpp
   dropout_test.cpp
+  spectral_diffusion_test.cpp
   LIBS PatchSeg::nn
 )
