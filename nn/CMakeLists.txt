@@ -28,6 +28,8 @@ target_sources(patchseg_nn PRIVATE
 target_sources(patchseg_nn PRIVATE
   optim/learning_rate_schedule.cpp
   models/vgg16.cpp
+  models/diffusion_net.cpp
+  diffusion_net_checkpoint.cpp
   checkpoint.cpp
   memory_sample_source.cpp
   predict.cpp
