@@ -18,6 +18,7 @@ set(PATCHSEG_KERNEL_FILES
   nn/mirror_rows.cl
   nn/spectral_diffusion.cl
   nn/adam.cl
+  nn/weighted_xent.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

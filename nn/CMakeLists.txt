@@ -20,6 +20,7 @@ target_sources(patchseg_nn PRIVATE
   layers/softmax_cross_entropy.cpp
   layers/dropout.cpp
   layers/spectral_diffusion.cpp
+  layers/weighted_softmax_cross_entropy.cpp
   grid_mirror.cpp
   optim/sgd.cpp
   optim/adam.cpp

@@ -102,8 +102,7 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
   return entries;
 }
 
-void split_validation(std::vector<CacheEntry>& entries, double fraction, double offset,
-                      std::vector<CacheEntry>& validation) {
+bool in_validation_share(const std::string& name, double fraction, double offset) {
   if (!(fraction >= 0.0 && fraction < 1.0)) {
     throw Error("validation fraction must be in [0, 1), got " + std::to_string(fraction));
   }
@@ -113,11 +112,16 @@ void split_validation(std::vector<CacheEntry>& entries, double fraction, double 
   // Rounded, so that fold bounds k/K written in decimal meet exactly.
   const auto first = static_cast<std::uint64_t>(std::llround(offset * 10000.0));
   const auto end = static_cast<std::uint64_t>(std::llround((offset + fraction) * 10000.0));
+  const std::uint64_t bucket = fnv1a64(name.data(), name.size()) % 10000;
+  return bucket >= first && bucket < end;
+}
+
+void split_validation(std::vector<CacheEntry>& entries, double fraction, double offset,
+                      std::vector<CacheEntry>& validation) {
+  in_validation_share("", fraction, offset);  // refuse a bad share even with no entries
   std::vector<CacheEntry> kept;
-  for (CacheEntry& e : entries) {
-    const std::uint64_t bucket = fnv1a64(e.name.data(), e.name.size()) % 10000;
-    (bucket >= first && bucket < end ? validation : kept).push_back(std::move(e));
-  }
+  for (CacheEntry& e : entries)
+    (in_validation_share(e.name, fraction, offset) ? validation : kept).push_back(std::move(e));
   entries = std::move(kept);
 }
 

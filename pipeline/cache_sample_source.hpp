@@ -56,5 +56,7 @@ std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std
 // are added, and offsets k/K with fraction 1/K give K disjoint folds.
 void split_validation(std::vector<CacheEntry>& entries, double fraction, double offset,
                       std::vector<CacheEntry>& validation);
+// The rule for one name (fraction and offset as checked by split_validation).
+bool in_validation_share(const std::string& name, double fraction, double offset);
 
 }  // namespace patchseg::pipeline

@@ -10,4 +10,5 @@ patchseg_host_module(descriptors
     descriptor_normalization.cpp
     shape_descriptors.cpp
     npy_writer.cpp
+    npy_reader.cpp
   LINK PUBLIC PatchSeg::host_geodesic PatchSeg::host_geometry PRIVATE Spectra::Spectra)

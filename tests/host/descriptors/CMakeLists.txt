@@ -8,4 +8,5 @@ patchseg_add_test(test_host_descriptors SOURCES
   descriptor_normalization_test.cpp
   shape_descriptors_test.cpp
   npy_writer_test.cpp
+  npy_reader_test.cpp
 )

@@ -9,5 +9,6 @@ patchseg_add_test(test_nn_layers SOURCES
   softmax_cross_entropy_test.cpp
   dropout_test.cpp
   spectral_diffusion_test.cpp
+  weighted_softmax_cross_entropy_test.cpp
   LIBS PatchSeg::nn
 )
