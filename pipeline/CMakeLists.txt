@@ -26,6 +26,9 @@ target_sources(patchseg_pipeline PRIVATE
   patch_figure.cpp
   mesh_report.cpp
   result_page.cpp
+  refiner_inputs.cpp
+  refiner.cpp
+  refiner_training.cpp
 )
 # The result page's HTML template (result_page.hpp).
 patchseg_embed_files(TARGET patchseg_pipeline BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} FILES result_page.html

@@ -8,6 +8,7 @@
 #include "host/core/error.hpp"
 #include "host/dataset/body_part_label.hpp"
 #include "host/dataset/label_file.hpp"
+#include "host/descriptors/npy_writer.hpp"
 #include "host/mesh/mesh_writer.hpp"
 #include "host/render/color_legend.hpp"
 #include "host/render/mesh_renderer.hpp"
@@ -73,6 +74,10 @@ void write_segmentation_files(const std::string& out, const ValidatedMesh& mesh,
     o << std::setprecision(6);
     for (const float c : s.vertex_confidence) o << c << "\n";
   });
+  if (options.probabilities) {
+    write_npy_float32(companion_path(out, ".probabilities.npy"), s.probabilities.values().data(),
+                      s.probabilities.rows(), static_cast<std::size_t>(s.probabilities.classes()));
+  }
   if (options.picture) write_pictures(mesh.input, s.face_labels, options.image_size, companion_path(out, ".png"));
 }
 

@@ -7,6 +7,7 @@
 //                       one line per vertex / face (the prediction format
 //                       `patchseg evaluate --pred` reads)
 //   OUT.png             the coloured mesh from the front and the back
+//   OUT.probabilities.npy  with the option: the class probabilities per vertex
 // Each is written atomically.
 
 #include <string>
@@ -20,6 +21,9 @@ struct SegmentationFileOptions {
   bool picture = true;   // write OUT.png
   int image_size = 512;  // pixels per view
   bool page = false;     // write OUT.html, the result page (pipeline/result_page.hpp)
+  // Write OUT.probabilities.npy: #V x classes float32, the probabilities the
+  // labels were taken from (what `patchseg refine train --predictions` reads).
+  bool probabilities = false;
 };
 
 // `out` must end in .ply and its folder exist or be possible to make (no file

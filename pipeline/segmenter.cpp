@@ -119,7 +119,16 @@ VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, c
   VertexProbabilities probabilities = vertex_probabilities(mesh, options, chunks);
   adapt_class_prior(probabilities, options.prior_exponent);
   smooth_vertex_probabilities(mesh, probabilities, options.smoothing_iterations);
-  return probabilities;
+  if (options.refiner.empty()) return probabilities;
+  if (refiner_path_ != options.refiner) {
+    auto refiner = std::make_unique<Refiner>(*context_, options.refiner);
+    if (refiner->classes() != classes())
+      throw InputError(options.refiner, "the refiner has " + std::to_string(refiner->classes()) +
+                                            " classes, the model " + std::to_string(classes()));
+    refiner_ = std::move(refiner);
+    refiner_path_ = options.refiner;
+  }
+  return refiner_->refine(mesh, probabilities);
 }
 
 Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_faces, const SegmentOptions& options) {

@@ -20,6 +20,7 @@
 #include "nn/predict.hpp"
 #include "pipeline/body_mesh.hpp"
 #include "pipeline/mesh_inputs.hpp"
+#include "pipeline/refiner.hpp"
 
 namespace patchseg::pipeline {
 
@@ -64,6 +65,10 @@ struct SegmentOptions {
   // probable label of each face.
   std::optional<PartBoundaryCosts> part_boundaries;
   PartGraphLabellingOptions part_graph{};
+  // A refiner file (`patchseg refine train`): the global refinement of the
+  // classified mesh's probabilities after the smoothing (pipeline/refiner.hpp);
+  // empty: none.
+  std::string refiner;
   // Which components are the body (pipeline/body_mesh.hpp), and whether what
   // is left out (debris, vertices in no face) takes the labels of the nearest
   // point of the body surface or label 0 (unlabelled).
@@ -118,12 +123,14 @@ class Segmenter {
   // The probabilities of every vertex of `mesh`, in vertex chunks, the mean
   // over the models.
   VertexProbabilities vertex_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
-  // The same after the class-prior adaptation and the smoothing over `mesh`:
-  // what the labels are taken from.
+  // The same after the class-prior adaptation, the smoothing over `mesh` and
+  // the refiner, if any: what the labels are taken from.
   VertexProbabilities refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
 
   cl::DeviceContext* context_;
   std::vector<Member> members_;
+  std::unique_ptr<Refiner> refiner_;  // options.refiner's, read on first use
+  std::string refiner_path_;
 };
 
 // Throws InputError naming the first of `paths` that does not exist (before a

@@ -45,6 +45,7 @@ add_executable(patchseg
   commands/segment_command.cpp
   commands/subdivide_command.cpp
   commands/report_command.cpp
+  commands/refine_command.cpp
 )
 target_link_libraries(patchseg PRIVATE PatchSeg::pipeline PatchSeg::runtime_settings CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     patchseg::tools::add_subdivide_command(app);
     patchseg::tools::add_perturb_command(app);
     patchseg::tools::add_report_command(app);
+    patchseg::tools::add_refine_command(app, settings);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

@@ -25,5 +25,6 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings);
 void add_subdivide_command(CLI::App& app);
 void add_perturb_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_refine_command(CLI::App& app, const RuntimeSettings& settings);
 
 }  // namespace patchseg::tools

@@ -155,6 +155,9 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
+  cmd->add_flag("--probabilities", a->files.probabilities,
+                "Also write OUT.probabilities.npy: per vertex the class probabilities the labels come from "
+                "(float32, #V x 8; what patchseg refine train --predictions reads)");
   cmd->add_flag("--html", a->html,
                 "Also write OUT.html beside each OUT.ply, a page with the mesh in 3D (patchseg report)");
   cmd->add_option("--min-component-share", a->classification.body.min_component_share,

@@ -62,6 +62,15 @@ inline void add_classification_options(CLI::App& command, pipeline::SegmentOptio
                   "probable labels)")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
+  command.add_option_function<std::string>(
+      "--refiner",
+      [&options](const std::string& path) {
+        pipeline::check_refiner_file(path);
+        options.refiner = path;
+      },
+      "Refine the vertex probabilities over the whole body with this network (patchseg refine train; "
+      "docs/METHOD.md, \"The global refinement\") after the smoothing, before the face labels and "
+      "--part-graph; off by default");
 }
 
 }  // namespace patchseg::tools
