@@ -18,10 +18,16 @@ const ContainerFormat& refiner_format() {
 }
 
 json refiner_model_to_json(const DiffusionNetOptions& o) {
-  return {{"architecture", "diffusion_net"},   {"input_features", o.input_features},
-          {"width", o.width},                  {"blocks", o.blocks},
-          {"classes", o.classes},              {"min_initial_time", o.min_initial_time},
-          {"max_initial_time", o.max_initial_time}, {"seed", o.seed}};
+  return {{"architecture", "diffusion_net"},
+          {"input_features", o.input_features},
+          {"width", o.width},
+          {"blocks", o.blocks},
+          {"classes", o.classes},
+          {"min_initial_time", o.min_initial_time},
+          {"max_initial_time", o.max_initial_time},
+          {"seed", o.seed},
+          {"correct_input_probabilities", o.correct_input_probabilities},
+          {"probability_floor", o.probability_floor}};
 }
 
 DiffusionNetOptions refiner_model_from_json(const json& j) {
@@ -35,17 +41,20 @@ DiffusionNetOptions refiner_model_from_json(const json& j) {
   o.min_initial_time = j.at("min_initial_time").get<float>();
   o.max_initial_time = j.at("max_initial_time").get<float>();
   o.seed = j.at("seed").get<std::uint64_t>();
+  o.correct_input_probabilities = j.at("correct_input_probabilities").get<bool>();
+  o.probability_floor = j.at("probability_floor").get<float>();
   return o;
 }
 
 json refiner_training_to_json(const DiffusionNetTrainingState& t) {
   return {{"epoch", t.epoch},
           {"epochs", t.epochs},
-          {"adam", {{"learning_rate", t.adam.learning_rate},
-                    {"beta1", t.adam.beta1},
-                    {"beta2", t.adam.beta2},
-                    {"epsilon", t.adam.epsilon},
-                    {"steps", t.adam_steps}}},
+          {"adam",
+           {{"learning_rate", t.adam.learning_rate},
+            {"beta1", t.adam.beta1},
+            {"beta2", t.adam.beta2},
+            {"epsilon", t.adam.epsilon},
+            {"steps", t.adam_steps}}},
           {"seed", t.seed},
           {"last_loss", t.last_loss},
           {"last_accuracy", t.last_accuracy},
@@ -123,9 +132,9 @@ void restore_diffusion_net(const DiffusionNetCheckpoint& checkpoint, const std::
   const DiffusionNetOptions& have = checkpoint.model;
   const DiffusionNetOptions& want = model.options();
   if (have.input_features != want.input_features || have.width != want.width || have.blocks != want.blocks ||
-      have.classes != want.classes) {
-    throw InputError(path, "refiner architecture (" + describe(have) + ") does not match the model (" +
-                               describe(want) + ")");
+      have.classes != want.classes || have.correct_input_probabilities != want.correct_input_probabilities) {
+    throw InputError(path,
+                     "refiner architecture (" + describe(have) + ") does not match the model (" + describe(want) + ")");
   }
   const auto named = model.named_parameters();
   const auto values = [&](const std::string& name, std::size_t count, bool required) -> const std::vector<float>* {

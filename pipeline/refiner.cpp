@@ -32,8 +32,7 @@ RefinerInputOptions refiner_inputs_of(const nn::DiffusionNetCheckpoint& checkpoi
 }
 
 void check_refiner_file(const std::string& path) {
-  if (!std::filesystem::exists(path))
-    throw InputError(path, "no such refiner (train one with patchseg refine train)");
+  if (!std::filesystem::exists(path)) throw InputError(path, "no such refiner (train one with patchseg refine train)");
 }
 
 Refiner::Refiner(cl::DeviceContext& context, const std::string& path) : context_(&context) {

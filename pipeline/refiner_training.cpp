@@ -31,8 +31,7 @@ struct RefinerSample {
 };
 
 // The patch network's probabilities of the body's vertices, from the file's.
-VertexProbabilities body_probabilities(const std::string& path, const BodyMesh& body, int input_vertices,
-                                       int classes) {
+VertexProbabilities body_probabilities(const std::string& path, const BodyMesh& body, int input_vertices, int classes) {
   const NpyMatrix m = read_npy_float32(path);
   if (m.rows != static_cast<std::size_t>(input_vertices) || m.cols != static_cast<std::size_t>(classes)) {
     throw InputError(path, "holds " + std::to_string(m.rows) + " x " + std::to_string(m.cols) +
@@ -201,8 +200,8 @@ RefinerTrainingResult train_refiner(const RefinerTrainingOptions& o, const Refin
     }
     const auto now = std::chrono::steady_clock::now();
     report.seconds = std::chrono::duration<double>(now - epoch_start).count();
-    report.eta_seconds = std::chrono::duration<double>(now - start).count() / (epoch + 1 - first_epoch) *
-                         (o.epochs - epoch - 1);
+    report.eta_seconds =
+        std::chrono::duration<double>(now - start).count() / (epoch + 1 - first_epoch) * (o.epochs - epoch - 1);
 
     state.epoch = epoch + 1;
     state.adam_steps = adam.steps();

@@ -23,7 +23,7 @@
 namespace patchseg::pipeline {
 
 struct RefinerTrainingOptions {
-  std::string dataset;      // a dataset folder (docs/DATASETS.md)
+  std::string dataset;  // a dataset folder (docs/DATASETS.md)
   std::string split = "train";
   std::string predictions;  // folder of <name>.probabilities.npy
   std::string out;          // the refiner file to write
@@ -41,11 +41,11 @@ struct RefinerTrainingOptions {
 };
 
 struct RefinerEpoch {
-  int epoch = 0, epochs = 0;                // epochs completed, planned
-  double loss = 0, accuracy = 0;            // training meshes: mean area-weighted loss and vertex-area accuracy
+  int epoch = 0, epochs = 0;      // epochs completed, planned
+  double loss = 0, accuracy = 0;  // training meshes: mean area-weighted loss and vertex-area accuracy
   double validation_loss = 0, validation_accuracy = 0;
-  bool validated = false;                   // validation meshes exist
-  double seconds = 0, eta_seconds = 0;      // this epoch; the epochs left at this session's mean pace
+  bool validated = false;               // validation meshes exist
+  double seconds = 0, eta_seconds = 0;  // this epoch; the epochs left at this session's mean pace
 };
 
 struct RefinerTrainingCallbacks {
@@ -56,8 +56,8 @@ struct RefinerTrainingCallbacks {
 
 struct RefinerTrainingResult {
   int train_meshes = 0, validation_meshes = 0, skipped_meshes = 0;  // skipped: no probabilities file
-  int first_epoch = 0;                                             // 0, or where a resume started
-  RefinerEpoch first, last;                                        // the first and last epoch run
+  int first_epoch = 0;                                              // 0, or where a resume started
+  RefinerEpoch first, last;                                         // the first and last epoch run
 };
 
 // Throws UsageError when `out` exists without resume, InputError naming the

@@ -5,9 +5,8 @@
 // and epsilon_hat = epsilon sqrt(1 - beta2^t) for update t (1-based), which
 // equals the textbook form with bias-corrected moments.
 
-__kernel void adam_step(__global float* w, __global const float* g, __global float* m, __global float* v,
-                        const int n, const float step_size, const float beta1, const float beta2,
-                        const float epsilon_hat) {
+__kernel void adam_step(__global float* w, __global const float* g, __global float* m, __global float* v, const int n,
+                        const float step_size, const float beta1, const float beta2, const float epsilon_hat) {
   const int i = get_global_id(0);
   if (i >= n) return;
   const float grad = g[i];

@@ -5,8 +5,8 @@
 
 // out[r][c] = scale[r] * x[r][c] for a rows x cols matrix: the mass matrix
 // applied to per-vertex features, or a weight per row of a gradient.
-__kernel void spectral_diffusion_scale_rows(__global const float* x, __global const float* scale,
-                                            __global float* out, const int rows, const int cols) {
+__kernel void spectral_diffusion_scale_rows(__global const float* x, __global const float* scale, __global float* out,
+                                            const int rows, const int cols) {
   const int i = get_global_id(0);
   if (i >= rows * cols) return;
   out[i] = scale[i / cols] * x[i];
@@ -15,8 +15,7 @@ __kernel void spectral_diffusion_scale_rows(__global const float* x, __global co
 // out[k][c] = exp(-lambda[k] * max(t[c], 0)) * coeffs[k][c] for a
 // K x C matrix of spectral coefficients.
 __kernel void spectral_diffusion_decay(__global const float* coeffs, __global const float* eigenvalues,
-                                       __global const float* times, __global float* out, const int k,
-                                       const int cols) {
+                                       __global const float* times, __global float* out, const int k, const int cols) {
   const int i = get_global_id(0);
   if (i >= k * cols) return;
   const float t = fmax(times[i % cols], 0.0f);
@@ -44,8 +43,8 @@ __kernel void spectral_diffusion_time_grad(__global const float* coeffs, __globa
 }
 
 // out = [a | b] row by row: a rows x ca, b rows x cb, out rows x (ca + cb).
-__kernel void spectral_diffusion_concat_columns(__global const float* a, __global const float* b,
-                                                __global float* out, const int rows, const int ca, const int cb) {
+__kernel void spectral_diffusion_concat_columns(__global const float* a, __global const float* b, __global float* out,
+                                                const int rows, const int ca, const int cb) {
   const int i = get_global_id(0);
   const int cols = ca + cb;
   if (i >= rows * cols) return;
@@ -72,4 +71,14 @@ __kernel void spectral_diffusion_add(__global const float* a, __global const flo
   const int i = get_global_id(0);
   if (i >= n) return;
   out[i] = a[i] + b[i];
+}
+
+// logits[r][k] += log(max(x[r][k], floor)) for k < classes, x rows x features:
+// the network's output as a correction of the class probabilities it reads.
+__kernel void spectral_diffusion_add_log_inputs(__global float* logits, __global const float* x, const int rows,
+                                                const int classes, const int features, const float floor_value) {
+  const int i = get_global_id(0);
+  if (i >= rows * classes) return;
+  const int r = i / classes, k = i % classes;
+  logits[i] += log(fmax(x[(size_t)r * features + k], floor_value));
 }

@@ -68,8 +68,8 @@ const Tensor& SpectralDiffusion::forward(const Tensor& input, Mode) {
   PATCHSEG_CL_CHECK(decay_.setArg(5, channels_));
   context_->enqueue_1d(decay_, k * c);
   // y (V x C) = Phi (V x K) * (D .* S) (K x C)
-  gemm(Transpose::kNo, Transpose::kNo, v, c, k, 1.0f, basis_->buffer(), k, decayed_.buffer(), c, 0.0f,
-       output_.buffer(), c);
+  gemm(Transpose::kNo, Transpose::kNo, v, c, k, 1.0f, basis_->buffer(), k, decayed_.buffer(), c, 0.0f, output_.buffer(),
+       c);
   return output_;
 }
 

@@ -48,7 +48,7 @@ class SpectralDiffusion final : public Layer {
   const Tensor* mass_ = nullptr;
   int vertices_ = 0, eigenpairs_ = 0;
   const Tensor* input_ = nullptr;
-  Tensor weighted_, coeffs_, decayed_, output_;  // M x, S, D .* S, y
+  Tensor weighted_, coeffs_, decayed_, output_;    // M x, S, D .* S, y
   Tensor coeff_grad_, decayed_grad_, input_grad_;  // G, D .* G, dx
   ::cl::Kernel scale_rows_, decay_, time_grad_;
 };

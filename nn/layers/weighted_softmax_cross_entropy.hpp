@@ -20,7 +20,7 @@ class WeightedSoftmaxCrossEntropy {
   // Throws patchseg::Error when the label or weight count differs from N or
   // a label is outside [0, K).
   float forward(const Tensor& logits, const std::vector<int>& labels, const Tensor& weights);
-  const Tensor& backward();  // d loss / d logits, after forward
+  const Tensor& backward();                                       // d loss / d logits, after forward
   const Tensor& probabilities() const { return probabilities_; }  // N x K x 1 x 1
 
  private:

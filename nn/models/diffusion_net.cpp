@@ -22,13 +22,17 @@ void check_options(const DiffusionNetOptions& o) {
     throw Error("diffusion network: sizes must be positive (" + describe(o) + ")");
   if (!(o.min_initial_time > 0 && o.max_initial_time >= o.min_initial_time))
     throw Error("diffusion network: initial times need 0 < first <= last");
+  if (o.correct_input_probabilities && (o.input_features < o.classes || !(o.probability_floor > 0)))
+    throw Error("diffusion network: correcting input probabilities needs the " + std::to_string(o.classes) +
+                " classes among the first input features and a positive floor");
 }
 
 }  // namespace
 
 std::string describe(const DiffusionNetOptions& o) {
   return "diffusion_net features " + std::to_string(o.input_features) + " width " + std::to_string(o.width) +
-         " blocks " + std::to_string(o.blocks) + " classes " + std::to_string(o.classes);
+         " blocks " + std::to_string(o.blocks) + " classes " + std::to_string(o.classes) +
+         (o.correct_input_probabilities ? " correcting its input probabilities" : "");
 }
 
 // One residual block: y = x + mlp2(relu(mlp1([x, diffusion(x)]))).
@@ -102,6 +106,10 @@ DiffusionNet::DiffusionNet(cl::DeviceContext& context, const DiffusionNetOptions
       last_(context, options.width, options.classes, options.seed + 1) {
   for (int b = 0; b < options.blocks; ++b)
     blocks_.push_back(std::make_unique<Block>(context, options, options.seed + 2 + 2 * static_cast<std::uint64_t>(b)));
+  if (options.correct_input_probabilities) {
+    last_.weight().value.fill(0.0f);
+    add_log_inputs_ = context.kernel("nn/spectral_diffusion.cl", "spectral_diffusion_add_log_inputs");
+  }
 }
 
 DiffusionNet::~DiffusionNet() = default;
@@ -113,7 +121,18 @@ void DiffusionNet::set_operator(const Tensor& basis, const Tensor& eigenvalues, 
 const Tensor& DiffusionNet::forward(const Tensor& input, Mode mode) {
   const Tensor* h = &first_.forward(input, mode);
   for (auto& block : blocks_) h = &block->forward(*context_, *h, mode);
-  return last_.forward(*h, mode);
+  const Tensor& logits = last_.forward(*h, mode);
+  if (options_.correct_input_probabilities) {
+    const int rows = input.shape().n;
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(0, logits.handle()));
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(1, input.handle()));
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(2, rows));
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(3, options_.classes));
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(4, options_.input_features));
+    PATCHSEG_CL_CHECK(add_log_inputs_.setArg(5, options_.probability_floor));
+    context_->enqueue_1d(add_log_inputs_, static_cast<std::size_t>(rows) * options_.classes);
+  }
+  return logits;
 }
 
 void DiffusionNet::backward(const Tensor& logits_grad) {

@@ -4,7 +4,8 @@
 // operator eigenbasis (nn/layers/spectral_diffusion.hpp):
 //   first   linear F -> C per vertex
 //   K x     h <- h + mlp2(relu(mlp1([h, diffusion(h)])))   mlp1 2C -> C, mlp2 C -> C
-//   last    linear C -> classes per vertex
+//   last    linear C -> classes per vertex (optionally + log of the input's
+//           class probabilities: a correction of them)
 // Input V x F per-vertex features, output V x classes logits (softmax is
 // applied by the caller). The operator (basis V x E, eigenvalues E, mass V)
 // is set per surface, with set_operator, before forward; the network knows
@@ -33,6 +34,13 @@ struct DiffusionNetOptions {
   float min_initial_time = 1e-3f;
   float max_initial_time = 1.0f;
   std::uint64_t seed = 1;  // weight initialization
+  // When set, the first `classes` input features are class probabilities p
+  // and the logits are log(max(p, probability_floor)) + last(h), the last
+  // layer starting at 0: the untrained network returns the classes it reads,
+  // and training learns a correction of them (docs/METHOD.md, "The global
+  // refinement").
+  bool correct_input_probabilities = true;
+  float probability_floor = 1e-6f;
 };
 
 // "diffusion_net features 39 width 64 blocks 4 classes 8"
@@ -67,6 +75,7 @@ class DiffusionNet {
   DiffusionNetOptions options_;
   Linear first_, last_;
   std::vector<std::unique_ptr<Block>> blocks_;
+  ::cl::Kernel add_log_inputs_;
 };
 
 }  // namespace patchseg::nn

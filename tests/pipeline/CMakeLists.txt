@@ -12,5 +12,6 @@ patchseg_add_test(test_pipeline SOURCES
   mesh_geodesic_test.cpp
   training_run_test.cpp
   segment_batch_test.cpp
+  refiner_training_test.cpp
   LIBS PatchSeg::pipeline nlohmann_json::nlohmann_json
 )

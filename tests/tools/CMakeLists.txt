@@ -76,6 +76,13 @@ if(PATCHSEG_SANITIZE)
                        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
 endif()
 
+# The global refinement: segment --probabilities, refine train (the loss falls,
+# resume), segment and evaluate --refiner (with --part-graph), bad input.
+add_test(NAME cli:refine
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/refine)
+set_tests_properties(cli:refine PROPERTIES LABELS "cli;refine")
+
 # The bundled model beside the executable: found from any working directory,
 # a copy without share/ fails naming the path, PATCHSEG_MODEL overrides it.
 add_test(NAME cli:bundled_model

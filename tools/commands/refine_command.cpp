@@ -59,9 +59,7 @@ void add_refine_command(CLI::App& app, const RuntimeSettings& settings) {
       ->capture_default_str();
   cmd->add_option("--width", a->width, "Channels of the network")->check(CLI::Range(1, 4096))->capture_default_str();
   cmd->add_option("--blocks", a->blocks, "Diffusion blocks")->check(CLI::Range(1, 64))->capture_default_str();
-  cmd->add_option("--lr", a->learning_rate, "Adam's learning rate")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  cmd->add_option("--lr", a->learning_rate, "Adam's learning rate")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", a->seed, "Weights and mesh order")->capture_default_str();
   cmd->add_flag("--resume", a->resume,
                 "Continue training --out to --epochs with its own architecture, inputs and optimizer state");
@@ -77,12 +75,11 @@ void add_refine_command(CLI::App& app, const RuntimeSettings& settings) {
       if (done == total) preparing->finish();
     };
     callbacks.on_epoch = [](const pipeline::RefinerEpoch& e) {
-      std::cerr << std::fixed << std::setprecision(4) << "epoch " << e.epoch << "/" << e.epochs << ": loss "
-                << e.loss << ", area accuracy " << e.accuracy;
+      std::cerr << std::fixed << std::setprecision(4) << "epoch " << e.epoch << "/" << e.epochs << ": loss " << e.loss
+                << ", area accuracy " << e.accuracy;
       if (e.validated)
         std::cerr << "; validation loss " << e.validation_loss << ", area accuracy " << e.validation_accuracy;
-      std::cerr << std::setprecision(1) << " (" << e.seconds << " s, ETA " << format_duration(e.eta_seconds)
-                << ")\n";
+      std::cerr << std::setprecision(1) << " (" << e.seconds << " s, ETA " << format_duration(e.eta_seconds) << ")\n";
     };
     const pipeline::RefinerTrainingResult r = pipeline::train_refiner(*a, callbacks);
     std::cout << "trained the refiner on " << r.train_meshes << " meshes (" << r.validation_meshes

@@ -14,9 +14,9 @@ template <typename T>
 std::vector<double> spectral_coefficients(const std::vector<T>& x, int v, int c, const std::vector<T>& basis, int k,
                                           const std::vector<T>& mass) {
   std::vector<double> s(static_cast<std::size_t>(k) * c, 0.0);
-  for (int e = 0; e < k; ++e)          // eigenpair
-    for (int ch = 0; ch < c; ++ch)     // channel
-      for (int u = 0; u < v; ++u)      // vertex
+  for (int e = 0; e < k; ++e)       // eigenpair
+    for (int ch = 0; ch < c; ++ch)  // channel
+      for (int u = 0; u < v; ++u)   // vertex
         s[static_cast<std::size_t>(e) * c + ch] += static_cast<double>(basis[static_cast<std::size_t>(u) * k + e]) *
                                                    mass[u] * x[static_cast<std::size_t>(u) * c + ch];
   return s;
@@ -33,7 +33,7 @@ std::vector<T> spectral_diffusion_forward(const std::vector<T>& x, int v, int c,
                                           const std::vector<T>& times) {
   const std::vector<double> s = spectral_coefficients(x, v, c, basis, k, mass);
   std::vector<T> y(static_cast<std::size_t>(v) * c);
-  for (int u = 0; u < v; ++u)        // vertex
+  for (int u = 0; u < v; ++u)         // vertex
     for (int ch = 0; ch < c; ++ch) {  // channel
       double sum = 0.0;
       for (int e = 0; e < k; ++e)  // eigenpair

@@ -32,9 +32,7 @@ TEST_CASE("read_npy_float32 reads what write_npy_float32 wrote", "[descriptors][
 TEST_CASE("read_npy_float32 names the file and the problem", "[descriptors][npy]") {
   CHECK_THROWS_WITH(read_npy_float32(npy_reader_test_path("missing.npy")), Catch::Contains("cannot open"));
   const std::string path = npy_reader_test_path("bad.npy");
-  {
-    std::ofstream(path) << "not numpy";
-  }
+  { std::ofstream(path) << "not numpy"; }
   CHECK_THROWS_WITH(read_npy_float32(path), Catch::Contains(path) && Catch::Contains("bad magic"));
   const std::vector<float> data(6, 1.0f);
   write_npy_float32(path, data.data(), 2, 3);
@@ -42,9 +40,7 @@ TEST_CASE("read_npy_float32 names the file and the problem", "[descriptors][npy]
   CHECK_THROWS_WITH(read_npy_float32(path), Catch::Contains("truncated .npy data"));
   std::string header = npy_float32_header(2, 3);
   header.replace(header.find("<f4"), 3, "<f8");
-  {
-    std::ofstream(path, std::ios::binary) << header;
-  }
+  { std::ofstream(path, std::ios::binary) << header; }
   CHECK_THROWS_AS(read_npy_float32(path), InputError);
   std::filesystem::remove(path);
 }

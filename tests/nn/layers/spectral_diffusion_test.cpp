@@ -15,8 +15,8 @@ struct DiffusionOperatorValues {
 };
 
 DiffusionOperatorValues random_diffusion_operator(const OpCase& s, std::uint64_t seed) {
-  return {random_values(static_cast<std::size_t>(s.n) * s.k, -1, 1, seed),
-          random_values(s.k, 0, 4, seed + 1), random_values(s.n, 0.1f, 1, seed + 2)};
+  return {random_values(static_cast<std::size_t>(s.n) * s.k, -1, 1, seed), random_values(s.k, 0, 4, seed + 1),
+          random_values(s.n, 0.1f, 1, seed + 2)};
 }
 
 }  // namespace
@@ -41,11 +41,11 @@ TEST_CASE("spectral diffusion forward and backward match the reference", "[nn][s
     const Tensor x_dev = make_tensor(in, x);
     const Tensor& y = diffusion.forward(x_dev, Mode::kTrain);
     CHECK(y.shape() == in);
-    check_close(label + " forward", y.download(),
-                reference::spectral_diffusion_forward(to_double(x), s.n, s.c, to_double(values.basis), s.k,
-                                                      to_double(values.eigenvalues), to_double(values.mass),
-                                                      to_double(times)),
-                op.forward);
+    check_close(
+        label + " forward", y.download(),
+        reference::spectral_diffusion_forward(to_double(x), s.n, s.c, to_double(values.basis), s.k,
+                                              to_double(values.eigenvalues), to_double(values.mass), to_double(times)),
+        op.forward);
     const auto dy = random_values(y.size(), -1, 1, ++seed);
     const Tensor dy_dev = make_tensor(in, dy);
     const Tensor& dx = diffusion.backward(dy_dev);
@@ -67,8 +67,7 @@ TEST_CASE("spectral diffusion reference backward matches finite differences", "[
     const auto times = random_doubles(s.c, 0.05, 0.5, ++seed);
     const auto x = random_doubles(static_cast<std::size_t>(s.n) * s.c, -1, 1, ++seed);
     const auto r = random_doubles(x.size(), -1, 1, ++seed);
-    const auto g =
-        reference::spectral_diffusion_backward(x, s.n, s.c, basis, s.k, eigenvalues, mass, times, r);
+    const auto g = reference::spectral_diffusion_backward(x, s.n, s.c, basis, s.k, eigenvalues, mass, times, r);
     const std::string label = op.name + " " + s.str();
     check_finite_differences(
         label + " d/dx",

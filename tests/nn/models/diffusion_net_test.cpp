@@ -41,7 +41,8 @@ DiffusionNetCase small_diffusion_net_case() {
   c.basis = random_values(static_cast<std::size_t>(c.vertices) * c.eigenpairs, -1, 1, 31);
   c.eigenvalues = random_values(c.eigenpairs, 0, 4, 32);
   c.mass = random_values(c.vertices, 0.1f, 1, 33);
-  c.features = random_values(static_cast<std::size_t>(c.vertices) * c.options.input_features, -1, 1, 34);
+  // In (0, 1]: the first `classes` are read as probabilities.
+  c.features = random_values(static_cast<std::size_t>(c.vertices) * c.options.input_features, 0.01f, 1, 34);
   return c;
 }
 
@@ -69,7 +70,15 @@ std::vector<double> reference_diffusion_net(const DiffusionNetCase& c,
         reference::linear_forward(hidden, v, w, p.at(prefix + ".mlp2.weight"), p.at(prefix + ".mlp2.bias"), w);
     for (std::size_t i = 0; i < h.size(); ++i) h[i] += update[i];
   }
-  return reference::linear_forward(h, v, w, p.at("last.weight"), p.at("last.bias"), c.options.classes);
+  std::vector<double> logits =
+      reference::linear_forward(h, v, w, p.at("last.weight"), p.at("last.bias"), c.options.classes);
+  if (c.options.correct_input_probabilities) {
+    for (int u = 0; u < v; ++u)                    // vertex
+      for (int k = 0; k < c.options.classes; ++k)  // class
+        logits[static_cast<std::size_t>(u) * c.options.classes + k] += std::log(std::max<double>(
+            c.features[static_cast<std::size_t>(u) * c.options.input_features + k], c.options.probability_floor));
+  }
+  return logits;
 }
 
 struct DeviceOperator {
@@ -92,10 +101,16 @@ double norm2(const std::vector<double>& v) {
 TEST_CASE("diffusion net forward and parameter gradients match the double reference", "[nn][diffusion_net][gradient]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
-  const DiffusionNetCase c = small_diffusion_net_case();
+  const bool correcting = GENERATE(false, true);
+  INFO((correcting ? "correcting" : "not correcting") << " the input probabilities");
+  DiffusionNetCase c = small_diffusion_net_case();
+  c.options.correct_input_probabilities = correcting;
   DiffusionNet model(device(), c.options);
   const DeviceOperator op = upload_operator(c);
   model.set_operator(op.basis, op.eigenvalues, op.mass);
+  // The last layer starts at 0 when correcting: random, so that every gradient is exercised.
+  for (const auto& [name, p] : model.named_parameters())
+    if (name == "last.weight") p->value.upload(random_values(p->value.size(), -1, 1, 38));
   std::map<std::string, std::vector<double>> values;
   for (const auto& [name, p] : model.named_parameters()) values[name] = to_double(p->value.download());
   CHECK(values.size() == 2 + 5 * static_cast<std::size_t>(c.options.blocks) + 2);
@@ -103,8 +118,7 @@ TEST_CASE("diffusion net forward and parameter gradients match the double refere
   const Tensor x = make_tensor(Shape{c.vertices, c.options.input_features, 1, 1}, c.features);
   const Tensor& logits = model.forward(x, Mode::kTrain);
   REQUIRE(logits.shape() == Shape{c.vertices, c.options.classes, 1, 1});
-  check_close("diffusion net forward", logits.download(), reference_diffusion_net(c, values),
-              tolerances::kDeviceFloat);
+  check_close("diffusion net forward", logits.download(), reference_diffusion_net(c, values), tolerances::kDeviceFloat);
 
   const auto r = random_doubles(logits.size(), -1, 1, 35);
   model.backward(make_tensor(logits.shape(), std::vector<float>(r.begin(), r.end())));
@@ -167,4 +181,20 @@ TEST_CASE("diffusion net checkpoints round-trip parameters, moments and state", 
   DiffusionNet mismatched(device(), wider);
   CHECK_THROWS_AS(restore_diffusion_net(checkpoint, path, mismatched, nullptr), patchseg::InputError);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("an untrained diffusion net correcting its inputs returns their classes", "[nn][diffusion_net]") {
+  const DiffusionNetCase c = small_diffusion_net_case();
+  REQUIRE(c.options.correct_input_probabilities);
+  DiffusionNet model(device(), c.options);
+  const DeviceOperator op = upload_operator(c);
+  model.set_operator(op.basis, op.eigenvalues, op.mass);
+  const Tensor x = make_tensor(Shape{c.vertices, c.options.input_features, 1, 1}, c.features);
+  const std::vector<float> logits = model.forward(x, Mode::kEval).download();
+  std::vector<double> want(logits.size());
+  for (int u = 0; u < c.vertices; ++u)
+    for (int k = 0; k < c.options.classes; ++k)
+      want[static_cast<std::size_t>(u) * c.options.classes + k] =
+          std::log(c.features[static_cast<std::size_t>(u) * c.options.input_features + k]);
+  check_close("untrained logits", logits, want, tolerances::kDeviceFloat);
 }

@@ -26,8 +26,8 @@ TEST_CASE("adam matches the reference over steps", "[nn][adam]") {
       for (int p = 0; p < s.n; ++p) {
         const auto g = random_values(s.c, -1, 1, ++seed);
         params[p].grad.upload(g);
-        reference::adam_step(w[p], to_double(g), m[p], v[p], step, options.learning_rate, options.beta1,
-                             options.beta2, options.epsilon);
+        reference::adam_step(w[p], to_double(g), m[p], v[p], step, options.learning_rate, options.beta1, options.beta2,
+                             options.epsilon);
       }
       adam.step(pointers);
     }
