@@ -216,6 +216,8 @@ nlohmann::json to_json(const EvaluationOptions& args, const Evaluation& evaluati
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(to_string(args.classification.face_vote))},
       {"face_smoothing",
        args.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.face_smoothing_iterations)},
+      {"refiner",
+       args.classification.refiner.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.classification.refiner)},
       {"split", args.split},
       {"held_out", args.held_out.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.held_out)},
       {"tie_break", args.tie_break},

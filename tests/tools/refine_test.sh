@@ -48,8 +48,8 @@ expect_exit 0 "wrote $work/one.ply" segment "$work/data/test/pose9.obj" -o "$wor
   fail "refined labels miss vertices"
 "$patchseg" dataset "$work/data" --part-boundaries "$work/costs.json" > /dev/null 2>&1
 bundled="$(dirname "$patchseg")/../share/patchseg/models/default.psm"
-expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$bundled" --refiner "$work/refiner.psr" \
-  --part-graph "$work/costs.json"
+expect_exit 0 "\"refiner\": \"$work/refiner.psr\"" evaluate --dataset "$work/data" --model "$bundled" \
+  --refiner "$work/refiner.psr" --part-graph "$work/costs.json" --json
 
 # Bad input: a missing refiner (3) before any work, a file that is no refiner (3).
 expect_exit 3 "no such refiner" segment "$work/data/test/pose9.obj" -o "$work/never.ply" --refiner "$work/none.psr"
