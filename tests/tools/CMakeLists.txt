@@ -82,6 +82,10 @@ add_test(NAME cli:refine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/refine)
 set_tests_properties(cli:refine PROPERTIES LABELS "cli;refine")
+if(PATCHSEG_SANITIZE)  # segment's LeakSanitizer tracer crash, as for cli:train_segment_end_to_end
+  set_tests_properties(cli:refine PROPERTIES ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
+endif()
 
 # The bundled model beside the executable: found from any working directory,
 # a copy without share/ fails naming the path, PATCHSEG_MODEL overrides it.
