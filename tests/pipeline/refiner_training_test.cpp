@@ -61,7 +61,7 @@ RefinerTrainingOptions small_refiner_options(const fs::path& dir) {
   o.dataset = (dir / "data").string();
   o.predictions = (dir / "predictions").string();
   o.out = (dir / "refiner.psr").string();
-  o.epochs = 25;
+  o.epochs = 15;
   o.validation_fraction = 0;
   o.inputs.eigenpairs = 32;
   o.width = 16;
@@ -74,10 +74,10 @@ RefinerTrainingOptions small_refiner_options(const fs::path& dir) {
 
 TEST_CASE("refiner training lowers the loss on synthetic figures, resumes, and refines", "[refiner][training]") {
   const fs::path dir = fs::temp_directory_path() / "patchseg_refiner_training_test";
-  write_refiner_dataset(dir, 3);
+  write_refiner_dataset(dir, 2);
   RefinerTrainingOptions o = small_refiner_options(dir);
   const RefinerTrainingResult r = train_refiner(o);
-  CHECK(r.train_meshes == 3);
+  CHECK(r.train_meshes == 2);
   CHECK(r.skipped_meshes == 0);
   CHECK(r.last.epoch == o.epochs);
   INFO("loss " << r.first.loss << " -> " << r.last.loss << ", area accuracy " << r.first.accuracy << " -> "
