@@ -19,13 +19,18 @@ target_sources(patchseg_nn PRIVATE
   layers/batch_norm2d.cpp
   layers/softmax_cross_entropy.cpp
   layers/dropout.cpp
+  layers/spectral_diffusion.cpp
+  layers/weighted_softmax_cross_entropy.cpp
   grid_mirror.cpp
   optim/sgd.cpp
+  optim/adam.cpp
 )
 # VGG16, checkpoints, the in-memory sample source, inference and the trainer.
 target_sources(patchseg_nn PRIVATE
   optim/learning_rate_schedule.cpp
   models/vgg16.cpp
+  models/diffusion_net.cpp
+  diffusion_net_checkpoint.cpp
   checkpoint.cpp
   memory_sample_source.cpp
   predict.cpp
