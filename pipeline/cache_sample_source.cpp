@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 
 #include "host/core/error.hpp"
@@ -60,6 +61,7 @@ int CacheSampleSource::label(std::size_t id) const {
 void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, nn::Tensor& inputs,
                               std::vector<int>& labels) {
   if (&context != context_) throw Error("cache sample source: batch asked on another device");
+  const auto start = std::chrono::steady_clock::now();
   const std::size_t cells = staging_.cells_per_grid() * 3;
   staging_.num_grids = static_cast<int>(ids.size());
   staging_.cell_vertices.resize(ids.size() * cells);
@@ -86,6 +88,12 @@ void CacheSampleSource::batch(cl::DeviceContext& context, const std::vector<std:
   const nn::Shape shape{static_cast<int>(ids.size()), sample_shape_.c, sample_shape_.h, sample_shape_.w};
   inputs.ensure(context, shape);
   rasterizer_.rasterize_batch(staging_, inputs.buffer());
+  if (timings_) {
+    context.finish();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    timings_->add(Stage::kRaster, seconds);
+    timed_batch_seconds_ += seconds;
+  }
 }
 
 std::vector<CacheEntry> read_cache_split(const std::string& cache_dir, const std::string& split) {

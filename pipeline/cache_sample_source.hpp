@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "host/core/stage_timings.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "nn/sample_source.hpp"
 #include "pipeline/preprocess_cache.hpp"
@@ -30,6 +31,12 @@ class CacheSampleSource final : public nn::SampleSource {
   void batch(cl::DeviceContext& context, const std::vector<std::size_t>& ids, nn::Tensor& inputs,
              std::vector<int>& labels) override;
 
+  // From now on each batch() waits for its rasterization to finish on the
+  // device and adds its time to Stage::kRaster of `timings` (and to
+  // timed_batch_seconds()), so that it is not counted in the forward pass.
+  void time_batches(StageTimings* timings) { timings_ = timings; }
+  double timed_batch_seconds() const { return timed_batch_seconds_; }
+
   const std::vector<CacheEntry>& entries() const { return entries_; }
   // The entry and centre vertex of sample `id`.
   std::size_t mesh_of(std::size_t id) const { return sample_mesh_.at(id); }
@@ -44,6 +51,8 @@ class CacheSampleSource final : public nn::SampleSource {
   nn::Shape sample_shape_;
   ClRasterizer rasterizer_;
   GridMaps staging_;
+  StageTimings* timings_ = nullptr;
+  double timed_batch_seconds_ = 0;
 };
 
 // Reads every entry of CACHE/<split> (see list_cache_entries), checking

@@ -13,7 +13,8 @@ namespace {
 // flow's sources and sinks are the same), else computed.
 // The flow's stiffness is the descriptors' operator (the same corner options).
 FlowField flow_from_agd(const SurfaceGeometry& geometry, const ShapeDescriptors& descriptors,
-                        const ShapeDescriptorOptions& options) {
+                        const ShapeDescriptorOptions& options, StageTimings* timings) {
+  const StageTimer timer(timings, Stage::kDescriptors);
   const TriangleMesh& mesh = geometry.mesh();
   VertexData<double> agd(mesh.num_vertices());
   if (FeatureSet::parse(options.feature_set).agd) {
@@ -29,8 +30,9 @@ FlowField flow_from_agd(const SurfaceGeometry& geometry, const ShapeDescriptors&
 
 namespace {
 
-TriangleMesh smoothed_mesh(const TriangleMesh& mesh, int taubin_steps) {
+TriangleMesh smoothed_mesh(const TriangleMesh& mesh, int taubin_steps, StageTimings* timings) {
   if (taubin_steps == 0) return mesh;
+  const StageTimer timer(timings, Stage::kDescriptors);
   TaubinOptions taubin;
   taubin.steps = taubin_steps;
   TriangleMesh smoothed = mesh;
@@ -40,15 +42,16 @@ TriangleMesh smoothed_mesh(const TriangleMesh& mesh, int taubin_steps) {
 
 }  // namespace
 
-MeshInputBuilder::MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options)
-    : mesh_(smoothed_mesh(mesh, options.taubin_steps)),
+MeshInputBuilder::MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options, StageTimings* timings)
+    : mesh_(smoothed_mesh(mesh, options.taubin_steps, timings)),
       options_(options),
+      timings_(timings),
       geometry_(mesh_),
-      descriptors_(compute_shape_descriptors(geometry_, options.descriptors)),
-      flow_(flow_from_agd(geometry_, descriptors_, options.descriptors)) {}
+      descriptors_(compute_shape_descriptors(geometry_, options.descriptors, timings)),
+      flow_(flow_from_agd(geometry_, descriptors_, options.descriptors, timings)) {}
 
 GridMaps MeshInputBuilder::grids(int first, int count, PatchGridReport* report) const {
-  return compute_grid_maps(mesh_, geometry_.topology(), flow_, options_.grids, first, count, report);
+  return compute_grid_maps(mesh_, geometry_.topology(), flow_, options_.grids, first, count, report, timings_);
 }
 
 std::size_t MeshInputBuilder::grid_bytes() const {
@@ -56,8 +59,8 @@ std::size_t MeshInputBuilder::grid_bytes() const {
   return cells * 3 * (sizeof(std::int32_t) + sizeof(float));
 }
 
-MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options) {
-  const MeshInputBuilder builder(mesh, options);
+MeshInputs compute_mesh_inputs(const TriangleMesh& mesh, const MeshInputOptions& options, StageTimings* timings) {
+  const MeshInputBuilder builder(mesh, options, timings);
   MeshInputs inputs;
   inputs.grids = builder.grids(0, mesh.num_vertices(), &inputs.report);
   inputs.descriptors = builder.descriptors();

@@ -1,6 +1,9 @@
 #include "pipeline/preprocess_dataset.hpp"
 
+#include <atomic>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 
 #include "host/core/error.hpp"
 #include "host/core/file_context.hpp"
@@ -25,12 +28,16 @@ bool is_current(const std::string& path, const std::string& fingerprint, const P
   }
 }
 
-CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options, const std::string& fingerprint) {
+CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options, const std::string& fingerprint,
+                      StageTimings* timings) {
+  StageTimer reading(timings, Stage::kRead);
   const LabeledMesh labeled = load_labeled_mesh(entry);
   // The inputs of the body, as segment computes them (debris and vertices in
   // no face left out, unit scale), with the labels of its vertices.
   const BodyMesh body = extract_body(labeled.mesh);
-  const MeshInputs inputs = naming_file(entry.mesh_path, [&] { return compute_mesh_inputs(body.mesh, options); });
+  reading.stop();
+  const MeshInputs inputs =
+      naming_file(entry.mesh_path, [&] { return compute_mesh_inputs(body.mesh, options, timings); });
   VertexData<int> body_labels(body.input_vertex.size());
   for (std::size_t v = 0; v < body.input_vertex.size(); ++v)
     body_labels[v] = labeled.vertex_labels[body.input_vertex[v]];
@@ -42,6 +49,10 @@ CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options
   return cache;
 }
 
+std::filesystem::path split_folder(const PreprocessOptions& options, const DatasetEntry& entry) {
+  return std::filesystem::path(options.out) / to_string(entry.split);
+}
+
 }  // namespace
 
 PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const PreprocessCallbacks& callbacks) {
@@ -49,22 +60,49 @@ PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const Pre
   const std::vector<DatasetEntry> entries = split_entries(index_dataset(options.dataset), options.split);
 
   const std::string fingerprint = preprocess_fingerprint(options.inputs);
+  StageTimer checking(options.timings, Stage::kRead);
   require_loadable(entries);
+  checking.stop();
   if (callbacks.on_start) callbacks.on_start(static_cast<int>(entries.size()));
+  for (const auto& entry : entries) std::filesystem::create_directories(split_folder(options, entry));
+  // One mesh per thread: a small mesh spends much of its time in steps that
+  // run on one thread (the spectrum, reading, simplification), and an entry
+  // does not depend on the number of threads. The callbacks are called one at
+  // a time.
+  std::mutex callback_mutex;
+  PreprocessCallbacks one_at_a_time;
+  one_at_a_time.on_message = [&](const std::string& line) {
+    const std::lock_guard lock(callback_mutex);
+    if (callbacks.on_message) callbacks.on_message(line);
+  };
   PreprocessSummary summary;
-  for (const auto& entry : entries) {
-    const std::filesystem::path folder = std::filesystem::path(options.out) / to_string(entry.split);
-    std::filesystem::create_directories(folder);
-    const std::string path = (folder / (entry.name + ".psc")).string();
-    const bool kept = is_current(path, fingerprint, callbacks);
-    if (kept) {
-      ++summary.kept;
-    } else {
-      write_cache_entry(path, make_entry(entry, options.inputs, fingerprint));
-      ++summary.made;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  const int count = static_cast<int>(entries.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < count; ++i) {
+    if (failed) continue;
+    const DatasetEntry& entry = entries[i];
+    try {
+      const std::string path = (split_folder(options, entry) / (entry.name + ".psc")).string();
+      StageTimer reading(options.timings, Stage::kRead);
+      const bool kept = is_current(path, fingerprint, one_at_a_time);
+      reading.stop();
+      if (!kept) {
+        const CacheEntry made = make_entry(entry, options.inputs, fingerprint, options.timings);
+        const StageTimer writing(options.timings, Stage::kWrite);
+        write_cache_entry(path, made);
+      }
+      const std::lock_guard lock(callback_mutex);
+      ++(kept ? summary.kept : summary.made);
+      if (callbacks.on_mesh) callbacks.on_mesh(entry.name, kept);
+    } catch (...) {
+      const std::lock_guard lock(callback_mutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
     }
-    if (callbacks.on_mesh) callbacks.on_mesh(entry.name, kept);
   }
+  if (failure) std::rethrow_exception(failure);
   return summary;
 }
 

@@ -16,6 +16,9 @@ struct PreprocessOptions {
   std::string out;            // cache folder: entries go to <out>/<split>/<name>.psc
   std::string split = "all";  // all, train or test
   MeshInputOptions inputs;
+  // Where each stage adds its wall-clock time, summed over the meshes
+  // (host/core/stage_timings.hpp); none when null. Must outlive the call.
+  StageTimings* timings = nullptr;
 };
 
 struct PreprocessCallbacks {

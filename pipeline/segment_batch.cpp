@@ -11,6 +11,7 @@
 #include "host/core/atomic_file.hpp"
 #include "host/core/error.hpp"
 #include "host/core/file_context.hpp"
+#include "host/core/stage_timings.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/mesh/mesh_reader.hpp"
 #include "pipeline/result_page.hpp"
@@ -100,8 +101,10 @@ MeshSegmentationReport segment_mesh(Segmenter& segmenter, const ValidatedMesh& m
   const Segmentation s = segmenter.segment(mesh, options);
   const std::string warning = body_warning(s.body, options.label_left_out);
   if (on_warning && !warning.empty()) on_warning(mesh.path + ": " + warning);
+  StageTimer writing(options.timings, Stage::kWrite);
   write_segmentation_files(out, mesh, s, files);
   if (files.page) write_result_page(companion_path(out, ".html"), {segment_result(mesh.path, out, mesh, s)});
+  writing.stop();
   report.body_vertices = s.body.vertices;
   report.classified_vertices = s.classified_vertices;
   report.chunks = s.chunks;
@@ -150,8 +153,10 @@ SegmentBatch segment_batch(const SegmentBatchOptions& options, const SegmentBatc
   const std::vector<std::pair<std::string, std::string>> jobs = batch_outputs(options.inputs, options.out_dir);
   for (const auto& job : jobs) check_segmentation_output(job.second);
   check_model_files(options.models);
+  StageTimer setup(options.segment.timings, Stage::kSetup);
   cl::DeviceContext context = cl::DeviceContext::from_options(options.device);
   Segmenter segmenter(context, options.models);
+  setup.stop();
   const int meshes = static_cast<int>(jobs.size());
   if (callbacks.on_start) callbacks.on_start(meshes);
   for (const auto& job : jobs) {
@@ -164,7 +169,9 @@ SegmentBatch segment_batch(const SegmentBatchOptions& options, const SegmentBatc
     std::exception_ptr device_failure;
     try {
       report = naming_file(path, [&] {
+        StageTimer reading(options.segment.timings, Stage::kRead);
         const ValidatedMesh mesh = load_mesh(path);
+        reading.stop();
         if (callbacks.on_warning)
           for (const std::string& line : mesh_warnings(mesh)) callbacks.on_warning(mesh.path + ": " + line);
         return segment_mesh(segmenter, mesh, out, options.segment, options.files, callbacks.on_warning);

@@ -1,6 +1,7 @@
 #include "pipeline/segmenter.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <utility>
@@ -76,7 +77,7 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const std::vector<Member*>& group = groups[g];
-    const MeshInputBuilder builder(mesh, group.front()->input_options);
+    const MeshInputBuilder builder(mesh, group.front()->input_options, options.timings);
     const auto& values = builder.descriptors().values;
     for (const Member* member : group) {
       if (builder.descriptors().channel_names != member->channel_names) {
@@ -95,13 +96,21 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
       part[0].descriptors.assign(values.data(), values.data() + values.size());
       part[0].vertex_labels.assign(n, 0);
       part[0].grids = builder.grids(first, count);
+      StageTimer upload(options.timings, Stage::kRaster);
       CacheSampleSource source(*context_, std::move(part));
+      upload.stop();
+      source.time_batches(options.timings);
       std::vector<std::size_t> ids(count);
       for (int i = 0; i < count; ++i) ids[i] = i;
       float* out = sum.row(static_cast<std::size_t>(first));
+      const auto predict_start = std::chrono::steady_clock::now();
       for (Member* member : group) {
         const std::vector<float> p = nn::predict(*member->model, source, ids, options.inference_chunk, options.mirror);
         for (std::size_t k = 0; k < p.size(); ++k) out[k] += p[k];
+      }
+      if (options.timings) {  // the forward passes: predict's time less its batches' rasterization
+        const double predict = std::chrono::duration<double>(std::chrono::steady_clock::now() - predict_start).count();
+        options.timings->add(Stage::kNetwork, predict - source.timed_batch_seconds());
       }
       ++chunks;
       if (options.on_progress) {
@@ -117,6 +126,7 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
 VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,
                                                      int& chunks) {
   VertexProbabilities probabilities = vertex_probabilities(mesh, options, chunks);
+  const StageTimer timer(options.timings, Stage::kSmoothingAndVote);
   adapt_class_prior(probabilities, options.prior_exponent);
   smooth_vertex_probabilities(mesh, probabilities, options.smoothing_iterations);
   return probabilities;
@@ -129,7 +139,9 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
   const int classes = this->classes();
   Segmentation result;
   if (options.max_vertices > 0 && n > options.max_vertices) {
+    StageTimer simplification(options.timings, Stage::kSimplify);
     const MeshSimplification simplified = simplify_mesh(mesh, options.max_vertices);
+    simplification.stop();
     result.classified_vertices = simplified.mesh.num_vertices();
     const VertexProbabilities coarse = refined_probabilities(simplified.mesh, options, result.chunks);
     result.probabilities = VertexProbabilities(static_cast<std::size_t>(n), classes);
@@ -141,6 +153,7 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
     result.classified_vertices = n;
     result.probabilities = refined_probabilities(mesh, options, result.chunks);
   }
+  const StageTimer vote(options.timings, Stage::kSmoothingAndVote);
   take_vertex_labels(result);
   if (options.face_vote == FaceVote::kMajority) {
     const VertexData<double> confidence(
@@ -162,8 +175,11 @@ Segmentation Segmenter::segment(const TriangleMesh& mesh, const Triangles& vote_
 }
 
 Segmentation Segmenter::segment(const ValidatedMesh& mesh, const SegmentOptions& options) {
+  StageTimer body_timer(options.timings, Stage::kRead);
   const BodyMesh body = extract_body(mesh, options.body);
+  body_timer.stop();
   Segmentation result = segment(body.mesh, body.vote_faces, options);
+  const StageTimer carry_timer(options.timings, Stage::kSmoothingAndVote);
   InputLabels labels = carry_to_input(mesh, body, result.probabilities, result.face_labels, options.label_left_out);
   result.probabilities = std::move(labels.probabilities);
   result.face_labels = std::move(labels.face_labels);

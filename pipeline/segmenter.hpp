@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "host/core/stage_timings.hpp"
 #include "host/eval/face_vote.hpp"
 #include "host/eval/part_graph.hpp"
 #include "host/mesh/triangle_mesh.hpp"
@@ -72,6 +73,9 @@ struct SegmentOptions {
   // Called after each chunk with (grids classified, grids in all): one grid per
   // vertex for each distinct set of model inputs.
   std::function<void(int, int)> on_progress;
+  // Where each stage adds its wall-clock time (host/core/stage_timings.hpp);
+  // none when null. Must outlive the call.
+  StageTimings* timings = nullptr;
 };
 
 struct Segmentation {

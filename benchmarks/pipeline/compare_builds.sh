@@ -7,7 +7,8 @@
 # preprocess writes and deletes a cache of gigabytes, and its writeback slowed
 # a segment run right after it by up to 20%. TASKS (default "segment
 # preprocess") picks the tasks. Prints each measurement as a JSON line, then
-# one line per task with the medians and AFTER / BEFORE.
+# one line per task with the medians and AFTER / BEFORE (and the median seconds
+# of each --timings stage, for the builds that have it).
 set -euo pipefail
 before="$1" after="$2" dataset="$3" mesh="$4" model="$5" work="$6" rounds="${7:-3}" tasks="${8:-segment preprocess}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -41,4 +42,9 @@ for task in sorted({r["bench"] for r in rows}, reverse=True):
                       "median_wall_s_before": med["before"], "median_wall_s_after": med["after"],
                       "after_over_before": round(med["after"] / med["before"], 4),
                       "median_peak_rss_mib_before": rss["before"], "median_peak_rss_mib_after": rss["after"]}))
+    for b in ("before", "after"):
+        timed = [r["stages_s"] for r in rows if r["bench"] == task and r["build"] == b and r.get("stages_s")]
+        if timed:
+            stages = {s: statistics.median(t[s] for t in timed if s in t) for s in timed[0]}
+            print(json.dumps({"task": task, "build": b, "median_stages_s": stages}))
 PY

@@ -1,4 +1,4 @@
-# host/core: errors and their messages, atomic files, the binary container, bundled data, progress lines.
+# host/core: errors and their messages, atomic files, the binary container, bundled data, progress lines, stage timings.
 patchseg_host_module(core
   SOURCES
     atomic_file.cpp
@@ -6,4 +6,5 @@ patchseg_host_module(core
     bundled_data.cpp
     message_text.cpp
     progress_meter.cpp
+    stage_timings.cpp
   LINK PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)

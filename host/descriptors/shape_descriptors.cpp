@@ -92,7 +92,9 @@ ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh, const Shape
   return compute_shape_descriptors(geometry, options);
 }
 
-ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options) {
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options,
+                                           StageTimings* timings) {
+  StageTimer timer(timings, Stage::kSpectrum);
   const TriangleMesh& mesh = geometry.mesh();
   const FeatureSet set = FeatureSet::parse(options.feature_set);
   const int nv = mesh.num_vertices();
@@ -106,6 +108,7 @@ ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, cons
 
   std::optional<LaplacianSpectrum> spectrum;
   if (set.needs_spectrum()) spectrum = laplacian_spectrum(lb, options.spectrum);
+  timer.next(Stage::kDescriptors);
 
   int column = 0;
   if (set.wks) {
@@ -121,7 +124,9 @@ ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, cons
     }
   }
   if (set.agd) {
+    timer.next(Stage::kAgd);
     const AverageGeodesicDistance agd = average_geodesic_distance(geometry, options.agd);
+    timer.next(Stage::kDescriptors);
     DescriptorBlock block = Eigen::Map<const Eigen::VectorXd>(agd.distance.data(), nv);
     place(block, column++, options, out.valid, out);
   }

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "host/core/stage_timings.hpp"
 #include "host/descriptors/average_geodesic_distance.hpp"
 #include "host/descriptors/descriptor_normalization.hpp"
 #include "host/descriptors/laplacian_spectrum.hpp"
@@ -71,8 +72,11 @@ struct ShapeDescriptors {
 
 // The descriptors of geometry.mesh(); the spectrum, the curvatures and the AGD
 // take the topology, corner geometry and Laplace-Beltrami operator from
-// `geometry` (one build per option set).
-ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options = {});
+// `geometry` (one build per option set). With `timings`, the operator and
+// its eigenpairs count as Stage::kSpectrum, the AGD as Stage::kAgd and the
+// rest as Stage::kDescriptors.
+ShapeDescriptors compute_shape_descriptors(const SurfaceGeometry& geometry, const ShapeDescriptorOptions& options = {},
+                                           StageTimings* timings = nullptr);
 // The one-call form, for a mesh whose geometry no other step shares.
 ShapeDescriptors compute_shape_descriptors(const TriangleMesh& mesh, const ShapeDescriptorOptions& options = {});
 

@@ -1,6 +1,7 @@
 #include "host/grid_maps/patch_grid_builder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 
@@ -9,6 +10,18 @@
 #include "host/param/polar_map.hpp"
 
 namespace patchseg {
+namespace {
+
+// Adds the time since `since` to `part` and restarts the clock; nothing
+// without a `seconds` to add to.
+void lap(PatchGridSeconds* seconds, double PatchGridSeconds::*part, std::chrono::steady_clock::time_point& since) {
+  if (!seconds) return;
+  const auto now = std::chrono::steady_clock::now();
+  seconds->*part += std::chrono::duration<double>(now - since).count();
+  since = now;
+}
+
+}  // namespace
 
 PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
                                    const PatchGridOptions& options)
@@ -23,7 +36,8 @@ PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology&
 }
 
 PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell_vertices,
-                                        std::span<float> cell_weights) {
+                                        std::span<float> cell_weights, PatchGridSeconds* seconds) {
+  auto clock = std::chrono::steady_clock::now();
   PatchGridRecord record;
   double longest = 0.0;
   for (const int* w = topology_.vertex_neighbors.row_begin(vertex); w != topology_.vertex_neighbors.row_end(vertex);
@@ -47,6 +61,7 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
   record.patch_faces = patch_.mesh.num_faces();
   patch_topology_ = analyze_patch_topology(patch_.mesh);
   record.disk = patch_topology_.is_disk();
+  lap(seconds, &PatchGridSeconds::patch, clock);
 
   map_.kind = PatchMapKind::kNone;
   map_.faces.resize(0, 3);
@@ -63,7 +78,9 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
     record.direction = align_to_flow(patch_, flow_, options_.alignment, map_).direction.source;
   }
   record.kind = map_.kind;
+  lap(seconds, &PatchGridSeconds::map, clock);
   record.covered_cells = rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
+  lap(seconds, &PatchGridSeconds::grid, clock);
   return record;
 }
 
@@ -73,7 +90,8 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
 }
 
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
-                           const PatchGridOptions& options, int first, int count, PatchGridReport* report) {
+                           const PatchGridOptions& options, int first, int count, PatchGridReport* report,
+                           StageTimings* timings) {
   if (first < 0 || count < 0 || first > mesh.num_vertices() - count) {
     throw Error("grid maps asked for the vertex range [" + std::to_string(first) + ", " + std::to_string(first) +
                 " + " + std::to_string(count) + ") outside the mesh's " + std::to_string(mesh.num_vertices()) +
@@ -84,11 +102,17 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
   VertexData<PatchGridRecord> records(count);
   const double radius = patch_radius(total_area(mesh), options.patch);
   std::exception_ptr failure;
+  const auto loop_start = std::chrono::steady_clock::now();
+  PatchGridSeconds all_threads;
 #pragma omp parallel
   {
+    PatchGridSeconds thread_seconds;
+    PatchGridSeconds* const seconds = timings ? &thread_seconds : nullptr;
     std::unique_ptr<PatchGridBuilder> builder;
     try {
+      auto clock = std::chrono::steady_clock::now();
       builder = std::make_unique<PatchGridBuilder>(mesh, topology, flow, options);
+      lap(seconds, &PatchGridSeconds::patch, clock);
     } catch (...) {
 #pragma omp critical(patchseg_grid_failure)
       if (!failure) failure = std::current_exception();
@@ -101,14 +125,28 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
       if (topology.vertex_faces.row_size(v) == 0) continue;  // isolated: empty grid
       try {
         records[g] = builder->build(v, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
-                                    std::span<float>(maps.cell_weights.data() + g * stride, stride));
+                                    std::span<float>(maps.cell_weights.data() + g * stride, stride), seconds);
       } catch (...) {
 #pragma omp critical(patchseg_grid_failure)
         if (!failure) failure = std::current_exception();
       }
     }
+#pragma omp critical(patchseg_grid_seconds)
+    {
+      all_threads.patch += thread_seconds.patch;
+      all_threads.map += thread_seconds.map;
+      all_threads.grid += thread_seconds.grid;
+    }
   }
   if (failure) std::rethrow_exception(failure);
+  if (timings) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+    const double busy = all_threads.patch + all_threads.map + all_threads.grid;
+    const double scale = busy > 0 ? wall / busy : 0.0;
+    timings->add(Stage::kPatches, all_threads.patch * scale);
+    timings->add(Stage::kMaps, all_threads.map * scale);
+    timings->add(Stage::kGridMaps, all_threads.grid * scale);
+  }
   if (report) {
     report->radius = radius;
     report->records = std::move(records);

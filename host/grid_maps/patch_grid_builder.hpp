@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "host/core/stage_timings.hpp"
 #include "host/geodesic/ich_geodesic.hpp"
 #include "host/grid_maps/flow_alignment.hpp"
 #include "host/grid_maps/grid_map_builder.hpp"
@@ -46,6 +47,13 @@ struct PatchGridRecord {
   FlowDirectionSource direction = FlowDirectionSource::kFirstEdge;
 };
 
+// Seconds one thread spent in the three parts of build(), summed over calls.
+struct PatchGridSeconds {
+  double patch = 0;  // geodesics, the patch, its disk test
+  double map = 0;    // harmonic or polar map, flow alignment
+  double grid = 0;   // the grid cells
+};
+
 // Reusable per-thread state (geodesic solver, patch and map buffers). Not
 // thread-safe: use one per thread.
 class PatchGridBuilder {
@@ -57,8 +65,10 @@ class PatchGridBuilder {
 
   // Builds the grid of `vertex` into the R x R x 3 slices (see
   // rasterize_grid_cells). The patch and the aligned map stay available
-  // through patch() and map() until the next call.
-  PatchGridRecord build(int vertex, std::span<std::int32_t> cell_vertices, std::span<float> cell_weights);
+  // through patch() and map() until the next call. With `seconds`, the time
+  // of each part is added to it.
+  PatchGridRecord build(int vertex, std::span<std::int32_t> cell_vertices, std::span<float> cell_weights,
+                        PatchGridSeconds* seconds = nullptr);
 
   double radius() const { return radius_; }
   const LocalPatch& patch() const { return patch_; }
@@ -94,7 +104,11 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
 // The grids of vertices first .. first + count - 1 only (grid g centred on
 // vertex first + g; report records likewise), for meshes whose grids do not
 // fit in memory at once. Throws patchseg::Error on a range outside the mesh.
+// With `timings`, the wall time of the parallel loop is split between
+// Stage::kPatches, kMaps and kGridMaps in proportion to the threads' time in
+// each part.
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
-                           const PatchGridOptions& options, int first, int count, PatchGridReport* report = nullptr);
+                           const PatchGridOptions& options, int first, int count, PatchGridReport* report = nullptr,
+                           StageTimings* timings = nullptr);
 
 }  // namespace patchseg

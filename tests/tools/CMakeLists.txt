@@ -151,3 +151,9 @@ if(PATCHSEG_BUILD_API AND NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
   add_test(NAME cli:install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(cli:install PROPERTIES RESOURCE_LOCK system_packages)
 endif()
+# segment --timings and preprocess --timings: a line per stage within the
+# total, and the same outputs as an untimed run.
+add_test(NAME cli:stage_timings
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stage_timings_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/stage_timings)
+set_tests_properties(cli:stage_timings PROPERTIES LABELS "timings")

@@ -2,12 +2,16 @@
 // every mesh into a cache (pipeline/preprocess_dataset.hpp). With --like
 // MODEL the options are those MODEL was trained on.
 
+#include <omp.h>
+
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <string>
 
 #include "host/core/progress_meter.hpp"
+#include "host/core/stage_timings.hpp"
 #include "pipeline/preprocess_dataset.hpp"
 #include "tools/commands/commands.hpp"
 #include "tools/commands/descriptor_options.hpp"
@@ -24,10 +28,14 @@ struct PreprocessArgs {
   std::string normalization = "minmax";
   std::string flow_angles = to_string(FlowAlignmentOptions{}.angle_reference);
   pipeline::MeshInputOptions options;
+  bool timings = false;
 };
 
 void run_preprocess(PreprocessArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
   pipeline::PreprocessOptions options{args.dataset, args.out, args.split, args.options};
+  StageTimings timings;
+  if (args.timings) options.timings = &timings;
   if (!args.like.empty()) {
     options.inputs = pipeline::model_preprocess_options(args.like);
   } else {
@@ -42,6 +50,13 @@ void run_preprocess(PreprocessArgs& args) {
   callbacks.on_message = [](const std::string& line) { std::cerr << "\npatchseg: " << line << "\n"; };
   const pipeline::PreprocessSummary summary = pipeline::preprocess_dataset(options, callbacks);
   progress->finish();
+  if (args.timings) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << format_stage_timings(timings, seconds,
+                                      "preprocess timings, summed over " + std::to_string(summary.made) +
+                                          " meshes made, one per thread on " + std::to_string(omp_get_max_threads()) +
+                                          " threads");
+  }
   std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in " << args.out
             << "\n";
 }
@@ -80,13 +95,16 @@ void add_preprocess_command(CLI::App& app) {
                   "before this option)")
       ->check(CLI::IsMember({to_string(FlowAngleReference::kWedgeCentre), to_string(FlowAngleReference::kFirstEdge)}))
       ->capture_default_str();
+  cmd->add_flag("--timings", args->timings,
+                "Print the wall-clock seconds of each stage (reading, spectrum, descriptors, patches, maps, grid "
+                "maps, writing), summed over the meshes, to stderr");
   CLI::Option* like = cmd->add_option(
       "--like", args->like,
       "A trained model (models/default.psm, RUN/model.psm) whose preprocess options to use instead of the "
       "options above: a cache to train or fine-tune (train --init) a model like it on");
   // Every option but those saying which data and where shapes the cache, so each is refused beside --like;
   // an option added later is refused too until it is named here.
-  const std::set<std::string> allowed_beside_like = {"--dataset", "--out", "--split", "--like", "--help"};
+  const std::set<std::string> allowed_beside_like = {"--dataset", "--out", "--split", "--like", "--help", "--timings"};
   for (CLI::Option* option : cmd->get_options()) {
     if (allowed_beside_like.count(option->get_name()) == 0) like->excludes(option);
   }

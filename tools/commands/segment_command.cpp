@@ -14,6 +14,7 @@
 #include "host/core/error.hpp"
 #include "host/core/file_context.hpp"
 #include "host/core/progress_meter.hpp"
+#include "host/core/stage_timings.hpp"
 #include "host/dataset/body_part_label.hpp"
 #include "pipeline/result_page.hpp"
 #include "pipeline/segment_batch.hpp"
@@ -31,6 +32,7 @@ struct SegmentArgs {
   pipeline::SegmentationFileOptions files;
   bool no_png = false;
   bool html = false;
+  bool timings = false;
 
   pipeline::SegmentOptions segment_options() const {
     pipeline::SegmentOptions options = classification;
@@ -58,14 +60,20 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
   const std::string& path = a.meshes.front();
   pipeline::check_segmentation_output(a.out);
   if (a.html) pipeline::check_result_page_scripts({});
+  StageTimings timings;
+  StageTimings* const timed = a.timings ? &timings : nullptr;
+  StageTimer stage(timed, Stage::kRead);
   const ValidatedMesh mesh = load_mesh(path);
   for (const std::string& line : pipeline::mesh_warnings(mesh)) print_warning(path + ": " + line);
   const std::vector<std::string> models = models_of(a, settings);
   pipeline::check_model_files(models);
+  stage.next(Stage::kSetup);
   cl::DeviceContext context = cl::DeviceContext::from_options(settings.device_options(a.device));
   pipeline::Segmenter segmenter(context, models);
+  stage.stop();
 
   pipeline::SegmentOptions options = a.segment_options();
+  options.timings = timed;
   options.on_progress = [](int done, int total) {
     std::cerr << "segment: " << done << "/" << total << " grids classified\n";
   };
@@ -73,6 +81,7 @@ void run_segment(const SegmentArgs& a, const RuntimeSettings& settings) {
       pipeline::segment_mesh(segmenter, mesh, a.out, options, a.file_options(), print_warning);
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (timed) std::cerr << format_stage_timings(timings, seconds, "segment timings of " + path);
   std::cout << "segmented " << path << ": " << r.vertices << " vertices, " << r.faces << " faces in " << std::fixed
             << std::setprecision(1) << seconds << " s ("
             << (r.classified_vertices < r.body_vertices
@@ -98,6 +107,8 @@ void run_batch(const SegmentArgs& a, const RuntimeSettings& settings) {
   options.device = settings.device_options(a.device);
   options.segment = a.segment_options();
   options.files = a.file_options();
+  StageTimings timings;
+  if (a.timings) options.segment.timings = &timings;
   std::unique_ptr<ProgressMeter> progress;
   pipeline::SegmentBatchCallbacks callbacks;
   callbacks.on_start = [&](int meshes) { progress = std::make_unique<ProgressMeter>("segment", meshes, std::cerr); };
@@ -109,6 +120,7 @@ void run_batch(const SegmentArgs& a, const RuntimeSettings& settings) {
   };
   const pipeline::SegmentBatch batch = pipeline::segment_batch(options, callbacks);
   progress->finish();
+  if (a.timings) std::cerr << format_stage_timings(timings, batch.seconds, "segment timings, summed over the meshes");
   const int meshes = static_cast<int>(batch.meshes.size());
   std::cout << "segmented " << meshes - batch.failed << " of " << meshes << " meshes in " << std::fixed
             << std::setprecision(1) << batch.seconds << " s (" << (models.size() == 1 ? "model" : "models");
@@ -155,6 +167,9 @@ void add_segment_command(CLI::App& app, const RuntimeSettings& settings) {
       ->check(CLI::Range(64, 4096))
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "Skip the picture");
+  cmd->add_flag("--timings", a->timings,
+                "Print the wall-clock seconds of each stage (reading, simplification, descriptors, patches, maps, "
+                "network, ..., writing) to stderr");
   cmd->add_flag("--html", a->html,
                 "Also write OUT.html beside each OUT.ply, a page with the mesh in 3D (patchseg report)");
   cmd->add_option("--min-component-share", a->classification.body.min_component_share,

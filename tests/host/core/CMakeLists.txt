@@ -4,4 +4,5 @@ patchseg_add_test(test_core SOURCES
   bundled_data_test.cpp
   message_text_test.cpp
   atomic_file_test.cpp
+  stage_timings_test.cpp
 )
