@@ -14,7 +14,8 @@ patchseg="$1"
 what="$2"
 shift 2
 timings=()
-"$patchseg" "$what" --help 2> /dev/null | grep -q -- --timings && timings=(--timings)
+help="$("$patchseg" "$what" --help 2> /dev/null || true)"
+[[ "$help" == *--timings* ]] && timings=(--timings)
 
 # measure LOG CMD...: runs CMD under /usr/bin/time -v, stdout to LOG.out; sets wall and rss.
 measure() {
