@@ -66,7 +66,7 @@ PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const Pre
   if (callbacks.on_start) callbacks.on_start(static_cast<int>(entries.size()));
   for (const auto& entry : entries) std::filesystem::create_directories(split_folder(options, entry));
   // One mesh per thread: a small mesh spends much of its time in steps that
-  // run on one thread (the spectrum, reading, simplification), and an entry
+  // run on one thread (reading, the spectrum, the descriptors), and an entry
   // does not depend on the number of threads. The callbacks are called one at
   // a time.
   std::mutex callback_mutex;

@@ -21,6 +21,8 @@ struct PreprocessOptions {
   StageTimings* timings = nullptr;
 };
 
+// Meshes are preprocessed in parallel, one per OpenMP thread; the callbacks
+// are called one at a time, on_mesh in the order the meshes finish.
 struct PreprocessCallbacks {
   std::function<void(int meshes)> on_start;                         // before the first mesh
   std::function<void(const std::string& name, bool kept)> on_mesh;  // after each mesh
