@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <new>
 #include <vector>
 
@@ -125,6 +126,10 @@ PolygonSoup read_checked_file(const std::string& path, const std::string& ext, s
   PolygonSoup soup;
   SoupImporter importer(soup);
   om::IO::Options options;
+  // OpenMesh's IO manager and its readers are process-wide singletons, and
+  // meshes may be read on several threads at once (preprocess).
+  static std::mutex openmesh_io;
+  const std::lock_guard lock(openmesh_io);
   if (!om::IO::IOManager().read(path, importer, options))
     throw InputError(path, "cannot parse it as " + lowercase_extension(path).substr(1) + " (malformed file)");
   return soup;
