@@ -16,8 +16,13 @@ struct PreprocessOptions {
   std::string out;            // cache folder: entries go to <out>/<split>/<name>.psc
   std::string split = "all";  // all, train or test
   MeshInputOptions inputs;
+  // Where each stage adds its wall-clock time, summed over the meshes
+  // (host/core/stage_timings.hpp); none when null. Must outlive the call.
+  StageTimings* timings = nullptr;
 };
 
+// Meshes are preprocessed in parallel, one per OpenMP thread; the callbacks
+// are called one at a time, on_mesh in the order the meshes finish.
 struct PreprocessCallbacks {
   std::function<void(int meshes)> on_start;                         // before the first mesh
   std::function<void(const std::string& name, bool kept)> on_mesh;  // after each mesh
