@@ -17,6 +17,9 @@ option(PATCHSEG_FUZZ
   "Build the libFuzzer targets of tests/fuzz (clang only; every target instrumented for fuzzing, ASan and UBSan)" OFF)
 option(PATCHSEG_BUILD_PYTHON "Build the patchseg Python module (python/; pip install . turns it on)" OFF)
 option(PATCHSEG_BUILD_API "Build libpatchseg, the public C++ API (include/patchseg/patchseg.hpp)" ON)
+set(PATCHSEG_MPI AUTO CACHE STRING
+  "Data-parallel training and sharded preprocessing under mpirun: AUTO (when MPI is found), ON, OFF")
+set_property(CACHE PATCHSEG_MPI PROPERTY STRINGS AUTO ON OFF)
 option(PATCHSEG_KERNELS_FROM_DISK
   "Read OpenCL sources from the source tree at run time instead of the embedded copies" OFF)
 
@@ -48,6 +51,18 @@ include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PatchSegDependencies)
 include(PatchSegEmbedKernels)
+# PATCHSEG_WITH_MPI: MPI found (or required) and wanted; nn/CMakeLists.txt builds PatchSeg::nn_mpi.
+set(PATCHSEG_WITH_MPI OFF)
+if(NOT PATCHSEG_MPI STREQUAL "OFF")
+  set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API from C++, without the C++ bindings
+  if(PATCHSEG_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  set(PATCHSEG_WITH_MPI ${MPI_CXX_FOUND})
+endif()
+message(STATUS "PatchSeg: MPI ${PATCHSEG_WITH_MPI}")
 
 add_subdirectory(kernels)
 add_subdirectory(host)

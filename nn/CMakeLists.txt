@@ -29,5 +29,14 @@ target_sources(patchseg_nn PRIVATE
   checkpoint.cpp
   memory_sample_source.cpp
   predict.cpp
+  gradient_buckets.cpp
   trainer.cpp
 )
+# The MPI implementation of nn/communicator.hpp, apart so that nn builds without MPI.
+if(PATCHSEG_WITH_MPI)
+  add_library(patchseg_nn_mpi STATIC mpi_communicator.cpp)
+  add_library(PatchSeg::nn_mpi ALIAS patchseg_nn_mpi)
+  target_link_libraries(patchseg_nn_mpi PUBLIC PatchSeg::nn MPI::MPI_CXX)
+  target_compile_definitions(patchseg_nn_mpi PUBLIC PATCHSEG_WITH_MPI)
+  patchseg_warnings(patchseg_nn_mpi)
+endif()

@@ -79,6 +79,32 @@ Trainer::Trainer(Vgg16& model, TrainerOptions options)
   std::ostringstream rng_text;
   rng_text << rng_;
   state_.sampler_rng = rng_text.str();
+  if (options_.communicator != nullptr && options_.communicator->size() > 1) start_data_parallel();
+}
+
+void Trainer::start_data_parallel() {
+  Communicator& c = *options_.communicator;
+  ranks_ = c.size();
+  rank_ = c.rank();
+  if (options_.batch_size < ranks_) {
+    throw Error("training: batch " + std::to_string(options_.batch_size) + " cannot be split over " +
+                std::to_string(ranks_) + " ranks (the batch is the global one: at least one sample per rank)");
+  }
+  // Rank 0's weights (a model given with --init is read by every rank, but
+  // one copy rules out any difference).
+  for (const Vgg16::NamedTensor& t : model_->state_tensors()) {
+    std::vector<float> values = t.tensor->download();
+    c.broadcast(values, 0);
+    t.tensor->upload(values);
+  }
+  model_->set_communicator(&c);
+  // Every layer's parameters but those the synchronised batch norms have summed already.
+  std::vector<std::vector<Parameter*>> summed;
+  for (const Vgg16::NamedLayer& l : model_->layers()) {
+    auto* bn = dynamic_cast<BatchNorm2d*>(l.layer);
+    summed.push_back(bn != nullptr && bn->synchronised() ? std::vector<Parameter*>{} : l.layer->parameters());
+  }
+  buckets_.emplace(c, std::move(summed), options_.bucket_bytes);
 }
 
 void Trainer::resume(const std::string& path) {
@@ -198,14 +224,19 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   if (ids.empty()) throw Error("training: the training source has no labelled samples");
   const std::vector<std::int32_t> mirrors = draw_mirrors(ids.size());
   const auto batch_size = static_cast<std::size_t>(options_.batch_size);
-  const std::size_t batches = (ids.size() + batch_size - 1) / batch_size;
+  const auto ranks = static_cast<std::size_t>(ranks_), rank = static_cast<std::size_t>(rank_);
+  // A last batch of fewer samples than ranks is left out (data-parallel only).
+  std::size_t batches = (ids.size() + batch_size - 1) / batch_size;
+  if (ids.size() % batch_size != 0 && ids.size() % batch_size < ranks) --batches;
+  if (batches == 0) throw Error("training: fewer labelled samples than ranks");
   const int classes = model_->options().classes;
 
   model_->set_mode(Mode::kTrain);
   const std::vector<Parameter*> parameters = model_->parameters();
   const Clock::time_point t0 = Clock::now();
+  // This rank's loss and hits over `done_here` samples; `done` counts every rank's.
   double loss_sum = 0.0;
-  std::size_t correct = 0, done = 0;
+  std::size_t correct = 0, done = 0, done_here = 0;
   std::vector<std::size_t> part;
   std::vector<std::int32_t> part_mirrors;
   auto report = [&](std::size_t batch) {
@@ -215,8 +246,8 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     p.batch = batch;
     p.batches = batches;
     p.learning_rate = record.learning_rate;
-    p.loss = done ? loss_sum / static_cast<double>(done) : 0.0;
-    p.accuracy = done ? static_cast<double>(correct) / static_cast<double>(done) : 0.0;
+    p.loss = done_here ? loss_sum / static_cast<double>(done_here) : 0.0;
+    p.accuracy = done_here ? static_cast<double>(correct) / static_cast<double>(done_here) : 0.0;
     const double elapsed = seconds_since(t0);
     p.samples_per_second = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
     const double remaining =
@@ -227,10 +258,14 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   };
 
   for (std::size_t b = 0; b < batches; ++b) {
-    const std::size_t first = b * batch_size;
-    const std::size_t last = std::min(ids.size(), first + batch_size);
+    const std::size_t batch_first = b * batch_size;
+    const std::size_t whole = std::min(ids.size(), batch_first + batch_size) - batch_first;
+    // This rank's part of the batch.
+    const std::size_t first = batch_first + whole * rank / ranks;
+    const std::size_t last = batch_first + whole * (rank + 1) / ranks;
     part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first), ids.begin() + static_cast<std::ptrdiff_t>(last));
     train.batch(model_->context(), part, inputs_, labels_);
+    model_->set_first_sample(first - batch_first);
     if (mirror_) {
       part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
                           mirrors.begin() + static_cast<std::ptrdiff_t>(last));
@@ -239,15 +274,27 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     const Tensor& logits = model_->forward(inputs_);
     const float loss = loss_.forward(logits, labels_);
     const std::vector<int> best = argmax_rows(logits.download(), classes);
-    model_->backward(loss_.backward());
+    if (buckets_) {
+      model_->backward(loss_.backward(static_cast<int>(whole)), [&](std::size_t layer) { buckets_->layer_done(layer); });
+      buckets_->finish();
+    } else {
+      model_->backward(loss_.backward());
+    }
     sgd_.step(parameters);
     loss_sum += static_cast<double>(loss) * static_cast<double>(part.size());
     for (std::size_t i = 0; i < part.size(); ++i) correct += best[i] == labels_[i];
-    done += part.size();
+    done += whole;
+    done_here += part.size();
     ++state_.optimizer_steps;
     if ((b + 1) % options_.progress_every == 0 || b + 1 == batches) report(b + 1);
   }
   model_->context().finish();
+  if (ranks_ > 1) {
+    std::vector<double> totals{loss_sum, static_cast<double>(correct)};
+    options_.communicator->sum(totals);
+    loss_sum = totals[0];
+    correct = static_cast<std::size_t>(totals[1]);
+  }
   record.samples = done;
   record.loss = loss_sum / static_cast<double>(done);
   record.accuracy = static_cast<double>(correct) / static_cast<double>(done);

@@ -20,6 +20,21 @@
 // `seed`, continued across epochs and stored in the checkpoint) with
 // rejection-sampled bounded integers, so the order does not depend on the
 // standard library.
+//
+// Data-parallel (TrainerOptions::communicator with several ranks, one
+// process and device each): every rank draws the same epoch (the engine's
+// state is the same on all: a function of the seed and the epochs drawn), and
+// each global batch of batch_size samples is cut into consecutive parts, rank
+// r taking samples [B r / R, B (r + 1) / R) of it, so every rank takes the same
+// number of steps. The replicas start from rank 0's weights; the batch norms
+// take their statistics over the whole batch, the dropout masks and mirror
+// flags are those of each sample's place in the whole batch, the loss is the
+// mean over the whole batch, and the gradients are summed over the ranks in
+// buckets (nn/gradient_buckets.hpp) while the backward pass goes on: a step
+// computes what a single process computes, up to the order of the sums. A
+// batch of fewer samples than ranks (only the last of an epoch can be) is left
+// out. Only the ranks' share of the writing differs: the caller gives the
+// checkpoint, log and on_epoch to one rank (training_run gives them to rank 0).
 
 #include <cstdint>
 #include <functional>
@@ -29,6 +44,8 @@
 #include <vector>
 
 #include "nn/checkpoint.hpp"
+#include "nn/communicator.hpp"
+#include "nn/gradient_buckets.hpp"
 #include "nn/grid_mirror.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
@@ -85,6 +102,13 @@ struct TrainerOptions {
   // Share of the training samples mirrored across the flow direction
   // (nn/grid_mirror.hpp), drawn per sample and epoch from the sampler's engine.
   double mirror_probability = 0.0;
+  // The ranks of a data-parallel run (nullptr or one rank: this process
+  // alone); it must outlive the trainer.
+  Communicator* communicator = nullptr;
+  // Gradient bucket size of a data-parallel run (nn/gradient_buckets.hpp):
+  // large enough that a sum is not dominated by its latency, small enough
+  // that the first ones start early in the backward pass.
+  std::size_t bucket_bytes = std::size_t{1} << 20;
   std::string inputs;  // stored in the checkpoint (TrainingState::inputs)
   // Written atomically after every epoch when not empty.
   std::string checkpoint_path;
@@ -133,8 +157,12 @@ class Trainer {
   const TrainerOptions& options() const { return options_; }
   Vgg16& model() { return *model_; }
   Sgd& optimizer() { return sgd_; }
+  // The gradient sums of a data-parallel run (nullptr for one process).
+  const GradientBuckets* gradient_buckets() const { return buckets_ ? &*buckets_ : nullptr; }
 
  private:
+  // Several ranks: rank 0's weights everywhere, synchronised batch norms, the gradient buckets.
+  void start_data_parallel();
   std::uint64_t bounded(std::uint64_t n);  // uniform in [0, n)
   template <typename T>
   void shuffle(std::vector<T>& v);
@@ -149,6 +177,8 @@ class Trainer {
   std::mt19937_64 rng_;
   TrainingState state_;
   std::optional<GridMirror> mirror_;  // made only when mirror_probability > 0
+  int ranks_ = 1, rank_ = 0;
+  std::optional<GradientBuckets> buckets_;  // made only for several ranks
   Tensor inputs_;
   std::vector<int> labels_;
   std::vector<std::size_t> validation_ids_;  // the fixed subset, drawn on first use

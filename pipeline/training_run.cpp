@@ -151,6 +151,12 @@ std::vector<CacheEntry> pooled_training_meshes(const TrainingRunOptions& options
   return pooled;
 }
 
+// " (rank 0 of 4)" for a data-parallel run.
+std::string ranks_text(const nn::Communicator* communicator) {
+  if (communicator == nullptr || communicator->size() == 1) return "";
+  return " (rank 0 of " + std::to_string(communicator->size()) + ")";
+}
+
 std::string describe_epoch(const nn::EpochRecord& r, int epochs) {
   std::ostringstream line;
   line << "epoch " << r.epoch + 1 << "/" << epochs << ": loss " << r.loss << " acc " << r.accuracy;
@@ -262,7 +268,9 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   cl::DeviceContext context = cl::DeviceContext::from_options(a.device);
   CacheSampleSource train(context, std::move(train_entries));
   std::unique_ptr<CacheSampleSource> validation;
-  if (!validation_entries.empty()) {
+  // Rank 0 writes the run folder, and so alone needs the validation scores.
+  const bool writer = a.communicator == nullptr || a.communicator->rank() == 0;
+  if (!validation_entries.empty() && writer) {
     validation = std::make_unique<CacheSampleSource>(context, std::move(validation_entries));
   }
 
@@ -284,16 +292,19 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   t.schedule = {nn::parse_schedule_kind(a.schedule), a.lr_start, a.lr_end};
   t.seed = a.seed;
   t.mirror_probability = a.mirror;
+  t.communicator = a.communicator;
   t.inputs = describe_model_inputs(first.fingerprint, first.channel_names);
-  t.checkpoint_path = files.checkpoint.string();
-  t.log_path = files.log.string();
+  if (writer) {
+    t.checkpoint_path = files.checkpoint.string();
+    t.log_path = files.log.string();
+  }
   t.validation_samples = a.validation_samples;
   t.progress_every = a.progress_every;
-  t.on_progress = callbacks.on_progress;
+  t.on_progress = writer ? callbacks.on_progress : [](const nn::TrainingProgress&) {};
   BestEpoch best = read_best(files.best);
   std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
   if (!text_available() && callbacks.on_message) callbacks.on_message(std::string("curves.png: ") + kMissingFontAdvice);
-  t.on_epoch = [&](const nn::EpochRecord& r) {
+  if (writer) t.on_epoch = [&](const nn::EpochRecord& r) {
     write_curves(files);
     // Without validation meshes model.psm follows the latest epoch, the end of the
     // schedule: training accuracy (under dropout, over weights that move during the
@@ -311,8 +322,8 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   // Made only once the inputs have been read and the device opened; a fresh
   // run that fails before its first checkpoint (a device limit, say) takes
   // its folder away again, so a failed start leaves nothing behind.
-  const bool new_folder = !fs::exists(files.folder);
-  fs::create_directories(files.folder);
+  const bool new_folder = writer && !fs::exists(files.folder);
+  if (writer) fs::create_directories(files.folder);
   trainer.emplace(model, t);
   if (a.resume) trainer->resume(files.checkpoint.string());
 
@@ -338,12 +349,12 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
       {"validation_meshes", validation_names},
       {"train_samples", train.size()},
       {"inputs", nlohmann::json::parse(t.inputs)}};
-  write_file_atomically(files.record.string(), [&](std::ostream& o) { o << description.dump(2) << "\n"; });
-  if (callbacks.on_message) {
+  if (writer) write_file_atomically(files.record.string(), [&](std::ostream& o) { o << description.dump(2) << "\n"; });
+  if (writer && callbacks.on_message) {
     std::ostringstream line;
     line << nn::describe(model_options) << ", " << model.parameter_count() << " parameters, " << train_names.size()
          << " training meshes (" << train.size() << " samples), " << validation_names.size()
-         << " validation meshes, on " << context.info().name << "; starting at epoch " << trainer->state().epoch + 1
+         << " validation meshes, on " << context.info().name << ranks_text(a.communicator) << "; starting at epoch " << trainer->state().epoch + 1
          << "/" << a.epochs;
     callbacks.on_message(line.str());
   }
@@ -357,6 +368,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   TrainingRunResult result;
   result.epochs = a.epochs;
   result.validated = !validation_names.empty();
+  result.writer = writer;
   result.best_epoch = best.epoch;
   result.best_accuracy = best.accuracy;
   result.model_path = files.model.string();

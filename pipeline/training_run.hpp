@@ -10,6 +10,12 @@
 //   run.json        the options (a typed record a resumed run reads back),
 //                   the command that repeats the run, the meshes of each split
 // Killed at any moment and resumed, a run ends as if never interrupted.
+//
+// Data-parallel (TrainingRunOptions::communicator with several ranks, each
+// process with its own device): every rank reads the caches and trains its
+// part of each batch (nn/trainer.hpp); rank 0 alone validates and writes the
+// run folder, and resuming works with any rank count (the checkpoint holds
+// nothing of the ranks).
 
 #include <cstdint>
 #include <functional>
@@ -58,6 +64,9 @@ struct TrainingRunOptions {
   bool resume = false;       // continue the run in `out` from its checkpoint
   cl::DeviceOptions device;  // the OpenCL device
   std::size_t progress_every = 50;
+  // The ranks of a data-parallel run (nullptr: this process alone); batch is
+  // then the global batch, split over them.
+  nn::Communicator* communicator = nullptr;
 };
 
 // Fills the options left unset from the named recipe (lr_start with init:
@@ -87,6 +96,7 @@ struct TrainingRunResult {
   int best_epoch = -1;        // 0-based epoch of model.psm
   double best_accuracy = -1;  // its validation accuracy (validated runs)
   std::string model_path;
+  bool writer = true;  // this process wrote the run folder (rank 0 of a data-parallel run)
 };
 
 struct TrainingRunCallbacks {

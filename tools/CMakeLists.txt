@@ -50,5 +50,8 @@ target_link_libraries(patchseg PRIVATE PatchSeg::pipeline PatchSeg::runtime_sett
                       nlohmann_json::nlohmann_json)
 target_include_directories(patchseg PRIVATE ${PROJECT_SOURCE_DIR})
 patchseg_warnings(patchseg)
+if(PATCHSEG_WITH_MPI)
+  target_link_libraries(patchseg PRIVATE PatchSeg::nn_mpi)
+endif()
 add_dependencies(patchseg patchseg_bundled_models)
 install(TARGETS patchseg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

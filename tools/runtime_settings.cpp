@@ -1,6 +1,7 @@
 #include "tools/runtime_settings.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
 
 #include "host/cl/build_diagnostics.hpp"
 #include "host/core/bundled_data.hpp"
@@ -48,6 +49,34 @@ std::string build_log_path(const EnvironmentLookup& lookup) {
   return cache.empty() ? std::string() : (cache / "patchseg" / "opencl_build.log").string();
 }
 
+// A count or index of the launch: a decimal integer >= minimum.
+int launch_number(const std::string& value, int minimum) {
+  std::size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(value, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size() || n < minimum) {
+    throw Error("an integer of at least " + std::to_string(minimum) + " is needed");
+  }
+  return n;
+}
+
+MpiLaunch mpi_launch(const EnvironmentLookup& lookup) {
+  MpiLaunch launch;
+  const auto number = [](int minimum) { return [minimum](const std::string& v) { return launch_number(v, minimum); }; };
+  launch.size = choice_of(lookup, "OMPI_COMM_WORLD_SIZE", 1, number(1));
+  launch.rank = choice_of(lookup, "OMPI_COMM_WORLD_RANK", 0, number(0));
+  launch.local_rank = choice_of(lookup, "OMPI_COMM_WORLD_LOCAL_RANK", 0, number(0));
+  if (launch.rank >= launch.size) {
+    throw UsageError("environment variable OMPI_COMM_WORLD_RANK=" + std::to_string(launch.rank) +
+                     ": not below OMPI_COMM_WORLD_SIZE=" + std::to_string(launch.size));
+  }
+  return launch;
+}
+
 }  // namespace
 
 cl::DeviceOptions RuntimeSettings::device_options(const std::string& option) const {
@@ -73,6 +102,7 @@ RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup) {
   settings.model = value_of(lookup, "PATCHSEG_MODEL");
   settings.openblas_coretype = value_of(lookup, "OPENBLAS_CORETYPE");
   settings.build_log = build_log_path(lookup);
+  settings.mpi = mpi_launch(lookup);
   return settings;
 }
 

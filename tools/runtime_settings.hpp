@@ -24,6 +24,10 @@
 //                        bundled one beside the executable (host/core/bundled_data.hpp)
 //   OPENBLAS_CORETYPE    read by OpenBLAS itself; when set, the user's kernel
 //                        set is kept (nn/openblas_kernels.hpp)
+//   OMPI_COMM_WORLD_SIZE, OMPI_COMM_WORLD_RANK, OMPI_COMM_WORLD_LOCAL_RANK
+//                        set by Open MPI's mpirun: the process is one rank of
+//                        a run (train: data-parallel, the device by local
+//                        rank; preprocess: its shard of the meshes)
 // An empty value counts as unset.
 
 #include <functional>
@@ -37,6 +41,14 @@
 
 namespace patchseg::tools {
 
+// Where this process stands in an mpirun launch (size 1: not launched so).
+struct MpiLaunch {
+  int size = 1;
+  int rank = 0;
+  int local_rank = 0;  // among the ranks on this machine
+  bool launched() const { return size > 1; }
+};
+
 struct RuntimeSettings {
   std::string device;                                           // PATCHSEG_DEVICE, trimmed; "" = the default choice
   std::string icd_vendors;                                      // OCL_ICD_VENDORS; "" = unset
@@ -46,6 +58,7 @@ struct RuntimeSettings {
   std::string model;                                            // PATCHSEG_MODEL; "" = the bundled model
   std::string openblas_coretype;                                // OPENBLAS_CORETYPE; "" = unset
   std::string build_log;  // the compiler diagnostics' log; "" = none kept (neither variable set)
+  MpiLaunch mpi;          // OMPI_COMM_WORLD_*
 
   // The device a command uses: `option` (its --device) when not blank, else
   // PATCHSEG_DEVICE.
@@ -60,7 +73,8 @@ std::optional<std::string> process_environment(const std::string& name);
 
 // Reads every variable above through `lookup`. Throws Error naming the
 // variable, its value and the accepted values when PATCHSEG_GEMM or
-// PATCHSEG_CONV holds another value.
+// PATCHSEG_CONV holds another value, or an OMPI_COMM_WORLD_* value is not a
+// rank of the launch.
 RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup = process_environment);
 
 // The process-wide parts, once at start, before any GEMM: sets the GEMM

@@ -1,8 +1,10 @@
 // Inverted dropout with a counter-based random mask, so masks are
 // reproducible from (seed, step) and independent of the launch geometry:
-//   h = hash(i ^ key), u = (h >> 8) / 2^24 in [0, 1)
+//   h = hash((first + i) ^ key), u = (h >> 8) / 2^24 in [0, 1)
 //   mask[i] = u >= p ? scale : 0,  scale = 1 / (1 - p),  y = x * mask
 // `key` mixes the layer's seed and step on the host (nn/layers/dropout.cpp);
+// `first` is the index of x[0] in the step's whole batch (a rank's part of a
+// data-parallel batch draws the elements a single process draws there);
 // nn/layers/reference/dropout_reference.hpp computes the same bits.
 
 uint dropout_hash(uint x) {  // a 32-bit integer bijection (xor-shift-multiply)
@@ -14,11 +16,11 @@ uint dropout_hash(uint x) {  // a 32-bit integer bijection (xor-shift-multiply)
   return x;
 }
 
-__kernel void dropout_forward(__global const float* x, const int n, const uint key, const float p, const float scale,
-                              __global float* mask, __global float* y) {
+__kernel void dropout_forward(__global const float* x, const int n, const uint first, const uint key, const float p,
+                              const float scale, __global float* mask, __global float* y) {
   const int i = get_global_id(0);
   if (i >= n) return;
-  const uint h = dropout_hash((uint)i ^ key);
+  const uint h = dropout_hash((first + (uint)i) ^ key);
   const float u = (float)(h >> 8) * (1.0f / 16777216.0f);
   const float m = u >= p ? scale : 0.0f;
   mask[i] = m;

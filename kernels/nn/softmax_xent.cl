@@ -31,13 +31,14 @@ __kernel void softmax_xent_mean(__global const float* row_loss, const int rows, 
   loss[0] = sum / (float)rows;
 }
 
-// d(mean loss)/dz = (p - onehot(label)) / rows.
+// d(mean loss)/dz = (p - onehot(label)) / mean_rows, mean_rows the rows the
+// mean is over (rows, or a data-parallel batch's rows on every rank).
 __kernel void softmax_xent_backward(__global const float* probabilities, __global const int* labels, const int rows,
-                                    const int classes, __global float* dz) {
+                                    const int classes, const int mean_rows, __global float* dz) {
   const int i = get_global_id(0);
   if (i >= rows * classes) return;
   const int r = i / classes;
   const int k = i % classes;
   const float target = (k == labels[r]) ? 1.0f : 0.0f;
-  dz[i] = (probabilities[i] - target) / (float)rows;
+  dz[i] = (probabilities[i] - target) / (float)mean_rows;
 }

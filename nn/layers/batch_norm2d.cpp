@@ -50,7 +50,8 @@ const Tensor& BatchNorm2d::forward(const Tensor& input, Mode mode) {
     partial_b_.ensure(*context_, {s.n, s.c, 1, 1});
     set_args(plane_moments_, input.handle(), planes, plane, partial_a_.handle(), partial_b_.handle());
     context_->enqueue_1d(plane_moments_, planes);
-    set_args(merge_moments_, partial_a_.handle(), partial_b_.handle(), s.n, s.c, plane, options_.momentum,
+    const Partials all = gather_partials(s.n);
+    set_args(merge_moments_, all.a->handle(), all.b->handle(), all.batch, s.c, plane, options_.momentum,
              batch_mean_.handle(), batch_var_.handle(), running_mean_.handle(), running_var_.handle());
     context_->enqueue_1d(merge_moments_, channels_);
   }
@@ -78,14 +79,42 @@ const Tensor& BatchNorm2d::backward(const Tensor& output_grad) {
   set_args(plane_grads_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), s.c, planes, plane,
            relu, partial_a_.handle(), partial_b_.handle());
   context_->enqueue_1d(plane_grads_, planes);
-  set_args(merge_grads_, partial_a_.handle(), partial_b_.handle(), var.handle(), options_.eps, s.n, s.c,
+  // In evaluation mode the statistics are fixed: the gradients stay this rank's.
+  const Partials all = mode_ == Mode::kTrain ? gather_partials(s.n) : Partials{&partial_a_, &partial_b_, s.n};
+  set_args(merge_grads_, all.a->handle(), all.b->handle(), var.handle(), options_.eps, all.batch, s.c,
            gamma_.grad.handle(), beta_.grad.handle());
   context_->enqueue_1d(merge_grads_, channels_);
   set_args(backward_input_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), var.handle(),
-           gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, s.n, s.c, planes, plane,
+           gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, all.batch, s.c, planes, plane,
            relu, mode_ == Mode::kTrain ? 1 : 0, input_grad_.handle());
   context_->enqueue_1d(backward_input_, planes);
   return input_grad_;
+}
+
+BatchNorm2d::Partials BatchNorm2d::gather_partials(int local_batch) {
+  if (!synchronised()) return {&partial_a_, &partial_b_, local_batch};
+  // One gather carries both partials, interleaved per plane; the ranks' parts
+  // follow each other in rank order, as their samples do in the whole batch.
+  const std::size_t planes = static_cast<std::size_t>(local_batch) * channels_;
+  const std::vector<float> a = partial_a_.download(), b = partial_b_.download();
+  std::vector<float> local(2 * planes);
+  for (std::size_t p = 0; p < planes; ++p) {
+    local[2 * p] = a[p];
+    local[2 * p + 1] = b[p];
+  }
+  const std::vector<float> all = communicator_->all_gather(local);
+  const std::size_t all_planes = all.size() / 2;
+  std::vector<float> all_a(all_planes), all_b(all_planes);
+  for (std::size_t p = 0; p < all_planes; ++p) {
+    all_a[p] = all[2 * p];
+    all_b[p] = all[2 * p + 1];
+  }
+  const int batch = static_cast<int>(all_planes / static_cast<std::size_t>(channels_));
+  all_partial_a_.ensure(*context_, {batch, channels_, 1, 1});
+  all_partial_b_.ensure(*context_, {batch, channels_, 1, 1});
+  all_partial_a_.upload(all_a);
+  all_partial_b_.upload(all_b);
+  return {&all_partial_a_, &all_partial_b_, batch};
 }
 
 }  // namespace patchseg::nn

@@ -10,10 +10,18 @@
 // go plane by plane, then channel by channel, in a fixed order
 // (bit-reproducible on a device).
 //
+// Synchronised (set_communicator, in data-parallel training): the ranks hold
+// consecutive parts of one batch, and the training statistics and their
+// gradients are those of the whole batch: the per-plane partials are gathered
+// from every rank in rank order and merged as one batch, so each rank gets
+// the statistics a single process would compute, bit for bit, and gamma's and
+// beta's gradients already summed over the ranks.
+//
 // With `relu` the layer is max(bn(x), 0), the ReLU that follows a batch norm
 // in VGG, in the same passes over memory: its output and the gradient it
 // takes are those of the ReLU.
 
+#include "nn/communicator.hpp"
 #include "nn/layers/layer.hpp"
 
 namespace patchseg::nn {
@@ -37,6 +45,11 @@ class BatchNorm2d final : public Layer {
   int channels() const { return channels_; }
   const BatchNormOptions& options() const { return options_; }
   bool relu() const { return relu_; }
+  // Statistics over the batch parts of every rank of `communicator` (nullptr
+  // or one rank: this process's batch alone). It must outlive the layer.
+  void set_communicator(Communicator* communicator) { communicator_ = communicator; }
+  // True when gamma's and beta's gradients are sums over the ranks already.
+  bool synchronised() const { return communicator_ != nullptr && communicator_->size() > 1; }
   Parameter& gamma() { return gamma_; }  // C x 1 x 1 x 1
   Parameter& beta() { return beta_; }    // C x 1 x 1 x 1
   Tensor& running_mean() { return running_mean_; }
@@ -55,7 +68,19 @@ class BatchNorm2d final : public Layer {
   const Tensor* input_ = nullptr;
   Mode mode_ = Mode::kTrain;
   Tensor output_, input_grad_;
+  // The partials of every plane of the whole batch and its sample count:
+  // partial_a_ and partial_b_ themselves unless synchronised, else those of
+  // every rank, gathered into all_partial_a_ and all_partial_b_.
+  struct Partials {
+    const Tensor* a;
+    const Tensor* b;
+    int batch;
+  };
+  Partials gather_partials(int local_batch);
+
   Tensor partial_a_, partial_b_;  // one value per (sample, channel) plane
+  Communicator* communicator_ = nullptr;
+  Tensor all_partial_a_, all_partial_b_;
   ::cl::Kernel plane_moments_, merge_moments_, forward_, plane_grads_, merge_grads_, backward_input_;
 };
 

@@ -31,13 +31,16 @@ const Tensor& Dropout::forward(const Tensor& input, Mode mode) {
   mask_.ensure(*context_, input.shape());
   const int n = static_cast<int>(input.size());
   const float scale = 1.0f / (1.0f - p_);
+  // Element indices are 32-bit in the hash, as they are for a single process.
+  const auto first = static_cast<cl_uint>(first_sample_ * input.shape().sample_size());
   PATCHSEG_CL_CHECK(forward_.setArg(0, input.handle()));
   PATCHSEG_CL_CHECK(forward_.setArg(1, n));
-  PATCHSEG_CL_CHECK(forward_.setArg(2, static_cast<cl_uint>(key(step_))));
-  PATCHSEG_CL_CHECK(forward_.setArg(3, p_));
-  PATCHSEG_CL_CHECK(forward_.setArg(4, scale));
-  PATCHSEG_CL_CHECK(forward_.setArg(5, mask_.handle()));
-  PATCHSEG_CL_CHECK(forward_.setArg(6, output_.handle()));
+  PATCHSEG_CL_CHECK(forward_.setArg(2, first));
+  PATCHSEG_CL_CHECK(forward_.setArg(3, static_cast<cl_uint>(key(step_))));
+  PATCHSEG_CL_CHECK(forward_.setArg(4, p_));
+  PATCHSEG_CL_CHECK(forward_.setArg(5, scale));
+  PATCHSEG_CL_CHECK(forward_.setArg(6, mask_.handle()));
+  PATCHSEG_CL_CHECK(forward_.setArg(7, output_.handle()));
   context_->enqueue_1d(forward_, input.size());
   ++step_;
   return output_;

@@ -4,7 +4,10 @@
 // is the identity. The mask of training step t (the t-th training forward
 // call, from 0) is a pure function of (seed, t, element index) through a
 // counter-based hash (kernels/nn/dropout.cl), so runs are reproducible and the
-// C++ reference (reference/dropout_reference.hpp) draws the same mask.
+// C++ reference (reference/dropout_reference.hpp) draws the same mask. The
+// element index is that in the step's whole batch: a part of it that starts
+// at sample k (set_first_sample, a rank's part in data-parallel training)
+// draws what a single process draws for those samples.
 // Any shape; output and gradients have the input's shape.
 
 #include <cstdint>
@@ -27,6 +30,9 @@ class Dropout final : public Layer {
   std::uint64_t steps() const { return step_; }  // training forward calls so far
   // Continues the mask sequence at training step `steps` (resuming a run).
   void set_steps(std::uint64_t steps) { step_ = steps; }
+  // The index in the step's whole batch of the next inputs' first sample (0
+  // unless the batch is split over ranks).
+  void set_first_sample(std::size_t sample) { first_sample_ = sample; }
   // The mask key of training step `step` (see dropout.cl).
   std::uint32_t key(std::uint64_t step) const;
 
@@ -35,6 +41,7 @@ class Dropout final : public Layer {
   float p_;
   std::uint64_t seed_;
   std::uint64_t step_ = 0;
+  std::size_t first_sample_ = 0;
   Mode mode_ = Mode::kEval;
   Shape input_shape_{0, 0, 0, 0};
   Tensor mask_, output_, input_grad_;

@@ -48,7 +48,7 @@ float SoftmaxCrossEntropy::forward(const Tensor& logits, const std::vector<int>&
   return loss_.download()[0];
 }
 
-const Tensor& SoftmaxCrossEntropy::backward() {
+const Tensor& SoftmaxCrossEntropy::backward(int mean_rows) {
   if (classes_ == 0) throw Error("softmax cross-entropy: backward before forward");
   logits_grad_.ensure(*context_, logits_shape_);
   const int rows = logits_shape_.n;
@@ -56,7 +56,8 @@ const Tensor& SoftmaxCrossEntropy::backward() {
   PATCHSEG_CL_CHECK(backward_.setArg(1, labels_.handle()));
   PATCHSEG_CL_CHECK(backward_.setArg(2, rows));
   PATCHSEG_CL_CHECK(backward_.setArg(3, classes_));
-  PATCHSEG_CL_CHECK(backward_.setArg(4, logits_grad_.handle()));
+  PATCHSEG_CL_CHECK(backward_.setArg(4, mean_rows > 0 ? mean_rows : rows));
+  PATCHSEG_CL_CHECK(backward_.setArg(5, logits_grad_.handle()));
   context_->enqueue_1d(backward_, logits_shape_.count());
   return logits_grad_;
 }

@@ -19,8 +19,10 @@ class SoftmaxCrossEntropy {
   // The mean loss over the batch. Throws patchseg::Error when the label count
   // differs from N or a label is outside [0, K).
   float forward(const Tensor& logits, const std::vector<int>& labels);
-  // d loss / d logits (the logits' shape), after forward.
-  const Tensor& backward();
+  // d loss / d logits (the logits' shape), after forward. With mean_rows > 0
+  // the gradient is that of the sum of the row losses over mean_rows (the rows
+  // of a batch split over data-parallel ranks) instead of their mean.
+  const Tensor& backward(int mean_rows = 0);
   // Softmax probabilities (N x K x 1 x 1) of the last forward.
   const Tensor& probabilities() const { return probabilities_; }
 

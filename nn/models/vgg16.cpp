@@ -143,10 +143,23 @@ const Tensor& Vgg16::forward(const Tensor& input) {
   return *x;
 }
 
-void Vgg16::backward(const Tensor& logits_grad) {
+void Vgg16::backward(const Tensor& logits_grad, const std::function<void(std::size_t layer)>& on_layer_done) {
   if (outputs_.empty() || outputs_.back() == nullptr) throw Error("VGG16: backward before forward");
   const Tensor* g = &logits_grad;
-  for (std::size_t i = named_layers_.size(); i-- > 0;) g = &named_layers_[i].layer->backward(*g);
+  for (std::size_t i = named_layers_.size(); i-- > 0;) {
+    g = &named_layers_[i].layer->backward(*g);
+    if (on_layer_done) on_layer_done(i);
+  }
+}
+
+void Vgg16::set_communicator(Communicator* communicator) {
+  for (const NamedLayer& l : named_layers_)
+    if (auto* bn = dynamic_cast<BatchNorm2d*>(l.layer)) bn->set_communicator(communicator);
+}
+
+void Vgg16::set_first_sample(std::size_t sample) {
+  for (const NamedLayer& l : named_layers_)
+    if (auto* d = dynamic_cast<Dropout*>(l.layer)) d->set_first_sample(sample);
 }
 
 std::vector<Parameter*> Vgg16::parameters() {

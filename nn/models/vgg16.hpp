@@ -25,10 +25,12 @@
 // batch-norm running statistics are "<layer>.running_mean" / ".running_var".
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "nn/communicator.hpp"
 #include "nn/layers/batch_norm2d.hpp"
 #include "nn/layers/layer.hpp"
 
@@ -97,7 +99,19 @@ class Vgg16 {
   // From d loss / d logits (N x classes x 1 x 1), right after the forward pass
   // of the same batch: sets every parameter's gradient. The gradient with
   // respect to the input grids is not computed (nothing before them learns).
-  void backward(const Tensor& logits_grad);
+  // `on_layer_done(i)`, when given, runs after layer i's backward pass (i
+  // from the last layer down to 0), so its gradients can be sent on while the
+  // earlier layers compute theirs.
+  void backward(const Tensor& logits_grad, const std::function<void(std::size_t layer)>& on_layer_done = {});
+
+  // Data-parallel training: the batch norms take their statistics over the
+  // batch parts of every rank of `communicator` (nullptr: this process's
+  // batch alone; BatchNorm2d::set_communicator). It must outlive the model.
+  void set_communicator(Communicator* communicator);
+  // The index in the whole batch of the next forward pass's first sample
+  // (this rank's part of a data-parallel batch starts there): the dropout
+  // masks are those of the whole batch.
+  void set_first_sample(std::size_t sample);
 
   const std::vector<NamedLayer>& layers() const { return named_layers_; }
   // The output of layer i of the last forward pass (nullptr before one).

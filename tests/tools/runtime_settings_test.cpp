@@ -121,3 +121,17 @@ TEST_CASE("runtime settings: PATCHSEG_MODEL overrides the bundled model", "[tool
     CHECK(std::string(e.what()).find("PATCHSEG_MODEL") != std::string::npos);
   }
 }
+
+TEST_CASE("runtime settings: an mpirun launch gives the rank, size and local rank", "[tools][settings][mpi]") {
+  CHECK_FALSE(read_runtime_settings(environment({})).mpi.launched());
+  const RuntimeSettings s = read_runtime_settings(
+      environment({{"OMPI_COMM_WORLD_SIZE", "4"}, {"OMPI_COMM_WORLD_RANK", "3"}, {"OMPI_COMM_WORLD_LOCAL_RANK", "1"}}));
+  CHECK(s.mpi.launched());
+  CHECK(s.mpi.size == 4);
+  CHECK(s.mpi.rank == 3);
+  CHECK(s.mpi.local_rank == 1);
+  CHECK(error_of({{"OMPI_COMM_WORLD_SIZE", "two"}}).find("OMPI_COMM_WORLD_SIZE=two") != std::string::npos);
+  CHECK(error_of({{"OMPI_COMM_WORLD_SIZE", "0"}}).find("at least 1") != std::string::npos);
+  CHECK(error_of({{"OMPI_COMM_WORLD_SIZE", "2"}, {"OMPI_COMM_WORLD_RANK", "2"}}).find("not below") !=
+        std::string::npos);
+}

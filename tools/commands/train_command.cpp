@@ -2,14 +2,22 @@
 // VGG16 classifier on the preprocessed training meshes, validating on a
 // held-out part of them; with --init MODEL it starts from a trained model's
 // weights (fine-tuning). The run folder and its files: pipeline/training_run.hpp.
+// Under mpirun (a build with PATCHSEG_MPI) every rank trains its part of each
+// batch on its own device: docs/SCALE_OUT.md.
 
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include <memory>
+
+#include "host/cl/device_selection.hpp"
 #include "host/core/error.hpp"
 #include "pipeline/training_run.hpp"
 #include "tools/commands/commands.hpp"
+#ifdef PATCHSEG_WITH_MPI
+#include "nn/mpi_communicator.hpp"
+#endif
 
 namespace patchseg::tools {
 namespace {
@@ -49,6 +57,37 @@ CLI::Validator share_below_one() {
       "[0, 1)");
 }
 
+// The device of a rank that names none: the local rank's among the devices
+// the default choice takes from (the GPUs, else the CPUs, else all), so the
+// ranks on one machine spread over its GPUs; on one CPU device they share it,
+// each on the cores mpirun binds it to.
+cl::DeviceOptions rank_device(cl::DeviceOptions options, int local_rank) {
+  if (!options.spec.empty()) return options;
+  const std::vector<cl::DeviceInfo> devices = cl::list_devices(options);
+  for (const char* type : {"GPU", "CPU"}) {
+    std::vector<int> of_type;
+    for (const cl::DeviceInfo& d : devices)
+      if (d.type == type) of_type.push_back(d.index);
+    if (!of_type.empty()) {
+      options.spec = std::to_string(of_type[static_cast<std::size_t>(local_rank) % of_type.size()]);
+      return options;
+    }
+  }
+  if (!devices.empty()) options.spec = std::to_string(local_rank % static_cast<int>(devices.size()));
+  return options;
+}
+
+// The ranks of an mpirun launch; nullptr for one process.
+std::unique_ptr<nn::Communicator> open_communicator(const MpiLaunch& launch) {
+  if (!launch.launched()) return nullptr;
+#ifdef PATCHSEG_WITH_MPI
+  return std::make_unique<nn::MpiCommunicator>(nullptr, nullptr);
+#else
+  throw UsageError("launched as one of " + std::to_string(launch.size) +
+                   " MPI ranks, but this patchseg was built without MPI (configure with -DPATCHSEG_MPI=ON)");
+#endif
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
@@ -82,7 +121,7 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   cmd->add_option("--schedule", a->schedule, "Learning-rate curve: exponential, linear, constant")
       ->check(CLI::IsMember({"exponential", "linear", "constant"}))
       ->capture_default_str();
-  cmd->add_option("--batch", a->batch, "Mini-batch size")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--batch", a->batch, "Mini-batch size (under mpirun the global batch, split over the ranks)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")->capture_default_str();
   cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")
       ->check(share_below_one())
@@ -117,9 +156,13 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
     if (a->resume) take_recorded_options(*cmd, a->out);
     if (a->caches.empty() && !a->resume) throw CLI::RequiredError("--cache");
     a->device = settings.device_options(*device);
+    const std::unique_ptr<nn::Communicator> communicator = open_communicator(settings.mpi);
+    if (communicator) a->device = rank_device(a->device, settings.mpi.local_rank);
+    a->communicator = communicator.get();
     pipeline::TrainingRunCallbacks callbacks;
     callbacks.on_message = [](const std::string& line) { std::cerr << "patchseg train: " << line << "\n"; };
     const pipeline::TrainingRunResult r = pipeline::run_training(*a, callbacks);
+    if (!r.writer) return;
     std::cout << "trained " << r.epochs << " epochs; ";
     if (r.validated)
       std::cout << "best validation accuracy " << r.best_accuracy << " at epoch " << r.best_epoch + 1;

@@ -26,12 +26,13 @@ inline std::uint32_t dropout_key(std::uint64_t seed, std::uint64_t step) {
   return dropout_hash(lo ^ dropout_hash(hi ^ dropout_hash(s_lo ^ dropout_hash(s_hi + 0x9e3779b9U))));
 }
 
-// mask[i] = scale or 0 for `count` elements; scale = 1 / (1 - p) in float.
-inline std::vector<float> dropout_mask(std::size_t count, float p, std::uint32_t key) {
+// mask[i] = scale or 0 for `count` elements, the elements first .. first +
+// count - 1 of the step's batch; scale = 1 / (1 - p) in float.
+inline std::vector<float> dropout_mask(std::size_t count, float p, std::uint32_t key, std::size_t first = 0) {
   const float scale = 1.0f / (1.0f - p);
   std::vector<float> mask(count);
   for (std::size_t i = 0; i < count; ++i) {  // element
-    const std::uint32_t h = dropout_hash(static_cast<std::uint32_t>(i) ^ key);
+    const std::uint32_t h = dropout_hash(static_cast<std::uint32_t>(first + i) ^ key);
     const float u = static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
     mask[i] = u >= p ? scale : 0.0f;
   }

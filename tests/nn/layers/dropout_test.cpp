@@ -54,3 +54,26 @@ TEST_CASE("dropout: keep rate, scale, steps differ, evaluation is the identity",
   CHECK(dropout.steps() == 0);
   CHECK_THROWS_AS(Dropout(device(), 1.0f, 1), patchseg::Error);
 }
+
+TEST_CASE("dropout: the parts of a split batch draw the whole batch's mask", "[nn][dropout][data_parallel]") {
+  const Shape whole{7, 3, 2, 5};
+  const auto x = random_values(whole.count(), -1, 1, 21);
+  Dropout one(device(), 0.4f, 11);
+  const std::vector<float> expected = one.forward(make_tensor(whole, x), Mode::kTrain).download();
+  // Samples 0..2 on one replica, 3..6 on another, both at the same step.
+  std::vector<float> parts;
+  for (const auto& [first, count] : {std::pair{0, 3}, std::pair{3, 4}}) {
+    Dropout part(device(), 0.4f, 11);
+    part.set_first_sample(static_cast<std::size_t>(first));
+    const Shape shape{count, whole.c, whole.h, whole.w};
+    const auto begin = x.begin() + static_cast<std::ptrdiff_t>(first * whole.sample_size());
+    const std::vector<float> x_part(begin, begin + static_cast<std::ptrdiff_t>(shape.count()));
+    const std::vector<float> y = part.forward(make_tensor(shape, x_part), Mode::kTrain).download();
+    parts.insert(parts.end(), y.begin(), y.end());
+  }
+  CHECK(parts == expected);
+  const std::vector<float> whole_mask = reference::dropout_mask(whole.count(), 0.4f, one.key(0));
+  const std::vector<float> tail(whole_mask.begin() + static_cast<std::ptrdiff_t>(3 * whole.sample_size()),
+                                whole_mask.end());
+  CHECK(reference::dropout_mask(tail.size(), 0.4f, one.key(0), 3 * whole.sample_size()) == tail);
+}
