@@ -23,9 +23,9 @@ class Communicator {
   virtual int rank() const = 0;  // 0 .. size() - 1
   virtual int size() const = 0;
 
-  // Every rank's `local` (of any length), concatenated in rank order, on
-  // every rank.
-  virtual std::vector<float> all_gather(std::span<const float> local) = 0;
+  // Every rank's `local`, concatenated in rank order, on every rank; rank r's
+  // holds counts[r] values (the same counts on every rank).
+  virtual std::vector<float> all_gather(std::span<const float> local, std::span<const int> counts) = 0;
   // Sums `values` over the ranks in place, on every rank (blocking).
   virtual void sum(std::span<double> values) = 0;
   // Rank `root`'s `values` on every rank (same length on every rank).

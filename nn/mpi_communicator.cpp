@@ -43,17 +43,18 @@ MpiCommunicator::~MpiCommunicator() {
   if (!finalised) MPI_Finalize();
 }
 
-std::vector<float> MpiCommunicator::all_gather(std::span<const float> local) {
-  const int count = mpi_count(local.size());
-  std::vector<int> counts(size_), offsets(size_);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+std::vector<float> MpiCommunicator::all_gather(std::span<const float> local, std::span<const int> counts) {
+  if (counts.size() != static_cast<std::size_t>(size_) || counts[rank_] != mpi_count(local.size())) {
+    throw Error("MPI: all_gather of " + std::to_string(local.size()) + " values disagrees with its counts");
+  }
+  std::vector<int> offsets(size_);
   std::size_t total = 0;
   for (int r = 0; r < size_; ++r) {
     offsets[r] = mpi_count(total);
     total += static_cast<std::size_t>(counts[r]);
   }
   std::vector<float> all(total);
-  MPI_Allgatherv(local.data(), count, MPI_FLOAT, all.data(), counts.data(), offsets.data(), MPI_FLOAT,
+  MPI_Allgatherv(local.data(), counts[rank_], MPI_FLOAT, all.data(), counts.data(), offsets.data(), MPI_FLOAT,
                  MPI_COMM_WORLD);
   return all;
 }

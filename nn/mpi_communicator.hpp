@@ -1,7 +1,6 @@
 #pragma once
 // MpiCommunicator: nn::Communicator over MPI_COMM_WORLD (Open MPI or any
-// MPI-3 library): all_gather is MPI_Allgather of the lengths then
-// MPI_Allgatherv, sum MPI_Allreduce, start_sum MPI_Iallreduce (MPI_SUM,
+// MPI-3 library): all_gather is MPI_Allgatherv, sum MPI_Allreduce, start_sum MPI_Iallreduce (MPI_SUM,
 // MPI_FLOAT), progress_sums MPI_Testall. Built only with PATCHSEG_MPI
 // (library PatchSeg::nn_mpi).
 
@@ -25,7 +24,7 @@ class MpiCommunicator final : public Communicator {
 
   int rank() const override { return rank_; }
   int size() const override { return size_; }
-  std::vector<float> all_gather(std::span<const float> local) override;
+  std::vector<float> all_gather(std::span<const float> local, std::span<const int> counts) override;
   void sum(std::span<double> values) override;
   void broadcast(std::span<float> values, int root) override;
   std::size_t start_sum(std::span<float> values) override;

@@ -239,6 +239,7 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
   std::size_t correct = 0, done = 0, done_here = 0;
   std::vector<std::size_t> part;
   std::vector<std::int32_t> part_mirrors;
+  std::vector<int> rank_samples(ranks);
   auto report = [&](std::size_t batch) {
     TrainingProgress p;
     p.epoch = epoch;
@@ -266,6 +267,10 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     part.assign(ids.begin() + static_cast<std::ptrdiff_t>(first), ids.begin() + static_cast<std::ptrdiff_t>(last));
     train.batch(model_->context(), part, inputs_, labels_);
     model_->set_first_sample(first - batch_first);
+    if (buckets_) {
+      for (std::size_t r = 0; r < ranks; ++r) rank_samples[r] = static_cast<int>(whole * (r + 1) / ranks - whole * r / ranks);
+      model_->set_rank_samples(rank_samples);
+    }
     if (mirror_) {
       part_mirrors.assign(mirrors.begin() + static_cast<std::ptrdiff_t>(first),
                           mirrors.begin() + static_cast<std::ptrdiff_t>(last));

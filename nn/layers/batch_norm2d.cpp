@@ -102,7 +102,13 @@ BatchNorm2d::Partials BatchNorm2d::gather_partials(int local_batch) {
     local[2 * p] = a[p];
     local[2 * p + 1] = b[p];
   }
-  const std::vector<float> all = communicator_->all_gather(local);
+  if (rank_samples_.size() != static_cast<std::size_t>(communicator_->size()) ||
+      rank_samples_[communicator_->rank()] != local_batch) {
+    throw Error("batch normalization: the ranks' sample counts were not set for this batch");
+  }
+  std::vector<int> counts;
+  for (const int n : rank_samples_) counts.push_back(2 * n * channels_);
+  const std::vector<float> all = communicator_->all_gather(local, counts);
   const std::size_t all_planes = all.size() / 2;
   std::vector<float> all_a(all_planes), all_b(all_planes);
   for (std::size_t p = 0; p < all_planes; ++p) {

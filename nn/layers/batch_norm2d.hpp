@@ -21,6 +21,8 @@
 // in VGG, in the same passes over memory: its output and the gradient it
 // takes are those of the ReLU.
 
+#include <vector>
+
 #include "nn/communicator.hpp"
 #include "nn/layers/layer.hpp"
 
@@ -48,6 +50,9 @@ class BatchNorm2d final : public Layer {
   // Statistics over the batch parts of every rank of `communicator` (nullptr
   // or one rank: this process's batch alone). It must outlive the layer.
   void set_communicator(Communicator* communicator) { communicator_ = communicator; }
+  // The samples of each rank's part of the next batch (synchronised: set
+  // before every training forward pass; rank r's part is its input).
+  void set_rank_samples(std::vector<int> samples) { rank_samples_ = std::move(samples); }
   // True when gamma's and beta's gradients are sums over the ranks already.
   bool synchronised() const { return communicator_ != nullptr && communicator_->size() > 1; }
   Parameter& gamma() { return gamma_; }  // C x 1 x 1 x 1
@@ -80,6 +85,7 @@ class BatchNorm2d final : public Layer {
 
   Tensor partial_a_, partial_b_;  // one value per (sample, channel) plane
   Communicator* communicator_ = nullptr;
+  std::vector<int> rank_samples_;
   Tensor all_partial_a_, all_partial_b_;
   ::cl::Kernel plane_moments_, merge_moments_, forward_, plane_grads_, merge_grads_, backward_input_;
 };

@@ -157,6 +157,11 @@ void Vgg16::set_communicator(Communicator* communicator) {
     if (auto* bn = dynamic_cast<BatchNorm2d*>(l.layer)) bn->set_communicator(communicator);
 }
 
+void Vgg16::set_rank_samples(const std::vector<int>& samples) {
+  for (const NamedLayer& l : named_layers_)
+    if (auto* bn = dynamic_cast<BatchNorm2d*>(l.layer)) bn->set_rank_samples(samples);
+}
+
 void Vgg16::set_first_sample(std::size_t sample) {
   for (const NamedLayer& l : named_layers_)
     if (auto* d = dynamic_cast<Dropout*>(l.layer)) d->set_first_sample(sample);

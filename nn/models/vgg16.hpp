@@ -108,6 +108,8 @@ class Vgg16 {
   // batch parts of every rank of `communicator` (nullptr: this process's
   // batch alone; BatchNorm2d::set_communicator). It must outlive the model.
   void set_communicator(Communicator* communicator);
+  // The samples of each rank's part of the next batch (with a communicator).
+  void set_rank_samples(const std::vector<int>& samples);
   // The index in the whole batch of the next forward pass's first sample
   // (this rank's part of a data-parallel batch starts there): the dropout
   // masks are those of the whole batch.
