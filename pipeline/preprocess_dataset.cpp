@@ -46,7 +46,14 @@ CacheEntry make_entry(const DatasetEntry& entry, const MeshInputOptions& options
 
 PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const PreprocessCallbacks& callbacks) {
   FeatureSet::parse(options.inputs.descriptors.feature_set);  // refuse a bad set before any work
-  const std::vector<DatasetEntry> entries = split_entries(index_dataset(options.dataset), options.split);
+  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
+    throw UsageError("shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
+                     ": the shard must be in 0 .. " + std::to_string(options.shards - 1));
+  }
+  const std::vector<DatasetEntry> all = split_entries(index_dataset(options.dataset), options.split);
+  std::vector<DatasetEntry> entries;
+  for (std::size_t i = static_cast<std::size_t>(options.shard); i < all.size(); i += static_cast<std::size_t>(options.shards))
+    entries.push_back(all[i]);
 
   const std::string fingerprint = preprocess_fingerprint(options.inputs);
   require_loadable(entries);

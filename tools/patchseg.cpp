@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     patchseg::tools::add_devices_command(app, settings);
     patchseg::tools::add_tune_command(app, settings);
     patchseg::tools::add_features_command(app);
-    patchseg::tools::add_preprocess_command(app);
+    patchseg::tools::add_preprocess_command(app, settings);
     patchseg::tools::add_train_command(app, settings);
     patchseg::tools::add_segment_command(app, settings);
     patchseg::tools::add_subdivide_command(app);

@@ -8,3 +8,11 @@ target_link_libraries(bench_vgg16 PRIVATE PatchSeg::runtime_settings PatchSeg::n
 target_include_directories(bench_vgg16 PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_vgg16 PRIVATE PATCHSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 patchseg_warnings(bench_vgg16)
+# Data-parallel training: samples/s at 1 and more ranks, the gradient sums' time (bench_data_parallel.sh).
+add_executable(bench_data_parallel bench_data_parallel.cpp)
+target_link_libraries(bench_data_parallel PRIVATE PatchSeg::runtime_settings PatchSeg::nn CLI11::CLI11)
+if(PATCHSEG_WITH_MPI)
+  target_link_libraries(bench_data_parallel PRIVATE PatchSeg::nn_mpi)
+endif()
+target_include_directories(bench_data_parallel PRIVATE ${PROJECT_SOURCE_DIR})
+patchseg_warnings(bench_data_parallel)

@@ -151,3 +151,24 @@ if(PATCHSEG_BUILD_API AND NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
   add_test(NAME cli:install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(cli:install PROPERTIES RESOURCE_LOCK system_packages)
 endif()
+
+# preprocess --shard K/N (and by rank under mpirun): the shards' cache equals
+# one process's byte for byte, finished entries kept, bad shards refused.
+find_program(PATCHSEG_MPIRUN NAMES mpirun mpiexec)
+add_test(NAME cli:preprocess_shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/preprocess_shards_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/preprocess_shards $<$<BOOL:${PATCHSEG_MPIRUN}>:${PATCHSEG_MPIRUN}>)
+set_tests_properties(cli:preprocess_shards PROPERTIES LABELS "preprocess;scale_out")
+
+# Data-parallel training under mpirun (2 ranks): the arithmetic of one
+# process, and kill and resume bit for bit at 2 ranks.
+if(PATCHSEG_WITH_MPI AND PATCHSEG_MPIRUN)
+  add_executable(checkpoint_difference checkpoint_difference.cpp)
+  target_link_libraries(checkpoint_difference PRIVATE PatchSeg::nn)
+  target_include_directories(checkpoint_difference PRIVATE ${PROJECT_SOURCE_DIR})
+  patchseg_warnings(checkpoint_difference)
+  add_test(NAME cli:mpi_train
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_test.sh $<TARGET_FILE:patchseg>
+                   $<TARGET_FILE:checkpoint_difference> ${CMAKE_CURRENT_BINARY_DIR}/mpi_train ${PATCHSEG_MPIRUN})
+  set_tests_properties(cli:mpi_train PROPERTIES LABELS "mpi;scale_out")
+endif()

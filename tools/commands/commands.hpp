@@ -12,7 +12,7 @@ namespace patchseg::tools {
 
 void add_info_command(CLI::App& app);
 void add_mannequin_command(CLI::App& app);
-void add_preprocess_command(CLI::App& app);
+void add_preprocess_command(CLI::App& app, const RuntimeSettings& settings);
 void add_geodesic_command(CLI::App& app);
 void add_patch_command(CLI::App& app);
 void add_dataset_command(CLI::App& app);

@@ -1,12 +1,17 @@
 // patchseg preprocess --dataset DIR --out CACHE: descriptors and grid maps of
 // every mesh into a cache (pipeline/preprocess_dataset.hpp). With --like
-// MODEL the options are those MODEL was trained on.
+// MODEL the options are those MODEL was trained on. With --shard K/N (or, under
+// mpirun, the rank and the rank count) only every N-th mesh from the K-th:
+// docs/SCALE_OUT.md.
 
 #include <iostream>
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
+#include <utility>
 
+#include "host/core/error.hpp"
 #include "host/core/progress_meter.hpp"
 #include "pipeline/preprocess_dataset.hpp"
 #include "tools/commands/commands.hpp"
@@ -23,11 +28,30 @@ struct PreprocessArgs {
   std::string weights = "auto";
   std::string normalization = "minmax";
   std::string flow_angles = to_string(FlowAlignmentOptions{}.angle_reference);
+  std::string shard;  // "K/N"; "" = the mpirun rank and size, or the whole dataset
   pipeline::MeshInputOptions options;
 };
 
-void run_preprocess(PreprocessArgs& args) {
+// "K/N" with 0 <= K < N; throws UsageError naming --shard otherwise.
+std::pair<int, int> parse_shard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  int k = -1, n = 0;
+  const bool read = slash != std::string::npos && CLI::detail::lexical_cast(text.substr(0, slash), k) &&
+                    CLI::detail::lexical_cast(text.substr(slash + 1), n);
+  if (!read || n < 1 || k < 0 || k >= n) {
+    throw UsageError("--shard " + text + ": K/N with 0 <= K < N is needed (shard K of N, from 0)");
+  }
+  return {k, n};
+}
+
+void run_preprocess(PreprocessArgs& args, const MpiLaunch& launch) {
   pipeline::PreprocessOptions options{args.dataset, args.out, args.split, args.options};
+  if (!args.shard.empty()) {
+    std::tie(options.shard, options.shards) = parse_shard(args.shard);
+  } else if (launch.launched()) {
+    options.shard = launch.rank;
+    options.shards = launch.size;
+  }
   if (!args.like.empty()) {
     options.inputs = pipeline::model_preprocess_options(args.like);
   } else {
@@ -42,13 +66,14 @@ void run_preprocess(PreprocessArgs& args) {
   callbacks.on_message = [](const std::string& line) { std::cerr << "\npatchseg: " << line << "\n"; };
   const pipeline::PreprocessSummary summary = pipeline::preprocess_dataset(options, callbacks);
   progress->finish();
-  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in " << args.out
-            << "\n";
+  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in " << args.out;
+  if (options.shards > 1) std::cout << " (shard " << options.shard << "/" << options.shards << ")";
+  std::cout << "\n";
 }
 
 }  // namespace
 
-void add_preprocess_command(CLI::App& app) {
+void add_preprocess_command(CLI::App& app, const RuntimeSettings& settings) {
   auto* cmd = app.add_subcommand("preprocess",
                                  "Compute descriptors and grid maps of every labelled mesh of a dataset into a cache");
   auto args = std::make_shared<PreprocessArgs>();
@@ -80,17 +105,20 @@ void add_preprocess_command(CLI::App& app) {
                   "before this option)")
       ->check(CLI::IsMember({to_string(FlowAngleReference::kWedgeCentre), to_string(FlowAngleReference::kFirstEdge)}))
       ->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "Make only shard K of N (from 0): the meshes K, K+N, K+2N, ... in the dataset's order, so N "
+                  "processes share the work (default under mpirun: the rank and the rank count)");
   CLI::Option* like = cmd->add_option(
       "--like", args->like,
       "A trained model (models/default.psm, RUN/model.psm) whose preprocess options to use instead of the "
       "options above: a cache to train or fine-tune (train --init) a model like it on");
   // Every option but those saying which data and where shapes the cache, so each is refused beside --like;
   // an option added later is refused too until it is named here.
-  const std::set<std::string> allowed_beside_like = {"--dataset", "--out", "--split", "--like", "--help"};
+  const std::set<std::string> allowed_beside_like = {"--dataset", "--out", "--split", "--like", "--shard", "--help"};
   for (CLI::Option* option : cmd->get_options()) {
     if (allowed_beside_like.count(option->get_name()) == 0) like->excludes(option);
   }
-  cmd->callback([args] { run_preprocess(*args); });
+  cmd->callback([args, &settings] { run_preprocess(*args, settings.mpi); });
 }
 
 }  // namespace patchseg::tools

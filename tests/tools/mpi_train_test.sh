@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# mpi_train_test.sh PATCHSEG CHECKPOINT_DIFFERENCE WORKDIR MPIRUN: data-parallel
+# training under mpirun on a tiny network (docs/SCALE_OUT.md):
+#   - 20 steps at 2 ranks give the weights of 20 steps in one process with
+#     the same global batch (largest relative difference below 1e-4: only the
+#     order of the gradient sums differs), with dropout, mirroring and
+#     synchronised batch norm all drawing;
+#   - a 2-rank run killed at random moments and resumed at 2 ranks ends bit
+#     for bit as an uninterrupted 2-rank run;
+#   - a 2-rank run's checkpoint resumes in one process.
+set -euo pipefail
+unset PATCHSEG_MODEL
+patchseg="$1"
+difference="$2"
+work="$3"
+mpirun_executable="$4"
+RANDOM=11  # the kill moments are random but repeatable
+# One thread per rank: the two ranks share the machine's cores.
+mpirun=("$mpirun_executable" --oversubscribe --allow-run-as-root -np 2 -x POCL_MAX_PTHREAD_COUNT=1
+        -x OPENBLAS_NUM_THREADS=1)
+rm -rf "$work"
+mkdir -p "$work/data/train"
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+
+for seed in 1 2 3; do
+  "$patchseg" mannequin -o "$work/data/train/pose$seed.obj" --labels "$work/data/train/pose$seed.txt" \
+    --seed "$seed" --cell-size 0.12 > /dev/null
+done
+"$patchseg" preprocess --dataset "$work/data" --m 40 --out "$work/cache" > /dev/null 2>&1
+
+# 8 labels x 40 samples / batch 16 = 20 steps.
+steps=(train --cache "$work/cache" --width 0.0625 --samples-per-class 40 --batch 16 --epochs 1 --lr-start 0.02
+       --lr-end 0.02 --validation-fraction 0 --mirror 0.5 --progress-every 1000)
+POCL_MAX_PTHREAD_COUNT=1 "$patchseg" "${steps[@]}" --out "$work/one" > "$work/one.log" 2>&1 ||
+  fail "one process: $(tail -n 5 "$work/one.log")"
+"${mpirun[@]}" "$patchseg" "${steps[@]}" --out "$work/two" > "$work/two.log" 2>&1 ||
+  fail "2 ranks: $(tail -n 5 "$work/two.log")"
+grep -q "rank 0 of 2" "$work/two.log" || fail "the 2-rank run did not run as 2 ranks: $(tail -n 5 "$work/two.log")"
+[ "$(grep -c "starting at epoch" "$work/two.log")" -eq 1 ] || fail "a rank other than 0 reported the run"
+report="$("$difference" "$work/one/checkpoint.psm" "$work/two/checkpoint.psm")"
+echo "1 process against 2 ranks after 20 steps: $report"
+python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-4 else 1)" "$report" ||
+  fail "2 ranks differ from one process: $report"
+
+# --- kill and resume at 2 ranks: every process of the run is killed at once
+# (SIGKILL, as a lost node would), the run resumed from its last checkpoint.
+train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 8 --epochs 6 --lr-start 0.02
+       --lr-end 0.005 --validation-fraction 0.34 --validation-samples 64 --mirror 0.5 --progress-every 1000)
+"${mpirun[@]}" "$patchseg" "${train[@]}" --out "$work/whole" > "$work/whole.log" 2>&1 ||
+  fail "uninterrupted 2-rank run: $(tail -n 5 "$work/whole.log")"
+for ((i = 1; i <= 4; i++)); do
+  if [ -e "$work/killed/checkpoint.psm" ]; then
+    command=("$patchseg" train --out "$work/killed" --resume --progress-every 1000)
+  else
+    command=("$patchseg" "${train[@]}" --out "$work/killed")
+  fi
+  "${mpirun[@]}" "${command[@]}" > "$work/killed.$i.log" 2>&1 &
+  launcher=$!
+  delay=$((1500 + RANDOM % 4000))
+  sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
+  pkill -KILL -P "$launcher" || true  # the ranks, children of mpirun
+  wait "$launcher" 2> /dev/null || true
+  echo "kill $i after $delay ms: $(ls "$work/killed" 2> /dev/null | tr '\n' ' ')"
+done
+if [ -e "$work/killed/checkpoint.psm" ]; then
+  "${mpirun[@]}" "$patchseg" train --out "$work/killed" --resume --progress-every 1000 > "$work/killed.final.log" 2>&1 ||
+    fail "the resumed 2-rank run did not finish: $(tail -n 5 "$work/killed.final.log")"
+else
+  "${mpirun[@]}" "$patchseg" "${train[@]}" --out "$work/killed" > "$work/killed.final.log" 2>&1 ||
+    fail "the restarted 2-rank run did not finish: $(tail -n 5 "$work/killed.final.log")"
+fi
+for f in checkpoint.psm model.psm best.json; do
+  cmp "$work/whole/$f" "$work/killed/$f" || fail "the killed and resumed 2-rank run differs in $f"
+done
+[ "$(wc -l < "$work/killed/log.csv")" -eq "$(wc -l < "$work/whole/log.csv")" ] || fail "log.csv has lost or repeated epochs"
+
+# --- another rank count: the 2-rank run's checkpoint of epoch 3 goes on in one process.
+mkdir -p "$work/switched"
+"${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 3 --out "$work/switched" > "$work/switched.log" 2>&1 ||
+  fail "3 epochs at 2 ranks: $(tail -n 5 "$work/switched.log")"
+"$patchseg" train --out "$work/switched" --resume --epochs 6 --progress-every 1000 > "$work/switched.1.log" 2>&1 ||
+  fail "resuming a 2-rank checkpoint in one process: $(tail -n 5 "$work/switched.1.log")"
+[ "$(wc -l < "$work/switched/log.csv")" -eq 7 ] || fail "the switched run does not log 6 epochs"
+report="$("$difference" "$work/whole/checkpoint.psm" "$work/switched/checkpoint.psm")"
+echo "2 ranks against 2 ranks then 1 process: $report"
+echo "mpi train: pass"
