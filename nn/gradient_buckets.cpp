@@ -30,7 +30,8 @@ GradientBuckets::GradientBuckets(Communicator& communicator, std::vector<std::ve
 }
 
 void GradientBuckets::start(Bucket& bucket) {
-  for (const Slot& s : bucket.slots) s.parameter->grad.buffer().read(bucket.host.data() + s.offset, s.parameter->grad.size());
+  for (const Slot& s : bucket.slots)
+    s.parameter->grad.buffer().read(bucket.host.data() + s.offset, s.parameter->grad.size());
   communicator_->start_sum(bucket.host);
 }
 

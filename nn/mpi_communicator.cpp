@@ -69,8 +69,7 @@ void MpiCommunicator::broadcast(std::span<float> values, int root) {
 
 std::size_t MpiCommunicator::start_sum(std::span<float> values) {
   MPI_Request request = MPI_REQUEST_NULL;
-  MPI_Iallreduce(MPI_IN_PLACE, values.data(), mpi_count(values.size()), MPI_FLOAT, MPI_SUM, MPI_COMM_WORLD,
-                 &request);
+  MPI_Iallreduce(MPI_IN_PLACE, values.data(), mpi_count(values.size()), MPI_FLOAT, MPI_SUM, MPI_COMM_WORLD, &request);
   pending_.push_back(request);
   return pending_.size() - 1;
 }
@@ -85,6 +84,5 @@ void MpiCommunicator::wait_sums() {
   MPI_Waitall(static_cast<int>(pending_.size()), pending_.data(), MPI_STATUSES_IGNORE);
   pending_.clear();
 }
-
 
 }  // namespace patchseg::nn

@@ -268,7 +268,8 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     train.batch(model_->context(), part, inputs_, labels_);
     model_->set_first_sample(first - batch_first);
     if (buckets_) {
-      for (std::size_t r = 0; r < ranks; ++r) rank_samples[r] = static_cast<int>(whole * (r + 1) / ranks - whole * r / ranks);
+      for (std::size_t r = 0; r < ranks; ++r)
+        rank_samples[r] = static_cast<int>(whole * (r + 1) / ranks - whole * r / ranks);
       model_->set_rank_samples(rank_samples);
     }
     if (mirror_) {
@@ -280,7 +281,8 @@ EpochRecord Trainer::train_epoch(SampleSource& train, SampleSource* validation) 
     const float loss = loss_.forward(logits, labels_);
     const std::vector<int> best = argmax_rows(logits.download(), classes);
     if (buckets_) {
-      model_->backward(loss_.backward(static_cast<int>(whole)), [&](std::size_t layer) { buckets_->layer_done(layer); });
+      model_->backward(loss_.backward(static_cast<int>(whole)),
+                       [&](std::size_t layer) { buckets_->layer_done(layer); });
       buckets_->finish();
     } else {
       model_->backward(loss_.backward());

@@ -52,7 +52,8 @@ PreprocessSummary preprocess_dataset(const PreprocessOptions& options, const Pre
   }
   const std::vector<DatasetEntry> all = split_entries(index_dataset(options.dataset), options.split);
   std::vector<DatasetEntry> entries;
-  for (std::size_t i = static_cast<std::size_t>(options.shard); i < all.size(); i += static_cast<std::size_t>(options.shards))
+  for (std::size_t i = static_cast<std::size_t>(options.shard); i < all.size();
+       i += static_cast<std::size_t>(options.shards))
     entries.push_back(all[i]);
 
   const std::string fingerprint = preprocess_fingerprint(options.inputs);

@@ -304,7 +304,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
   BestEpoch best = read_best(files.best);
   std::optional<nn::Trainer> trainer;  // made below; on_epoch runs only inside fit()
   if (!text_available() && callbacks.on_message) callbacks.on_message(std::string("curves.png: ") + kMissingFontAdvice);
-  if (writer) t.on_epoch = [&](const nn::EpochRecord& r) {
+  t.on_epoch = [&](const nn::EpochRecord& r) {
     write_curves(files);
     // Without validation meshes model.psm follows the latest epoch, the end of the
     // schedule: training accuracy (under dropout, over weights that move during the
@@ -319,6 +319,7 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
     }
     if (callbacks.on_message) callbacks.on_message(describe_epoch(r, a.epochs));
   };
+  if (!writer) t.on_epoch = nullptr;  // rank 0 writes the run folder
   // Made only once the inputs have been read and the device opened; a fresh
   // run that fails before its first checkpoint (a device limit, say) takes
   // its folder away again, so a failed start leaves nothing behind.
@@ -354,8 +355,8 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
     std::ostringstream line;
     line << nn::describe(model_options) << ", " << model.parameter_count() << " parameters, " << train_names.size()
          << " training meshes (" << train.size() << " samples), " << validation_names.size()
-         << " validation meshes, on " << context.info().name << ranks_text(a.communicator) << "; starting at epoch " << trainer->state().epoch + 1
-         << "/" << a.epochs;
+         << " validation meshes, on " << context.info().name << ranks_text(a.communicator) << "; starting at epoch "
+         << trainer->state().epoch + 1 << "/" << a.epochs;
     callbacks.on_message(line.str());
   }
   try {

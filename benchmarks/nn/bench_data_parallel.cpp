@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
                 << ", \"wait_s\": " << bench::median(waits) << ", \"allreduce_s\": " << allreduce_s
                 << ", \"allreduce_share\": " << allreduce_s / step_s
                 << ", \"gradient_bytes\": " << gradient_values * sizeof(float) << ", \"bucket_bytes\": " << bucket_bytes
-                << ", \"buckets\": "
-                << (trainer.gradient_buckets() ? trainer.gradient_buckets()->bucket_count() : 0) << "}" << std::endl;
+                << ", \"buckets\": " << (trainer.gradient_buckets() ? trainer.gradient_buckets()->bucket_count() : 0)
+                << "}" << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_data_parallel: " << e.what() << "\n";

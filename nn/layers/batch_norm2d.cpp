@@ -85,8 +85,8 @@ const Tensor& BatchNorm2d::backward(const Tensor& output_grad) {
            gamma_.grad.handle(), beta_.grad.handle());
   context_->enqueue_1d(merge_grads_, channels_);
   set_args(backward_input_, input_->handle(), output_.handle(), output_grad.handle(), mean.handle(), var.handle(),
-           gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, all.batch, s.c, planes, plane,
-           relu, mode_ == Mode::kTrain ? 1 : 0, input_grad_.handle());
+           gamma_.value.handle(), gamma_.grad.handle(), beta_.grad.handle(), options_.eps, all.batch, s.c, planes,
+           plane, relu, mode_ == Mode::kTrain ? 1 : 0, input_grad_.handle());
   context_->enqueue_1d(backward_input_, planes);
   return input_grad_;
 }

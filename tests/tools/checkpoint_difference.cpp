@@ -1,8 +1,11 @@
-// checkpoint_difference A.psm B.psm: the largest relative difference between
+// checkpoint_difference A.psm B.psm [--each]: the largest relative difference between
 // the weights and batch-norm statistics of two checkpoints of one model, and
 // the tensor where it is: for each tensor max |a - b| / max |a| (relative to
-// the tensor's own scale, so weights near zero do not blow it up). Used by
-// the data-parallel tests (tests/tools/mpi_train_test.sh). Exit 0 with
+// the tensor's own scale), a bias's relative to its layer's weights too: a
+// convolution's bias before a batch norm gets no gradient (the norm takes it
+// away again) and holds rounding noise of order 1e-8 alone. Used by
+// the data-parallel tests (tests/tools/mpi_train_test.sh); --each also prints
+// every tensor's. Exit 0 with
 // "largest relative difference D in TENSOR", 3 when a file cannot be read or
 // the checkpoints hold other tensors.
 
@@ -11,13 +14,16 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "host/core/error.hpp"
 #include "nn/checkpoint.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: checkpoint_difference A.psm B.psm\n";
+  const bool each = argc == 4 && std::string(argv[3]) == "--each";
+  if (argc != 3 && !each) {
+    std::cerr << "usage: checkpoint_difference A.psm B.psm [--each]\n";
     return 2;
   }
   try {
@@ -32,11 +38,17 @@ int main(int argc, char** argv) {
         throw patchseg::InputError(argv[2], "has no tensor " + t.name + " of " + t.shape.str());
       }
       double scale = 0.0, difference = 0.0;
+      if (t.name.ends_with(".bias")) {
+        const patchseg::nn::CheckpointTensor* weight = a.find(t.name.substr(0, t.name.size() - 5) + ".weight");
+        for (const float w : weight ? weight->values : std::vector<float>{})
+          scale = std::max(scale, std::abs(static_cast<double>(w)));
+      }
       for (std::size_t i = 0; i < t.values.size(); ++i) {
         scale = std::max(scale, std::abs(static_cast<double>(t.values[i])));
         difference = std::max(difference, std::abs(static_cast<double>(t.values[i]) - other->values[i]));
       }
       const double relative = scale > 0.0 ? difference / scale : difference;
+      if (each) std::printf("%s %.3g (max |a| %.3g)\n", t.name.c_str(), relative, scale);
       if (relative >= largest) {
         largest = relative;
         where = t.name;

@@ -47,29 +47,34 @@ python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-
 
 # --- kill and resume at 2 ranks: every process of the run is killed at once
 # (SIGKILL, as a lost node would), the run resumed from its last checkpoint.
-train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 8 --epochs 6 --lr-start 0.02
-       --lr-end 0.005 --validation-fraction 0.34 --validation-samples 64 --mirror 0.5 --progress-every 1000)
-"${mpirun[@]}" "$patchseg" "${train[@]}" --out "$work/whole" > "$work/whole.log" 2>&1 ||
+train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 8 --lr-start 0.02 --lr-end 0.005
+       --validation-fraction 0.6 --validation-samples 64 --mirror 0.5 --progress-every 1000)
+"${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 6 --out "$work/whole" > "$work/whole.log" 2>&1 ||
   fail "uninterrupted 2-rank run: $(tail -n 5 "$work/whole.log")"
+grep -q " 1 validation meshes" "$work/whole.log" || fail "no validation mesh (rank 0 validates): $(grep starting "$work/whole.log")"
 for ((i = 1; i <= 4; i++)); do
   if [ -e "$work/killed/checkpoint.psm" ]; then
     command=("$patchseg" train --out "$work/killed" --resume --progress-every 1000)
   else
-    command=("$patchseg" "${train[@]}" --out "$work/killed")
+    command=("$patchseg" "${train[@]}" --epochs 6 --out "$work/killed")
   fi
   "${mpirun[@]}" "${command[@]}" > "$work/killed.$i.log" 2>&1 &
   launcher=$!
-  delay=$((1500 + RANDOM % 4000))
+  delay=$((4000 + RANDOM % 14000))  # a start takes about 5 s, an epoch 1 to 3
   sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
   pkill -KILL -P "$launcher" || true  # the ranks, children of mpirun
   wait "$launcher" 2> /dev/null || true
   echo "kill $i after $delay ms: $(ls "$work/killed" 2> /dev/null | tr '\n' ' ')"
+  if [ ! -d "$work/switched" ] && [ -e "$work/killed/checkpoint.psm" ]; then
+    cp -r "$work/killed" "$work/switched"
+    cp "$work/killed/log.csv" "$work/switched.start"
+  fi
 done
 if [ -e "$work/killed/checkpoint.psm" ]; then
   "${mpirun[@]}" "$patchseg" train --out "$work/killed" --resume --progress-every 1000 > "$work/killed.final.log" 2>&1 ||
     fail "the resumed 2-rank run did not finish: $(tail -n 5 "$work/killed.final.log")"
 else
-  "${mpirun[@]}" "$patchseg" "${train[@]}" --out "$work/killed" > "$work/killed.final.log" 2>&1 ||
+  "${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 6 --out "$work/killed" > "$work/killed.final.log" 2>&1 ||
     fail "the restarted 2-rank run did not finish: $(tail -n 5 "$work/killed.final.log")"
 fi
 for f in checkpoint.psm model.psm best.json; do
@@ -77,13 +82,13 @@ for f in checkpoint.psm model.psm best.json; do
 done
 [ "$(wc -l < "$work/killed/log.csv")" -eq "$(wc -l < "$work/whole/log.csv")" ] || fail "log.csv has lost or repeated epochs"
 
-# --- another rank count: the 2-rank run's checkpoint of epoch 3 goes on in one process.
-mkdir -p "$work/switched"
-"${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 3 --out "$work/switched" > "$work/switched.log" 2>&1 ||
-  fail "3 epochs at 2 ranks: $(tail -n 5 "$work/switched.log")"
-"$patchseg" train --out "$work/switched" --resume --epochs 6 --progress-every 1000 > "$work/switched.1.log" 2>&1 ||
-  fail "resuming a 2-rank checkpoint in one process: $(tail -n 5 "$work/switched.1.log")"
-[ "$(wc -l < "$work/switched/log.csv")" -eq 7 ] || fail "the switched run does not log 6 epochs"
+# --- another rank count: a copy of the killed run's first checkpoint goes on in one process.
+[ -d "$work/switched" ] || fail "no kill landed after the first checkpoint"
+"$patchseg" train --out "$work/switched" --resume --progress-every 1000 > "$work/switched.log" 2>&1 ||
+  fail "resuming a 2-rank checkpoint in one process: $(tail -n 5 "$work/switched.log")"
+[ "$(wc -l < "$work/switched/log.csv")" -eq 7 ] || fail "the run resumed in one process does not log 6 epochs"
 report="$("$difference" "$work/whole/checkpoint.psm" "$work/switched/checkpoint.psm")"
-echo "2 ranks against 2 ranks then 1 process: $report"
+echo "2 ranks against 2 ranks from epoch $(($(wc -l < "$work/switched.start")-1)) on in one process: $report"
+python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-3 else 1)" "$report" ||
+  fail "resumed in one process, the run differs from the 2-rank run: $report"
 echo "mpi train: pass"

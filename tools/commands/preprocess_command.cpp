@@ -66,7 +66,8 @@ void run_preprocess(PreprocessArgs& args, const MpiLaunch& launch) {
   callbacks.on_message = [](const std::string& line) { std::cerr << "\npatchseg: " << line << "\n"; };
   const pipeline::PreprocessSummary summary = pipeline::preprocess_dataset(options, callbacks);
   progress->finish();
-  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in " << args.out;
+  std::cout << "preprocessed " << summary.made << " meshes, kept " << summary.kept << " current entries in "
+            << args.out;
   if (options.shards > 1) std::cout << " (shard " << options.shard << "/" << options.shards << ")";
   std::cout << "\n";
 }

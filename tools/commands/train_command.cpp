@@ -121,7 +121,9 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
   cmd->add_option("--schedule", a->schedule, "Learning-rate curve: exponential, linear, constant")
       ->check(CLI::IsMember({"exponential", "linear", "constant"}))
       ->capture_default_str();
-  cmd->add_option("--batch", a->batch, "Mini-batch size (under mpirun the global batch, split over the ranks)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--batch", a->batch, "Mini-batch size (under mpirun the global batch, split over the ranks)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--batch-norm", a->batch_norm, "Batch normalization after each convolution")->capture_default_str();
   cmd->add_option("--dropout", a->dropout, "Dropout after fc6 and fc7")
       ->check(share_below_one())
