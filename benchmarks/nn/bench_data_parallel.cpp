@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     if (settings.mpi.launched() && !communicator) throw Error("launched by mpirun, but built without MPI");
     const int rank = communicator ? communicator->rank() : 0;
     const int ranks = communicator ? communicator->size() : 1;
-    cl::DeviceContext context = cl::DeviceContext::from_options(settings.device_options());
+    patchseg::cl::DeviceContext context = patchseg::cl::DeviceContext::from_options(settings.device_options());
     nn::Vgg16Options model_options;
     model_options.input_channels = channels;
     model_options.width = width;
