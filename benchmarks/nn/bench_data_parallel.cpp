@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   double width = 0.25;
   int batch = 32, steps = 10, epochs = 4, channels = 50;
   std::size_t bucket_bytes = nn::TrainerOptions{}.bucket_bytes;
+  bool batch_norm = true;
   app.add_option("--width", width, "width multiplier (0.25: the cpu recipe's)")->capture_default_str();
   app.add_option("--batch", batch, "global batch")->capture_default_str();
   app.add_option("--steps", steps, "steps per epoch")->check(CLI::PositiveNumber)->capture_default_str();
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--channels", channels, "input channels")->capture_default_str();
   app.add_option("--bucket-bytes", bucket_bytes, "gradient bucket size")->capture_default_str();
+  app.add_option("--batch-norm", batch_norm,
+                 "batch normalization (synchronised over the ranks: two gathers per layer and step)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     const tools::RuntimeSettings settings = tools::read_runtime_settings();
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
     nn::Vgg16Options model_options;
     model_options.input_channels = channels;
     model_options.width = width;
+    model_options.batch_norm = batch_norm;
     nn::Vgg16 model(context, model_options);
     nn::MemorySampleSource samples = noise_samples(channels, 64, 5);
     nn::TrainerOptions options;
@@ -124,7 +129,8 @@ int main(int argc, char** argv) {
     if (rank == 0) {
       std::cout << "{\"bench\": \"data_parallel\", \"kind\": \"summary\", \"device\": \""
                 << bench::json_escape(context.info().name) << "\", \"ranks\": " << ranks << ", \"width\": " << width
-                << ", \"batch\": " << batch << ", \"steps\": " << steps << ", \"epochs_timed\": " << epochs - 1
+                << ", \"batch_norm\": " << (batch_norm ? "true" : "false") << ", \"batch\": " << batch
+                << ", \"steps\": " << steps << ", \"epochs_timed\": " << epochs - 1
                 << ", \"samples_per_s\": " << batch / step_s << ", \"step_s\": " << step_s
                 << ", \"wait_s\": " << bench::median(waits) << ", \"allreduce_s\": " << allreduce_s
                 << ", \"allreduce_share\": " << allreduce_s / step_s
