@@ -7,7 +7,8 @@
 #     synchronised batch norm all drawing;
 #   - a 2-rank run killed at random moments and resumed at 2 ranks ends bit
 #     for bit as an uninterrupted 2-rank run;
-#   - a 2-rank run's checkpoint resumes in one process.
+#   - a 2-rank run's checkpoint resumes in one process and ends as the 2-rank
+#     run does (below 1e-3 after 24 steps).
 set -euo pipefail
 unset PATCHSEG_MODEL
 patchseg="$1"
@@ -47,7 +48,9 @@ python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-
 
 # --- kill and resume at 2 ranks: every process of the run is killed at once
 # (SIGKILL, as a lost node would), the run resumed from its last checkpoint.
-train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 8 --lr-start 0.02 --lr-end 0.005
+# A constant rate: the run resumed in one process below with more epochs than
+# it started with follows the same curve.
+train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 8 --schedule constant --lr-start 0.01
        --validation-fraction 0.6 --validation-samples 64 --mirror 0.5 --progress-every 1000)
 "${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 6 --out "$work/whole" > "$work/whole.log" 2>&1 ||
   fail "uninterrupted 2-rank run: $(tail -n 5 "$work/whole.log")"
@@ -65,10 +68,6 @@ for ((i = 1; i <= 4; i++)); do
   pkill -KILL -P "$launcher" || true  # the ranks, children of mpirun
   wait "$launcher" 2> /dev/null || true
   echo "kill $i after $delay ms: $(ls "$work/killed" 2> /dev/null | tr '\n' ' ')"
-  if [ ! -d "$work/switched" ] && [ -e "$work/killed/checkpoint.psm" ]; then
-    cp -r "$work/killed" "$work/switched"
-    cp "$work/killed/log.csv" "$work/switched.start"
-  fi
 done
 if [ -e "$work/killed/checkpoint.psm" ]; then
   "${mpirun[@]}" "$patchseg" train --out "$work/killed" --resume --progress-every 1000 > "$work/killed.final.log" 2>&1 ||
@@ -82,13 +81,14 @@ for f in checkpoint.psm model.psm best.json; do
 done
 [ "$(wc -l < "$work/killed/log.csv")" -eq "$(wc -l < "$work/whole/log.csv")" ] || fail "log.csv has lost or repeated epochs"
 
-# --- another rank count: a copy of the killed run's first checkpoint goes on in one process.
-[ -d "$work/switched" ] || fail "no kill landed after the first checkpoint"
-"$patchseg" train --out "$work/switched" --resume --progress-every 1000 > "$work/switched.log" 2>&1 ||
-  fail "resuming a 2-rank checkpoint in one process: $(tail -n 5 "$work/switched.log")"
+# --- another rank count: 3 epochs at 2 ranks, then 3 more in one process.
+"${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 3 --out "$work/switched" > "$work/switched.log" 2>&1 ||
+  fail "3 epochs at 2 ranks: $(tail -n 5 "$work/switched.log")"
+"$patchseg" train --out "$work/switched" --resume --epochs 6 --progress-every 1000 > "$work/switched.1.log" 2>&1 ||
+  fail "resuming a 2-rank checkpoint in one process: $(tail -n 5 "$work/switched.1.log")"
 [ "$(wc -l < "$work/switched/log.csv")" -eq 7 ] || fail "the run resumed in one process does not log 6 epochs"
 report="$("$difference" "$work/whole/checkpoint.psm" "$work/switched/checkpoint.psm")"
-echo "2 ranks against 2 ranks from epoch $(($(wc -l < "$work/switched.start")-1)) on in one process: $report"
+echo "6 epochs at 2 ranks against 3 at 2 ranks and 3 in one process: $report"
 python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-3 else 1)" "$report" ||
   fail "resumed in one process, the run differs from the 2-rank run: $report"
 echo "mpi train: pass"
