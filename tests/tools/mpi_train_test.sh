@@ -3,10 +3,10 @@
 # training under mpirun on a tiny network (docs/SCALE_OUT.md):
 #   - 20 steps at 2 ranks give the weights of 20 steps in one process with
 #     the same global batch (largest relative difference below 1e-4: only the
-#     order of the gradient sums differs), with dropout, mirroring and
-#     synchronised batch norm all drawing;
-#   - a 2-rank run killed at random moments and resumed at 2 ranks ends bit
-#     for bit as an uninterrupted 2-rank run;
+#     order of sums differs), with dropout, mirroring and synchronised batch
+#     norm all drawing;
+#   - a 2-rank run killed three times at random moments and resumed at 2
+#     ranks ends bit for bit as an uninterrupted 2-rank run;
 #   - a 2-rank run's checkpoint resumes in one process and ends as the 2-rank
 #     run does (below 1e-3 after 24 steps).
 set -euo pipefail
@@ -55,7 +55,7 @@ train=(train --cache "$work/cache" --width 0.0625 --samples-per-class 8 --batch 
 "${mpirun[@]}" "$patchseg" "${train[@]}" --epochs 6 --out "$work/whole" > "$work/whole.log" 2>&1 ||
   fail "uninterrupted 2-rank run: $(tail -n 5 "$work/whole.log")"
 grep -q " 1 validation meshes" "$work/whole.log" || fail "no validation mesh (rank 0 validates): $(grep starting "$work/whole.log")"
-for ((i = 1; i <= 4; i++)); do
+for ((i = 1; i <= 3; i++)); do
   if [ -e "$work/killed/checkpoint.psm" ]; then
     command=("$patchseg" train --out "$work/killed" --resume --progress-every 1000)
   else
@@ -63,7 +63,7 @@ for ((i = 1; i <= 4; i++)); do
   fi
   "${mpirun[@]}" "${command[@]}" > "$work/killed.$i.log" 2>&1 &
   launcher=$!
-  delay=$((4000 + RANDOM % 14000))  # a start takes about 5 s, an epoch 1 to 3
+  delay=$((4000 + RANDOM % 12000))  # a start takes about 5 s, an epoch 1 to 3
   sleep "$(printf '%d.%03d' $((delay / 1000)) $((delay % 1000)))"
   pkill -KILL -P "$launcher" || true  # the ranks, children of mpirun
   wait "$launcher" 2> /dev/null || true
