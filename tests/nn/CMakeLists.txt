@@ -9,6 +9,7 @@ patchseg_add_test(test_nn SOURCES
   checkpoint_test.cpp
   predict_test.cpp
   trainer_test.cpp
+  gradient_buckets_test.cpp
   LIBS PatchSeg::nn
 )
 # The OpenBLAS kernel choice again with the user's OPENBLAS_CORETYPE set.

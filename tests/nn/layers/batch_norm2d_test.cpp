@@ -2,6 +2,7 @@
 
 #include "nn/layers/reference/batch_norm2d_reference.hpp"
 #include "nn/layers/reference/relu_reference.hpp"
+#include "tests/nn/mirrored_ranks.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg::nn;
@@ -107,4 +108,37 @@ TEST_CASE("batch_norm2d reference backward matches finite differences", "[nn][bn
           g.beta);
     }
   }
+}
+
+TEST_CASE("batch_norm2d synchronised over ranks takes the statistics of the whole batch", "[nn][bn][data_parallel]") {
+  // Two ranks holding the same part x: the whole batch is [x; x], and each
+  // rank's part of every result is that half of the whole batch's.
+  const Shape part{3, 4, 5, 5}, whole{6, 4, 5, 5};
+  const auto x = random_values(part.count(), -2, 3, 31);
+  const auto dy = random_values(part.count(), -1, 1, 37);
+  std::vector<float> x2 = x, dy2 = dy;
+  x2.insert(x2.end(), x.begin(), x.end());
+  dy2.insert(dy2.end(), dy.begin(), dy.end());
+  BatchNorm2d single(device(), part.c, {}, /*relu=*/true);
+  const Tensor x2_dev = make_tensor(whole, x2), dy2_dev = make_tensor(whole, dy2);
+  const std::vector<float> y_whole = single.forward(x2_dev, Mode::kTrain).download();
+  const std::vector<float> dx_whole = single.backward(dy2_dev).download();
+
+  MirroredRanks ranks;
+  BatchNorm2d synced(device(), part.c, {}, /*relu=*/true);
+  synced.set_communicator(&ranks);
+  synced.set_rank_samples({part.n, part.n});
+  CHECK(synced.synchronised());
+  const Tensor x_dev = make_tensor(part, x), dy_dev = make_tensor(part, dy);
+  const std::vector<float> y = synced.forward(x_dev, Mode::kTrain).download();
+  const std::vector<float> dx = synced.backward(dy_dev).download();
+  CHECK(y == std::vector<float>(y_whole.begin(), y_whole.begin() + static_cast<std::ptrdiff_t>(part.count())));
+  CHECK(dx == std::vector<float>(dx_whole.begin(), dx_whole.begin() + static_cast<std::ptrdiff_t>(part.count())));
+  CHECK(synced.running_mean().download() == single.running_mean().download());
+  CHECK(synced.running_var().download() == single.running_var().download());
+  CHECK(synced.gamma().grad.download() == single.gamma().grad.download());
+  CHECK(synced.beta().grad.download() == single.beta().grad.download());
+  // Counts that disagree with the input are refused, not gathered.
+  synced.set_rank_samples({part.n + 1, part.n});
+  CHECK_THROWS_WITH(synced.forward(x_dev, Mode::kTrain), Catch::Contains("sample counts"));
 }
