@@ -32,6 +32,13 @@ for seed in 1 2 3; do
 done
 "$patchseg" preprocess --dataset "$work/data" --m 40 --out "$work/cache" > /dev/null 2>&1
 
+# A rank that fails ends the run with its exit code (3: a cache that is not there).
+status=0
+"${mpirun[@]}" "$patchseg" train --cache "$work/missing" --out "$work/failed" > "$work/failed.log" 2>&1 || status=$?
+[ "$status" -eq 3 ] || fail "a missing cache under mpirun exited $status, not 3: $(tail -n 3 "$work/failed.log")"
+grep -q "missing/train" "$work/failed.log" || fail "the error does not name the cache: $(tail -n 3 "$work/failed.log")"
+[ ! -e "$work/failed" ] || fail "a failed start left its run folder"
+
 # 8 labels x 40 samples / batch 16 = 20 steps.
 steps=(train --cache "$work/cache" --width 0.0625 --samples-per-class 40 --batch 16 --epochs 1 --lr-start 0.02
        --lr-end 0.02 --validation-fraction 0 --mirror 0.5 --progress-every 1000)
@@ -40,7 +47,7 @@ POCL_MAX_PTHREAD_COUNT=1 "$patchseg" "${steps[@]}" --out "$work/one" > "$work/on
 "${mpirun[@]}" "$patchseg" "${steps[@]}" --out "$work/two" > "$work/two.log" 2>&1 ||
   fail "2 ranks: $(tail -n 5 "$work/two.log")"
 grep -q "rank 0 of 2" "$work/two.log" || fail "the 2-rank run did not run as 2 ranks: $(tail -n 5 "$work/two.log")"
-[ "$(grep -c "starting at epoch" "$work/two.log")" -eq 1 ] || fail "a rank other than 0 reported the run"
+[ "$(grep -c "reading" "$work/two.log")" -eq 1 ] || fail "a rank other than 0 reported the run"
 report="$("$difference" "$work/one/checkpoint.psm" "$work/two/checkpoint.psm")"
 echo "1 process against 2 ranks after 20 steps: $report"
 python3 -c "import sys; d = float(sys.argv[1].split()[3]); sys.exit(0 if d < 1e-4 else 1)" "$report" ||

@@ -162,7 +162,8 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
     if (communicator) a->device = rank_device(a->device, settings.mpi.local_rank);
     a->communicator = communicator.get();
     pipeline::TrainingRunCallbacks callbacks;
-    callbacks.on_message = [](const std::string& line) { std::cerr << "patchseg train: " << line << "\n"; };
+    if (!communicator || communicator->rank() == 0)  // one report of the run, rank 0's
+      callbacks.on_message = [](const std::string& line) { std::cerr << "patchseg train: " << line << "\n"; };
     const pipeline::TrainingRunResult r = pipeline::run_training(*a, callbacks);
     if (!r.writer) return;
     std::cout << "trained " << r.epochs << " epochs; ";
