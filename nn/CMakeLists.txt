@@ -9,6 +9,7 @@ target_link_libraries(patchseg_nn PUBLIC PatchSeg::host_cl clblast
 patchseg_warnings(patchseg_nn)
 target_sources(patchseg_nn PRIVATE
   tensor.cpp
+  device_path.cpp
   gemm.cpp
   openblas_kernels.cpp
   init.cpp

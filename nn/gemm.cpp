@@ -14,6 +14,7 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
+#include "nn/device_path.hpp"
 
 namespace patchseg::nn {
 namespace {
@@ -137,12 +138,11 @@ GemmBackend gemm_backend() { return backend_choice(); }
 void set_gemm_backend(GemmBackend backend) { backend_choice() = backend; }
 
 GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
-  const bool cpu = context.info().type == "CPU";
   switch (gemm_backend()) {
     case GemmBackend::kClblast:
       return GemmBackend::kClblast;
     case GemmBackend::kHostBlas:
-      if (!cpu) {
+      if (context.info().type != "CPU") {
         throw DeviceError("GEMM backend \"host\" needs a CPU device; device \"" + context.info().name + "\" is a " +
                           context.info().type + " (use clblast or auto)");
       }
@@ -150,7 +150,7 @@ GemmBackend resolved_gemm_backend(const cl::DeviceContext& context) {
     case GemmBackend::kAuto:
       break;
   }
-  return cpu ? GemmBackend::kHostBlas : GemmBackend::kClblast;
+  return takes_cpu_path(context.info()) ? GemmBackend::kHostBlas : GemmBackend::kClblast;
 }
 
 void gemm(Transpose trans_a, Transpose trans_b, std::size_t m, std::size_t n, std::size_t k, float alpha,

@@ -22,7 +22,7 @@ namespace patchseg::nn {
 enum class Transpose { kNo, kYes };
 
 enum class GemmBackend {
-  kAuto,      // host BLAS on CPU devices, CLBlast elsewhere (the default)
+  kAuto,      // host BLAS on the CPU path, CLBlast on the GPU path (nn/device_path.hpp; the default)
   kClblast,   // CLBlast on every device
   kHostBlas,  // host BLAS on the mapped buffers (CPU devices only)
 };

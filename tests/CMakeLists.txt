@@ -19,6 +19,21 @@ function(patchseg_add_test name)
     PATCHSEG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
   patchseg_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}:" DISCOVERY_TIMEOUT 120)
+  patchseg_add_gpu_path_test(${name})
+endfunction()
+
+# The GPU path in CI (label gpu_path): every network test program (test_nn*,
+# so a new layer's or model's tests are covered when they land) runs whole
+# once more with --device-path gpu, the choices a GPU device makes by default
+# (CLBlast GEMMs, Winograd on every layer; nn/device_path.hpp), on whatever
+# device the tests run on. Tests of the host BLAS keep to a CPU device
+# (tests/nn/nn_test_support.hpp). The plain build only: the sanitizer build
+# runs the device's own path.
+function(patchseg_add_gpu_path_test name)
+  if(name MATCHES "^test_nn" AND NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
+    add_test(NAME gpu_path:${name} COMMAND ${name} --device-path gpu)
+    set_tests_properties(gpu_path:${name} PROPERTIES LABELS gpu_path)
+  endif()
 endfunction()
 
 foreach(module ${PATCHSEG_HOST_MODULES})

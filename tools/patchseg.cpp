@@ -14,6 +14,7 @@
 
 #include "host/core/error.hpp"
 #include "tools/commands/commands.hpp"
+#include "tools/kernel_choice_options.hpp"
 #include "tools/runtime_settings.hpp"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "patchseg 0.1.0");
   try {
     // The environment, read once (tools/runtime_settings.hpp lists the variables).
-    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
+    patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
     patchseg::tools::apply_runtime_settings(settings);
     // Given before or after the verb; set before the verb's command runs.
     app.fallthrough();
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
             (settings.build_log.empty() ? std::string("no file: neither XDG_CACHE_HOME nor HOME is set")
                                         : settings.build_log) +
             ")");
+    // --gemm, --conv, --device-path: the kernel choices, over their variables.
+    patchseg::tools::add_kernel_choice_options(app, settings);
     patchseg::tools::add_info_command(app);
     patchseg::tools::add_mannequin_command(app);
     patchseg::tools::add_geodesic_command(app);

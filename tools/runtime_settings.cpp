@@ -70,15 +70,37 @@ RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup) {
   settings.tuning = tuning_locations(lookup);
   settings.gemm_backend = choice_of(lookup, "PATCHSEG_GEMM", nn::GemmBackend::kAuto, nn::parse_gemm_backend);
   settings.conv_algorithm = choice_of(lookup, "PATCHSEG_CONV", nn::ConvAlgorithm::kAuto, nn::parse_conv_algorithm);
+  settings.device_path = choice_of(lookup, "PATCHSEG_DEVICE_PATH", nn::DevicePath::kAuto, nn::parse_device_path);
   settings.model = value_of(lookup, "PATCHSEG_MODEL");
   settings.openblas_coretype = value_of(lookup, "OPENBLAS_CORETYPE");
   settings.build_log = build_log_path(lookup);
   return settings;
 }
 
-void apply_runtime_settings(const RuntimeSettings& settings, bool verbose) {
+void set_kernel_choice(RuntimeSettings& settings, const std::string& option, const std::string& value) {
+  try {
+    if (option == "--gemm") {
+      settings.gemm_backend = nn::parse_gemm_backend(value);
+    } else if (option == "--conv") {
+      settings.conv_algorithm = nn::parse_conv_algorithm(value);
+    } else if (option == "--device-path") {
+      settings.device_path = nn::parse_device_path(value);
+    } else {
+      throw Error("no such option");
+    }
+  } catch (const Error& e) {
+    throw UsageError(option + " " + value + ": " + e.what());
+  }
+}
+
+void apply_kernel_choices(const RuntimeSettings& settings) {
   nn::set_gemm_backend(settings.gemm_backend);
   nn::set_conv_algorithm(settings.conv_algorithm);
+  nn::set_device_path(settings.device_path);
+}
+
+void apply_runtime_settings(const RuntimeSettings& settings, bool verbose) {
+  apply_kernel_choices(settings);
   nn::select_openblas_kernels(settings.openblas_coretype);
   cl::set_build_diagnostics({settings.build_log, verbose});
 }

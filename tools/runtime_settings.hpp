@@ -20,6 +20,11 @@
 //   PATCHSEG_GEMM        GEMM backend: auto (default), clblast, host (nn/gemm.hpp)
 //   PATCHSEG_CONV        convolution algorithm: auto (default), im2col, winograd,
 //                        winograd2x2, direct (nn/layers/conv3x3.hpp)
+//   PATCHSEG_DEVICE_PATH which device type's choices `auto` makes: auto (the
+//                        device's own, default) or gpu (nn/device_path.hpp)
+//   The last three are also the command-line options --gemm, --conv and
+//   --device-path of patchseg, the test programs and the benchmarks, which
+//   take precedence (kKernelChoices below).
 //   PATCHSEG_MODEL       the model `segment` uses without --model; unset: the
 //                        bundled one beside the executable (host/core/bundled_data.hpp)
 //   OPENBLAS_CORETYPE    read by OpenBLAS itself; when set, the user's kernel
@@ -32,6 +37,7 @@
 
 #include "host/cl/clblast_tuning.hpp"
 #include "host/cl/device_selection.hpp"
+#include "nn/device_path.hpp"
 #include "nn/gemm.hpp"
 #include "nn/layers/conv3x3.hpp"
 
@@ -43,6 +49,7 @@ struct RuntimeSettings {
   cl::ClblastTuningLocations tuning;                            // PATCHSEG_TUNING_DIR, the per-user store
   nn::GemmBackend gemm_backend = nn::GemmBackend::kAuto;        // PATCHSEG_GEMM
   nn::ConvAlgorithm conv_algorithm = nn::ConvAlgorithm::kAuto;  // PATCHSEG_CONV
+  nn::DevicePath device_path = nn::DevicePath::kAuto;           // PATCHSEG_DEVICE_PATH
   std::string model;                                            // PATCHSEG_MODEL; "" = the bundled model
   std::string openblas_coretype;                                // OPENBLAS_CORETYPE; "" = unset
   std::string build_log;  // the compiler diagnostics' log; "" = none kept (neither variable set)
@@ -63,8 +70,28 @@ std::optional<std::string> process_environment(const std::string& name);
 // PATCHSEG_CONV holds another value.
 RuntimeSettings read_runtime_settings(const EnvironmentLookup& lookup = process_environment);
 
-// The process-wide parts, once at start, before any GEMM: sets the GEMM
-// backend and the convolution algorithm, selects the OpenBLAS kernels
+// A kernel choice as a command-line option: its name, the variable it
+// replaces, and its help.
+struct KernelChoice {
+  const char* option;
+  const char* variable;
+  const char* help;
+};
+inline constexpr KernelChoice kKernelChoices[] = {
+    {"--gemm", "PATCHSEG_GEMM",
+     "GEMM backend: auto (host BLAS on the CPU path, CLBlast on the GPU path), clblast, host"},
+    {"--conv", "PATCHSEG_CONV", "Convolution algorithm: auto, im2col, winograd, winograd2x2, direct"},
+    {"--device-path", "PATCHSEG_DEVICE_PATH",
+     "Whose choices auto makes: auto (the device type's own) or gpu (a GPU's on every device: CLBlast, Winograd)"},
+};
+// Sets the setting of kKernelChoices' `option` to `value`. Throws UsageError
+// naming the option, its value and the accepted values.
+void set_kernel_choice(RuntimeSettings& settings, const std::string& option, const std::string& value);
+// Sets the process-wide GEMM backend, convolution algorithm and device path.
+void apply_kernel_choices(const RuntimeSettings& settings);
+
+// The process-wide parts, once at start, before any GEMM: the kernel choices
+// (apply_kernel_choices), selects the OpenBLAS kernels
 // (nn::select_openblas_kernels with the user's OPENBLAS_CORETYPE) and sends
 // the OpenCL compiler's diagnostics to the build log, echoed to stderr when
 // `verbose` (cl::set_build_diagnostics).

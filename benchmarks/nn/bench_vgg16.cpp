@@ -44,6 +44,7 @@
 #include "nn/models/vgg16.hpp"
 #include "nn/openblas_kernels.hpp"
 #include "nn/optim/sgd.hpp"
+#include "tools/kernel_choice_options.hpp"
 #include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
@@ -193,10 +194,17 @@ int main(int argc, char** argv) {
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   app.add_option("--peer-python", peer_python, "a Python with torch: runs the PyTorch peer too");
   app.add_option("--peer-script", peer_script, "the PyTorch peer script");
+  patchseg::tools::RuntimeSettings settings;
+  try {
+    settings = patchseg::tools::read_runtime_settings();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  patchseg::tools::add_kernel_choice_options(app, settings);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
     patchseg::tools::apply_runtime_settings(settings);
     patchseg::cl::DeviceContext context =
         patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));

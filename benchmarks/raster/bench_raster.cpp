@@ -29,6 +29,7 @@
 #include "host/raster/cl_raster.hpp"
 #include "host/raster/reference_raster.hpp"
 #include "pipeline/mesh_inputs.hpp"
+#include "tools/kernel_choice_options.hpp"
 #include "tools/runtime_settings.hpp"
 
 using namespace patchseg;
@@ -69,9 +70,16 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
+  patchseg::tools::RuntimeSettings settings;
+  try {
+    settings = patchseg::tools::read_runtime_settings();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  patchseg::tools::add_kernel_choice_options(app, settings);
   CLI11_PARSE(app, argc, argv);
   try {
-    const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
     patchseg::tools::apply_runtime_settings(settings);
     if (path.empty()) path = bench::default_mesh_path();
     const TriangleMesh mesh = load_mesh(path).working;

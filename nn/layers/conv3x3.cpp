@@ -6,6 +6,7 @@
 #include "host/cl/cl_check.hpp"
 #include "host/core/error.hpp"
 #include "host/core/named_values.hpp"
+#include "nn/device_path.hpp"
 #include "nn/gemm.hpp"
 #include "nn/init.hpp"
 #include "nn/reduction_work_group.hpp"
@@ -168,7 +169,7 @@ void Conv3x3::convolve(const Tensor& input, bool relu, bool inference) {
   winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
   const bool direct =
-      algorithm == ConvAlgorithm::kDirect || (algorithm == ConvAlgorithm::kAuto && context_->info().type == "CPU" &&
+      algorithm == ConvAlgorithm::kDirect || (algorithm == ConvAlgorithm::kAuto && takes_cpu_path(context_->info()) &&
                                               direct_wins(context_->info(), in_channels_, out_channels_, s.h, s.w));
   direct_ = direct;
   if (direct) {

@@ -40,7 +40,7 @@
 namespace patchseg::nn {
 
 enum class ConvAlgorithm {
-  // The default: kDirect on CPU devices up to 64 x 64 channels, else
+  // The default: kDirect on the CPU path (nn/device_path.hpp) up to 64 x 64 channels, else
   // Winograd, in inference F(4x4) only on the layers where it beats F(2x2).
   kAuto,
   kIm2col,  // im2col everywhere

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "host/core/error.hpp"
+#include "nn/device_path.hpp"
 #include "nn/openblas_kernels.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/support/test_settings.hpp"
@@ -37,6 +38,7 @@ std::vector<double> reference_gemm(bool ta, bool tb, int m, int n, int k, double
 TEST_CASE("gemm matches a double reference on both backends", "[nn][gemm]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   struct Case {
     int m, n, k, pad;
     float alpha, beta;
@@ -91,6 +93,7 @@ TEST_CASE("host GEMMs run the user's OpenBLAS kernels, else never the Prescott f
   }
   // The kernels chosen compute: one host GEMM against the double reference.
   const ScopedGemmBackend scoped(GemmBackend::kHostBlas);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   const int m = 48, n = 80, k = 40;
   const auto a = random_values(static_cast<std::size_t>(m) * k, -1.0f, 1.0f, 31);
   const auto b = random_values(static_cast<std::size_t>(k) * n, -1.0f, 1.0f, 32);
@@ -110,12 +113,23 @@ TEST_CASE("gemm backends are chosen by name and per device type", "[nn][gemm]") 
     CHECK(parse_gemm_backend(gemm_backend_name(b)) == b);
   const ScopedGemmBackend scoped(GemmBackend::kAuto);
   const GemmBackend resolved = resolved_gemm_backend(device());
-  CHECK(resolved == (device().info().type == "CPU" ? GemmBackend::kHostBlas : GemmBackend::kClblast));
+  CHECK(resolved == (takes_cpu_path(device().info()) ? GemmBackend::kHostBlas : GemmBackend::kClblast));
+  {
+    const ScopedChoice<DevicePath, device_path, set_device_path> gpu_path(DevicePath::kGpu);
+    CHECK(resolved_gemm_backend(device()) == GemmBackend::kClblast);
+  }
+  const ScopedChoice<DevicePath, device_path, set_device_path> own_path(DevicePath::kAuto);
+  CHECK(resolved_gemm_backend(device()) ==
+        (device().info().type == "CPU" ? GemmBackend::kHostBlas : GemmBackend::kClblast));
+  CHECK(parse_device_path("gpu") == DevicePath::kGpu);
+  CHECK(parse_device_path(device_path_name(DevicePath::kAuto)) == DevicePath::kAuto);
+  CHECK_THROWS_WITH(parse_device_path("cpu"), Catch::Contains("unknown device path 'cpu'"));
 }
 
 TEST_CASE("gemm rejects buffers smaller than the shapes", "[nn][gemm]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   patchseg::cl::Buffer<float> a(device(), 6), b(device(), 6), c(device(), 3);
   CHECK_THROWS_AS(gemm(Transpose::kNo, Transpose::kNo, 2, 2, 3, 1.0f, a, 3, b, 2, 0.0f, c, 2), patchseg::Error);
 }
@@ -123,6 +137,7 @@ TEST_CASE("gemm rejects buffers smaller than the shapes", "[nn][gemm]") {
 TEST_CASE("batched gemm equals one gemm per matrix on both backends", "[nn][gemm]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   // Three products C_i (5 x 7) = A_i^T (5 x 4) B_i (4 x 7), matrices padded
   // apart in their buffers (strides larger than the matrices).
   const int m = 5, n = 7, k = 4, count = 3;

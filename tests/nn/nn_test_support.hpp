@@ -20,7 +20,17 @@
 
 namespace patchseg::nn::testing {
 
-inline cl::DeviceContext& device() { return patchseg::testing::cl_test_device(); }
+// The device a ScopedGemmBackend of the host BLAS moved the tests to; nullptr: the test device.
+inline cl::DeviceContext*& scoped_device() {
+  static cl::DeviceContext* context = nullptr;
+  return context;
+}
+
+// The device the network tests run on: the test device, or a CPU device
+// within a ScopedGemmBackend of the host BLAS.
+inline cl::DeviceContext& device() {
+  return scoped_device() != nullptr ? *scoped_device() : patchseg::testing::cl_test_device();
+}
 
 inline std::vector<float> random_values(std::size_t count, float lo, float hi, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -38,8 +48,6 @@ inline std::vector<double> random_doubles(std::size_t count, double lo, double h
   return v;
 }
 
-// Runs the enclosing scope's GEMMs on `backend`, restoring the previous
-// choice on exit. Tests of GEMM users take both backends of the CPU device.
 // Sets a process-wide choice for one scope and restores the previous one.
 template <typename T, T (*Get)(), void (*Set)(T)>
 class ScopedChoice {
@@ -52,7 +60,38 @@ class ScopedChoice {
  private:
   T saved_;
 };
-using ScopedGemmBackend = ScopedChoice<GemmBackend, gemm_backend, set_gemm_backend>;
+
+// Runs the enclosing scope's GEMMs on `backend`, restoring the previous
+// choice on exit. Tests of GEMM users take both backends. The host BLAS runs
+// on CPU devices only: where the test device is another type, device() gives
+// a CPU device for the scope (patchseg::testing::cl_cpu_test_device), and
+// where none exists runs() is false and the test WARNs why and returns.
+class ScopedGemmBackend {
+ public:
+  explicit ScopedGemmBackend(GemmBackend backend)
+      : choice_(backend), host_blas_(backend == GemmBackend::kHostBlas), saved_device_(scoped_device()) {
+    if (host_blas_) scoped_device() = patchseg::testing::cl_cpu_test_device();
+  }
+  ~ScopedGemmBackend() { scoped_device() = saved_device_; }
+  ScopedGemmBackend(const ScopedGemmBackend&) = delete;
+  ScopedGemmBackend& operator=(const ScopedGemmBackend&) = delete;
+  bool runs() const { return !host_blas_ || scoped_device() != nullptr; }
+
+ private:
+  ScopedChoice<GemmBackend, gemm_backend, set_gemm_backend> choice_;
+  bool host_blas_;
+  cl::DeviceContext* saved_device_;
+};
+
+// Returns from the enclosing test with the reason as a warning when `scope` cannot run here.
+#define PATCHSEG_SKIP_UNLESS_RUNS(scope)               \
+  do {                                                 \
+    if (!(scope).runs()) {                             \
+      WARN(patchseg::testing::no_cpu_device_reason()); \
+      return;                                          \
+    }                                                  \
+  } while (false)
+
 using ScopedConvAlgorithm = ScopedChoice<ConvAlgorithm, conv_algorithm, set_conv_algorithm>;
 
 inline std::vector<double> to_double(const std::vector<float>& v) { return std::vector<double>(v.begin(), v.end()); }

@@ -92,6 +92,19 @@ if(NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
                    ${PROJECT_SOURCE_DIR}/../shared/data/human_seg ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
   set_tests_properties(cli:bundled_model_accuracy PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# The GPU path (--device-path gpu) beside the device's own: the test meshes'
+# face labels and one training epoch's loss (tests/tools/gpu_path_test.sh);
+# the plain build only, like the accuracy above.
+if(NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
+  add_test(NAME gpu_path:segment_test_meshes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_path_test.sh segment $<TARGET_FILE:patchseg>
+                   ${CMAKE_CURRENT_BINARY_DIR}/gpu_path_segment ${PROJECT_SOURCE_DIR}/../shared/data/human_seg)
+  add_test(NAME gpu_path:train_epoch
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_path_test.sh train $<TARGET_FILE:patchseg>
+                   ${CMAKE_CURRENT_BINARY_DIR}/gpu_path_train)
+  set_tests_properties(gpu_path:segment_test_meshes gpu_path:train_epoch PROPERTIES LABELS gpu_path
+                       SKIP_RETURN_CODE 77)
+endif()
 # An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
 add_test(NAME cli:unknown_gemm_backend
          COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_GEMM=cublas

@@ -48,6 +48,7 @@ TEST_CASE("conv3x3 forward and backward match the reference", "[nn][conv]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ConvAlgorithm algorithm = GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
   check_cases_against_reference(nullptr);
@@ -190,6 +191,7 @@ TEST_CASE("conv3x3 fused with batch norm and ReLU matches the references in eval
   const ConvAlgorithm algorithm =
       GENERATE(ConvAlgorithm::kIm2col, ConvAlgorithm::kWinograd, ConvAlgorithm::kWinograd2x2, ConvAlgorithm::kDirect);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   const ScopedConvAlgorithm scoped_algorithm(algorithm);
   INFO("GEMM backend " << gemm_backend_name(backend) << ", " << conv_algorithm_name(algorithm));
   const OpDescription& op = conv3x3_description();

@@ -9,6 +9,7 @@ using namespace patchseg::nn::testing;
 TEST_CASE("linear forward and backward match the reference", "[nn][linear]") {
   const GemmBackend backend = GENERATE(GemmBackend::kClblast, GemmBackend::kHostBlas);
   const ScopedGemmBackend scoped(backend);
+  PATCHSEG_SKIP_UNLESS_RUNS(scoped);
   INFO("GEMM backend " << gemm_backend_name(backend));
   const OpDescription& op = linear_description();
   std::uint64_t seed = 500;
