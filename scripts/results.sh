@@ -9,6 +9,7 @@
 #
 #   scripts/results.sh [--data DIR] [--model FILE] [--torch-python PY] [--skip-preprocess]
 #                      [--keep-throughput | --throughput-only | --raw-scans-only | --render-only]
+#   scripts/results.sh --gpu DIR
 #
 # PY is a Python with torch (e.g. a venv with `pip install torch`); without
 # it the PyTorch rows say so. Work files go to build/results/.
@@ -21,6 +22,9 @@
 # --raw-scans-only measures the raw-scan copies alone and replaces that section
 # of docs/RESULTS.md, the rest as it was: after a change to the repair of raw
 # meshes.
+# --gpu DIR writes the GPU section from scripts/gpu_check.sh's output folder
+# DIR (scripts/gpu_results.py), the rest as it was; a later full report keeps
+# it (the folder's gpu_check.jsonl is kept in build/results/gpu/).
 # --render-only writes the report again from the files of the last run (after a
 # new record in docs/ablations/, which scripts/record_ablation.sh writes: the
 # ablation table renders every record there, with the date and machine of each).
@@ -34,6 +38,7 @@ keep_throughput=0
 throughput_only=0
 render_only=0
 raw_scans_only=0
+gpu=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --data) data="$2"; shift 2 ;;
@@ -44,6 +49,7 @@ while [ $# -gt 0 ]; do
     --throughput-only) throughput_only=1; shift ;;
     --raw-scans-only) raw_scans_only=1; shift ;;
     --render-only) render_only=1; shift ;;
+    --gpu) gpu="$2"; shift 2 ;;
     *) echo "results.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -55,8 +61,16 @@ report() {
   python3 "$root/scripts/results_report.py" --work "$work" --model "$model" --data "$data" --root "$root" \
     > "$root/docs/RESULTS.md.tmp"
   mv "$root/docs/RESULTS.md.tmp" "$root/docs/RESULTS.md"
+  [ ! -s "$work/gpu/gpu_check.jsonl" ] || python3 "$root/scripts/gpu_results.py" "$work/gpu" "$root/docs/RESULTS.md"
   echo "results: wrote docs/RESULTS.md" >&2
 }
+if [ -n "$gpu" ]; then
+  mkdir -p "$work/gpu"
+  cp "$gpu/gpu_check.jsonl" "$work/gpu/"
+  python3 "$root/scripts/gpu_results.py" "$work/gpu" "$root/docs/RESULTS.md"
+  echo "results: wrote the GPU section of docs/RESULTS.md" >&2
+  exit 0
+fi
 if [ "$render_only" -eq 1 ] || [ "$throughput_only" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier run in $work to render" >&2; exit 2; }
 fi
@@ -68,7 +82,7 @@ if [ "$keep_throughput" -eq 1 ]; then
   [ -s "$work/throughput.out" ] || { echo "results.sh: no earlier throughput in $work to keep" >&2; exit 2; }
   find "$work" -mindepth 1 -maxdepth 1 ! -name 'throughput.*' -exec rm -rf {} +
 elif [ "$throughput_only" -eq 0 ] && [ "$raw_scans_only" -eq 0 ]; then
-  rm -rf "$work"
+  [ ! -d "$work" ] || find "$work" -mindepth 1 -maxdepth 1 ! -name gpu -exec rm -rf {} +
 fi
 mkdir -p "$work" "$POCL_CACHE_DIR"
 log() { echo "results: $*" >&2; }

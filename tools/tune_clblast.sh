@@ -14,6 +14,7 @@
 #                $PATCHSEG_TUNING_DIR/clblast/<device>.json, else the per-user
 #                ~/.local/share/patchseg/tuning/clblast/<device>.json)
 #   -i           only import an existing work folder (-w), run no tuner
+#   -m SECONDS   the least time any tuner gets (default 30)
 #
 # Every tuner runs under `nice -n 19` with its share of the budget (see JOBS
 # below) as a hard timeout; a tuner that is cut off keeps the configurations it
@@ -29,7 +30,8 @@ device=0
 patchseg=""
 output=""
 import_only=0
-while getopts "b:w:p:d:x:o:ih" opt; do
+least_s=30
+while getopts "b:w:p:d:x:o:m:ih" opt; do
   case "$opt" in
     b) budget_min="$OPTARG" ;;
     w) work="$OPTARG" ;;
@@ -38,8 +40,9 @@ while getopts "b:w:p:d:x:o:ih" opt; do
     x) patchseg="$OPTARG" ;;
     o) output="$OPTARG" ;;
     i) import_only=1 ;;
-    h) sed -n '2,25p' "$0"; exit 0 ;;
-    *) sed -n '2,25p' "$0" >&2; exit 2 ;;
+    m) least_s="$OPTARG" ;;
+    h) sed -n '2,26p' "$0"; exit 0 ;;
+    *) sed -n '2,26p' "$0" >&2; exit 2 ;;
   esac
 done
 [[ -n "$work" ]] || work="clblast-tuning-$(date +%Y%m%d-%H%M%S)"
@@ -75,7 +78,7 @@ run_job() {
   local name="$1" tuner="$2" share="$3" args="$4"
   local dir="$work/$name"
   local seconds
-  seconds=$(awk -v b="$budget_min" -v s="$share" 'BEGIN { t = int(b * 60 * s); if (t < 30) t = 30; print t }')
+  seconds=$(awk -v b="$budget_min" -v s="$share" -v l="$least_s" 'BEGIN { t = int(b * 60 * s); if (t < l) t = l; print t }')
   mkdir -p "$dir"
   if [[ "$name" == routine ]]; then
     # The routine tuner reads the kernel results from its working folder.

@@ -72,11 +72,15 @@ def main():
     args = parser.parse_args()
     if args.threads > 0:
         torch.set_num_threads(args.threads)
+    # Plain fp32, as the OpenCL side computes: no TF32 in cuDNN's convolutions
+    # or in matrix products.
+    torch.backends.cudnn.allow_tf32 = False
+    torch.backends.cuda.matmul.allow_tf32 = False
     device = torch.device(args.device)
     sync = torch.cuda.synchronize if device.type == "cuda" else (lambda: None)
     torch.manual_seed(1)
     print(json.dumps({"bench": "vgg16", "kind": "setup", "path": "torch", "torch": torch.__version__,
-                      "device": args.device, "threads": torch.get_num_threads(),
+                      "device": args.device, "threads": torch.get_num_threads(), "tf32": False,
                       "batch": args.batch, "channels": args.channels, "batch_norm": not args.no_batch_norm}), flush=True)
     for width in args.widths:
         model = vgg16(width, not args.no_batch_norm, args.channels).to(device)

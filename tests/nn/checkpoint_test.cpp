@@ -21,6 +21,7 @@
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
 #include "tests/support/temp_path.hpp"
+#include "tests/support/test_data_dir.hpp"
 
 using namespace patchseg::nn;
 using namespace patchseg::nn::testing;
@@ -246,7 +247,7 @@ TEST_CASE("corrupted, truncated and foreign checkpoints fail clearly", "[nn][che
 
 TEST_CASE("a version-1 checkpoint of the previous release still loads", "[nn][checkpoint]") {
   // Written by the release before the binary container (tests/fuzz/write_seeds.cpp's tiny checkpoint).
-  const std::string v1 = std::string(PATCHSEG_TEST_DATA) + "/v1/tiny_width_0.03.psm";
+  const std::string v1 = patchseg::testing::test_data_dir() + "/v1/tiny_width_0.03.psm";
   const std::string bytes = read_bytes(v1);
   std::uint32_t version = 0;
   std::memcpy(&version, bytes.data() + 8, 4);
@@ -282,7 +283,7 @@ TEST_CASE("a version-1 checkpoint of the previous release still loads", "[nn][ch
 }
 
 TEST_CASE("a damaged version-1 checkpoint fails clearly", "[nn][checkpoint]") {
-  const std::string bytes = read_bytes(std::string(PATCHSEG_TEST_DATA) + "/v1/tiny_width_0.03.psm");
+  const std::string bytes = read_bytes(patchseg::testing::test_data_dir() + "/v1/tiny_width_0.03.psm");
   std::string flipped = bytes;
   flipped[bytes.size() - 3] ^= 0x40;
   const fs::path p = checkpoint_temp_path("v1_flipped.psm");

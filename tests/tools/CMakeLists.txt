@@ -104,6 +104,11 @@ if(NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
                    ${CMAKE_CURRENT_BINARY_DIR}/gpu_path_train)
   set_tests_properties(gpu_path:segment_test_meshes gpu_path:train_epoch PROPERTIES LABELS gpu_path
                        SKIP_RETURN_CODE 77)
+  # scripts/gpu_check.sh --dry-run on this machine's device (under 2 minutes).
+  add_test(NAME gpu_check:dry_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_check_test.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/gpu_check_dry_run)
+  set_tests_properties(gpu_check:dry_run PROPERTIES LABELS gpu_path TIMEOUT 300)
 endif()
 # An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
 add_test(NAME cli:unknown_gemm_backend
