@@ -3,6 +3,7 @@
 set(PATCHSEG_KERNEL_FILES
   smoke/smoke_axpy.cl
   raster/raster_grid.cl
+  raster/raster_cells.cl
   nn/im2col.cl
   nn/winograd.cl
   nn/winograd4.cl

@@ -42,6 +42,10 @@ class MeshInputBuilder {
  public:
   MeshInputBuilder(const TriangleMesh& mesh, const MeshInputOptions& options);
   const ShapeDescriptors& descriptors() const { return descriptors_; }
+  // What the grids are built on (for a caller building patches itself).
+  const TriangleMesh& mesh() const { return mesh_; }
+  const MeshTopology& topology() const { return geometry_.topology(); }
+  const FlowField& flow() const { return flow_; }
   GridMaps grids(int first, int count, PatchGridReport* report = nullptr) const;
   // Bytes of the grid maps of one vertex (cell vertices and weights).
   std::size_t grid_bytes() const;

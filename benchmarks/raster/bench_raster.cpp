@@ -5,6 +5,12 @@
 //          (what `segment` does per chunk);
 //   batch  mini-batches of grids drawn at random, rasterized into a device
 //          buffer with the descriptors already there (what `train` does).
+//   cells  every vertex's grid cells found in its mapped patch (the
+//          barycentric step): on the host (rasterize_grid_cells, OpenMP over
+//          the patches, as `preprocess` and `segment` do) then uploaded and
+//          interpolated on the device, beside the device doing both in two
+//          kernels (host/grid_maps/cl_grid_cells.hpp) from the uploaded
+//          patches; the output stays on the device in both.
 // JSON lines on stdout, medians of the repetitions:
 //   {"bench": "raster", "path": "opencl", "mode": "mesh", "median_s": ..., "values_per_s": ...}
 //
@@ -25,6 +31,8 @@
 #include "host/cl/buffer.hpp"
 #include "host/cl/device_context.hpp"
 #include "host/core/error.hpp"
+#include "host/grid_maps/cl_grid_cells.hpp"
+#include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_validation.hpp"
 #include "host/raster/cl_raster.hpp"
 #include "host/raster/reference_raster.hpp"
@@ -86,10 +94,27 @@ int main(int argc, char** argv) {
     MeshInputOptions options;
     options.descriptors.feature_set = features;
     options.grids.patch.area_divisor = m;
-    const MeshInputs inputs = compute_mesh_inputs(mesh, options);
+    const MeshInputBuilder builder(mesh, options);
+    MeshInputs inputs;
+    inputs.grids = builder.grids(0, mesh.num_vertices());
+    inputs.descriptors = builder.descriptors();
     const GridMaps& maps = inputs.grids;
     const auto& descriptors = inputs.descriptors.values;
     const int channels = inputs.descriptors.num_channels();
+    // Every vertex's mapped patch, kept for the cells mode.
+    std::vector<PlanarMap> patch_maps(static_cast<std::size_t>(mesh.num_vertices()));
+    std::vector<VertexData<int>> patch_vertices(patch_maps.size());
+    {
+      PatchGridBuilder patches(builder.mesh(), builder.topology(), builder.flow(), options.grids);
+      std::vector<std::int32_t> cell_vertices(maps.cells_per_grid() * 3);
+      std::vector<float> cell_weights(cell_vertices.size());
+      for (int v = 0; v < mesh.num_vertices(); ++v) {
+        if (builder.topology().vertex_faces.row_size(v) == 0) continue;
+        patches.build(v, cell_vertices, cell_weights);
+        patch_maps[v] = patches.map();
+        patch_vertices[v] = patches.patch().mesh_vertex;
+      }
+    }
     const std::span<const float> values(descriptors.data(), static_cast<std::size_t>(descriptors.size()));
 
     patchseg::cl::DeviceContext context =
@@ -144,6 +169,35 @@ int main(int argc, char** argv) {
     report("reference", "batch", batched, [&] {
       for (const GridMaps& b : batches) out = reference_raster(b, values, channels);
     });
+
+    GridMaps host_cells = make_empty_grid_maps(maps.num_grids, maps.resolution);
+    const std::size_t stride = maps.cells_per_grid() * 3;
+    report("host_cells", "cells", all, [&] {
+#pragma omp parallel for schedule(dynamic, 16)
+      for (int v = 0; v < maps.num_grids; ++v) {
+        rasterize_grid_cells(patch_maps[v], patch_vertices[v], options.grids.grid,
+                             std::span<std::int32_t>(host_cells.cell_vertices.data() + v * stride, stride),
+                             std::span<float>(host_cells.cell_weights.data() + v * stride, stride));
+      }
+      rasterizer.rasterize_batch(host_cells, device_out);
+      context.finish();
+    });
+    ClGridCells device_cells(context, options.grids.grid);
+    report("opencl_cells", "cells", all, [&] {
+      MappedPatches patches;
+      for (int v = 0; v < maps.num_grids; ++v) patches.append(patch_maps[v], patch_vertices[v]);
+      device_cells.rasterize_descriptors(patches, rasterizer, device_out);
+      context.finish();
+    });
+    if (device_cells
+            .rasterize([&] {
+              MappedPatches patches;
+              for (int v = 0; v < maps.num_grids; ++v) patches.append(patch_maps[v], patch_vertices[v]);
+              return patches;
+            }())
+            .cell_vertices != host_cells.cell_vertices) {
+      throw Error("the device's grid cells differ from the host's");
+    }
   } catch (const std::exception& e) {
     std::cerr << "bench_raster: " << e.what() << "\n";
     return 1;

@@ -6,5 +6,6 @@ patchseg_host_module(grid_maps
     flow_field.cpp
     flow_alignment.cpp
     grid_map_builder.cpp
+    cl_grid_cells.cpp
     patch_grid_builder.cpp
   LINK PUBLIC PatchSeg::host_param PatchSeg::host_raster)

@@ -122,6 +122,24 @@ void ClRasterizer::launch(const GridMaps& maps, int first, int count, cl::Buffer
   ++last_chunks_;
 }
 
+void ClRasterizer::interpolate_cells(const cl::Buffer<std::int32_t>& cell_vertices,
+                                     const cl::Buffer<float>& cell_weights, int grids, int resolution,
+                                     cl::Buffer<float>& out) {
+  if (channels_ == 0) throw Error("cells interpolated before any descriptors were set");
+  const std::size_t cells = static_cast<std::size_t>(resolution) * resolution;
+  const std::size_t corners = static_cast<std::size_t>(grids) * cells * 3;
+  if (resolution <= 0 || grids < 0 || cell_vertices.size() < corners || cell_weights.size() < corners)
+    throw Error("interpolating cells: buffers of " + std::to_string(cell_vertices.size()) + " corners for " +
+                std::to_string(grids) + " grids of " + std::to_string(resolution) + " x " + std::to_string(resolution));
+  const std::size_t total = static_cast<std::size_t>(grids) * channels_ * cells;
+  if (out.size() < std::max<std::size_t>(total, 1)) out = cl::Buffer<float>(*context_, std::max<std::size_t>(total, 1));
+  if (grids == 0) return;
+  cl::set_args(kernel_, d_descriptors_.handle(), channels_, cell_vertices.handle(), cell_weights.handle(),
+               static_cast<int>(cells), out.handle(), static_cast<cl_ulong>(0));
+  PATCHSEG_CL_CHECK(context_->queue().enqueueNDRangeKernel(
+      kernel_, ::cl::NullRange, ::cl::NDRange(cells, static_cast<std::size_t>(grids)), ::cl::NullRange));
+}
+
 void ClRasterizer::rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out) {
   if (channels_ == 0) throw Error("a batch rasterized before any descriptors were set");
   const std::size_t per_grid = static_cast<std::size_t>(channels_) * maps.cells_per_grid();

@@ -55,6 +55,15 @@ class ClRasterizer {
   void set_descriptors(std::span<const float> descriptors, int channels);
   void rasterize_batch(const GridMaps& maps, cl::Buffer<float>& out);
 
+  // Interpolates the descriptors (set_descriptors) at `grids` grids of
+  // R x R cells already on the device, in GridMaps' layout, into the first
+  // grids x C x R x R floats of `out` (resized when smaller), in one launch.
+  // The cells are not read back to be checked: their vertices must be -1
+  // (empty) or below num_vertices() (ClGridCells checks its patches').
+  void interpolate_cells(const cl::Buffer<std::int32_t>& cell_vertices, const cl::Buffer<float>& cell_weights,
+                         int grids, int resolution, cl::Buffer<float>& out);
+  int num_vertices() const { return num_vertices_; }
+
   // Grids per launch for C channels at resolution R under the options.
   int grids_per_chunk(int resolution, int channels, std::size_t descriptor_bytes) const;
   // Number of launches the last rasterize call used.
