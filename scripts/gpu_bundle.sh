@@ -22,6 +22,7 @@ build="$(cd "${1:-$root/build}" && pwd)"
 bundle="${2:-$root/gpu_bundle}"
 programs=(tools/patchseg tests/nn/test_nn tests/nn/layers/test_nn_layers tests/nn/models/test_nn_models
           tests/nn/optim/test_nn_optim tests/host/cl/test_host_cl tests/host/raster/test_host_raster_cl
+          tests/host/grid_maps/test_host_grid_maps
           benchmarks/nn/bench_vgg16 benchmarks/raster/bench_raster)
 # The runtime libraries of the programs (ldd of patchseg and the tests), the
 # ICD loader, and clblast-utils for tools/tune_clblast.sh.

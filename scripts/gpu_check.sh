@@ -9,7 +9,8 @@
 #   2. runs the device-dependent test programs on the GPU,
 #   3. runs bench_vgg16 beside PyTorch on CUDA (plain fp32, no TF32) at widths
 #      0.25, 0.5 and 1, training and inference,
-#   4. times `segment` of a 12k-vertex mannequin and `preprocess` of 40,
+#   4. times `segment` of a 12k-vertex mannequin and `preprocess` of 40, and
+#      the grid cells on the device beside the host (bench_raster),
 #   5. tunes CLBlast for the VGG16 GEMM shapes (tools/tune_clblast.sh) and
 #      keeps the tuning store in the output folder (tuning/),
 # writing one JSON line per step to OUT/gpu_check.jsonl as it goes, so a run
@@ -42,7 +43,7 @@ while [ $# -gt 0 ]; do
     --build) build="$2"; shift ;;
     --out) out="$2"; shift ;;
     --budget) budget="$2"; shift ;;
-    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
     *) echo "gpu_check: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -97,12 +98,14 @@ if [ -n "$bundle" ]; then
   }
 else
   build="$(cd "$build" && pwd)"
-  program() {
-    local name="$1"
+  program() {  # NAME ARGS...: the build's program, else the system's (the tuners)
+    local name="$1" file
     shift
-    local file
-    file="$(find "$build" -name "$name" -type f -perm -u+x -not -path '*/CMakeFiles/*' | head -1)"
-    [ -n "$file" ] || file="$(command -v "$name")"
+    for file in tools/$name tests/nn/$name tests/nn/layers/$name tests/nn/models/$name tests/nn/optim/$name \
+      tests/host/cl/$name tests/host/raster/$name tests/host/grid_maps/$name benchmarks/nn/$name benchmarks/raster/$name; do
+      [ -x "$build/$file" ] && break
+    done
+    if [ -x "$build/$file" ]; then file="$build/$file"; else file="/usr/bin/$name"; fi
     "$file" "$@"
   }
 fi
@@ -154,7 +157,7 @@ export PATCHSEG_TUNING_DIR="$out/tuning"
 export XDG_CACHE_HOME="$out/cache"
 
 # 2. The test programs (whole on the GPU; their first test in a dry run).
-tests=(test_host_cl test_host_raster_cl test_nn test_nn_layers test_nn_optim test_nn_models)
+tests=(test_host_cl test_host_raster_cl test_host_grid_maps test_nn test_nn_layers test_nn_optim test_nn_models)
 for name in "${tests[@]}"; do
   [ "$opencl" -eq 1 ] || break
   filter=()
@@ -215,6 +218,18 @@ if [ "$opencl" -eq 1 ]; then
     status=failed
   record preprocess "$status" $((SECONDS - t0)) "meshes=$count" \
     "vertices_each=$(grep -c '^v ' "$meshes/train/pose1.obj")"
+fi
+
+# The grid cells on the device beside the host's (bench_raster, mode cells).
+if [ "$opencl" -eq 1 ] && [ "$(left 40)" -ge 20 ]; then
+  t0=$SECONDS
+  status=ok
+  timeout "$(left 40)" bash -c 'source "$1/wrappers/program.sh"; shift; program "$@"' _ \
+    "$out" bench_raster "$meshes/train/pose1.obj" --reps 3 > "$out/logs/bench_raster.jsonl" \
+    2> "$out/logs/bench_raster.log" || status=failed
+  record bench_raster "$status" $((SECONDS - t0)) \
+    "lines=$(python3 -c 'import json, sys; print(json.dumps([json.loads(l) for l in open(sys.argv[1]) if l.startswith("{")]))' \
+      "$out/logs/bench_raster.jsonl")"
 fi
 
 # 5. CLBlast tuning for the VGG16 GEMM shapes, the store kept in OUT/tuning.

@@ -36,6 +36,10 @@ def section(lines):
                 out.append(f"| {b.get('path')} | {b['mode']} | {b['width']} | {b['median_s']:.4f} | "
                            f"{b.get('samples_per_s', 0):.0f} | |")
         out.append("")
+    raster = [b for b in steps.get("bench_raster", {}).get("lines", []) if b.get("mode") == "cells"]
+    if raster:
+        out.append("- grid cells of " + str(raster[0]["grids"]) + " patches and their interpolation: " +
+                   ", ".join(f"{b['path']} {b['median_s']:.4f} s" for b in raster))
     for name, what in (("segment", "vertices"), ("preprocess", "meshes")):
         if name in steps:
             s = steps[name]

@@ -7,8 +7,12 @@
 // needs cl_khr_fp64 (the host's double arithmetic).
 //
 // Then either read back as GridMaps, or interpolated on the device straight
-// into the network input (ClRasterizer::rasterize_cells_batch), the cells
-// never leaving the device.
+// into the network input (rasterize_descriptors), the cells never leaving
+// the device. Each work-item tests the patch's faces in order, with none of
+// the host's bounding-box culling: on PoCL's CPU device (2 cores) the cells
+// and interpolation of a 752-vertex mesh's grids took 1.17 s against 0.37 s
+// for the host's cells uploaded and interpolated (bench_raster, mode cells),
+// so the pipeline keeps the host rasterizer and the cache its cells.
 
 #include <cstdint>
 #include <vector>

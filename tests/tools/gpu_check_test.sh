@@ -23,8 +23,8 @@ for step in ("devices", "bench_vgg16", "segment", "preprocess"):
     if steps.get(step, {}).get("status") != "ok":
         problems.append(f"{step}: {steps.get(step, {}).get('status')}")
 tests = [l for l in lines if l["step"].startswith("test:")]
-if len(tests) < 6:
-    problems.append(f"{len(tests)} test programs ran, expected 6")
+if len(tests) < 7:
+    problems.append(f"{len(tests)} test programs ran, expected 7")
 problems += [f"{t['step']}: {t['status']} ({t.get('summary')})" for t in tests if t["status"] != "passed"]
 if not any(b.get("path") == "opencl" and "median_s" in b for b in steps.get("bench_vgg16", {}).get("lines", [])):
     problems.append("bench_vgg16 timed no OpenCL step")
