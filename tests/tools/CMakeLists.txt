@@ -110,6 +110,11 @@ if(NOT PATCHSEG_SANITIZE AND NOT PATCHSEG_FUZZ)
                    ${CMAKE_CURRENT_BINARY_DIR}/gpu_check_dry_run)
   set_tests_properties(gpu_check:dry_run PROPERTIES LABELS gpu_path TIMEOUT 300)
 endif()
+# An unknown --device-path fails naming the option, before or after the verb.
+patchseg_cli_test(unknown_device_path 2 "--device-path cpu: unknown device path" --device-path cpu info
+                  ${meshes}/tetrahedron.obj)
+patchseg_cli_test(unknown_gemm_option 2 "--gemm cublas: unknown GEMM backend" info ${meshes}/tetrahedron.obj
+                  --gemm cublas)
 # An unknown PATCHSEG_GEMM or PATCHSEG_CONV fails naming the variable.
 add_test(NAME cli:unknown_gemm_backend
          COMMAND ${CMAKE_COMMAND} -E env PATCHSEG_GEMM=cublas

@@ -121,3 +121,23 @@ TEST_CASE("runtime settings: PATCHSEG_MODEL overrides the bundled model", "[tool
     CHECK(std::string(e.what()).find("PATCHSEG_MODEL") != std::string::npos);
   }
 }
+
+TEST_CASE("runtime settings: --gemm, --conv and --device-path win over their variables", "[tools][settings]") {
+  RuntimeSettings s = read_runtime_settings(
+      environment({{"PATCHSEG_GEMM", "host"}, {"PATCHSEG_CONV", "direct"}, {"PATCHSEG_DEVICE_PATH", "gpu"}}));
+  CHECK(s.device_path == patchseg::nn::DevicePath::kGpu);
+  CHECK(read_runtime_settings(environment({})).device_path == patchseg::nn::DevicePath::kAuto);
+  set_kernel_choice(s, "--gemm", "clblast");
+  set_kernel_choice(s, "--conv", "winograd");
+  set_kernel_choice(s, "--device-path", "auto");
+  CHECK(s.gemm_backend == patchseg::nn::GemmBackend::kClblast);
+  CHECK(s.conv_algorithm == patchseg::nn::ConvAlgorithm::kWinograd);
+  CHECK(s.device_path == patchseg::nn::DevicePath::kAuto);
+  CHECK_THROWS_WITH(set_kernel_choice(s, "--device-path", "cpu"),
+                    Catch::Contains("--device-path cpu: unknown device path 'cpu' (expected auto or gpu)"));
+  CHECK_THROWS_AS(set_kernel_choice(s, "--gemm", "cublas"), patchseg::UsageError);
+  CHECK(error_of({{"PATCHSEG_DEVICE_PATH", "cpu"}}).find("PATCHSEG_DEVICE_PATH=cpu") != std::string::npos);
+  // Every choice is an option named for its variable.
+  for (const patchseg::tools::KernelChoice& choice : patchseg::tools::kKernelChoices)
+    CHECK_NOTHROW(set_kernel_choice(s, choice.option, "auto"));
+}
