@@ -21,6 +21,7 @@ packages=(
   chromium  # tests/tools/result_page_test.sh: the result page in a headless browser
   python3-venv python3-dev ccache  # scripts/test.sh: the Python module, pip install . in a venv
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps for the dependencies, file to find the ELF files
+  xz-utils  # scripts/gpu_bundle.sh, scripts/gpu_check.sh: the bundle's archive
 )
 
 missing=()
