@@ -168,7 +168,11 @@ for name in "${tests[@]}"; do
   fi
   t0=$SECONDS
   status=passed
-  timeout "$(($(left 150) > 10 ? $(left 150) : 10))" bash -c 'source "$1/wrappers/program.sh"; shift; program "$@"' _ \
+  # Each program at most 90 s, and 150 s kept for the steps after the tests.
+  limit=$(left 150)
+  [ "$limit" -le 90 ] || limit=90
+  [ "$limit" -ge 10 ] || limit=10
+  timeout "$limit" bash -c 'source "$1/wrappers/program.sh"; shift; program "$@"' _ \
     "$out" "$name" "${filter[@]}" > "$out/logs/$name.log" 2>&1 || status=failed
   grep -q "^All tests passed" "$out/logs/$name.log" || status=failed
   record "test:$name" "$status" $((SECONDS - t0)) "summary=$(json_string "$(tail -2 "$out/logs/$name.log" | head -1)")"
