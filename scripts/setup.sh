@@ -22,6 +22,7 @@ packages=(
   python3-venv python3-dev ccache  # scripts/test.sh: the Python module, pip install . in a venv
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps for the dependencies, file to find the ELF files
   libopenmpi-dev openmpi-bin  # data-parallel training and sharded preprocessing under mpirun (docs/SCALE_OUT.md)
+  xz-utils  # scripts/gpu_bundle.sh, scripts/gpu_check.sh: the bundle's archive
 )
 
 missing=()
