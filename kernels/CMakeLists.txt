@@ -16,6 +16,9 @@ set(PATCHSEG_KERNEL_FILES
   nn/batch_norm.cl
   nn/dropout.cl
   nn/mirror_rows.cl
+  nn/conv2d.cl
+  nn/residual_add.cl
+  nn/global_avg_pool.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

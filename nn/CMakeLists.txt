@@ -19,13 +19,18 @@ target_sources(patchseg_nn PRIVATE
   layers/batch_norm2d.cpp
   layers/softmax_cross_entropy.cpp
   layers/dropout.cpp
+  layers/conv2d.cpp
+  layers/residual_add.cpp
+  layers/global_avg_pool.cpp
   grid_mirror.cpp
   optim/sgd.cpp
 )
-# VGG16, checkpoints, the in-memory sample source, inference and the trainer.
+# The networks (VGG16, ResNet50), checkpoints, the in-memory sample source, inference and the trainer.
 target_sources(patchseg_nn PRIVATE
   optim/learning_rate_schedule.cpp
+  models/network.cpp
   models/vgg16.cpp
+  models/resnet50.cpp
   checkpoint.cpp
   memory_sample_source.cpp
   predict.cpp

@@ -43,9 +43,10 @@ const ContainerFormat& checkpoint_format() {
   return format;
 }
 
-json model_to_json(const Vgg16Options& o, std::uint64_t training_steps) {
-  return {{"architecture", "vgg16"},
-          {"configuration", "D"},
+json model_to_json(const NetworkOptions& o, std::uint64_t training_steps) {
+  const bool vgg16 = o.architecture == Architecture::kVgg16;
+  json j = {{"architecture", architecture_name(o.architecture)},
+            {"configuration", vgg16 ? "D" : "bottleneck 3-4-6-3"},
           {"input_channels", o.input_channels},
           {"input_size", o.input_size},
           {"classes", o.classes},
@@ -53,19 +54,19 @@ json model_to_json(const Vgg16Options& o, std::uint64_t training_steps) {
           {"batch_norm", o.batch_norm},
           {"batch_norm_eps", o.batch_norm_options.eps},
           {"batch_norm_momentum", o.batch_norm_options.momentum},
-          {"pools", o.pools},
-          {"head_hidden", vgg16_head_hidden(o)},
+          {"head_hidden", head_hidden_width(o)},
           {"dropout", o.dropout},
           {"seed", o.seed},
-          {"conv_channels", vgg16_conv_channels(o)},
+          {vgg16 ? "conv_channels" : "stage_channels", layer_widths(o)},
           {"training_steps", training_steps}};
+  if (vgg16) j["pools"] = o.pools;
+  return j;
 }
 
-Vgg16Options model_from_json(const json& j) {
-  if (j.at("architecture").get<std::string>() != "vgg16") {
-    throw Error("architecture \"" + j.at("architecture").get<std::string>() + "\" is not vgg16");
-  }
-  Vgg16Options o;
+NetworkOptions model_from_json(const json& j) {
+  NetworkOptions o;
+  // Every file so far names it; one without it is taken for the first network.
+  o.architecture = parse_architecture(j.value("architecture", std::string("vgg16")));
   o.input_channels = json_integer_at<int>(j, "input_channels");
   o.input_size = json_integer_at<int>(j, "input_size");
   o.classes = json_integer_at<int>(j, "classes");
@@ -73,7 +74,7 @@ Vgg16Options model_from_json(const json& j) {
   o.batch_norm = j.at("batch_norm").get<bool>();
   o.batch_norm_options.eps = j.at("batch_norm_eps").get<float>();
   o.batch_norm_options.momentum = j.at("batch_norm_momentum").get<float>();
-  o.pools = json_integer_at<int>(j, "pools");
+  if (o.architecture == Architecture::kVgg16) o.pools = json_integer_at<int>(j, "pools");
   o.head_hidden = json_integer_at<int>(j, "head_hidden");
   o.dropout = j.at("dropout").get<float>();
   o.seed = json_integer_at<std::uint64_t>(j, "seed");
@@ -142,7 +143,7 @@ const CheckpointTensor* Checkpoint::find(const std::string& name) const {
   return nullptr;
 }
 
-std::vector<std::string> architecture_differences(const Vgg16Options& c, const Vgg16Options& m) {
+std::vector<std::string> architecture_differences(const NetworkOptions& c, const NetworkOptions& m) {
   std::vector<std::string> d;
   auto differ = [&d](const std::string& field, const auto& a, const auto& b) {
     if (a == b) return;
@@ -150,23 +151,26 @@ std::vector<std::string> architecture_differences(const Vgg16Options& c, const V
     s << std::boolalpha << field << " " << a << " in the checkpoint, " << b << " in the model";
     d.push_back(s.str());
   };
+  differ("architecture", architecture_name(c.architecture), architecture_name(m.architecture));
+  if (!d.empty()) return d;  // the other fields of two architectures do not compare
   differ("input_channels", c.input_channels, m.input_channels);
   differ("input_size", c.input_size, m.input_size);
   differ("classes", c.classes, m.classes);
   differ("width", c.width, m.width);
   differ("batch_norm", c.batch_norm, m.batch_norm);
-  differ("pools", c.pools, m.pools);
-  differ("head_hidden", vgg16_head_hidden(c), vgg16_head_hidden(m));
-  differ("conv_channels", channels_str(vgg16_conv_channels(c)), channels_str(vgg16_conv_channels(m)));
+  if (c.architecture == Architecture::kVgg16) differ("pools", c.pools, m.pools);
+  differ("head_hidden", head_hidden_width(c), head_hidden_width(m));
+  differ(c.architecture == Architecture::kVgg16 ? "conv_channels" : "stage_channels", channels_str(layer_widths(c)),
+         channels_str(layer_widths(m)));
   return d;
 }
 
-Checkpoint capture_checkpoint(Vgg16& model, const Sgd* sgd, const TrainingState& training) {
+Checkpoint capture_checkpoint(Network& model, const Sgd* sgd, const TrainingState& training) {
   Checkpoint c;
   c.model = model.options();
   c.model_training_steps = model.training_steps();
   c.training = training;
-  for (const Vgg16::NamedTensor& t : model.state_tensors()) {
+  for (const Network::NamedTensor& t : model.state_tensors()) {
     c.tensors.push_back({t.name, t.tensor->shape(), t.tensor->download()});
   }
   if (sgd != nullptr) {
@@ -240,7 +244,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   return c;
 }
 
-void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model, Sgd* sgd) {
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Network& model, Sgd* sgd) {
   const std::vector<std::string> diff = architecture_differences(checkpoint.model, model.options());
   if (!diff.empty()) {
     std::string message = "checkpoint architecture (" + describe(checkpoint.model) + ") does not match the model (" +
@@ -249,8 +253,8 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
     throw InputError(path, message);
   }
   // Check every tensor before changing anything.
-  const std::vector<Vgg16::NamedTensor> state = model.state_tensors();
-  for (const Vgg16::NamedTensor& t : state) {
+  const std::vector<Network::NamedTensor> state = model.state_tensors();
+  for (const Network::NamedTensor& t : state) {
     const CheckpointTensor* c = checkpoint.find(t.name);
     if (c == nullptr) throw InputError(path, "checkpoint lacks tensor " + t.name);
     if (!(c->shape == t.tensor->shape())) {
@@ -268,7 +272,7 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
       }
     }
   }
-  for (const Vgg16::NamedTensor& t : state) t.tensor->upload(checkpoint.find(t.name)->values);
+  for (const Network::NamedTensor& t : state) t.tensor->upload(checkpoint.find(t.name)->values);
   if (sgd != nullptr) {
     for (const auto& [name, p] : named) {
       if (const CheckpointTensor* v = checkpoint.find(name + ".velocity")) sgd->set_velocity(*p, v->values);
@@ -277,11 +281,11 @@ void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, V
   model.set_training_steps(checkpoint.model_training_steps);
 }
 
-void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd, const TrainingState& training) {
+void save_checkpoint(const std::string& path, Network& model, const Sgd* sgd, const TrainingState& training) {
   write_checkpoint(path, capture_checkpoint(model, sgd, training));
 }
 
-TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd) {
+TrainingState load_checkpoint(const std::string& path, Network& model, Sgd* sgd) {
   const Checkpoint c = read_checkpoint(path);
   restore_checkpoint(c, path, model, sgd);
   return c.training;

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "host/core/fnv1a.hpp"
-#include "nn/models/vgg16.hpp"
+#include "nn/models/network.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
 #include "nn/optim/sgd.hpp"
 
@@ -56,8 +56,8 @@ struct CheckpointTensor {
 
 // A checkpoint file in memory.
 struct Checkpoint {
-  Vgg16Options model;
-  std::uint64_t model_training_steps = 0;  // Vgg16::training_steps()
+  NetworkOptions model;
+  std::uint64_t model_training_steps = 0;  // Network::training_steps()
   TrainingState training;
   std::vector<CheckpointTensor> tensors;
   const CheckpointTensor* find(const std::string& name) const;
@@ -65,7 +65,7 @@ struct Checkpoint {
 
 // The model's state tensors, plus "<parameter>.velocity" for every parameter
 // `sgd` (if given) has a velocity for.
-Checkpoint capture_checkpoint(Vgg16& model, const Sgd* sgd, const TrainingState& training);
+Checkpoint capture_checkpoint(Network& model, const Sgd* sgd, const TrainingState& training);
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws InputError(path, ...) on a missing, truncated, corrupt or
 // unsupported file.
@@ -74,16 +74,17 @@ Checkpoint read_checkpoint(const std::string& path);
 // Copies a checkpoint into a model (and the velocities into `sgd`, if
 // given). Throws InputError(path, ...) when the architecture or a tensor
 // differs; `path` only names the source in messages.
-void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Vgg16& model, Sgd* sgd);
+void restore_checkpoint(const Checkpoint& checkpoint, const std::string& path, Network& model, Sgd* sgd);
 
 // capture + write, and read + restore (returning the training state).
-void save_checkpoint(const std::string& path, Vgg16& model, const Sgd* sgd, const TrainingState& training);
-TrainingState load_checkpoint(const std::string& path, Vgg16& model, Sgd* sgd);
+void save_checkpoint(const std::string& path, Network& model, const Sgd* sgd, const TrainingState& training);
+TrainingState load_checkpoint(const std::string& path, Network& model, Sgd* sgd);
 
 // The differences between two configurations that change the architecture
-// ("width 0.25 in the checkpoint, 0.125 in the model"), empty when they match.
+// ("width 0.25 in the checkpoint, 0.125 in the model"; only the architecture
+// when that differs), empty when they match.
 // The seed, dropout probability and batch-norm options do not count.
-std::vector<std::string> architecture_differences(const Vgg16Options& checkpoint, const Vgg16Options& model);
+std::vector<std::string> architecture_differences(const NetworkOptions& checkpoint, const NetworkOptions& model);
 
 using patchseg::fnv1a64;
 

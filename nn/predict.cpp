@@ -20,7 +20,7 @@ constexpr NamedValue<TestTimeMirror> kTestTimeMirrorNames[] = {{TestTimeMirror::
 // Runs `model` in evaluation mode over `ids` in chunks; calls
 // `consume(first, inputs, labels)` with each chunk's batch on the device.
 template <typename Consume>
-void for_each_chunk(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
+void for_each_chunk(Network& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
                     Consume consume) {
   if (chunk <= 0) throw Error("prediction: chunk must be positive, got " + std::to_string(chunk));
   const Mode saved = model.mode();
@@ -71,7 +71,7 @@ std::vector<int> argmax_rows(const std::vector<float>& values, int classes) {
   return best;
 }
 
-std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
+std::vector<float> predict(Network& model, SampleSource& source, const std::vector<std::size_t>& ids, int chunk,
                            TestTimeMirror mirror) {
   const int classes = model.options().classes;
   std::vector<float> probabilities(ids.size() * classes);
@@ -89,7 +89,7 @@ std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector
   return probabilities;
 }
 
-std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk, TestTimeMirror mirror) {
+std::vector<float> predict(Network& model, const std::vector<float>& inputs, int chunk, TestTimeMirror mirror) {
   const Shape sample = model.input_shape(1);
   if (inputs.size() % sample.sample_size() != 0) {
     throw Error("prediction: " + std::to_string(inputs.size()) + " values are not a whole number of samples of " +
@@ -102,7 +102,7 @@ std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int c
   return predict(model, source, ids, chunk, mirror);
 }
 
-Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t> ids, int chunk) {
+Evaluation evaluate(Network& model, SampleSource& source, std::vector<std::size_t> ids, int chunk) {
   if (ids.empty()) {
     ids.resize(source.size());
     std::iota(ids.begin(), ids.end(), std::size_t{0});

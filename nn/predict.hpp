@@ -1,5 +1,5 @@
 #pragma once
-// Inference with a Vgg16: softmax probabilities of many samples, computed in
+// Inference with a network (nn/models/network.hpp): softmax probabilities of many samples, computed in
 // chunks (evaluation mode: running batch-norm statistics, no dropout; the
 // model's mode is restored afterwards), and the loss and accuracy of a
 // labelled set (the trainer's validation).
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "nn/models/vgg16.hpp"
+#include "nn/models/network.hpp"
 #include "nn/sample_source.hpp"
 
 namespace patchseg::nn {
@@ -24,10 +24,10 @@ TestTimeMirror parse_test_time_mirror(const std::string& name);  // throws patch
 
 // Probabilities ids.size() x classes, row-major (rows sum to 1), of the
 // samples `ids` of `source`, `chunk` samples per forward pass.
-std::vector<float> predict(Vgg16& model, SampleSource& source, const std::vector<std::size_t>& ids,
+std::vector<float> predict(Network& model, SampleSource& source, const std::vector<std::size_t>& ids,
                            int chunk = kDefaultInferenceChunk, TestTimeMirror mirror = TestTimeMirror::kOff);
 // The same for host inputs N x C x R x R (N = inputs.size() / (C R R)).
-std::vector<float> predict(Vgg16& model, const std::vector<float>& inputs, int chunk = kDefaultInferenceChunk,
+std::vector<float> predict(Network& model, const std::vector<float>& inputs, int chunk = kDefaultInferenceChunk,
                            TestTimeMirror mirror = TestTimeMirror::kOff);
 
 // Row-wise softmax of `rows` x `classes` logits, in double, rounded to float.
@@ -44,7 +44,7 @@ struct Evaluation {
 
 // Loss and accuracy on the labelled samples `ids` of `source` (all samples
 // when `ids` is empty). Throws patchseg::Error on an unlabelled sample.
-Evaluation evaluate(Vgg16& model, SampleSource& source, std::vector<std::size_t> ids = {},
+Evaluation evaluate(Network& model, SampleSource& source, std::vector<std::size_t> ids = {},
                     int chunk = kDefaultInferenceChunk);
 
 }  // namespace patchseg::nn

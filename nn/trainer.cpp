@@ -49,7 +49,7 @@ std::string format_progress(const TrainingProgress& p) {
   return text;
 }
 
-Trainer::Trainer(Vgg16& model, TrainerOptions options)
+Trainer::Trainer(Network& model, TrainerOptions options)
     : model_(&model),
       options_(std::move(options)),
       sgd_(model.context(),

@@ -31,7 +31,7 @@
 #include "nn/checkpoint.hpp"
 #include "nn/grid_mirror.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
-#include "nn/models/vgg16.hpp"
+#include "nn/models/network.hpp"
 #include "nn/optim/learning_rate_schedule.hpp"
 #include "nn/optim/sgd.hpp"
 #include "nn/predict.hpp"
@@ -109,7 +109,7 @@ class Trainer {
  public:
   // The model and its context must outlive the trainer. Throws
   // patchseg::Error on invalid options.
-  Trainer(Vgg16& model, TrainerOptions options = {});
+  Trainer(Network& model, TrainerOptions options = {});
 
   // Continues from a checkpoint written by a run with the same options
   // (model and its seed, batch size, sampling, schedule, optimizer and seed; the epoch
@@ -131,7 +131,7 @@ class Trainer {
 
   const TrainingState& state() const { return state_; }
   const TrainerOptions& options() const { return options_; }
-  Vgg16& model() { return *model_; }
+  Network& model() { return *model_; }
   Sgd& optimizer() { return sgd_; }
 
  private:
@@ -142,7 +142,7 @@ class Trainer {
   // Keeps the header and the first state_.epoch lines of the log.
   void truncate_log() const;
 
-  Vgg16* model_;
+  Network* model_;
   TrainerOptions options_;
   Sgd sgd_;
   SoftmaxCrossEntropy loss_;

@@ -16,6 +16,21 @@ namespace {
 double elements(const OpCase& s) { return static_cast<double>(s.n) * s.c * s.h * s.w; }
 constexpr double kFloat = 4.0;
 
+// The shapes of a Conv2d op (nn/layers/conv2d.hpp): the edge sizes of
+// conv3x3's cases; odd sizes make a strided op's last output row and column
+// read the zero border.
+OpDescription conv2d_description(const std::string& name) {
+  OpDescription op;
+  op.name = name;
+  op.cases = {{1, 1, 1, 1, 1}, {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5}, {2, 31, 8, 8, 16}, {2, 4, 3, 16, 20}};
+  op.gradient_cases = {{2, 3, 5, 4, 2}, {1, 2, 3, 3, 3}};
+  op.benchmark_case = {64, 64, 32, 32, 64};
+  return op;
+}
+
+// Output pixels of a stride-2 op: ceil(H / 2) x ceil(W / 2) per image.
+double stride2_pixels(const OpCase& s) { return static_cast<double>(s.n) * ((s.h + 1) / 2) * ((s.w + 1) / 2); }
+
 }  // namespace
 
 const OpDescription& conv3x3_description() {
@@ -148,6 +163,67 @@ const OpDescription& sgd_description() {
     op.forward = tolerances::kDeviceFloat;
     op.flops = [](const OpCase& s) { return 5.0 * s.n * s.c; };
     op.bytes = [](const OpCase& s) { return 5 * kFloat * s.n * s.c; };
+    return op;
+  }();
+  return d;
+}
+
+
+const OpDescription& conv1x1_description() {
+  static const OpDescription d = [] {
+    OpDescription op = conv2d_description("conv1x1");
+    op.flops = [](const OpCase& s) { return 2.0 * s.n * s.h * s.w * s.k * s.c; };
+    op.bytes = [](const OpCase& s) { return kFloat * (elements(s) + static_cast<double>(s.n) * s.k * s.h * s.w); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& conv1x1_stride2_description() {
+  static const OpDescription d = [] {
+    OpDescription op = conv2d_description("conv1x1_stride2");
+    op.flops = [](const OpCase& s) { return 2.0 * stride2_pixels(s) * s.k * s.c; };
+    op.bytes = [](const OpCase& s) { return kFloat * (elements(s) + stride2_pixels(s) * s.k); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& conv3x3_stride2_description() {
+  static const OpDescription d = [] {
+    OpDescription op = conv2d_description("conv3x3_stride2");
+    op.flops = [](const OpCase& s) { return 2.0 * stride2_pixels(s) * s.k * s.c * 9.0; };
+    op.bytes = [](const OpCase& s) { return kFloat * (elements(s) + stride2_pixels(s) * s.k + s.k * s.c * 9.0); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& residual_add_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "residual_add";
+    op.cases = {{1, 1, 1, 1, 1}, {1, 1, 1, 63, 0}, {1, 1, 1, 65, 1}, {3, 5, 7, 11, 1}, {2, 64, 32, 32, 0}};
+    op.gradient_cases = {{2, 3, 4, 5, 1}, {2, 3, 4, 5, 0}};
+    op.benchmark_case = {64, 256, 32, 32, 1};
+    op.forward = tolerances::kExact;
+    op.backward = tolerances::kExact;
+    op.flops = [](const OpCase& s) { return 2.0 * elements(s); };
+    op.bytes = [](const OpCase& s) { return 3 * kFloat * elements(s); };
+    return op;
+  }();
+  return d;
+}
+
+const OpDescription& global_avg_pool_description() {
+  static const OpDescription d = [] {
+    OpDescription op;
+    op.name = "global_avg_pool";
+    op.cases = {{1, 1, 1, 1}, {1, 3, 5, 7}, {2, 5, 4, 4}, {3, 7, 13, 11}, {2, 65, 8, 8}};
+    op.gradient_cases = {{2, 3, 3, 4}};
+    op.benchmark_case = {64, 2048, 4, 4};
+    op.flops = [](const OpCase& s) { return elements(s); };
+    op.bytes = [](const OpCase& s) { return kFloat * (elements(s) + s.n * s.c); };
     return op;
   }();
   return d;

@@ -62,5 +62,13 @@ const OpDescription& batch_norm2d_description();
 const OpDescription& softmax_cross_entropy_description();
 const OpDescription& dropout_description();
 const OpDescription& sgd_description();
+// ResNet50's layers: Conv2d as the 1 x 1 convolution (stride 1), the 1 x 1
+// stride-2 projection and the stride-2 3 x 3 convolution, the residual add
+// (k 1: with the ReLU) and global average pooling.
+const OpDescription& conv1x1_description();
+const OpDescription& conv1x1_stride2_description();
+const OpDescription& conv3x3_stride2_description();
+const OpDescription& residual_add_description();
+const OpDescription& global_avg_pool_description();
 
 }  // namespace patchseg::nn

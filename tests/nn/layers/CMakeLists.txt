@@ -8,5 +8,8 @@ patchseg_add_test(test_nn_layers SOURCES
   batch_norm2d_test.cpp
   softmax_cross_entropy_test.cpp
   dropout_test.cpp
+  conv2d_test.cpp
+  residual_add_test.cpp
+  global_avg_pool_test.cpp
   LIBS PatchSeg::nn
 )

@@ -1,0 +1,122 @@
+#include "nn/models/resnet50.hpp"
+
+#include "host/core/error.hpp"
+#include "nn/layers/conv3x3.hpp"
+#include "nn/layers/global_avg_pool.hpp"
+
+namespace patchseg::nn {
+
+namespace {
+
+constexpr int kStemWidth = 64;
+constexpr int kStages = 4;
+constexpr int kStageBlocks[kStages] = {3, 4, 6, 3};
+constexpr int kStageWidth[kStages] = {64, 128, 256, 512};  // the bottleneck width m
+constexpr int kExpansion = 4;                              // a block's output is 4m wide
+
+const NetworkOptions& resnet50_options(const NetworkOptions& options) {
+  if (options.architecture != Architecture::kResNet50)
+    throw Error(std::string("ResNet50: the options are those of a ") + architecture_name(options.architecture));
+  return options;
+}
+
+}  // namespace
+
+std::vector<int> resnet50_channels(const NetworkOptions& options) {
+  std::vector<int> channels{scaled_channels(kStemWidth, options.width)};
+  for (int s = 0; s < kStages; ++s) {
+    channels.push_back(scaled_channels(kStageWidth[s], options.width));
+    channels.push_back(scaled_channels(kStageWidth[s] * kExpansion, options.width));
+  }
+  return channels;
+}
+
+ResNet50::ResNet50(cl::DeviceContext& context, NetworkOptions options) : Network(context, resnet50_options(options)) {
+  const NetworkOptions& o = this->options();
+  const BatchNormOptions& bn = o.batch_norm_options;
+  const std::vector<int> channels = resnet50_channels(o);
+  auto* stem = add("conv1", std::make_unique<Conv3x3>(context, o.input_channels, channels[0], next_layer_seed()));
+  stem->set_input_gradient(false);
+  stem_ = stem;
+  stem_bn_ = add("bn1", std::make_unique<BatchNorm2d>(context, channels[0], bn, /*relu=*/true));
+  int in = channels[0];
+  for (int s = 0; s < kStages; ++s) {
+    const int mid = channels[1 + 2 * s], out = channels[2 + 2 * s];
+    for (int b = 0; b < kStageBlocks[s]; ++b) {
+      const std::string name = "layer" + std::to_string(s + 1) + "_" + std::to_string(b) + "_";
+      const int stride = s > 0 && b == 0 ? 2 : 1;
+      Bottleneck block;
+      block.reduce = add(name + "conv1", std::make_unique<Conv2d>(context, in, mid, Conv2dGeometry{1, 1},
+                                                                  next_layer_seed()));
+      block.reduce_bn = add(name + "bn1", std::make_unique<BatchNorm2d>(context, mid, bn, true));
+      if (stride == 1) {
+        block.spatial = add(name + "conv2", std::make_unique<Conv3x3>(context, mid, mid, next_layer_seed()));
+      } else {
+        block.spatial = add(name + "conv2", std::make_unique<Conv2d>(context, mid, mid, Conv2dGeometry{3, stride},
+                                                                     next_layer_seed()));
+      }
+      block.spatial_bn = add(name + "bn2", std::make_unique<BatchNorm2d>(context, mid, bn, true));
+      block.expand = add(name + "conv3", std::make_unique<Conv2d>(context, mid, out, Conv2dGeometry{1, 1},
+                                                                  next_layer_seed()));
+      block.expand_bn = add(name + "bn3", std::make_unique<BatchNorm2d>(context, out, bn, false));
+      if (stride != 1 || in != out) {
+        block.shortcut = add(name + "shortcut", std::make_unique<Conv2d>(context, in, out, Conv2dGeometry{1, stride},
+                                                                         next_layer_seed()));
+        block.shortcut_bn = add(name + "shortcut_bn", std::make_unique<BatchNorm2d>(context, out, bn, false));
+      }
+      block.join = std::make_unique<ResidualAdd>(context, /*relu=*/true);
+      block.input_grad = std::make_unique<ResidualAdd>(context, /*relu=*/false);
+      blocks_.push_back(std::move(block));
+      in = out;
+    }
+  }
+  pool_ = add("pool", std::make_unique<GlobalAvgPool>(context));
+  head_begin_ = add_classifier_head(in);
+}
+
+const Tensor& ResNet50::conv_bn(Layer& conv, BatchNorm2d& bn, const Tensor& x) {
+  if (mode() == Mode::kEval && bn.relu()) {
+    if (auto* conv3x3 = dynamic_cast<Conv3x3*>(&conv)) return conv3x3->forward_eval_bn_relu(x, &bn);
+  }
+  return bn.forward(conv.forward(x, mode()), mode());
+}
+
+const Tensor& ResNet50::block_forward(Bottleneck& block, const Tensor& x) {
+  const Tensor* main = &conv_bn(*block.reduce, *block.reduce_bn, x);
+  main = &conv_bn(*block.spatial, *block.spatial_bn, *main);
+  main = &conv_bn(*block.expand, *block.expand_bn, *main);
+  const Tensor* shortcut = block.shortcut ? &conv_bn(*block.shortcut, *block.shortcut_bn, x) : &x;
+  return block.join->forward(*main, *shortcut);
+}
+
+const Tensor& ResNet50::block_backward(Bottleneck& block, const Tensor& output_grad) {
+  const Tensor& sum_grad = block.join->backward(output_grad);
+  const Tensor* main = &block.expand->backward(block.expand_bn->backward(sum_grad));
+  main = &block.spatial->backward(block.spatial_bn->backward(*main));
+  main = &block.reduce->backward(block.reduce_bn->backward(*main));
+  const Tensor* shortcut =
+      block.shortcut ? &block.shortcut->backward(block.shortcut_bn->backward(sum_grad)) : &sum_grad;
+  return block.input_grad->forward(*main, *shortcut);
+}
+
+const Tensor& ResNet50::forward(const Tensor& input) {
+  check_input(input);
+  const Tensor* x = &conv_bn(*stem_, *stem_bn_, input);
+  for (Bottleneck& block : blocks_) x = &block_forward(block, *x);
+  x = &pool_->forward(*x, mode());
+  for (std::size_t i = head_begin_; i < layers().size(); ++i) x = &layers()[i].layer->forward(*x, mode());
+  have_forward_ = true;
+  count_forward();
+  return *x;
+}
+
+void ResNet50::backward(const Tensor& logits_grad) {
+  if (!have_forward_) throw Error("ResNet50: backward before forward");
+  const Tensor* g = &logits_grad;
+  for (std::size_t i = layers().size(); i-- > head_begin_;) g = &layers()[i].layer->backward(*g);
+  g = &pool_->backward(*g);
+  for (std::size_t b = blocks_.size(); b-- > 0;) g = &block_backward(blocks_[b], *g);
+  stem_->backward(stem_bn_->backward(*g));
+}
+
+}  // namespace patchseg::nn
