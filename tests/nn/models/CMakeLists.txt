@@ -1,6 +1,8 @@
-# VGG16 (nn/models/): layer shapes, options, determinism, full-model gradients.
+# VGG16 and ResNet50 (nn/models/): layer shapes, options, determinism, full-model gradients.
 patchseg_add_test(test_nn_models SOURCES
   vgg16_test.cpp
   vgg16_gradient_test.cpp
+  resnet50_test.cpp
+  resnet50_gradient_test.cpp
   LIBS PatchSeg::nn
 )

@@ -113,7 +113,7 @@ TEST_CASE("vgg16 layer shapes at width 1 and 0.25, with and without batch norm",
 TEST_CASE("vgg16 at width 1 is configuration D with a 512-wide head", "[nn][vgg16]") {
   const Vgg16Options o;
   CHECK(vgg16_conv_channels(o) == std::vector<int>{64, 64, 128, 128, 256, 256, 256, 512, 512, 512, 512, 512, 512});
-  CHECK(vgg16_head_hidden(o) == 512);
+  CHECK(head_hidden_width(o) == 512);
   Vgg16Options quarter;
   quarter.width = 0.25;
   CHECK(vgg16_conv_channels(quarter) == std::vector<int>{16, 16, 32, 32, 64, 64, 64, 128, 128, 128, 128, 128, 128});
@@ -121,7 +121,7 @@ TEST_CASE("vgg16 at width 1 is configuration D with a 512-wide head", "[nn][vgg1
   Vgg16Options tiny;
   tiny.width = 0.01;
   for (const int c : vgg16_conv_channels(tiny)) CHECK(c == 8);
-  CHECK(vgg16_head_hidden(tiny) == 8);
+  CHECK(head_hidden_width(tiny) == 8);
 }
 
 TEST_CASE("vgg16 with fewer pools takes grids not divisible by 32", "[nn][vgg16]") {
