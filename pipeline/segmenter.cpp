@@ -40,7 +40,7 @@ Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::
   member.input_options = inputs.options;
   member.channel_names = std::move(inputs.channel_names);
   member.input_fingerprint = preprocess_fingerprint(member.input_options);
-  member.model = std::make_unique<nn::Vgg16>(context, checkpoint.model);
+  member.model = nn::make_network(context, checkpoint.model);
   nn::restore_checkpoint(checkpoint, path, *member.model, nullptr);
   return member;
 }

@@ -16,7 +16,7 @@
 #include "host/eval/face_vote.hpp"
 #include "host/eval/part_graph.hpp"
 #include "host/mesh/triangle_mesh.hpp"
-#include "nn/models/vgg16.hpp"
+#include "nn/models/network.hpp"
 #include "nn/predict.hpp"
 #include "pipeline/body_mesh.hpp"
 #include "pipeline/mesh_inputs.hpp"
@@ -111,7 +111,7 @@ class Segmenter {
     MeshInputOptions input_options;
     std::string input_fingerprint;  // preprocess_fingerprint(input_options)
     std::vector<std::string> channel_names;
-    std::unique_ptr<nn::Vgg16> model;
+    std::unique_ptr<nn::Network> model;
   };
   static Member read_member(cl::DeviceContext& context, const std::string& path);
 

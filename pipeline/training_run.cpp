@@ -115,10 +115,14 @@ BestEpoch read_best(const fs::path& path) {
   return b;
 }
 
-// init: the checkpoint to start from. Its architecture is the run's (a
-// width given must agree).
+// init: the checkpoint to start from. Its architecture is the run's (an
+// arch or width given must agree).
 nn::Checkpoint read_initial_model(TrainingRunOptions& options) {
   nn::Checkpoint initial = nn::read_checkpoint(options.init);
+  const std::string arch = nn::architecture_name(initial.model.architecture);
+  if (!options.arch.empty() && options.arch != arch)
+    throw InputError(options.init, "the model is a " + arch + ", --arch " + options.arch + " was given");
+  options.arch = arch;
   if (options.width != 0 && options.width != initial.model.width) {
     std::ostringstream message;
     message << "the model has width " << initial.model.width << ", --width " << options.width << " was given";
@@ -164,6 +168,7 @@ std::string describe_epoch(const nn::EpochRecord& r, int epochs) {
 void apply_recipe(TrainingRunOptions& options) {
   if (options.recipe != "cpu" && options.recipe != "paper") throw Error("unknown recipe " + options.recipe);
   const Recipe& r = options.recipe == "cpu" ? kCpuRecipe : kPaperRecipe;
+  if (options.arch.empty()) options.arch = nn::architecture_name(nn::Architecture::kVgg16);
   if (options.width == 0) options.width = r.width;
   if (options.epochs == 0) options.epochs = r.epochs;
   if (options.samples_per_class < 0) options.samples_per_class = r.samples_per_class;
@@ -174,6 +179,7 @@ void apply_recipe(TrainingRunOptions& options) {
 nlohmann::json recorded_options(const TrainingRunOptions& o) {
   nlohmann::json record = {{"cache", o.caches},
                            {"recipe", o.recipe},
+                           {"arch", o.arch},
                            {"width", o.width},
                            {"epochs", o.epochs},
                            {"samples-per-class", o.samples_per_class},
@@ -266,14 +272,16 @@ TrainingRunResult run_training(TrainingRunOptions a, const TrainingRunCallbacks&
     validation = std::make_unique<CacheSampleSource>(context, std::move(validation_entries));
   }
 
-  nn::Vgg16Options model_options = initial ? initial->model : nn::Vgg16Options{};
+  nn::NetworkOptions model_options = initial ? initial->model : nn::NetworkOptions{};
+  model_options.architecture = nn::parse_architecture(a.arch);
   model_options.input_channels = train.sample_shape().c;
   model_options.input_size = train.sample_shape().h;
   model_options.width = a.width;
   model_options.batch_norm = a.batch_norm;
   model_options.dropout = a.dropout;
   model_options.seed = a.seed;
-  nn::Vgg16 model(context, model_options);
+  const std::unique_ptr<nn::Network> network = nn::make_network(context, model_options);
+  nn::Network& model = *network;
   if (initial) nn::restore_checkpoint(*initial, a.init, model, nullptr);
 
   const CacheEntry& first = train.entries().front();

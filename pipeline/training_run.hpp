@@ -43,6 +43,7 @@ struct TrainingRunOptions {
   std::string out;                  // the run folder
   std::string init;                 // a trained model to start from (fine-tuning), or empty
   std::string recipe = "cpu";       // "cpu" or "paper"
+  std::string arch;                 // "vgg16" or "resnet50" (nn/models/network.hpp); empty: vgg16, or init's
   std::string schedule = "exponential";
   double width = 0, lr_start = 0, lr_end = 0;  // 0: the recipe's
   int epochs = 0;                              // 0: the recipe's

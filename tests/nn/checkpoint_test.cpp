@@ -18,6 +18,8 @@
 #include "host/core/fnv1a.hpp"
 #include "nn/checkpoint.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
+#include "nn/models/resnet50.hpp"
+#include "nn/models/vgg16.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
 #include "tests/support/temp_path.hpp"
@@ -43,7 +45,7 @@ void write_bytes(const fs::path& p, const std::string& bytes) {
 }
 
 // One SGD step, so velocities exist and batch-norm statistics moved.
-void train_one_step(Vgg16& model, Sgd& sgd) {
+void train_one_step(Network& model, Sgd& sgd) {
   SoftmaxCrossEntropy xent(device());
   const Shape in = model.input_shape(4);
   const Tensor x = make_tensor(in, random_values(in.count(), -1, 1, 31));
@@ -75,13 +77,22 @@ TrainingState sample_state() {
 }
 
 // Writes a valid checkpoint of a tiny model and returns its path.
-fs::path write_sample(const std::string& name, const Vgg16Options& options) {
-  Vgg16 model(device(), options);
+fs::path write_sample(const std::string& name, const NetworkOptions& options) {
+  const std::unique_ptr<Network> model = make_network(device(), options);
   Sgd sgd(device());
-  train_one_step(model, sgd);
+  train_one_step(*model, sgd);
   const fs::path p = checkpoint_temp_path(name);
-  save_checkpoint(p.string(), model, &sgd, sample_state());
+  save_checkpoint(p.string(), *model, &sgd, sample_state());
   return p;
+}
+
+// A ResNet50 at width 1/8 on 8 x 8 x 8 grids.
+NetworkOptions tiny_resnet50_options(std::uint64_t seed = 3) {
+  NetworkOptions o = tiny_vgg16();
+  o.architecture = Architecture::kResNet50;
+  o.input_size = 8;
+  o.seed = seed;
+  return o;
 }
 
 void check_load_fails(const fs::path& p, const std::string& message_part) {
@@ -315,4 +326,49 @@ TEST_CASE("a checkpoint of another architecture fails naming the mismatch", "[nn
     CHECK_THROWS_AS(load_checkpoint(p.string(), model, nullptr), patchseg::InputError);
     CHECK(model.parameters()[0]->value.download() == before);
   }
+}
+
+TEST_CASE("a ResNet50 checkpoint round trip restores every tensor; a VGG16 refuses it", "[nn][checkpoint][resnet50]") {
+  const fs::path p = write_sample("resnet50.ckpt", tiny_resnet50_options());
+  const Checkpoint c = read_checkpoint(p.string());
+  CHECK(c.model.architecture == Architecture::kResNet50);
+  CHECK(c.find("layer2_0_shortcut_bn.running_var") != nullptr);
+  CHECK(c.find("layer4_2_conv3.weight.velocity") != nullptr);
+  const std::string bytes = read_bytes(p);
+  std::uint64_t header_bytes = 0;
+  std::memcpy(&header_bytes, bytes.data() + 16, 8);
+  const nlohmann::json header = nlohmann::json::parse(bytes.substr(40, header_bytes));
+  CHECK(header.at("model").at("architecture") == "resnet50");
+  CHECK(header.at("model").at("stage_channels").size() == 9);
+  CHECK_FALSE(header.at("model").contains("pools"));
+
+  ResNet50 model(device(), tiny_resnet50_options(999));
+  Sgd sgd(device());
+  load_checkpoint(p.string(), model, &sgd);
+  for (const Network::NamedTensor& t : model.state_tensors()) {
+    INFO(t.name);
+    CHECK(t.tensor->download() == c.find(t.name)->values);
+  }
+  check_load_fails(p, "architecture resnet50 in the checkpoint, vgg16 in the model");
+}
+
+TEST_CASE("a checkpoint whose model names no architecture loads as VGG16", "[nn][checkpoint]") {
+  const fs::path good = write_sample("unnamed_architecture.ckpt", tiny_vgg16());
+  std::string bytes = read_bytes(good);
+  std::uint64_t header_bytes = 0, payload_bytes = 0;
+  std::memcpy(&header_bytes, bytes.data() + 16, 8);
+  std::memcpy(&payload_bytes, bytes.data() + 24, 8);
+  // Blanks in place of the field keep the JSON valid and every offset.
+  const std::string field = "\"architecture\": \"vgg16\",";
+  const std::size_t at = bytes.find(field, 40);
+  REQUIRE(at < 40 + header_bytes);
+  bytes.replace(at, field.size(), std::string(field.size(), ' '));
+  const std::uint64_t checksum = patchseg::container_checksum(kCheckpointVersion, bytes.data() + 40, header_bytes + payload_bytes);
+  std::memcpy(bytes.data() + 32, &checksum, 8);
+  const fs::path p = checkpoint_temp_path("unnamed_architecture_edited.ckpt");
+  write_bytes(p, bytes);
+  const Checkpoint c = read_checkpoint(p.string());
+  CHECK(c.model.architecture == Architecture::kVgg16);
+  Vgg16 model(device(), tiny_vgg16());
+  CHECK_NOTHROW(load_checkpoint(p.string(), model, nullptr));
 }

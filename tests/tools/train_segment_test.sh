@@ -6,9 +6,9 @@
 # labels in one chunk or many, that evaluate scores the face labels segment
 # writes, that an ensemble of models runs, that
 # evaluate --model scores the test pose and --held-out a run's validation mesh,
-# that the bundled model matches its record and runs by default, that a run
-# fine-tunes a model on a cache made like it, and that bad inputs fail with
-# exit 3 and no output file.
+# that a ResNet50 trains, resumes and segments, that the bundled model
+# matches its record and runs by default, that a run fine-tunes a model on a
+# cache made like it, and that bad inputs fail with exit 3 and no output file.
 set -euo pipefail
 unset PATCHSEG_MODEL
 patchseg="$1"
@@ -129,6 +129,18 @@ awk -F, 'NR == FNR { last = $4; next }
 cmp "$work/tuned/checkpoint.psm" "$work/tuned_split/checkpoint.psm" || fail "a resumed fine-tuning run differs"
 expect_exit 3 "full/model.psm: the model has width 0.125, --width 0.25 was given" train --cache "$work/cache" \
   --out "$work/none" --epochs 1 --init "$model" --width 0.25
+
+# ResNet50 (--arch): recorded in run.json and the checkpoint, from which a
+# resume, segment and evaluate take the network; --init refuses another --arch.
+"$patchseg" train --cache "$work/cache" --arch resnet50 --width 0.125 --samples-per-class 8 --dropout 0 \
+  --validation-fraction 0 --out "$work/resnet" --epochs 1 > /dev/null 2>&1
+grep -q '"model": "resnet50 width 0.125' "$work/resnet/run.json" || fail "run.json does not name the resnet50"
+expect_exit 0 "trained 2 epochs" train --out "$work/resnet" --epochs 2 --resume
+expect_exit 0 "wrote .*resnet.ply" segment "$work/data/test/pose9.obj" --model "$work/resnet/model.psm" \
+  -o "$work/resnet.ply" --max-vertices 200 --no-png
+expect_exit 0 "accuracy \(Eq. 5" evaluate --dataset "$work/data" --model "$work/resnet/model.psm" --max-vertices 200
+expect_exit 3 "resnet/model.psm: the model is a resnet50, --arch vgg16 was given" train --cache "$work/cache" \
+  --out "$work/none" --epochs 1 --init "$work/resnet/model.psm" --arch vgg16
 
 # The bundled model is the one its record describes, and segments without --model.
 models="$(dirname "$0")/../../models"

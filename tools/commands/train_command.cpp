@@ -1,5 +1,5 @@
 // patchseg train --cache CACHE [--cache CACHE2 ...] --out RUN: trains the
-// VGG16 classifier on the preprocessed training meshes, validating on a
+// classifier (VGG16 or ResNet50, --arch) on the preprocessed training meshes, validating on a
 // held-out part of them; with --init MODEL it starts from a trained model's
 // weights (fine-tuning). The run folder and its files: pipeline/training_run.hpp.
 
@@ -71,6 +71,10 @@ void add_train_command(CLI::App& app, const RuntimeSettings& settings) {
                   "paper (width 1, 200 epochs, 5000 samples/label, lr 1e-3 -> 1e-9)")
       ->check(CLI::IsMember({"cpu", "paper"}))
       ->capture_default_str();
+  cmd->add_option("--arch", a->arch,
+                  "Network: vgg16 (the paper's) or resnet50 (bottleneck residual network, docs/METHOD.md); "
+                  "vgg16 unless --init names a model, whose network it then is")
+      ->check(CLI::IsMember({"vgg16", "resnet50"}));
   cmd->add_option("--width", a->width, "Channel width multiplier (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--epochs", a->epochs, "Epochs (recipe's if not given)")->check(CLI::PositiveNumber);
   cmd->add_option("--samples-per-class", a->samples_per_class,
