@@ -1,8 +1,9 @@
-// VGG16 training and inference speed on the OpenCL device (the PoCL CPU
-// device where there is no GPU) at several widths, batch 64 on C x 32 x 32
-// grids (C = 50 by default, the SWCA descriptors the bundled model reads),
-// beside the same network in PyTorch (benchmarks/nn/torch_vgg16.py, the peer,
-// run in the same invocation when --peer-python names a Python with torch).
+// VGG16 (or, with --arch resnet50, ResNet50) training and inference speed on
+// the OpenCL device (the PoCL CPU device where there is no GPU) at several
+// widths, batch 64 on C x 32 x 32 grids (C = 50 by default, the SWCA
+// descriptors the bundled model reads), beside the same network in PyTorch
+// (benchmarks/nn/torch_vgg16.py, the peer of both, run in the same invocation
+// when --peer-python names a Python with torch).
 // The measurements go in rounds: each round times every width on OpenCL and
 // then, right after, on the peer, so a machine whose speed drifts slows both
 // sides of a comparison alike. One JSON line per measurement and
@@ -12,6 +13,7 @@
 // and with the peer the median over the rounds of each round's ratio:
 //   {"bench": "vgg16_ratio", "mode": "train", "width": 1, "rounds": 3,
 //    "opencl_over_torch": ...}
+// ("resnet50" and "resnet50_ratio" for ResNet50).
 // Training is one SGD step (forward, cross-entropy, backward, update);
 // inference is one evaluation-mode forward pass with the logits read back.
 // The first line ("kind": "setup") names the device, the convolution algorithm
@@ -38,9 +40,13 @@
 #include "host/cl/device_context.hpp"
 #include "nn/gemm.hpp"
 #include "nn/layers/batch_norm2d.hpp"
+#include "nn/layers/conv2d.hpp"
 #include "nn/layers/conv3x3.hpp"
+#include "nn/layers/global_avg_pool.hpp"
 #include "nn/layers/linear.hpp"
+#include "nn/layers/max_pool2x2.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
+#include "nn/models/resnet50.hpp"
 #include "nn/models/vgg16.hpp"
 #include "nn/openblas_kernels.hpp"
 #include "nn/optim/sgd.hpp"
@@ -54,16 +60,34 @@ namespace {
 using patchseg::bench::json_escape;
 using patchseg::bench::median;
 
-// Multiply-adds x 2 of one forward pass of the convolutions and linear layers.
-double forward_flops(Vgg16& model, int batch) {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Multiply-adds x 2 of one forward pass of the convolutions and linear
+// layers, following the grid side through the layers in order: pools and
+// strided convolutions shrink it, and a ResNet50 projection
+// (nn/models/resnet50.hpp) reads its block's input.
+double forward_flops(Network& model, int batch) {
   double flops = 0.0;
-  for (std::size_t i = 0; i < model.layers().size(); ++i) {
-    const Layer* l = model.layers()[i].layer;
-    const Shape out = model.layer_output(i)->shape();
+  int side = model.options().input_size, block_input_side = side;
+  for (const Network::NamedLayer& named : model.layers()) {
+    const Layer* l = named.layer;
+    const bool shortcut = ends_with(named.name, "_shortcut");
+    if (ends_with(named.name, "_conv1")) block_input_side = side;
+    const int in_side = shortcut ? block_input_side : side;
     if (const auto* c = dynamic_cast<const Conv3x3*>(l)) {
-      flops += 2.0 * c->out_channels() * c->in_channels() * 9.0 * out.h * out.w * batch;
+      flops += 2.0 * c->out_channels() * c->in_channels() * 9.0 * in_side * in_side * batch;
+    } else if (const auto* c2 = dynamic_cast<const Conv2d*>(l)) {
+      const int k = c2->geometry().kernel_size, out_side = (in_side - 1) / c2->geometry().stride + 1;
+      flops += 2.0 * c2->out_channels() * c2->in_channels() * k * k * out_side * out_side * batch;
+      side = out_side;
     } else if (const auto* f = dynamic_cast<const Linear*>(l)) {
       flops += 2.0 * f->out_features() * f->in_features() * batch;
+    } else if (dynamic_cast<const MaxPool2x2*>(l)) {
+      side /= 2;
+    } else if (dynamic_cast<const GlobalAvgPool*>(l)) {
+      side = 1;
     }
   }
   return flops;
@@ -158,10 +182,10 @@ bool run_peer(const std::string& command, RoundMedians& medians) {
   return pclose(pipe.release()) == 0;
 }
 
-void print_line(const std::string& path, const std::string& mode, double width, int batch, const std::string& extra,
-                const std::vector<double>& seconds, double flops) {
+void print_line(const std::string& bench, const std::string& path, const std::string& mode, double width, int batch,
+                const std::string& extra, const std::vector<double>& seconds, double flops) {
   const double m = median(seconds);
-  std::cout << "{\"bench\": \"vgg16\", \"path\": \"" << path << "\", \"mode\": \"" << mode << "\", \"width\": " << width
+  std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"" << path << "\", \"mode\": \"" << mode << "\", \"width\": " << width
             << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
             << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
             << ", \"samples_per_s\": " << batch / m;
@@ -172,11 +196,14 @@ void print_line(const std::string& path, const std::string& mode, double width, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"VGG16 training and inference speed"};
+  CLI::App app{"VGG16 or ResNet50 training and inference speed"};
   std::vector<double> widths = {1.0, 0.5, 0.25};
   int batch = 64, channels = 50, warmup = 1, iterations = 3, rounds = 3;
   bool batch_norm = true, profile = false;
-  std::string device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
+  std::string arch = "vgg16", device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
+  app.add_option("--arch", arch, "network: vgg16 or resnet50")
+      ->check(CLI::IsMember({"vgg16", "resnet50"}))
+      ->capture_default_str();
   app.add_option("--widths", widths, "width multipliers")->expected(1, 16);
   app.add_option("--batch", batch, "mini-batch size");
   app.add_option("--channels", channels, "input channels (50: the SWCA descriptors of models/default.psm)")
@@ -187,20 +214,21 @@ int main(int argc, char** argv) {
   app.add_option("--rounds", rounds, "rounds of measurements, OpenCL and the peer in turn")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution");
+  app.add_option("--batch-norm", batch_norm, "batch normalization after each convolution (VGG16)");
   app.add_flag("--profile", profile,
-               "also time every layer's forward and backward pass, and each convolution's inference pass");
+               "also time every layer's forward and backward pass, and each convolution's inference pass (VGG16)");
   app.add_option("--device", device_spec, "OpenCL device (see patchseg devices)");
   app.add_option("--peer-python", peer_python, "a Python with torch: runs the PyTorch peer too");
   app.add_option("--peer-script", peer_script, "the PyTorch peer script");
   CLI11_PARSE(app, argc, argv);
+  const std::string& bench = arch;
 
   try {
     const patchseg::tools::RuntimeSettings settings = patchseg::tools::read_runtime_settings();
     patchseg::tools::apply_runtime_settings(settings);
     patchseg::cl::DeviceContext context =
         patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
-    std::cout << "{\"bench\": \"vgg16\", \"kind\": \"setup\", \"device\": \"" << json_escape(context.info().name)
+    std::cout << "{\"bench\": \"" << bench << "\", \"kind\": \"setup\", \"device\": \"" << json_escape(context.info().name)
               << "\", \"batch\": " << batch << ", \"input\": [" << channels
               << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false") << ", \"warmup\": " << warmup
               << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds << ", \"conv_algorithm\": \""
@@ -213,11 +241,13 @@ int main(int argc, char** argv) {
     for (int round = 1; round <= rounds; ++round) {
       const std::string round_field = ", \"round\": " + std::to_string(round);
       for (const double width : widths) {
-        Vgg16Options o;
+        NetworkOptions o;
+        o.architecture = parse_architecture(arch);
         o.input_channels = channels;
         o.width = width;
         o.batch_norm = batch_norm;
-        Vgg16 model(context, o);
+        const std::unique_ptr<Network> network = make_network(context, o);
+        Network& model = *network;
         SoftmaxCrossEntropy xent(context);
         Sgd sgd(context);
         const Shape in = model.input_shape(batch);
@@ -227,7 +257,8 @@ int main(int argc, char** argv) {
         std::vector<int> labels(batch);
         for (int i = 0; i < batch; ++i) labels[i] = i % o.classes;
         const std::vector<Parameter*> params = model.parameters();
-        if (profile && round == 1) profile_layers(context, model, x, xent, labels, iterations);
+        auto* vgg16 = dynamic_cast<Vgg16*>(&model);
+        if (profile && round == 1 && vgg16 != nullptr) profile_layers(context, *vgg16, x, xent, labels, iterations);
 
         model.set_mode(Mode::kTrain);
         const auto train = time_steps(context, warmup, iterations, [&] {
@@ -240,8 +271,8 @@ int main(int argc, char** argv) {
         model.set_mode(Mode::kEval);
         const auto infer = time_steps(context, warmup, iterations, [&] { model.forward(x).download(); });
         const std::string extra = round_field + ", \"parameters\": " + std::to_string(model.parameter_count());
-        print_line("opencl", "train", width, batch, extra, train, 3.0 * fwd);
-        print_line("opencl", "inference", width, batch, extra, infer, fwd);
+        print_line(bench, "opencl", "train", width, batch, extra, train, 3.0 * fwd);
+        print_line(bench, "opencl", "inference", width, batch, extra, infer, fwd);
         medians[{"opencl", "train", width}].push_back(median(train));
         medians[{"opencl", "inference", width}].push_back(median(infer));
 
@@ -249,15 +280,15 @@ int main(int argc, char** argv) {
           std::ostringstream command;
           command << "'" << peer_python << "' '" << peer_script << "' --batch " << batch << " --channels " << channels
                   << " --warmup " << warmup << " --iterations " << iterations << (batch_norm ? "" : " --no-batch-norm")
-                  << " --widths " << width << " --round " << round;
+                  << " --widths " << width << " --round " << round << " --arch " << arch;
           peer_ok = run_peer(command.str(), medians);
           if (!peer_ok)
-            std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
+            std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
         }
       }
     }
     if (peer_python.empty()) {
-      std::cout << "{\"bench\": \"vgg16\", \"path\": \"torch\", \"skipped\": "
+      std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"torch\", \"skipped\": "
                    "\"no --peer-python given\"}"
                 << std::endl;
     }
@@ -265,7 +296,7 @@ int main(int argc, char** argv) {
     for (const auto& [key, seconds] : medians) {
       const auto& [path, mode, width] = key;
       const double step_flops = path != "opencl" ? 0.0 : mode == "train" ? 3.0 * flops[width] : flops[width];
-      print_line(path, mode, width, batch, rounds_field, seconds, step_flops);
+      print_line(bench, path, mode, width, batch, rounds_field, seconds, step_flops);
     }
     for (const auto& [key, ours] : medians) {
       const auto& [path, mode, width] = key;
@@ -273,7 +304,7 @@ int main(int argc, char** argv) {
       if (path != "opencl" || peer == medians.end() || peer->second.size() != ours.size()) continue;
       std::vector<double> ratios;  // OpenCL samples/s over the peer's, round by round
       for (std::size_t r = 0; r < ours.size(); ++r) ratios.push_back(peer->second[r] / ours[r]);
-      std::cout << "{\"bench\": \"vgg16_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width << rounds_field
+      std::cout << "{\"bench\": \"" << bench << "_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width << rounds_field
                 << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
     }
   } catch (const std::exception& e) {
