@@ -47,18 +47,18 @@ json model_to_json(const NetworkOptions& o, std::uint64_t training_steps) {
   const bool vgg16 = o.architecture == Architecture::kVgg16;
   json j = {{"architecture", architecture_name(o.architecture)},
             {"configuration", vgg16 ? "D" : "bottleneck 3-4-6-3"},
-          {"input_channels", o.input_channels},
-          {"input_size", o.input_size},
-          {"classes", o.classes},
-          {"width", o.width},
-          {"batch_norm", o.batch_norm},
-          {"batch_norm_eps", o.batch_norm_options.eps},
-          {"batch_norm_momentum", o.batch_norm_options.momentum},
-          {"head_hidden", head_hidden_width(o)},
-          {"dropout", o.dropout},
-          {"seed", o.seed},
-          {vgg16 ? "conv_channels" : "stage_channels", layer_widths(o)},
-          {"training_steps", training_steps}};
+            {"input_channels", o.input_channels},
+            {"input_size", o.input_size},
+            {"classes", o.classes},
+            {"width", o.width},
+            {"batch_norm", o.batch_norm},
+            {"batch_norm_eps", o.batch_norm_options.eps},
+            {"batch_norm_momentum", o.batch_norm_options.momentum},
+            {"head_hidden", head_hidden_width(o)},
+            {"dropout", o.dropout},
+            {"seed", o.seed},
+            {vgg16 ? "conv_channels" : "stage_channels", layer_widths(o)},
+            {"training_steps", training_steps}};
   if (vgg16) j["pools"] = o.pools;
   return j;
 }

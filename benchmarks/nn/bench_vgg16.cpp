@@ -185,8 +185,8 @@ bool run_peer(const std::string& command, RoundMedians& medians) {
 void print_line(const std::string& bench, const std::string& path, const std::string& mode, double width, int batch,
                 const std::string& extra, const std::vector<double>& seconds, double flops) {
   const double m = median(seconds);
-  std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"" << path << "\", \"mode\": \"" << mode << "\", \"width\": " << width
-            << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
+  std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"" << path << "\", \"mode\": \"" << mode
+            << "\", \"width\": " << width << ", \"batch\": " << batch << extra << ", \"median_s\": " << m
             << ", \"min_s\": " << *std::min_element(seconds.begin(), seconds.end())
             << ", \"samples_per_s\": " << batch / m;
   if (flops > 0) std::cout << ", \"gflops\": " << flops / m * 1e-9;
@@ -200,7 +200,8 @@ int main(int argc, char** argv) {
   std::vector<double> widths = {1.0, 0.5, 0.25};
   int batch = 64, channels = 50, warmup = 1, iterations = 3, rounds = 3;
   bool batch_norm = true, profile = false;
-  std::string arch = "vgg16", device_spec, peer_python, peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
+  std::string arch = "vgg16", device_spec, peer_python,
+              peer_script = PATCHSEG_SOURCE_DIR "/benchmarks/nn/torch_vgg16.py";
   app.add_option("--arch", arch, "network: vgg16 or resnet50")
       ->check(CLI::IsMember({"vgg16", "resnet50"}))
       ->capture_default_str();
@@ -228,8 +229,8 @@ int main(int argc, char** argv) {
     patchseg::tools::apply_runtime_settings(settings);
     patchseg::cl::DeviceContext context =
         patchseg::cl::DeviceContext::from_options(settings.device_options(device_spec));
-    std::cout << "{\"bench\": \"" << bench << "\", \"kind\": \"setup\", \"device\": \"" << json_escape(context.info().name)
-              << "\", \"batch\": " << batch << ", \"input\": [" << channels
+    std::cout << "{\"bench\": \"" << bench << "\", \"kind\": \"setup\", \"device\": \""
+              << json_escape(context.info().name) << "\", \"batch\": " << batch << ", \"input\": [" << channels
               << ", 32, 32], \"batch_norm\": " << (batch_norm ? "true" : "false") << ", \"warmup\": " << warmup
               << ", \"iterations\": " << iterations << ", \"rounds\": " << rounds << ", \"conv_algorithm\": \""
               << conv_algorithm_name(conv_algorithm()) << "\", \"gemm_backend\": \""
@@ -283,12 +284,14 @@ int main(int argc, char** argv) {
                   << " --widths " << width << " --round " << round << " --arch " << arch;
           peer_ok = run_peer(command.str(), medians);
           if (!peer_ok)
-            std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"torch\", \"error\": \"peer failed\"}" << std::endl;
+            std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"torch\", \"error\": \"peer failed\"}"
+                      << std::endl;
         }
       }
     }
     if (peer_python.empty()) {
-      std::cout << "{\"bench\": \"" << bench << "\", \"path\": \"torch\", \"skipped\": "
+      std::cout << "{\"bench\": \"" << bench
+                << "\", \"path\": \"torch\", \"skipped\": "
                    "\"no --peer-python given\"}"
                 << std::endl;
     }
@@ -304,8 +307,8 @@ int main(int argc, char** argv) {
       if (path != "opencl" || peer == medians.end() || peer->second.size() != ours.size()) continue;
       std::vector<double> ratios;  // OpenCL samples/s over the peer's, round by round
       for (std::size_t r = 0; r < ours.size(); ++r) ratios.push_back(peer->second[r] / ours[r]);
-      std::cout << "{\"bench\": \"" << bench << "_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width << rounds_field
-                << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
+      std::cout << "{\"bench\": \"" << bench << "_ratio\", \"mode\": \"" << mode << "\", \"width\": " << width
+                << rounds_field << ", \"opencl_over_torch\": " << median(ratios) << "}" << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "bench_vgg16: " << e.what() << "\n";

@@ -2,8 +2,7 @@
 // summed in row-major order (deterministic); its backward spreads dy[n][c] / (H*W)
 // over the plane. One work-item per (n, c) plane.
 
-__kernel void global_avg_pool_forward(__global const float* x, const int planes, const int plane,
-                                      __global float* y) {
+__kernel void global_avg_pool_forward(__global const float* x, const int planes, const int plane, __global float* y) {
   const int p = get_global_id(0);
   if (p >= planes) return;
   __global const float* src = x + (size_t)p * plane;

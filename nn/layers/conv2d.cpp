@@ -27,7 +27,8 @@ Conv2d::Conv2d(cl::DeviceContext& context, int in_channels, int out_channels, Co
   }
   if (geometry.kernel_size < 1 || geometry.kernel_size % 2 == 0)
     throw Error("convolution: the kernel size must be odd and positive, got " + std::to_string(geometry.kernel_size));
-  if (geometry.stride < 1) throw Error("convolution: the stride must be positive, got " + std::to_string(geometry.stride));
+  if (geometry.stride < 1)
+    throw Error("convolution: the stride must be positive, got " + std::to_string(geometry.stride));
   const int k = geometry.kernel_size;
   const Shape w_shape{out_channels, in_channels, k, k};
   weight_ = {"weight", Tensor(context, w_shape, he_normal(w_shape.count(), in_channels * k * k, seed)),
@@ -102,8 +103,7 @@ const Tensor& Conv2d::backward(const Tensor& output_grad) {
   // dcol (C*k*k x N*Ho*Wo) = W^T * dY', written over col
   gemm(Transpose::kYes, Transpose::kNo, rows, columns, out_channels_, 1.0f, weight_.value.buffer(), rows, product_,
        columns, 0.0f, lowered_, columns);
-  set_args(col2im_, lowered_.handle(), s.c, s.h, s.w, k, geometry_.stride, out.h, out.w, columns,
-           input_grad_.handle());
+  set_args(col2im_, lowered_.handle(), s.c, s.h, s.w, k, geometry_.stride, out.h, out.w, columns, input_grad_.handle());
   context_->enqueue_3d(col2im_, s.h, s.c, s.n);
   return input_grad_;
 }

@@ -54,9 +54,9 @@ class Conv2d final : public Layer {
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;
   Tensor output_, input_grad_;
-  Tensor unit_scale_;           // K ones: the bias is the layout kernel's offset
-  cl::Buffer<float> lowered_;   // col, then dcol in backward
-  cl::Buffer<float> product_;   // W col (K x N*Ho*Wo), then dY' in backward
+  Tensor unit_scale_;          // K ones: the bias is the layout kernel's offset
+  cl::Buffer<float> lowered_;  // col, then dcol in backward
+  cl::Buffer<float> product_;  // W col (K x N*Ho*Wo), then dY' in backward
   ::cl::Kernel im2col_, col2im_, to_knp_, to_nkp_affine_, row_sums_;
 };
 

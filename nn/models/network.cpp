@@ -66,8 +66,8 @@ void validate(const NetworkOptions& o) {
   }
   if (o.pools < 0 || o.pools > kVgg16Blocks) fail("pools must be in [0, 5], got " + std::to_string(o.pools));
   if (o.input_size % (1 << o.pools) != 0) {
-    fail("input_size " + std::to_string(o.input_size) + " is not divisible by 2^pools = " +
-         std::to_string(1 << o.pools) + " (use fewer pools for this grid size)");
+    fail("input_size " + std::to_string(o.input_size) +
+         " is not divisible by 2^pools = " + std::to_string(1 << o.pools) + " (use fewer pools for this grid size)");
   }
 }
 

@@ -46,22 +46,22 @@ ResNet50::ResNet50(cl::DeviceContext& context, NetworkOptions options) : Network
       const std::string name = "layer" + std::to_string(s + 1) + "_" + std::to_string(b) + "_";
       const int stride = s > 0 && b == 0 ? 2 : 1;
       Bottleneck block;
-      block.reduce = add(name + "conv1", std::make_unique<Conv2d>(context, in, mid, Conv2dGeometry{1, 1},
-                                                                  next_layer_seed()));
+      block.reduce =
+          add(name + "conv1", std::make_unique<Conv2d>(context, in, mid, Conv2dGeometry{1, 1}, next_layer_seed()));
       block.reduce_bn = add(name + "bn1", std::make_unique<BatchNorm2d>(context, mid, bn, true));
       if (stride == 1) {
         block.spatial = add(name + "conv2", std::make_unique<Conv3x3>(context, mid, mid, next_layer_seed()));
       } else {
-        block.spatial = add(name + "conv2", std::make_unique<Conv2d>(context, mid, mid, Conv2dGeometry{3, stride},
-                                                                     next_layer_seed()));
+        block.spatial = add(name + "conv2",
+                            std::make_unique<Conv2d>(context, mid, mid, Conv2dGeometry{3, stride}, next_layer_seed()));
       }
       block.spatial_bn = add(name + "bn2", std::make_unique<BatchNorm2d>(context, mid, bn, true));
-      block.expand = add(name + "conv3", std::make_unique<Conv2d>(context, mid, out, Conv2dGeometry{1, 1},
-                                                                  next_layer_seed()));
+      block.expand =
+          add(name + "conv3", std::make_unique<Conv2d>(context, mid, out, Conv2dGeometry{1, 1}, next_layer_seed()));
       block.expand_bn = add(name + "bn3", std::make_unique<BatchNorm2d>(context, out, bn, false));
       if (stride != 1 || in != out) {
-        block.shortcut = add(name + "shortcut", std::make_unique<Conv2d>(context, in, out, Conv2dGeometry{1, stride},
-                                                                         next_layer_seed()));
+        block.shortcut = add(name + "shortcut",
+                             std::make_unique<Conv2d>(context, in, out, Conv2dGeometry{1, stride}, next_layer_seed()));
         block.shortcut_bn = add(name + "shortcut_bn", std::make_unique<BatchNorm2d>(context, out, bn, false));
       }
       block.join = std::make_unique<ResidualAdd>(context, /*relu=*/true);

@@ -341,13 +341,14 @@ pipeline::TrainingRunResult train(const PathArgument& cache, const std::filesyst
                                   double validation_fraction, double validation_offset, std::size_t validation_samples,
                                   double mirror, std::uint64_t seed, bool resume, const std::string& device,
                                   std::size_t progress_every, std::optional<nb::callable> progress,
-                                  std::optional<nb::callable> on_message) {
+                                  std::optional<nb::callable> on_message, const std::string& arch) {
   pipeline::TrainingRunOptions o;
   o.caches = paths_of(cache);
   if (o.caches.empty() && !resume) throw UsageError("cache: give the preprocess cache to train on");
   o.out = out.string();
   if (init) o.init = init->string();
   o.recipe = recipe;
+  o.arch = arch;
   o.schedule = schedule;
   o.width = width;
   o.epochs = epochs;
@@ -624,7 +625,7 @@ NB_MODULE(_patchseg, m) {
         nb::arg("validation_fraction") = t.validation_fraction, nb::arg("validation_offset") = t.validation_offset,
         nb::arg("validation_samples") = t.validation_samples, nb::arg("mirror") = t.mirror, nb::arg("seed") = t.seed,
         nb::arg("resume") = t.resume, nb::arg("device") = "", nb::arg("progress_every") = t.progress_every,
-        nb::arg("progress") = nb::none(), nb::arg("on_message") = nb::none(),
+        nb::arg("progress") = nb::none(), nb::arg("on_message") = nb::none(), nb::arg("arch") = t.arch,
         "Trains (or, with resume, continues) a run in folder `out` on preprocess caches, as `patchseg train` "
         "(pipeline/training_run.hpp): 0 (-1 for samples_per_class) takes the recipe's value; progress(report) "
         "is called every progress_every batches with a TrainingProgress, on_message(line) with what the run "

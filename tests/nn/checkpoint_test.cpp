@@ -363,7 +363,8 @@ TEST_CASE("a checkpoint whose model names no architecture loads as VGG16", "[nn]
   const std::size_t at = bytes.find(field, 40);
   REQUIRE(at < 40 + header_bytes);
   bytes.replace(at, field.size(), std::string(field.size(), ' '));
-  const std::uint64_t checksum = patchseg::container_checksum(kCheckpointVersion, bytes.data() + 40, header_bytes + payload_bytes);
+  const std::uint64_t checksum =
+      patchseg::container_checksum(kCheckpointVersion, bytes.data() + 40, header_bytes + payload_bytes);
   std::memcpy(bytes.data() + 32, &checksum, 8);
   const fs::path p = checkpoint_temp_path("unnamed_architecture_edited.ckpt");
   write_bytes(p, bytes);

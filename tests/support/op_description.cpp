@@ -22,7 +22,8 @@ constexpr double kFloat = 4.0;
 OpDescription conv2d_description(const std::string& name) {
   OpDescription op;
   op.name = name;
-  op.cases = {{1, 1, 1, 1, 1}, {1, 3, 5, 7, 2}, {2, 5, 7, 3, 13}, {3, 7, 11, 13, 5}, {2, 31, 8, 8, 16}, {2, 4, 3, 16, 20}};
+  op.cases = {{1, 1, 1, 1, 1},   {1, 3, 5, 7, 2},   {2, 5, 7, 3, 13},
+              {3, 7, 11, 13, 5}, {2, 31, 8, 8, 16}, {2, 4, 3, 16, 20}};
   op.gradient_cases = {{2, 3, 5, 4, 2}, {1, 2, 3, 3, 3}};
   op.benchmark_case = {64, 64, 32, 32, 64};
   return op;
@@ -167,7 +168,6 @@ const OpDescription& sgd_description() {
   }();
   return d;
 }
-
 
 const OpDescription& conv1x1_description() {
   static const OpDescription d = [] {

@@ -23,7 +23,7 @@ template <typename T>
 std::vector<T> global_avg_pool_backward(const std::vector<T>& dy, int h, int w) {
   const std::size_t plane = static_cast<std::size_t>(h) * w;
   std::vector<T> dx(dy.size() * plane);
-  for (std::size_t p = 0; p < dy.size(); ++p)                                           // plane
+  for (std::size_t p = 0; p < dy.size(); ++p)                                                   // plane
     for (std::size_t i = 0; i < plane; ++i) dx[p * plane + i] = dy[p] / static_cast<T>(plane);  // pixel
   return dx;
 }

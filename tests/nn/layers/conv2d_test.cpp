@@ -14,7 +14,8 @@ struct Conv2dOp {
 };
 
 std::vector<Conv2dOp> conv2d_ops() {
-  return {{conv1x1_description(), {1, 1}}, {conv1x1_stride2_description(), {1, 2}},
+  return {{conv1x1_description(), {1, 1}},
+          {conv1x1_stride2_description(), {1, 2}},
           {conv3x3_stride2_description(), {3, 2}}};
 }
 
@@ -62,21 +63,20 @@ TEST_CASE("conv2d reference backward matches finite differences", "[nn][conv2d][
       const std::string label = c.op.name + " " + s.str();
       const reference::Conv2dShape shape = conv2d_shape(s, c.geometry);
       const auto x = random_doubles(static_cast<std::size_t>(s.n) * s.c * s.h * s.w, -1, 1, 71);
-      const auto w = random_doubles(static_cast<std::size_t>(s.k) * s.c * c.geometry.kernel_size *
-                                        c.geometry.kernel_size,
-                                    -1, 1, 72);
+      const auto w = random_doubles(
+          static_cast<std::size_t>(s.k) * s.c * c.geometry.kernel_size * c.geometry.kernel_size, -1, 1, 72);
       const auto b = random_doubles(s.k, -1, 1, 73);
       const auto r = random_doubles(static_cast<std::size_t>(s.n) * s.k * shape.out_h() * shape.out_w(), -1, 1, 74);
       const auto g = reference::conv2d_backward(x, shape, w, r);
       check_finite_differences(
-          label + " input", [&](const std::vector<double>& v) { return dot(r, reference::conv2d_forward(v, shape, w, b)); },
-          x, g.input);
+          label + " input",
+          [&](const std::vector<double>& v) { return dot(r, reference::conv2d_forward(v, shape, w, b)); }, x, g.input);
       check_finite_differences(
           label + " weight",
           [&](const std::vector<double>& v) { return dot(r, reference::conv2d_forward(x, shape, v, b)); }, w, g.weight);
       check_finite_differences(
-          label + " bias", [&](const std::vector<double>& v) { return dot(r, reference::conv2d_forward(x, shape, w, v)); },
-          b, g.bias);
+          label + " bias",
+          [&](const std::vector<double>& v) { return dot(r, reference::conv2d_forward(x, shape, w, v)); }, b, g.bias);
     }
   }
 }
@@ -86,7 +86,8 @@ TEST_CASE("conv2d without the input gradient still gives the weight gradients", 
   const Conv2dGeometry geometry{3, 2};
   Conv2d full(device(), s.c, s.k, geometry, 9), weights_only(device(), s.c, s.k, geometry, 9);
   weights_only.set_input_gradient(false);
-  const Tensor x = make_tensor({s.n, s.c, s.h, s.w}, random_values(static_cast<std::size_t>(s.n) * s.c * s.h * s.w, -1, 1, 5));
+  const Tensor x =
+      make_tensor({s.n, s.c, s.h, s.w}, random_values(static_cast<std::size_t>(s.n) * s.c * s.h * s.w, -1, 1, 5));
   const Shape out = full.output_shape(x.shape());
   CHECK(out == Shape{2, 4, 3, 3});
   const Tensor dy = make_tensor(out, random_values(out.count(), -1, 1, 6));

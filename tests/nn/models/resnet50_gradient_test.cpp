@@ -149,8 +149,8 @@ reference::Conv2dShape conv_shape(const RefNode& node) {
 // `values` receives every node's output, `bn` every batch norm's forward, and
 // `pattern` (if given) a hash of every ReLU's active set: the
 // piecewise-linear region the input lies in.
-std::vector<double> reference_forward(const std::vector<RefNode>& nodes, const std::vector<double>& input, bool training,
-                                      std::vector<std::vector<double>>& values,
+std::vector<double> reference_forward(const std::vector<RefNode>& nodes, const std::vector<double>& input,
+                                      bool training, std::vector<std::vector<double>>& values,
                                       std::vector<reference::BatchNormForward<double>>& bn,
                                       std::uint64_t* pattern = nullptr) {
   std::uint64_t hash = 14695981039346656037ull;
