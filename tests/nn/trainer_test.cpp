@@ -40,7 +40,7 @@ MemorySampleSource unbalanced_source() {
   return MemorySampleSource(s, std::vector<float>(labels.size() * s.sample_size(), 0.0f), labels);
 }
 
-std::vector<std::vector<float>> state_values(Vgg16& model) {
+std::vector<std::vector<float>> state_values(Network& model) {
   std::vector<std::vector<float>> v;
   for (const auto& t : model.state_tensors()) v.push_back(t.tensor->download());
   return v;
@@ -178,8 +178,10 @@ TEST_CASE("the training log is read by its column names", "[nn][trainer]") {
 }
 
 TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run", "[nn][trainer]") {
-  const double mirror_probability = GENERATE(0.0, 0.5);
-  INFO("mirror_probability " << mirror_probability);
+  // ResNet50 with mirroring alone: its resume rests on the same trainer state.
+  const auto [architecture, mirror_probability] = GENERATE(table<Architecture, double>(
+      {{Architecture::kVgg16, 0.0}, {Architecture::kVgg16, 0.5}, {Architecture::kResNet50, 0.5}}));
+  INFO(architecture_name(architecture) << ", mirror_probability " << mirror_probability);
   MemorySampleSource train = pattern_dataset(8, 6, 4, 32, 21);
   TrainerOptions o;
   o.mirror_probability = mirror_probability;
@@ -188,10 +190,12 @@ TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run",
   o.samples_per_class = 5;  // 40 samples: batches of 16, 16, 8
   o.schedule = {ScheduleKind::kExponential, 0.02, 0.002};
   o.seed = 8;
-  const Vgg16Options model_options = tiny_vgg16(4, true, 6);
+  NetworkOptions model_options = tiny_vgg16(4, true, 6);
+  model_options.architecture = architecture;
 
   // Uninterrupted.
-  Vgg16 straight(device(), model_options);
+  const std::unique_ptr<Network> straight_network = make_network(device(), model_options);
+  Network& straight = *straight_network;
   Trainer t1(straight, quiet(o));
   t1.fit(train);
 
@@ -201,12 +205,13 @@ TEST_CASE("resuming from a checkpoint is bit-identical to an uninterrupted run",
   TrainerOptions first = o;
   first.checkpoint_path = ckpt.string();
   {
-    Vgg16 part(device(), model_options);
-    Trainer t2(part, quiet(first));
+    const std::unique_ptr<Network> part = make_network(device(), model_options);
+    Trainer t2(*part, quiet(first));
     t2.train_epoch(train);
     t2.train_epoch(train);
   }
-  Vgg16 resumed(device(), model_options);
+  const std::unique_ptr<Network> resumed_network = make_network(device(), model_options);
+  Network& resumed = *resumed_network;
   Trainer t3(resumed, quiet(first));
   t3.resume(ckpt.string());
   CHECK(t3.state().epoch == 2);
