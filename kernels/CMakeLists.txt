@@ -20,6 +20,9 @@ set(PATCHSEG_KERNEL_FILES
   nn/spectral_diffusion.cl
   nn/adam.cl
   nn/weighted_xent.cl
+  nn/conv2d.cl
+  nn/residual_add.cl
+  nn/global_avg_pool.cl
 )
 
 add_library(patchseg_kernels STATIC ${PROJECT_SOURCE_DIR}/host/cl/kernel_source.cpp)

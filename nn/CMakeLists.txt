@@ -22,16 +22,21 @@ target_sources(patchseg_nn PRIVATE
   layers/dropout.cpp
   layers/spectral_diffusion.cpp
   layers/weighted_softmax_cross_entropy.cpp
+  layers/conv2d.cpp
+  layers/residual_add.cpp
+  layers/global_avg_pool.cpp
   grid_mirror.cpp
   optim/sgd.cpp
   optim/adam.cpp
 )
-# VGG16, checkpoints, the in-memory sample source, inference and the trainer.
+# The networks (VGG16, ResNet50), checkpoints, the in-memory sample source, inference and the trainer.
 target_sources(patchseg_nn PRIVATE
   optim/learning_rate_schedule.cpp
+  models/network.cpp
   models/vgg16.cpp
   models/diffusion_net.cpp
   diffusion_net_checkpoint.cpp
+  models/resnet50.cpp
   checkpoint.cpp
   memory_sample_source.cpp
   predict.cpp

@@ -49,7 +49,7 @@ std::string format_progress(const TrainingProgress& p) {
   return text;
 }
 
-Trainer::Trainer(Vgg16& model, TrainerOptions options)
+Trainer::Trainer(Network& model, TrainerOptions options)
     : model_(&model),
       options_(std::move(options)),
       sgd_(model.context(),
@@ -92,7 +92,7 @@ void Trainer::start_data_parallel() {
   }
   // Rank 0's weights (a model given with --init is read by every rank, but
   // one copy rules out any difference).
-  for (const Vgg16::NamedTensor& t : model_->state_tensors()) {
+  for (const Network::NamedTensor& t : model_->state_tensors()) {
     std::vector<float> values = t.tensor->download();
     c.broadcast(values, 0);
     t.tensor->upload(values);
@@ -100,7 +100,7 @@ void Trainer::start_data_parallel() {
   model_->set_communicator(&c);
   // Every layer's parameters but those the synchronised batch norms have summed already.
   std::vector<std::vector<Parameter*>> summed;
-  for (const Vgg16::NamedLayer& l : model_->layers()) {
+  for (const Network::NamedLayer& l : model_->layers()) {
     auto* bn = dynamic_cast<BatchNorm2d*>(l.layer);
     summed.push_back(bn != nullptr && bn->synchronised() ? std::vector<Parameter*>{} : l.layer->parameters());
   }

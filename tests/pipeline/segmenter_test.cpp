@@ -116,7 +116,7 @@ TEST_CASE("segmenter: labels and confidences follow the vertex probabilities", "
     for (std::size_t v = 0; v < n; ++v) {
       for (int c = 0; c < mean.probabilities.classes(); ++c) {
         CHECK(mean.probabilities(v, c) ==
-              Catch::Approx(0.5 * (half.probabilities(v, c) + s.probabilities(v, c))).margin(1e-6));
+              Approx(0.5 * (half.probabilities(v, c) + s.probabilities(v, c))).margin(1e-6));
       }
     }
   }

@@ -10,5 +10,8 @@ patchseg_add_test(test_nn_layers SOURCES
   dropout_test.cpp
   spectral_diffusion_test.cpp
   weighted_softmax_cross_entropy_test.cpp
+  conv2d_test.cpp
+  residual_add_test.cpp
+  global_avg_pool_test.cpp
   LIBS PatchSeg::nn
 )
