@@ -126,8 +126,7 @@ std::vector<std::pair<std::string, std::string>> batch_outputs(const std::vector
       if (files.empty()) throw InputError(input, "holds no mesh file (.obj .off .ply .stl)");
       // Lexically, not fs::relative: that follows links, and a linked mesh
       // would put its outputs beside the link's target, outside out_dir.
-      for (const fs::path& file : files)
-        found.push_back({file, file.lexically_relative(input).replace_extension()});
+      for (const fs::path& file : files) found.push_back({file, file.lexically_relative(input).replace_extension()});
     } else if (fs::exists(input, ec)) {
       if (!is_mesh_file(input)) throw InputError(input, "not a mesh file segment reads (.obj .off .ply .stl)");
       found.push_back({input, fs::path(input).stem()});

@@ -26,6 +26,7 @@
 #include "benchmarks/bench_median.hpp"
 #include "host/cl/device_context.hpp"
 #include "nn/memory_sample_source.hpp"
+#include "nn/models/vgg16.hpp"
 #include "nn/trainer.hpp"
 #include "tools/runtime_settings.hpp"
 #ifdef PATCHSEG_WITH_MPI

@@ -22,12 +22,7 @@ float SoftmaxCrossEntropy::forward(const Tensor& logits, const std::vector<int>&
     throw Error("softmax cross-entropy: " + std::to_string(labels.size()) + " labels for " + std::to_string(rows) +
                 " samples");
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] < 0 || labels[i] >= classes) {
-      throw Error("softmax cross-entropy: label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
-                  " is outside [0, " + std::to_string(classes) + ")");
-    }
-  }
+  check_class_labels(labels, classes, "softmax cross-entropy");
   logits_shape_ = s;
   classes_ = classes;
   if (labels_.size() != labels.size()) labels_ = cl::Buffer<int>(*context_, labels.size());
@@ -60,6 +55,15 @@ const Tensor& SoftmaxCrossEntropy::backward(int mean_rows) {
   PATCHSEG_CL_CHECK(backward_.setArg(5, logits_grad_.handle()));
   context_->enqueue_1d(backward_, logits_shape_.count());
   return logits_grad_;
+}
+
+void check_class_labels(const std::vector<int>& labels, int classes, const std::string& loss_name) {
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] < 0 || labels[i] >= classes) {
+      throw Error(loss_name + ": label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
+                  " is outside [0, " + std::to_string(classes) + ")");
+    }
+  }
 }
 
 }  // namespace patchseg::nn

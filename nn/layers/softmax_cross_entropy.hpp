@@ -6,6 +6,7 @@
 // and d loss / d z = (p - onehot(label)) / N. Subtracting the row maximum keeps
 // every exponential in (0, 1]: no overflow for any finite logits.
 
+#include <string>
 #include <vector>
 
 #include "nn/tensor.hpp"
@@ -34,5 +35,9 @@ class SoftmaxCrossEntropy {
   Tensor probabilities_, row_loss_, loss_, logits_grad_;
   ::cl::Kernel forward_, mean_, backward_;
 };
+
+// Throws patchseg::Error naming the loss (`loss_name`) and the sample of the
+// first label outside [0, classes).
+void check_class_labels(const std::vector<int>& labels, int classes, const std::string& loss_name);
 
 }  // namespace patchseg::nn

@@ -23,12 +23,7 @@ float WeightedSoftmaxCrossEntropy::forward(const Tensor& logits, const std::vect
     throw Error("weighted cross-entropy: " + std::to_string(labels.size()) + " labels and " +
                 std::to_string(weights.size()) + " weights for " + std::to_string(rows) + " samples");
   }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] < 0 || labels[i] >= classes) {
-      throw Error("weighted cross-entropy: label " + std::to_string(labels[i]) + " of sample " + std::to_string(i) +
-                  " is outside [0, " + std::to_string(classes) + ")");
-    }
-  }
+  check_class_labels(labels, classes, "weighted cross-entropy");
   logits_shape_ = s;
   classes_ = classes;
   weights_ = &weights;

@@ -15,7 +15,7 @@ void read(const std::uint8_t* data, std::size_t size) {
   const std::string path = fuzz::write_input_file("checkpoint.psm", data, size);
   fuzz::expect_clean([&] {
     const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
-    nn::architecture_differences(checkpoint.model, nn::Vgg16Options{});
+    nn::architecture_differences(checkpoint.model, nn::NetworkOptions{});
     nn::validate(checkpoint.model);
     nn::describe(checkpoint.model);
   });

@@ -25,6 +25,7 @@
 #include "nn/layers/relu.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/resnet50.hpp"
+#include "tests/nn/models/finite_differences.hpp"
 #include "tests/nn/nn_test_support.hpp"
 
 using namespace patchseg::nn;
@@ -317,7 +318,6 @@ TEST_CASE("resnet50 gradients match the reference and finite differences", "[nn]
   // stride-2 3 x 3, a projection, an identity block's last batch norm and fc8.
   // An entry whose perturbation moves a ReLU across its kink is skipped (the
   // loss is not differentiable there): its neighbour is taken instead.
-  const double h = tolerances::kFiniteDifferenceStep;
   int checked = 0, skipped = 0;
   for (RefNode& l : ref) {
     if (l.name != "conv1" && l.name != "layer2_0_conv2" && l.name != "layer3_0_shortcut" && l.name != "layer3_1_bn3" &&
@@ -326,24 +326,9 @@ TEST_CASE("resnet50 gradients match the reference and finite differences", "[nn]
     for (const bool weight : {true, false}) {
       std::vector<double>& p = weight ? l.w : l.bias;
       const std::vector<double> analytic = weight ? l.gw : l.gb;
-      for (std::size_t i : {std::size_t{0}, p.size() / 2, p.size() - 1}) {
-        double up = 0.0, down = 0.0;
-        for (;; i = (i + 1) % p.size()) {
-          const double saved = p[i];
-          std::uint64_t pattern_up = 0, pattern_down = 0;
-          p[i] = saved + h;
-          up = reference_loss(ref, input_d, labels, false, &pattern_up);
-          p[i] = saved - h;
-          down = reference_loss(ref, input_d, labels, false, &pattern_down);
-          p[i] = saved;
-          if (pattern_up == pattern && pattern_down == pattern) break;
-          ++skipped;
-        }
-        const double numeric = (up - down) / (2 * h);
-        INFO(l.name << (weight ? ".w[" : ".b[") << i << "] analytic " << analytic[i] << " numeric " << numeric);
-        CHECK(tolerances::kFiniteDifference.accepts(analytic[i], numeric));
-        ++checked;
-      }
+      check_finite_differences(
+          l.name + (weight ? ".w" : ".b"), p, analytic, pattern,
+          [&](std::uint64_t* taken) { return reference_loss(ref, input_d, labels, false, taken); }, checked, skipped);
     }
   }
   CHECK(checked == 30);

@@ -24,6 +24,7 @@
 #include "nn/layers/relu.hpp"
 #include "nn/layers/softmax_cross_entropy.hpp"
 #include "nn/models/vgg16.hpp"
+#include "tests/nn/models/finite_differences.hpp"
 #include "tests/nn/nn_test_support.hpp"
 #include "tests/nn/training_test_support.hpp"
 
@@ -253,7 +254,6 @@ void check_model_gradients(bool batch_norm) {
   // An entry whose perturbation crosses a ReLU kink or changes a pool's
   // argmax is skipped (the loss is not differentiable across it): its
   // neighbour is taken instead.
-  const double h = tolerances::kFiniteDifferenceStep;
   int checked = 0, skipped = 0;
   for (RefLayer& l : ref) {
     const bool pick = l.name == "conv1_1" || l.name == "conv3_2" || l.name == "conv5_3" || l.name == "bn4_1" ||
@@ -262,24 +262,9 @@ void check_model_gradients(bool batch_norm) {
     for (const bool weight : {true, false}) {
       std::vector<double>& p = weight ? l.w : l.b;
       const std::vector<double> analytic = weight ? l.gw : l.gb;
-      for (std::size_t i : {std::size_t{0}, p.size() / 2, p.size() - 1}) {
-        double up = 0.0, down = 0.0;
-        for (;; i = (i + 1) % p.size()) {
-          const double saved = p[i];
-          std::uint64_t pattern_up = 0, pattern_down = 0;
-          p[i] = saved + h;
-          up = reference_loss(ref, input_d, labels, false, &pattern_up);
-          p[i] = saved - h;
-          down = reference_loss(ref, input_d, labels, false, &pattern_down);
-          p[i] = saved;
-          if (pattern_up == pattern && pattern_down == pattern) break;
-          ++skipped;
-        }
-        const double numeric = (up - down) / (2 * h);
-        INFO(l.name << (weight ? ".w[" : ".b[") << i << "] analytic " << analytic[i] << " numeric " << numeric);
-        CHECK(tolerances::kFiniteDifference.accepts(analytic[i], numeric));
-        ++checked;
-      }
+      check_finite_differences(
+          l.name + (weight ? ".w" : ".b"), p, analytic, pattern,
+          [&](std::uint64_t* taken) { return reference_loss(ref, input_d, labels, false, taken); }, checked, skipped);
     }
   }
   CHECK(checked >= 30);
