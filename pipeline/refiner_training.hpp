@@ -45,7 +45,7 @@ struct RefinerEpoch {
   double loss = 0, accuracy = 0;  // training meshes: mean area-weighted loss and vertex-area accuracy
   double validation_loss = 0, validation_accuracy = 0;
   bool validated = false;               // validation meshes exist
-  double seconds = 0, eta_seconds = 0;  // this epoch; the epochs left at this session's mean pace
+  double seconds = 0, eta_seconds = 0;  // this epoch; the epochs left at this run's mean pace
 };
 
 struct RefinerTrainingCallbacks {
