@@ -4,8 +4,8 @@
 // bench_data_parallel.sh runs it at 1 rank of one thread, 1 rank of two
 // threads and 2 ranks of one thread each and computes the scaling.
 // One JSON line per timed epoch and a summary line of the medians, from rank 0:
-//   {"bench": "data_parallel", "ranks": 2, "width": 0.25, "batch": 32,
-//    "steps": 10, "samples_per_s": ..., "step_s": ..., "wait_s": ...,
+//   {"bench": "data_parallel", "ranks": 2, "width": 0.25, "batch": 64,
+//    "steps": 20, "samples_per_s": ..., "step_s": ..., "wait_s": ...,
 //    "allreduce_s": ..., "allreduce_share": ..., "gradient_bytes": ...,
 //    "bucket_bytes": ..., "buckets": ...}
 // step_s is the median time of a step; wait_s the time per step spent waiting
@@ -54,11 +54,11 @@ nn::MemorySampleSource noise_samples(int channels, int per_class, std::uint64_t 
 int main(int argc, char** argv) {
   CLI::App app{"Data-parallel training speed"};
   double width = 0.25;
-  int batch = 32, steps = 10, epochs = 4, channels = 50;
+  int batch = 64, steps = 20, epochs = 4, channels = 50;
   std::size_t bucket_bytes = nn::TrainerOptions{}.bucket_bytes;
   bool batch_norm = true;
   app.add_option("--width", width, "width multiplier (0.25: the cpu recipe's)")->capture_default_str();
-  app.add_option("--batch", batch, "global batch")->capture_default_str();
+  app.add_option("--batch", batch, "global batch (64: train's default)")->capture_default_str();
   app.add_option("--steps", steps, "steps per epoch")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--epochs", epochs, "epochs; the first is warm-up, the rest timed")
       ->check(CLI::Range(2, 1000))
