@@ -172,9 +172,19 @@ std::string describe_epoch(const nn::EpochRecord& r, int epochs) {
 }  // namespace
 
 void apply_recipe(TrainingRunOptions& options) {
-  if (options.recipe != "cpu" && options.recipe != "paper") throw Error("unknown recipe " + options.recipe);
+  if (options.recipe != "cpu" && options.recipe != "paper") {
+    throw UsageError("unknown recipe '" + options.recipe + "' (expected cpu or paper)");
+  }
   const Recipe& r = options.recipe == "cpu" ? kCpuRecipe : kPaperRecipe;
-  if (options.arch.empty()) options.arch = nn::architecture_name(nn::Architecture::kVgg16);
+  if (options.arch.empty()) {
+    options.arch = nn::architecture_name(nn::Architecture::kVgg16);
+  } else {
+    try {
+      nn::parse_architecture(options.arch);
+    } catch (const Error& e) {  // an option the caller gave, not a file's content
+      throw UsageError(e.what());
+    }
+  }
   if (options.width == 0) options.width = r.width;
   if (options.epochs == 0) options.epochs = r.epochs;
   if (options.samples_per_class < 0) options.samples_per_class = r.samples_per_class;

@@ -1,5 +1,7 @@
 """patchseg.train on a one-mesh cache, with its progress callback."""
 
+import json
+
 import pytest
 
 import patchseg
@@ -46,3 +48,18 @@ def test_a_callback_error_stops_the_run(cache, tmp_path):
     with pytest.raises(KeyError, match="stop here"):
         patchseg.train(cache, tmp_path / "run", epochs=1, width=0.125, samples_per_class=8, validation_fraction=0,
                        progress_every=1, progress=fail)
+
+
+def test_train_a_residual_network(cache, tmp_path):
+    result = patchseg.train(cache, tmp_path / "run", epochs=1, width=0.125, samples_per_class=8, batch=16,
+                            validation_fraction=0, arch="resnet50", progress=lambda report: None)
+    run = json.loads((tmp_path / "run" / "run.json").read_text())
+    assert run["arch"] == "resnet50"
+    labels = patchseg.segment(cache.parent / "data" / "train" / "pose1.obj", model=[result.model_path]).vertex_labels
+    assert labels.min() >= 1 and labels.max() <= 8
+
+
+def test_an_unknown_architecture_is_refused(cache, tmp_path):
+    with pytest.raises(patchseg.UsageError, match="resnet"):
+        patchseg.train(cache, tmp_path / "run", epochs=1, width=0.125, samples_per_class=8, validation_fraction=0,
+                       arch="alexnet", progress=lambda report: None)
