@@ -54,6 +54,10 @@ GridMaps MeshInputBuilder::grids(int first, int count, PatchGridReport* report) 
   return compute_grid_maps(mesh_, geometry_.topology(), flow_, options_.grids, first, count, report, timings_);
 }
 
+GridMaps MeshInputBuilder::grids(int first, int count, ClGridCells& cells, PatchGridReport* report) const {
+  return compute_grid_maps(mesh_, geometry_.topology(), flow_, options_.grids, first, count, cells, report, timings_);
+}
+
 std::size_t MeshInputBuilder::grid_bytes() const {
   const std::size_t cells = static_cast<std::size_t>(options_.grids.grid.resolution) * options_.grids.grid.resolution;
   return cells * 3 * (sizeof(std::int32_t) + sizeof(float));

@@ -51,6 +51,9 @@ class MeshInputBuilder {
   const MeshTopology& topology() const { return geometry_.topology(); }
   const FlowField& flow() const { return flow_; }
   GridMaps grids(int first, int count, PatchGridReport* report = nullptr) const;
+  // The same with the cells found by `cells` on its device (the patches still
+  // mapped on the host), bit-equal.
+  GridMaps grids(int first, int count, ClGridCells& cells, PatchGridReport* report = nullptr) const;
   // Bytes of the grid maps of one vertex (cell vertices and weights).
   std::size_t grid_bytes() const;
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "host/core/error.hpp"
+#include "host/core/named_values.hpp"
 #include "host/eval/class_prior_adaptation.hpp"
 #include "host/eval/probability_smoothing.hpp"
 #include "host/mesh/mesh_simplification.hpp"
@@ -54,6 +55,15 @@ void add_probabilities(const VertexProbabilities& classified, const VertexData<i
 }
 
 }  // namespace
+
+constexpr NamedValue<GridCellsOn> kGridCellsOnNames[] = {{GridCellsOn::kHost, "host"},
+                                                         {GridCellsOn::kDevice, "device"}};
+
+std::string to_string(GridCellsOn where) { return name_of(kGridCellsOnNames, where); }
+
+GridCellsOn parse_grid_cells_on(const std::string& name) {
+  return value_named(kGridCellsOnNames, name, "grid cell rasterizer");
+}
 
 Segmenter::Member Segmenter::read_member(cl::DeviceContext& context, const std::string& path) {
   const nn::Checkpoint checkpoint = nn::read_checkpoint(path);
@@ -117,7 +127,10 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
       part[0].channel_names = group.front()->channel_names;
       part[0].descriptors.assign(values.data(), values.data() + values.size());
       part[0].vertex_labels.assign(n, 0);
-      part[0].grids = builder.grids(first, count);
+      part[0].grids =
+          options.grid_cells == GridCellsOn::kDevice
+              ? builder.grids(first, count, device_cells(group.front()->input_options.grids.grid, options.timings))
+              : builder.grids(first, count);
       StageTimer upload(options.timings, Stage::kRaster);
       CacheSampleSource source(*context_, std::move(part));
       upload.stop();
@@ -143,6 +156,19 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
   const float scale = 1.0f / static_cast<float>(members_.size());
   for (float& p : sum.values()) p *= scale;
   return sum;
+}
+
+ClGridCells& Segmenter::device_cells(const GridOptions& grid, StageTimings* timings) {
+  if (device_cells_ && device_cells_->options().resolution == grid.resolution &&
+      device_cells_->options().inside_tolerance == grid.inside_tolerance)
+    return *device_cells_;
+  const StageTimer timer(timings, Stage::kSetup);  // the kernel's build
+  try {
+    device_cells_ = std::make_unique<ClGridCells>(*context_, grid);
+  } catch (const DeviceError& e) {
+    throw DeviceError(std::string("--raster device: ") + e.what() + "; --raster host finds them on the host");
+  }
+  return *device_cells_;
 }
 
 VertexProbabilities Segmenter::refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options,

@@ -16,6 +16,7 @@
 #include "host/core/stage_timings.hpp"
 #include "host/eval/face_vote.hpp"
 #include "host/eval/part_graph.hpp"
+#include "host/grid_maps/cl_grid_cells.hpp"
 #include "host/mesh/triangle_mesh.hpp"
 #include "nn/models/network.hpp"
 #include "nn/predict.hpp"
@@ -25,12 +26,21 @@
 
 namespace patchseg::pipeline {
 
+// Where a chunk's grid cells are found once its patches are mapped on the
+// host: by the host rasterizer, or by ClGridCells on the OpenCL device
+// (host/grid_maps/cl_grid_cells.hpp; bit-equal, and slower on PoCL's CPU
+// device).
+enum class GridCellsOn { kHost, kDevice };
+std::string to_string(GridCellsOn where);
+GridCellsOn parse_grid_cells_on(const std::string& name);  // "host" or "device"
+
 struct SegmentOptions {
   // Most bytes of grid maps held at once; vertices are processed in chunks
   // of at most this much (at R = 32 a vertex's grid maps take 24 KiB, so the
   // default 1 GiB is about 43,000 vertices per chunk).
   std::size_t max_grid_bytes = std::size_t{1} << 30;
   int inference_chunk = nn::kDefaultInferenceChunk;  // grids per forward pass
+  GridCellsOn grid_cells = GridCellsOn::kHost;
   // Meshes with more vertices are simplified to this many (quadric edge
   // collapses), classified there, and each vertex takes the probabilities of
   // the simplified vertex it collapsed into; 0 never simplifies. Patch radii
@@ -136,11 +146,15 @@ class Segmenter {
   // The same after the class-prior adaptation, the smoothing over `mesh` and
   // the refiner, if any: what the labels are taken from.
   VertexProbabilities refined_probabilities(const TriangleMesh& mesh, const SegmentOptions& options, int& chunks);
+  // The device grid cells for `grid` (DeviceError naming --raster device when
+  // the device cannot find them).
+  ClGridCells& device_cells(const GridOptions& grid, StageTimings* timings);
 
   cl::DeviceContext* context_;
   std::vector<Member> members_;
   std::unique_ptr<Refiner> refiner_;  // options.refiner's, read on first use
   std::string refiner_path_;
+  std::unique_ptr<ClGridCells> device_cells_;  // for GridCellsOn::kDevice, made on first use
 };
 
 // Throws InputError naming the first of `paths` that does not exist (before a

@@ -9,8 +9,9 @@
 #   2. runs the device-dependent test programs on the GPU,
 #   3. runs bench_vgg16 beside PyTorch on CUDA (plain fp32, no TF32) at widths
 #      0.25, 0.5 and 1, training and inference,
-#   4. times `segment` of a 12k-vertex mannequin and `preprocess` of 40, and
-#      the grid cells on the device beside the host (bench_raster),
+#   4. times `segment` of a 12k-vertex mannequin (grid cells on the host, then
+#      on the device: --raster device) and `preprocess` of 40, and the grid
+#      cells on the device beside the host (bench_raster),
 #   5. tunes CLBlast for the VGG16 GEMM shapes (tools/tune_clblast.sh) and
 #      keeps the tuning store in the output folder (tuning/),
 # writing one JSON line per step to OUT/gpu_check.jsonl as it goes, so a run
@@ -205,12 +206,26 @@ mkdir -p "$meshes/train"
 if [ "$opencl" -eq 1 ]; then
   program patchseg mannequin -o "$meshes/body.obj" --cell-size "$cell" > "$out/logs/mannequin.log" 2>&1
   vertices="$(grep -c '^v ' "$meshes/body.obj")"
-  t0=$SECONDS
-  status=ok
-  timeout "$(($(left 70) > 10 ? $(left 70) : 10))" bash -c 'source "$1/wrappers/program.sh"; shift; program "$@"' _ \
-    "$out" patchseg segment "$meshes/body.obj" -o "$out/segmented/body.ply" --no-png > "$out/logs/segment.log" 2>&1 ||
-    status=failed
-  record segment "$status" $((SECONDS - t0)) "vertices=$vertices"
+  # Once with the grid cells on the host (the default), once on the device
+  # (--raster device), each with its raster stage's seconds (--timings); the
+  # face labels must agree.
+  for raster in host device; do
+    t0=$SECONDS
+    status=ok
+    timeout "$(($(left 70) > 10 ? $(left 70) : 10))" bash -c 'source "$1/wrappers/program.sh"; shift; program "$@"' _ \
+      "$out" patchseg segment "$meshes/body.obj" -o "$out/segmented/$raster/body.ply" --no-png --raster "$raster" \
+      --timings > "$out/logs/segment_$raster.log" 2>&1 || status=failed
+    raster_s="$(awk '$1 == "raster" && $3 == "s" { print $2 }' "$out/logs/segment_$raster.log")"
+    step=segment
+    same=()
+    if [ "$raster" = device ]; then
+      step=segment_raster_device
+      cmp -s "$out/segmented/host/body.face.txt" "$out/segmented/device/body.face.txt" && same=(same_labels=true) ||
+        same=(same_labels=false)
+    fi
+    record "$step" "$status" $((SECONDS - t0)) "vertices=$vertices" "raster=$raster" "raster_s=${raster_s:-null}" \
+      "${same[@]}"
+  done
   for seed in $(seq 1 "$count"); do
     program patchseg mannequin -o "$meshes/train/pose$seed.obj" --labels "$meshes/train/pose$seed.txt" --seed "$seed" \
       --cell-size "$train_cell" > /dev/null 2>&1

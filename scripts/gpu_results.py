@@ -40,10 +40,11 @@ def section(lines):
     if raster:
         out.append("- grid cells of " + str(raster[0]["grids"]) + " patches and their interpolation: " +
                    ", ".join(f"{b['path']} {b['median_s']:.4f} s" for b in raster))
-    for name, what in (("segment", "vertices"), ("preprocess", "meshes")):
+    for name, what in (("segment", "vertices"), ("segment_raster_device", "vertices"), ("preprocess", "meshes")):
         if name in steps:
             s = steps[name]
-            out.append(f"- `{name}` of {s.get(what)} {what}: {s['seconds']} s ({s['status']})")
+            raster = f", raster stage {s['raster_s']} s with --raster {s['raster']}" if "raster_s" in s else ""
+            out.append(f"- `{name}` of {s.get(what)} {what}: {s['seconds']} s{raster} ({s['status']})")
     if "tune" in steps:
         out.append(f"- CLBlast tuning: {steps['tune']['status']} in {steps['tune']['seconds']} s, "
                    f"stores: {steps['tune'].get('stores') or 'none'}")

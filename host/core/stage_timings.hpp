@@ -22,8 +22,9 @@ enum class Stage {
   kAgd,               // average geodesic distance (exact geodesics from the sources)
   kPatches,           // per vertex: geodesics to the patch radius, the patch and its disk test
   kMaps,              // per vertex: harmonic or polar map, flow alignment
-  kGridMaps,          // per vertex: the grid cells over the map
-  kRaster,            // grid maps and descriptors -> the network's input tensor
+  kGridMaps,          // per vertex: the grid cells over the map, on the host
+  kRaster,            // grid maps and descriptors -> the network's input tensor (and the
+                      // grid cells themselves when found on the device)
   kNetwork,           // VGG16 forward passes and softmax
   kSmoothingAndVote,  // class prior, probability smoothing, the face vote, left-out parts
   kWrite,             // output files (mesh, labels, picture, page; cache entries)

@@ -12,7 +12,9 @@
 // the host's bounding-box culling: on PoCL's CPU device (2 cores) the cells
 // and interpolation of a 752-vertex mesh's grids took 1.17 s against 0.37 s
 // for the host's cells uploaded and interpolated (bench_raster, mode cells),
-// so the pipeline keeps the host rasterizer and the cache its cells.
+// so the pipeline keeps the host rasterizer and the cache its cells by
+// default; `segment --raster device` reads this class's cells back instead
+// (compute_grid_maps in host/grid_maps/patch_grid_builder.hpp).
 
 #include <cstdint>
 #include <vector>
@@ -42,6 +44,7 @@ class ClGridCells {
  public:
   // Throws DeviceError when the device lacks cl_khr_fp64.
   explicit ClGridCells(cl::DeviceContext& context, GridOptions options = {});
+  const GridOptions& options() const { return options_; }
 
   // Checks `patches` (offsets increasing, face indices inside their patch)
   // and fills the device buffers with #patches x R x R x 3 corners and

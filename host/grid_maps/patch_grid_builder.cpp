@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "host/core/error.hpp"
+#include "host/grid_maps/cl_grid_cells.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "host/param/polar_map.hpp"
 
@@ -37,6 +38,14 @@ PatchGridBuilder::PatchGridBuilder(const TriangleMesh& mesh, const MeshTopology&
 
 PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell_vertices,
                                         std::span<float> cell_weights, PatchGridSeconds* seconds) {
+  PatchGridRecord record = map_patch(vertex, seconds);
+  auto clock = std::chrono::steady_clock::now();
+  record.covered_cells = rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
+  lap(seconds, &PatchGridSeconds::grid, clock);
+  return record;
+}
+
+PatchGridRecord PatchGridBuilder::map_patch(int vertex, PatchGridSeconds* seconds) {
   auto clock = std::chrono::steady_clock::now();
   PatchGridRecord record;
   double longest = 0.0;
@@ -79,8 +88,6 @@ PatchGridRecord PatchGridBuilder::build(int vertex, std::span<std::int32_t> cell
   }
   record.kind = map_.kind;
   lap(seconds, &PatchGridSeconds::map, clock);
-  record.covered_cells = rasterize_grid_cells(map_, patch_.mesh_vertex, options_.grid, cell_vertices, cell_weights);
-  lap(seconds, &PatchGridSeconds::grid, clock);
   return record;
 }
 
@@ -89,18 +96,23 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
   return compute_grid_maps(mesh, topology, flow, options, 0, mesh.num_vertices(), report);
 }
 
-GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
-                           const PatchGridOptions& options, int first, int count, PatchGridReport* report,
-                           StageTimings* timings) {
+namespace {
+
+// Maps the patch of every vertex first .. first + count - 1 in parallel, one
+// builder per thread, and hands each to finish(g, builder, seconds) for its
+// grid; isolated vertices are neither mapped nor finished. With `timings`,
+// the loop's wall time is split between Stage::kPatches, kMaps and (when
+// finish timed anything) kGridMaps in proportion to the threads' time in each.
+template <typename Finish>
+VertexData<PatchGridRecord> map_vertex_range(const TriangleMesh& mesh, const MeshTopology& topology,
+                                             const FlowField& flow, const PatchGridOptions& options, int first,
+                                             int count, StageTimings* timings, Finish finish) {
   if (first < 0 || count < 0 || first > mesh.num_vertices() - count) {
     throw Error("grid maps asked for the vertex range [" + std::to_string(first) + ", " + std::to_string(first) +
                 " + " + std::to_string(count) + ") outside the mesh's " + std::to_string(mesh.num_vertices()) +
                 " vertices");
   }
-  GridMaps maps = make_empty_grid_maps(count, options.grid.resolution);
-  const std::size_t stride = maps.cells_per_grid() * 3;
   VertexData<PatchGridRecord> records(count);
-  const double radius = patch_radius(total_area(mesh), options.patch);
   std::exception_ptr failure;
   const auto loop_start = std::chrono::steady_clock::now();
   PatchGridSeconds all_threads;
@@ -121,11 +133,9 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
     for (int g = 0; g < count; ++g) {
       if (!builder) continue;
       const int v = first + g;
-      maps.center_vertex[g] = v;
       if (topology.vertex_faces.row_size(v) == 0) continue;  // isolated: empty grid
       try {
-        records[g] = builder->build(v, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
-                                    std::span<float>(maps.cell_weights.data() + g * stride, stride), seconds);
+        records[g] = finish(g, *builder, seconds);
       } catch (...) {
 #pragma omp critical(patchseg_grid_failure)
         if (!failure) failure = std::current_exception();
@@ -145,12 +155,65 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
     const double scale = busy > 0 ? wall / busy : 0.0;
     timings->add(Stage::kPatches, all_threads.patch * scale);
     timings->add(Stage::kMaps, all_threads.map * scale);
-    timings->add(Stage::kGridMaps, all_threads.grid * scale);
+    if (all_threads.grid > 0) timings->add(Stage::kGridMaps, all_threads.grid * scale);
   }
-  if (report) {
-    report->radius = radius;
-    report->records = std::move(records);
+  return records;
+}
+
+void keep_report(const TriangleMesh& mesh, const PatchGridOptions& options, VertexData<PatchGridRecord>&& records,
+                 PatchGridReport* report) {
+  if (!report) return;
+  report->radius = patch_radius(total_area(mesh), options.patch);
+  report->records = std::move(records);
+}
+
+}  // namespace
+
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, int first, int count, PatchGridReport* report,
+                           StageTimings* timings) {
+  GridMaps maps = make_empty_grid_maps(std::max(count, 0), options.grid.resolution);
+  const std::size_t stride = maps.cells_per_grid() * 3;
+  VertexData<PatchGridRecord> records = map_vertex_range(
+      mesh, topology, flow, options, first, count, timings,
+      [&](int g, PatchGridBuilder& builder, PatchGridSeconds* seconds) {
+        return builder.build(first + g, std::span<std::int32_t>(maps.cell_vertices.data() + g * stride, stride),
+                             std::span<float>(maps.cell_weights.data() + g * stride, stride), seconds);
+      });
+  for (int g = 0; g < count; ++g) maps.center_vertex[g] = first + g;
+  keep_report(mesh, options, std::move(records), report);
+  return maps;
+}
+
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, int first, int count, ClGridCells& cells,
+                           PatchGridReport* report, StageTimings* timings) {
+  if (cells.options().resolution != options.grid.resolution ||
+      cells.options().inside_tolerance != options.grid.inside_tolerance)
+    throw Error("the device grid cells have other grid options than the patch grids");
+  // Each vertex's map in its own slot (isolated vertices' stay empty), joined
+  // in vertex order once the threads are done.
+  std::vector<PlanarMap> planar_maps(std::max(count, 0));
+  std::vector<VertexData<int>> mesh_vertices(std::max(count, 0));
+  VertexData<PatchGridRecord> records =
+      map_vertex_range(mesh, topology, flow, options, first, count, timings,
+                       [&](int g, PatchGridBuilder& builder, PatchGridSeconds* seconds) {
+                         PatchGridRecord record = builder.map_patch(first + g, seconds);
+                         planar_maps[g] = builder.map();
+                         mesh_vertices[g] = builder.patch().mesh_vertex;
+                         return record;
+                       });
+  const StageTimer timer(timings, Stage::kRaster);
+  MappedPatches patches;
+  for (int g = 0; g < count; ++g) patches.append(planar_maps[g], mesh_vertices[g]);
+  GridMaps maps = cells.rasterize(patches);
+  const std::size_t stride = maps.cells_per_grid() * 3;
+  for (int g = 0; g < count; ++g) {
+    maps.center_vertex[g] = first + g;
+    const std::int32_t* corners = maps.cell_vertices.data() + g * stride;
+    for (std::size_t c = 0; c < stride; c += 3) records[g].covered_cells += corners[c] >= 0;
   }
+  keep_report(mesh, options, std::move(records), report);
   return maps;
 }
 

@@ -2,7 +2,7 @@
 // The whole surface-mapping step of paper section 3.2 for one vertex at a
 // time (geodesic patch, disk test, harmonic or polar map, flow alignment,
 // grid), and the one-call driver that does it for every vertex of a mesh in
-// parallel.
+// parallel, the grid cells found on the host or on the OpenCL device.
 
 #include <memory>
 
@@ -15,6 +15,8 @@
 #include "host/patch/patch_topology.hpp"
 
 namespace patchseg {
+
+class ClGridCells;
 
 struct PatchGridOptions {
   PatchOptions patch;           // radius r_p = sqrt(area / m)
@@ -69,6 +71,10 @@ class PatchGridBuilder {
   // of each part is added to it.
   PatchGridRecord build(int vertex, std::span<std::int32_t> cell_vertices, std::span<float> cell_weights,
                         PatchGridSeconds* seconds = nullptr);
+  // The first parts of build() alone: the patch and the aligned map of
+  // `vertex` in patch() and map(), their grid cells left to the caller
+  // (covered_cells stays 0).
+  PatchGridRecord map_patch(int vertex, PatchGridSeconds* seconds = nullptr);
 
   double radius() const { return radius_; }
   const LocalPatch& patch() const { return patch_; }
@@ -110,5 +116,12 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
                            const PatchGridOptions& options, int first, int count, PatchGridReport* report = nullptr,
                            StageTimings* timings = nullptr);
+// The same grids with their cells found by `cells` on its OpenCL device
+// (bit-equal to the host's): the patches are mapped on the host as above,
+// then rasterized in one launch, timed as Stage::kRaster. Throws
+// patchseg::Error when `cells` has other grid options than options.grid.
+GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
+                           const PatchGridOptions& options, int first, int count, ClGridCells& cells,
+                           PatchGridReport* report = nullptr, StageTimings* timings = nullptr);
 
 }  // namespace patchseg

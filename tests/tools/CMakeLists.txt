@@ -191,6 +191,12 @@ add_test(NAME cli:stage_timings
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stage_timings_test.sh $<TARGET_FILE:patchseg>
                  ${CMAKE_CURRENT_BINARY_DIR}/stage_timings)
 set_tests_properties(cli:stage_timings PROPERTIES LABELS "timings")
+# segment --raster device: the grid cells on the device give the outputs of
+# --raster host, timed as raster; an unknown value is a usage error.
+add_test(NAME cli:raster_option
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/raster_option_test.sh $<TARGET_FILE:patchseg>
+                 ${CMAKE_CURRENT_BINARY_DIR}/raster_option)
+set_tests_properties(cli:raster_option PROPERTIES LABELS "cli;raster")
 
 # preprocess --shard K/N (and by rank under mpirun): the shards' cache equals
 # one process's byte for byte, finished entries kept, bad shards refused.

@@ -2,7 +2,8 @@
 # gpu_check_test.sh BUILD WORKDIR: scripts/gpu_check.sh --dry-run on this
 # machine's device with the build's programs, so the script works the first
 # time it meets a GPU: every step reports (the driver's absence included), the
-# test programs pass, bench_vgg16 times the OpenCL path, segment and
+# test programs pass, bench_vgg16 times the OpenCL path, segment (with the
+# grid cells on the host and on the device, the same face labels) and
 # preprocess succeed, and scripts/gpu_results.py renders the folder.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -16,12 +17,17 @@ import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
 steps = {l["step"]: l for l in lines}
 problems = []
-for step in ("driver", "devices", "bench_vgg16", "segment", "preprocess", "tune", "done"):
+for step in ("driver", "devices", "bench_vgg16", "segment", "segment_raster_device", "preprocess", "tune", "done"):
     if step not in steps:
         problems.append(f"no {step} line")
-for step in ("devices", "bench_vgg16", "segment", "preprocess"):
+for step in ("devices", "bench_vgg16", "segment", "segment_raster_device", "preprocess"):
     if steps.get(step, {}).get("status") != "ok":
         problems.append(f"{step}: {steps.get(step, {}).get('status')}")
+for step in ("segment", "segment_raster_device"):
+    if not isinstance(steps.get(step, {}).get("raster_s"), (int, float)):
+        problems.append(f"{step}: no raster stage seconds")
+if steps.get("segment_raster_device", {}).get("same_labels") is not True:
+    problems.append("segment --raster device labelled the faces otherwise than --raster host")
 tests = [l for l in lines if l["step"].startswith("test:")]
 if len(tests) < 7:
     problems.append(f"{len(tests)} test programs ran, expected 7")

@@ -57,6 +57,14 @@ inline void add_classification_options(CLI::App& command, pipeline::SegmentOptio
           "N[,N...]"))
       ->default_str(std::to_string(options.max_vertices));
   command
+      .add_option_function<std::string>(
+          "--raster", [&options](const std::string& name) { options.grid_cells = pipeline::parse_grid_cells_on(name); },
+          "Where each grid's cells (the triangle and barycentric weights under each cell centre) are found once "
+          "its patch is mapped: on the host, or on the OpenCL device (device: bit-equal, needs cl_khr_fp64; "
+          "3x slower than the host on PoCL's CPU device, bench_raster cells, so worth trying only on a GPU)")
+      ->check(CLI::IsMember({"host", "device"}))
+      ->default_str(pipeline::to_string(options.grid_cells));
+  command
       .add_option("--smoothing", options.smoothing_iterations,
                   "Iterations of smoothing the vertex probabilities over the mesh's edges before taking labels "
                   "(each: half a vertex's own, half its neighbours' mean; 0: plain per-vertex argmax)")

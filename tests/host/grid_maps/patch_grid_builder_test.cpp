@@ -2,9 +2,12 @@
 
 #include <omp.h>
 
+#include "host/core/error.hpp"
+#include "host/grid_maps/cl_grid_cells.hpp"
 #include "host/grid_maps/patch_grid_builder.hpp"
 #include "host/mesh/mesh_geometry.hpp"
 #include "tests/host/patch/patch_test_support.hpp"
+#include "tests/support/cl_test_device.hpp"
 
 using namespace patchseg;
 using test::kFloatTolerance;
@@ -103,4 +106,47 @@ TEST_CASE("grid maps do not depend on the number of threads", "[raster]") {
     CHECK(results[i].cell_weights == results[0].cell_weights);
     CHECK(results[i].center_vertex == results[0].center_vertex);
   }
+}
+
+TEST_CASE("grid maps with device cells equal the host's, timed as raster", "[raster][grid_maps][cl]") {
+  TriangleMesh mesh = make_icosphere(1.0, 2);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = mesh.vertex(v);
+    mesh.vertices.row(v) = (p * (1.0 + 0.2 * std::sin(5 * p.x()) * std::cos(3 * p.y()))).transpose();
+  }
+  const SurfaceGeometry geometry(mesh);
+  VertexData<double> s(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) s[v] = mesh.vertex(v).x();
+  const FlowField flow = compute_flow_field(geometry, s);
+  PatchGridOptions options;
+  options.patch.area_divisor = 30.0;
+  options.grid.resolution = GENERATE(32, 11);
+  ClGridCells cells(testing::cl_test_device(), options.grid);
+  // A range away from vertex 0, of a prime count.
+  const int first = 17, count = 101;
+  PatchGridReport host_report, device_report;
+  StageTimings host_timings, device_timings;
+  const GridMaps host =
+      compute_grid_maps(mesh, geometry.topology(), flow, options, first, count, &host_report, &host_timings);
+  const GridMaps device =
+      compute_grid_maps(mesh, geometry.topology(), flow, options, first, count, cells, &device_report, &device_timings);
+  CHECK(device.cell_vertices == host.cell_vertices);
+  CHECK(device.cell_weights == host.cell_weights);  // bit-equal
+  CHECK(device.center_vertex == host.center_vertex);
+  CHECK(device.center_vertex.front() == first);
+  CHECK(device_report.radius == host_report.radius);
+  for (int g = 0; g < count; ++g) {
+    CHECK(device_report.records[g].covered_cells == host_report.records[g].covered_cells);
+    CHECK(device_report.records[g].kind == host_report.records[g].kind);
+  }
+  CHECK(host_report.records[0].covered_cells > 0);
+  CHECK(host_timings.ran(Stage::kGridMaps));
+  CHECK_FALSE(host_timings.ran(Stage::kRaster));
+  CHECK(device_timings.ran(Stage::kRaster));
+  CHECK_FALSE(device_timings.ran(Stage::kGridMaps));
+  CHECK(device_timings.ran(Stage::kMaps));
+
+  PatchGridOptions other = options;
+  other.grid.resolution += 1;
+  CHECK_THROWS_AS(compute_grid_maps(mesh, geometry.topology(), flow, other, first, count, cells), Error);
 }
