@@ -2,7 +2,8 @@
 # raster_option_test.sh PATCHSEG WORKDIR: `segment --raster device` (the grid
 # cells found on the OpenCL device) writes the same labels and mesh as the
 # default --raster host, times the cells in the raster stage (--timings has no
-# "grid maps" line), and an unknown value is a usage error naming the option.
+# "grid maps" line), and an unknown value is a usage error naming the option
+# (on segment and evaluate).
 set -euo pipefail
 unset PATCHSEG_MODEL
 patchseg="$1"
@@ -31,4 +32,9 @@ status=0
 [ "$status" -eq 2 ] || fail "--raster gpu exited $status, not 2: $(cat "$work/bad.err")"
 grep -q -- "--raster" "$work/bad.err" || fail "--raster gpu: the message names no option: $(cat "$work/bad.err")"
 [ ! -e "$work/never.ply" ] || fail "--raster gpu wrote an output"
+# evaluate --model takes the option too, and refuses the same value.
+status=0
+"$patchseg" evaluate --dataset "$work" --model never.psm --raster gpu > /dev/null 2> "$work/bad_evaluate.err" || status=$?
+[ "$status" -eq 2 ] || fail "evaluate --raster gpu exited $status, not 2: $(cat "$work/bad_evaluate.err")"
+grep -q -- "--raster" "$work/bad_evaluate.err" || fail "evaluate --raster gpu: no option named"
 echo "raster option: ok"
