@@ -14,6 +14,7 @@ target_sources(patchseg_nn PRIVATE
   openblas_kernels.cpp
   init.cpp
   layers/conv3x3.cpp
+  layers/conv_flops.cpp
   layers/relu.cpp
   layers/max_pool2x2.cpp
   layers/linear.cpp

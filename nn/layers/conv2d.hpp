@@ -43,6 +43,7 @@ class Conv2d final : public Layer {
   // Whether backward() computes d loss / d input (default true); without it
   // the dcol GEMM and col2im are skipped and backward() returns an empty tensor.
   void set_input_gradient(bool enabled) { input_gradient_ = enabled; }
+  bool input_gradient() const { return input_gradient_; }
   Parameter& weight() { return weight_; }  // K x C x k x k
   Parameter& bias() { return bias_; }      // K x 1 x 1 x 1
 

@@ -166,24 +166,26 @@ void Conv3x3::set_affine(BatchNorm2d* bn) {
 void Conv3x3::convolve(const Tensor& input, bool relu, bool inference) {
   const Shape& s = input.shape();
   const ConvAlgorithm algorithm = conv_algorithm();
-  winograd_ = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
+  const bool winograd = algorithm != ConvAlgorithm::kIm2col && s.h % 2 == 0 && s.w % 2 == 0;
   const int relu_flag = relu ? 1 : 0;
   const bool direct =
       algorithm == ConvAlgorithm::kDirect || (algorithm == ConvAlgorithm::kAuto && takes_cpu_path(context_->info()) &&
                                               direct_wins(context_->info(), in_channels_, out_channels_, s.h, s.w));
-  direct_ = direct;
   if (direct) {
+    kernel_ = ConvKernel::kDirect;
     run_direct(input, false, scale_, offset_, relu_flag, output_);
     return;
   }
-  if (winograd_) {
+  if (winograd) {
     const bool tiles4x4 = inference && (algorithm == ConvAlgorithm::kWinograd
                                             ? s.h % 4 == 0 && s.w % 4 == 0
                                             : algorithm == ConvAlgorithm::kAuto &&
                                                   winograd4x4_wins(in_channels_, out_channels_, s.h, s.w));
+    kernel_ = tiles4x4 ? ConvKernel::kWinograd4x4 : ConvKernel::kWinograd2x2;
     winograd_forward(input, tiles4x4 ? 4 : 2, relu_flag);
     return;
   }
+  kernel_ = ConvKernel::kIm2col;
   const int columns = s.n * s.h * s.w;
   const std::size_t rows = static_cast<std::size_t>(in_channels_) * 9;
   reserve(lowered_, *context_, rows * columns);
@@ -313,9 +315,9 @@ const Tensor& Conv3x3::backward(const Tensor& output_grad) {
   if (s.n * s.h * s.w == 0) {
     weight_.grad.fill(0.0f);
     bias_.grad.fill(0.0f);
-  } else if (direct_) {
+  } else if (kernel_ == ConvKernel::kDirect) {
     backward_direct(output_grad, s);
-  } else if (winograd_) {
+  } else if (kernel_ == ConvKernel::kWinograd2x2) {
     backward_winograd(output_grad, s);
   } else {
     backward_im2col(output_grad, s);

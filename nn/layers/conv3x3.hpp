@@ -35,6 +35,7 @@
 #include <string>
 
 #include "nn/layers/batch_norm2d.hpp"
+#include "nn/layers/conv_flops.hpp"
 #include "nn/layers/layer.hpp"
 
 namespace patchseg::nn {
@@ -82,6 +83,10 @@ class Conv3x3 final : public Layer {
   const Tensor& forward_eval_bn_relu(const Tensor& input, BatchNorm2d* bn);
 
   int in_channels() const { return in_channels_; }
+  // The algorithm of the last forward pass (its backward runs the same;
+  // kDirect before any).
+  ConvKernel last_kernel() const { return kernel_; }
+  bool input_gradient() const { return input_gradient_; }
   // Whether backward() computes d loss / d input (default true). The first
   // layer of a network has nothing upstream to train, and skipping its input
   // gradient saves the largest GEMM and col2im of the backward pass;
@@ -123,8 +128,7 @@ class Conv3x3 final : public Layer {
   cl::DeviceContext* context_;
   int in_channels_, out_channels_;
   bool input_gradient_ = true;
-  bool winograd_ = false;  // the GEMM algorithm of the last forward (or of its backward)
-  bool direct_ = false;    // whether the last forward was direct (its backward is then too)
+  ConvKernel kernel_ = ConvKernel::kDirect;  // of the last forward, which its backward follows
   DirectKernelShape direct_shape_;
   Parameter weight_, bias_;
   const Tensor* input_ = nullptr;

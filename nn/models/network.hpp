@@ -8,10 +8,12 @@
 // Input N x C x R x R grids, row-major NCHW; output N x classes x 1 x 1
 // logits (softmax is applied by the loss or by predict()).
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nn/communicator.hpp"
@@ -116,6 +118,18 @@ class Network {
   // masks are those of the whole batch.
   void set_first_sample(std::size_t sample);
 
+  // Opt-in profiling: with a timer set, every layer pass runs alone, the
+  // device drained before and after it, and the timer gets the layer's index
+  // (layers()), the pass and its wall-clock seconds. A pass that runs two
+  // layers as one (inference's fused convolution, batch norm and ReLU) is
+  // reported under the first; ResNet50 reports a block's residual sum under
+  // its expand batch norm (forward and its backward) and the sum of the
+  // block's input gradients under its reduce convolution. Without a timer
+  // (the default) the passes are enqueued back to back as always.
+  enum class Pass { kForward, kBackward };
+  using LayerTimer = std::function<void(std::size_t layer, Pass pass, double seconds)>;
+  void set_layer_timer(LayerTimer timer) { layer_timer_ = std::move(timer); }
+
   // Every layer with a name, in construction order.
   const std::vector<NamedLayer>& layers() const { return named_layers_; }
   // Every trainable parameter, in layer order (for the optimizer).
@@ -151,6 +165,27 @@ class Network {
   std::size_t add_classifier_head(int features);
   // Throws unless `input` is N x C x R x R (N >= 1) for this network.
   void check_input(const Tensor& input) const;
+  // call() (a layer pass returning its output), timed as `layer`'s `pass`
+  // where a layer timer is set.
+  template <typename Call>
+  const Tensor& timed(std::size_t layer, Pass pass, Call&& call) {
+    if (!layer_timer_) return call();
+    context_->finish();
+    const auto start = std::chrono::steady_clock::now();
+    const Tensor& out = call();
+    context_->finish();
+    layer_timer_(layer, pass, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return out;
+  }
+  // Layer `layer`'s forward pass in the current mode, or its backward, timed.
+  const Tensor& forward_layer(std::size_t layer, const Tensor& input) {
+    return timed(layer, Pass::kForward,
+                 [&]() -> const Tensor& { return named_layers_[layer].layer->forward(input, mode_); });
+  }
+  const Tensor& backward_layer(std::size_t layer, const Tensor& output_grad) {
+    return timed(layer, Pass::kBackward,
+                 [&]() -> const Tensor& { return named_layers_[layer].layer->backward(output_grad); });
+  }
   // Counts a training forward pass (the dropout masks' step).
   void count_forward() {
     if (mode_ == Mode::kTrain) ++training_steps_;
@@ -164,6 +199,7 @@ class Network {
   std::vector<NamedLayer> named_layers_;
   std::uint64_t seeded_layers_ = 0;
   std::uint64_t training_steps_ = 0;
+  LayerTimer layer_timer_;
 };
 
 // The network `options.architecture` names.

@@ -53,33 +53,28 @@ class ResNet50 final : public Network {
 
  private:
   struct Bottleneck {
-    std::size_t first_layer;  // its layers' indices in layers(): first_layer ..< end_layer
+    // Its layers' indices in layers(): first_layer ..< end_layer, in the
+    // order conv1, bn1 (the 1 x 1 reduce), conv2, bn2 (the 3 x 3, stride 1:
+    // Conv3x3, or 2: Conv2d), conv3, bn3 (the 1 x 1 expand), and where it
+    // projects, the shortcut and its bn.
+    std::size_t first_layer;
     std::size_t end_layer;
-    Layer* reduce;  // 1 x 1
-    BatchNorm2d* reduce_bn;
-    Layer* spatial;  // 3 x 3, stride 1 (Conv3x3) or 2 (Conv2d)
-    BatchNorm2d* spatial_bn;
-    Layer* expand;  // 1 x 1
-    BatchNorm2d* expand_bn;
-    Layer* shortcut = nullptr;  // the projection; nullptr: identity
-    BatchNorm2d* shortcut_bn = nullptr;
+    bool projects = false;                    // else the shortcut is the identity
     std::unique_ptr<ResidualAdd> join;        // ReLU(main + shortcut)
     std::unique_ptr<ResidualAdd> input_grad;  // d main + d shortcut
   };
 
-  // bn(conv(x)) in the current mode, a 3 x 3 stride-1 conv and a batch norm
-  // with ReLU fused in evaluation mode.
-  const Tensor& conv_bn(Layer& conv, BatchNorm2d& bn, const Tensor& x);
+  // bn(conv(x)) in the current mode of the convolution layers()[conv_layer]
+  // and the batch norm after it, a 3 x 3 stride-1 conv and a batch norm with
+  // ReLU fused in evaluation mode.
+  const Tensor& conv_bn(std::size_t conv_layer, const Tensor& x);
   const Tensor& block_forward(Bottleneck& block, const Tensor& x);
   const Tensor& block_backward(Bottleneck& block, const Tensor& output_grad);
   // The shortcut's gradient is taken after the main path's, so a block
   // reports its layers done (last to first) once all of them are.
   void run_backward(const Tensor& logits_grad, const LayerDone& on_layer_done) override;
 
-  Layer* stem_;
-  BatchNorm2d* stem_bn_;
   std::vector<Bottleneck> blocks_;
-  Layer* pool_;
   std::size_t head_begin_ = 0;  // index of fc6 in layers()
   bool have_forward_ = false;
 };

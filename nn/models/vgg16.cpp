@@ -67,12 +67,12 @@ const Tensor& Vgg16::forward(const Tensor& input) {
       if (bn != nullptr ? !bn->relu() : dynamic_cast<Relu*>(next) == nullptr) {
         throw Error("VGG16: " + named[i].name + " is not followed by a ReLU");
       }
-      x = &conv->forward_eval_bn_relu(*x, bn);
+      x = &timed(i, Pass::kForward, [&]() -> const Tensor& { return conv->forward_eval_bn_relu(*x, bn); });
       outputs_[i] = outputs_[i + 1] = x;
       ++i;
       continue;
     }
-    x = &named[i].layer->forward(*x, mode());
+    x = &forward_layer(i, *x);
     outputs_[i] = x;
   }
   count_forward();
@@ -83,7 +83,7 @@ void Vgg16::run_backward(const Tensor& logits_grad, const LayerDone& on_layer_do
   if (outputs_.empty() || outputs_.back() == nullptr) throw Error("VGG16: backward before forward");
   const Tensor* g = &logits_grad;
   for (std::size_t i = layers().size(); i-- > 0;) {
-    g = &layers()[i].layer->backward(*g);
+    g = &backward_layer(i, *g);
     if (on_layer_done) on_layer_done(i);
   }
 }

@@ -2,6 +2,7 @@
 # finite differences and on edge sizes.
 patchseg_add_test(test_nn_layers SOURCES
   conv3x3_test.cpp
+  conv_flops_test.cpp
   relu_test.cpp
   max_pool2x2_test.cpp
   linear_test.cpp

@@ -5,5 +5,6 @@ patchseg_add_test(test_nn_models SOURCES
   diffusion_net_test.cpp
   resnet50_test.cpp
   resnet50_gradient_test.cpp
+  network_test.cpp
   LIBS PatchSeg::nn
 )
