@@ -32,11 +32,12 @@
 // count no operations in either rate.
 //
 // Per layer (on by default; --no-profile skips it): after each timed
-// measurement, as many steps again with the Network's layer timer set, so
-// every layer pass runs alone with the device drained around it (an
-// undrained step overlaps nothing on PoCL's CPU device, but the drains cost a
-// little: the layers' sum exceeds median_s by a few percent). Then, after the
-// per-network lines, one line per (mode, width, layer) with the median over
+// measurement, as many steps again with the Network's layer timer set
+// (nn/models/network.hpp), every layer pass run alone with the device
+// drained around it. The layers' seconds need not add up to median_s: the
+// drains cost a little, the loss and the update belong to no layer, and
+// the steps are others. Then, after the per-network lines, one line per
+// (mode, width, layer) with the median over
 // the rounds of each round's median step:
 //   {"bench": "vgg16_layer", "path": "opencl", "mode": "train", "width": 1,
 //    "batch": 64, "rounds": 3, "index": 0, "layer": "conv1_1", "kind": "conv3x3",
@@ -45,11 +46,13 @@
 //    "real_gflops": ..., "real_peak_fraction": ...}
 // "algorithm" (direct, im2col, winograd_f2x2, winograd_f4x4; gemm for a
 // linear layer) is what the layer ran in that mode, the GEMM backend the
-// setup line's; forward_s and backward_s in training only; "share" is the
+// setup line's; forward_s and backward_s in training only (each its own
+// median, so their sum need not be "seconds"); "share" is the
 // layer's part of the layers' summed seconds; the rates only for layers with
 // products. Inference runs a convolution with the batch norm and ReLU after
 // it as one pass, reported under the convolution (the fused layers have no
-// line); ResNet50's residual sums are timed with the block's bn3.
+// line); ResNet50's residual sums are timed with the block's bn3, the sum of
+// a block's input gradients with its conv1.
 // The first line ("kind": "setup") names the device, the convolution algorithm
 // (PATCHSEG_CONV) and the GEMM backend (PATCHSEG_GEMM) resolved for it.
 // Few iterations by default: a width-1 training step takes seconds on a CPU.
