@@ -86,12 +86,12 @@ class Conv3x3 final : public Layer {
   // The algorithm of the last forward pass (its backward runs the same;
   // kDirect before any).
   ConvKernel last_kernel() const { return kernel_; }
-  bool input_gradient() const { return input_gradient_; }
   // Whether backward() computes d loss / d input (default true). The first
   // layer of a network has nothing upstream to train, and skipping its input
   // gradient saves the largest GEMM and col2im of the backward pass;
   // backward() then returns an empty tensor.
   void set_input_gradient(bool enabled) { input_gradient_ = enabled; }
+  bool input_gradient() const { return input_gradient_; }
   // The direct kernels' register blocking (throws patchseg::Error outside
   // the ranges of DirectKernelShape). The constructor sets it from the
   // device's native float vector width; other values are for tests.

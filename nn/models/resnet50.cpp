@@ -14,9 +14,9 @@ constexpr int kStageBlocks[kStages] = {3, 4, 6, 3};
 constexpr int kStageWidth[kStages] = {64, 128, 256, 512};  // the bottleneck width m
 constexpr int kExpansion = 4;                              // a block's output is 4m wide
 
+constexpr std::size_t kStemLayer = 0;  // conv1, then bn1
 // A block's layers from its first_layer on, in the order the constructor
 // adds them; each convolution's batch norm follows it.
-constexpr std::size_t kStemLayer = 0;  // conv1, then bn1
 constexpr std::size_t kReduceLayer = 0, kSpatialLayer = 2, kExpandLayer = 4, kShortcutLayer = 6;
 
 const NetworkOptions& resnet50_options(const NetworkOptions& options) {
