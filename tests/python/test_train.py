@@ -54,7 +54,7 @@ def test_train_a_residual_network(cache, tmp_path):
     result = patchseg.train(cache, tmp_path / "run", epochs=1, width=0.125, samples_per_class=8, batch=16,
                             validation_fraction=0, arch="resnet50", progress=lambda report: None)
     run = json.loads((tmp_path / "run" / "run.json").read_text())
-    assert run["arch"] == "resnet50"
+    assert run["options"]["arch"] == "resnet50" and run["model"].startswith("resnet50")
     labels = patchseg.segment(cache.parent / "data" / "train" / "pose1.obj", model=[result.model_path]).vertex_labels
     assert labels.min() >= 1 and labels.max() <= 8
 

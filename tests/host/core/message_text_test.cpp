@@ -67,8 +67,8 @@ TEST_CASE("naming_file puts the file's name on what a computation throws", "[cor
 
 TEST_CASE("a JSON problem reads without the parser's tag and with the file's bytes escaped", "[core]") {
   try {
-    (void)nlohmann::json::parse(std::string("{\"a\": \xff}"));
-    FAIL("no parse error");
+    const nlohmann::json parsed = nlohmann::json::parse(std::string("{\"a\": \xff}"));
+    FAIL("no parse error: read " << parsed.dump());
   } catch (const nlohmann::json::exception& e) {
     const std::string problem = patchseg::json_problem(e);
     CHECK(problem.rfind("parse error", 0) == 0);

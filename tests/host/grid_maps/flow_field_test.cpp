@@ -11,7 +11,6 @@ TEST_CASE("sources and sinks of x on a plane are its left and right sides and u 
   const double width = 2.0;
   const TriangleMesh mesh = make_plane_grid(8, 6, width, 1.0, 0.3, 8);
   const SurfaceGeometry geometry(mesh);
-  const MeshTopology& topology = geometry.topology();
   VertexData<double> x(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) x[v] = mesh.vertex(v).x();
   const FlowField flow = compute_flow_field(geometry, x);
@@ -68,7 +67,6 @@ TEST_CASE("sinks are local maxima above the level, per component", "[param]") {
 TEST_CASE("a constant scalar gives sources only and a zero field", "[param]") {
   const TriangleMesh mesh = make_plane_grid(3, 3, 1.0, 1.0);
   const SurfaceGeometry geometry(mesh);
-  const MeshTopology& topology = geometry.topology();
   const FlowField flow = compute_flow_field(geometry, VertexData<double>(mesh.num_vertices(), 2.0));
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     CHECK(flow.role[v] == FlowRole::kSource);
