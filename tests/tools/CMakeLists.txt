@@ -217,4 +217,8 @@ if(PATCHSEG_WITH_MPI AND PATCHSEG_MPIRUN)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_test.sh $<TARGET_FILE:patchseg>
                    $<TARGET_FILE:checkpoint_difference> ${CMAKE_CURRENT_BINARY_DIR}/mpi_train ${PATCHSEG_MPIRUN})
   set_tests_properties(cli:mpi_train PROPERTIES LABELS "mpi;scale_out")
+  if(PATCHSEG_SANITIZE)  # the ranks' LeakSanitizer tracer crash, as for cli:train_segment_end_to_end
+    set_tests_properties(cli:mpi_train PROPERTIES ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
+  endif()
 endif()

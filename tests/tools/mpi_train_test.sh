@@ -16,10 +16,6 @@ difference="$2"
 work="$3"
 mpirun_executable="$4"
 RANDOM=11  # the kill moments are random but repeatable
-# In an instrumented build, LeakSanitizer matches Open MPI's allocations to
-# the suppressions by library (tests/support/lsan_suppressions.txt), which
-# takes the full unwinder: the fast one loses the frames of its plug-ins.
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0"
 # One thread per rank: the two ranks share the machine's cores.
 mpirun=("$mpirun_executable" --oversubscribe --allow-run-as-root -np 2 -x POCL_MAX_PTHREAD_COUNT=1
         -x OPENBLAS_NUM_THREADS=1)
