@@ -159,9 +159,7 @@ VertexProbabilities Segmenter::vertex_probabilities(const TriangleMesh& mesh, co
 }
 
 ClGridCells& Segmenter::device_cells(const GridOptions& grid, StageTimings* timings) {
-  if (device_cells_ && device_cells_->options().resolution == grid.resolution &&
-      device_cells_->options().inside_tolerance == grid.inside_tolerance)
-    return *device_cells_;
+  if (device_cells_ && device_cells_->options() == grid) return *device_cells_;
   const StageTimer timer(timings, Stage::kSetup);  // the kernel's build
   try {
     device_cells_ = std::make_unique<ClGridCells>(*context_, grid);

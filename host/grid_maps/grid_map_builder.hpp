@@ -19,6 +19,8 @@ struct GridOptions {
   // >= -inside_tolerance, so centres on a shared edge are not lost to
   // rounding. Cells are given to the lowest-index triangle containing them.
   double inside_tolerance = 1e-12;
+
+  bool operator==(const GridOptions&) const = default;
 };
 
 // Centre of grid cell (row, col) in the aligned disk coordinates.

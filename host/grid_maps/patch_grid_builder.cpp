@@ -188,8 +188,7 @@ GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topolog
 GridMaps compute_grid_maps(const TriangleMesh& mesh, const MeshTopology& topology, const FlowField& flow,
                            const PatchGridOptions& options, int first, int count, ClGridCells& cells,
                            PatchGridReport* report, StageTimings* timings) {
-  if (cells.options().resolution != options.grid.resolution ||
-      cells.options().inside_tolerance != options.grid.inside_tolerance)
+  if (cells.options() != options.grid)
     throw Error("the device grid cells have other grid options than the patch grids");
   // Each vertex's map in its own slot (isolated vertices' stay empty), joined
   // in vertex order once the threads are done.
